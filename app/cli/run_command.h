@@ -1,0 +1,20 @@
+// The `run` and `validate` commands of sketchfold-cli (shared/spec/CLI-AND-REPORT.md).
+#pragma once
+
+#include <string>
+
+namespace sf::cli {
+
+struct RunArgs {
+  std::string project;
+  std::string out_dir;
+  int target_vertices = 0;
+  int max_iterations = -1;
+  bool quiet = false;
+};
+
+// Exit status: 0 success, 2 input rejected, 1 internal failure. report.json is always written.
+int runCommand(const RunArgs& args);
+int validateCommand(const std::string& project);
+
+}  // namespace sf::cli

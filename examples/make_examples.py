@@ -1,0 +1,218 @@
+#!/usr/bin/env python3
+"""Writes the example projects (examples/<name>/<name>.sfold) from the shapes below.
+
+The shapes are drawn as a designer would: smooth outlines sampled every few millimetres,
+features on top. Units are mm; canvas axes as in shared/spec/FORMAT.md. Rerun after editing a
+shape, then regenerate the concept art with build/bin/sketchfold-concept-art.
+"""
+import json
+import math
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def r(x):
+    return round(x, 3)
+
+
+def pts(seq):
+    return [[r(u), r(v)] for u, v in seq]
+
+
+def catmull_rom(control, samples_per_span=6, closed=False):
+    """A smooth curve through the control points (centripetal-free uniform Catmull-Rom)."""
+    out = []
+    n = len(control)
+    spans = n if closed else n - 1
+    for i in range(spans):
+        p0 = control[(i - 1) % n] if closed or i > 0 else control[0]
+        p1 = control[i % n]
+        p2 = control[(i + 1) % n]
+        p3 = control[(i + 2) % n] if closed or i + 2 < n else control[-1]
+        for s in range(samples_per_span):
+            t = s / samples_per_span
+            t2, t3 = t * t, t * t * t
+            out.append(tuple(0.5 * ((2 * p1[k]) + (-p0[k] + p2[k]) * t + (2 * p0[k] - 5 * p1[k] + 4 * p2[k] - p3[k]) * t2 +
+                                    (-p0[k] + 3 * p1[k] - 3 * p2[k] + p3[k]) * t3) for k in range(2)))
+    if not closed:
+        out.append(tuple(control[-1]))
+    return out
+
+
+def polyline(*corners_and_curves):
+    """Concatenates pieces (lists of points), dropping repeated joints."""
+    out = []
+    for piece in corners_and_curves:
+        for p in piece:
+            if not out or (abs(out[-1][0] - p[0]) > 1e-9 or abs(out[-1][1] - p[1]) > 1e-9):
+                out.append(p)
+    if len(out) > 1 and out[0] == out[-1]:
+        out.pop()
+    return out
+
+
+def clamp(points, u0, v0, u1, v1):
+    """Keeps a spline inside the extent the views share (a spline may overshoot its control points)."""
+    return polyline([(min(max(u, u0), u1), min(max(v, v0), v1)) for u, v in points])
+
+
+def stroke(id, type, points, closed=False, pair=None, bulge=None):
+    s = {"id": id, "type": type, "closed": closed, "points": pts(points)}
+    if pair:
+        s["pair"] = pair
+    if bulge:
+        s["fold"] = {"bulge": bulge}
+    return s
+
+
+def project(name, views, settings=None, material=None):
+    return {
+        "format": "sketchfold",
+        "version": 1,
+        "name": name,
+        "units": "mm",
+        "material": material or {"thickness_mm": 1.4, "fold_angle_deg": 60},
+        "settings": settings or {"target_edge_mm": 6, "max_iterations": 10, "developable_threshold_deg_per_m2": 5},
+        "views": views,
+    }
+
+
+def art(view, name, bounds, mm_per_px=0.5):
+    (u0, v0, u1, v1) = bounds
+    return {"image": f"art/{name}-{view}.png", "origin_mm": [u0, v0], "mm_per_px": mm_per_px, "opacity": 0.5}
+
+
+def cylinder():
+    rad, h = 40.0, 100.0
+    circle = [(rad * math.cos(2 * math.pi * k / 96), rad * math.sin(2 * math.pi * k / 96)) for k in range(96)]
+    rect_front = [(-rad, 0), (rad, 0), (rad, h), (-rad, h)]
+    rect_side = [(-rad, 0), (rad, 0), (rad, h), (-rad, h)]
+    return project("calibration cylinder", {
+        "front": {"background": art("front", "cylinder", (-60, -20, 60, 120)), "strokes": [
+            stroke("f-sil", "silhouette", rect_front, closed=True),
+            stroke("f-top", "border", [(-rad, h), (rad, h)]),
+            stroke("f-bottom", "border", [(-rad, 0), (rad, 0)]),
+            stroke("f-seam", "seam", [(0, h), (0, 0)]),
+        ]},
+        "side": {"strokes": [stroke("s-sil", "silhouette", rect_side, closed=True)]},
+        "top": {"strokes": [stroke("t-sil", "silhouette", circle, closed=True)]},
+    }, settings={"target_edge_mm": 5, "max_iterations": 10, "developable_threshold_deg_per_m2": 5})
+
+
+def box():
+    w, d, h = 60.0, 40.0, 60.0
+    return project("calibration box (open tray)", {
+        "front": {"background": art("front", "box", (-80, -20, 80, 80)), "strokes": [
+            stroke("f-sil", "silhouette", [(-w, 0), (w, 0), (w, h), (-w, h)], closed=True),
+            stroke("f-top", "border", [(-w, h), (w, h)]),
+        ]},
+        "side": {"strokes": [stroke("s-sil", "silhouette", [(-d, 0), (d, 0), (d, h), (-d, h)], closed=True)]},
+        "top": {"strokes": [stroke("t-sil", "silhouette", [(-w, -d), (w, -d), (w, d), (-w, d)], closed=True)]},
+    })
+
+
+def boot():
+    # Side view: u = y (toe toward -y, the front viewer), v = z.
+    side = polyline(
+        [(110, 0), (-150, 0)],
+        catmull_rom([(-150, 0), (-162, 16), (-150, 38), (-110, 55), (-60, 78), (-22, 115), (-18, 160), (-25, 200)], 5),
+        [(-25, 200), (75, 200)],
+        catmull_rom([(75, 200), (80, 150), (88, 100), (104, 50), (110, 20), (110, 0)], 5),
+    )
+    front = polyline(
+        [(-48, 0), (48, 0)],
+        catmull_rom([(48, 0), (51, 22), (46, 60), (40, 110), (41, 160), (44, 200)], 5),
+        [(44, 200), (-44, 200)],
+        catmull_rom([(-44, 200), (-41, 160), (-40, 110), (-46, 60), (-51, 22), (-48, 0)], 5),
+    )
+    return project("ankle boot", {
+        "front": {"background": art("front", "boot", (-80, -20, 80, 220)), "strokes": [
+            stroke("f-sil", "silhouette", front, closed=True),
+            stroke("f-top", "border", [(-44, 200), (44, 200)], pair="s-top"),
+            stroke("f-sole", "border", [(-48, 0), (48, 0)], pair="s-sole"),
+            stroke("f-fold", "fold", catmull_rom([(-36, 150), (-12, 158), (14, 162), (36, 156)], 6), bulge="out"),
+        ]},
+        "side": {"background": art("side", "boot", (-190, -20, 130, 220)), "strokes": [
+            stroke("s-sil", "silhouette", side, closed=True),
+            stroke("s-top", "border", [(-25, 200), (75, 200)], pair="f-top"),
+            stroke("s-sole", "border", [(110, 0), (-150, 0)], pair="f-sole"),
+            stroke("s-seam", "seam", catmull_rom([(30, 200), (24, 140), (-2, 90), (-34, 40), (-44, 0)], 6)),
+        ]},
+    })
+
+
+def doctor_bag():
+    front = polyline(
+        catmull_rom([(-172, 0), (172, 0)], 1),
+        catmull_rom([(172, 0), (180, 8), (170, 110), (150, 215)], 6),
+        catmull_rom([(150, 215), (90, 240), (0, 250), (-90, 240), (-150, 215)], 6),
+        catmull_rom([(-150, 215), (-170, 110), (-180, 8), (-172, 0)], 6),
+    )
+    side = polyline(
+        [(-82, 0), (82, 0)],
+        catmull_rom([(82, 0), (90, 10), (70, 120), (30, 230), (10, 250)], 6),
+        [(10, 250), (-10, 250)],
+        catmull_rom([(-10, 250), (-30, 230), (-70, 120), (-90, 10), (-82, 0)], 6),
+    )
+    front = clamp(front, -180, 0, 180, 250)
+    side = clamp(side, -90, 0, 90, 250)
+    rr = 30.0
+    top = []
+    for (cx, cy, a0) in [(180 - rr, -90 + rr, -90), (180 - rr, 90 - rr, 0), (-180 + rr, 90 - rr, 90), (-180 + rr, -90 + rr, 180)]:
+        for k in range(7):
+            a = math.radians(a0 + 15 * k)
+            top.append((cx + rr * math.cos(a), cy + rr * math.sin(a)))
+    front_top = catmull_rom([(150, 215), (90, 240), (0, 250), (-90, 240), (-150, 215)], 6)
+    return project("doctor bag", {
+        "front": {"background": art("front", "doctor-bag", (-200, -20, 200, 270)), "strokes": [
+            stroke("f-sil", "silhouette", front, closed=True),
+            stroke("f-opening", "border", front_top, pair="s-opening"),
+            stroke("f-seam-left", "seam", catmull_rom([(-120, 228), (-128, 110), (-130, 0)], 6)),
+            stroke("f-seam-right", "seam", catmull_rom([(120, 228), (128, 110), (130, 0)], 6)),
+        ]},
+        "side": {"strokes": [
+            stroke("s-sil", "silhouette", side, closed=True),
+            stroke("s-opening", "border", [(-10, 250), (10, 250)], pair="f-opening"),
+        ]},
+        "top": {"strokes": [stroke("t-sil", "silhouette", top, closed=True)]},
+    })
+
+
+def purse():
+    front = polyline(
+        [(-110, 140), (110, 140)][::-1],
+        catmull_rom([(-110, 140), (-106, 70), (-80, 22), (-40, 3), (0, 0), (40, 3), (80, 22), (106, 70), (110, 140)], 5),
+    )
+    side = polyline(
+        [(8, 140), (-8, 140)],
+        catmull_rom([(-8, 140), (-30, 90), (-35, 50), (-26, 14), (0, 0), (26, 14), (35, 50), (30, 90), (8, 140)], 5),
+    )
+    front = clamp(front, -110, 0, 110, 140)
+    side = clamp(side, -35, 0, 35, 140)
+    top = [(110 * math.cos(2 * math.pi * k / 64), 35 * math.sin(2 * math.pi * k / 64)) for k in range(64)]
+    return project("purse", {
+        "front": {"background": art("front", "purse", (-130, -20, 130, 160)), "strokes": [
+            stroke("f-sil", "silhouette", front, closed=True),
+            stroke("f-opening", "border", [(-110, 140), (110, 140)], pair="s-opening"),
+            stroke("f-flap-seam", "seam", catmull_rom([(-108, 100), (-50, 84), (0, 80), (50, 84), (108, 100)], 6)),
+        ]},
+        "side": {"background": art("side", "purse", (-50, -20, 50, 160)), "strokes": [
+            stroke("s-sil", "silhouette", side, closed=True),
+            stroke("s-opening", "border", [(-8, 140), (8, 140)], pair="f-opening"),
+        ]},
+        "top": {"strokes": [stroke("t-sil", "silhouette", top, closed=True)]},
+    })
+
+
+def main():
+    for name, make in [("cylinder", cylinder), ("box", box), ("boot", boot), ("doctor-bag", doctor_bag), ("purse", purse)]:
+        folder = os.path.join(HERE, name)
+        os.makedirs(os.path.join(folder, "art"), exist_ok=True)
+        with open(os.path.join(folder, name + ".sfold"), "w") as f:
+            json.dump(make(), f, indent=2)
+            f.write("\n")
+
+
+if __name__ == "__main__":
+    main()

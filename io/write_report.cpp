@@ -1,0 +1,50 @@
+#include "io/write_report.h"
+
+#include "io/atomic_file.h"
+
+#include <set>
+
+namespace sf::io {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json diagnosticsJson(const std::vector<Diagnostic>& list) {
+  Json a = Json::array();
+  for (const Diagnostic& d : list) {
+    Json e = {{"code", codeName(d.code)}, {"message", d.message}};
+    if (!d.stroke.empty()) e["stroke"] = d.stroke;
+    if (!d.path.empty()) e["path"] = d.path;
+    a.push_back(e);
+  }
+  return a;
+}
+
+}  // namespace
+
+Json reportJson(const Diagnostics& diag, const PipelineResult* result) {
+  Json r = Json::object();
+  const bool ok = diag.ok() && result && result->ok;
+  r["status"] = ok ? "ok" : "error";
+  r["errors"] = diagnosticsJson(diag.errors);
+  r["warnings"] = diagnosticsJson(diag.warnings);
+  if (!result || !result->ok) return r;
+  const TriMesh& m = result->model.mesh;
+  std::set<int> panels;
+  for (auto f : m.faces()) panels.insert(result->model.panel(f));
+  r["mesh"] = {{"vertices", m.n_vertices()}, {"faces", m.n_faces()}, {"panels", panels.size()}};
+  r["hull"] = {{"vertices", result->hull.hull_vertices},
+               {"faces", result->hull.hull_faces},
+               {"area_mm2", result->hull.hull_area_mm2},
+               {"volume_mm3", result->hull.hull_volume_mm3},
+               {"trimmed_faces", result->hull.removed_faces},
+               {"boundary_loops", boundaryLoopCount(m)}};
+  r["timing_s"] = {{"hull", result->times.hull_s}, {"initialize", result->times.initialize_s}, {"total", result->times.total_s}};
+  return r;
+}
+
+bool writeReport(const Json& report, const std::string& path, std::string& error) {
+  return writeFileAtomically(path, report.dump(2) + "\n", error);
+}
+
+}  // namespace sf::io

@@ -1,0 +1,17 @@
+// report.json as CLI-AND-REPORT.md defines it. Fields of stages not yet run are left out.
+#pragma once
+
+#include "diagnostics/diagnostic.h"
+#include "pipeline/pipeline.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace sf::io {
+
+// The report of a run; `result` is null when the input was rejected before modeling.
+nlohmann::ordered_json reportJson(const Diagnostics& diag, const PipelineResult* result);
+bool writeReport(const nlohmann::ordered_json& report, const std::string& path, std::string& error);
+
+}  // namespace sf::io

@@ -1,0 +1,21 @@
+# The geometry pipeline: no Qt here. CGAL stays in the hull's .cpp files behind CGAL-free headers.
+add_library(sketchfold_modeling STATIC
+  diagnostics/diagnostic.cpp
+  sketch/sketch.cpp
+  sketch/view_frame.cpp
+  sketch/outline.cpp
+  sketch/validate_sketch.cpp
+  mesh/model_mesh.cpp
+  hull/view_region.cpp
+  hull/extrusion.cpp
+  hull/hull_provenance.cpp
+  hull/border_trim.cpp
+  hull/exact_to_model.cpp
+  hull/visual_hull.cpp
+  pipeline/pipeline.cpp
+)
+target_include_directories(sketchfold_modeling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sketchfold_modeling
+  PUBLIC Eigen3::Eigen OpenMeshCore
+  PRIVATE CGAL::CGAL)
+target_compile_definitions(sketchfold_modeling PUBLIC _USE_MATH_DEFINES)

@@ -1,0 +1,42 @@
+#include "diagnostics/diagnostic.h"
+
+namespace sf {
+
+const char* codeName(Code code) {
+  switch (code) {
+    case Code::NotJson: return "not-json";
+    case Code::WrongFormat: return "wrong-format";
+    case Code::UnsupportedVersion: return "unsupported-version";
+    case Code::MissingField: return "missing-field";
+    case Code::WrongType: return "wrong-type";
+    case Code::BadValue: return "bad-value";
+    case Code::UnsupportedUnits: return "unsupported-units";
+    case Code::UnknownField: return "unknown-field";
+    case Code::UnknownView: return "unknown-view";
+    case Code::DuplicateId: return "duplicate-id";
+    case Code::TooFewPoints: return "too-few-points";
+    case Code::NonFiniteCoordinate: return "non-finite-coordinate";
+    case Code::CoordinateOutOfRange: return "coordinate-out-of-range";
+    case Code::SilhouetteNotClosed: return "silhouette-not-closed";
+    case Code::SilhouetteSelfIntersecting: return "silhouette-self-intersecting";
+    case Code::SilhouetteZeroArea: return "silhouette-zero-area";
+    case Code::TooFewSilhouetteViews: return "too-few-silhouette-views";
+    case Code::ViewsDisagree: return "views-disagree";
+    case Code::PairUnknown: return "pair-unknown";
+    case Code::PairSameView: return "pair-same-view";
+    case Code::PairTypeMismatch: return "pair-type-mismatch";
+    case Code::PairNotSymmetric: return "pair-not-symmetric";
+    case Code::PairOnSilhouette: return "pair-on-silhouette";
+    case Code::FeatureOutsideSilhouette: return "feature-outside-silhouette";
+    case Code::MissingBackground: return "missing-background";
+    case Code::HullEmpty: return "hull-empty";
+    case Code::HullFailed: return "hull-failed";
+    case Code::BorderEnclosesNothing: return "border-encloses-nothing";
+    case Code::TrimRemovedEverything: return "trim-removed-everything";
+    case Code::Io: return "io-error";
+    case Code::Internal: return "internal-error";
+  }
+  return "internal-error";
+}
+
+}  // namespace sf

@@ -1,0 +1,75 @@
+// Problems found in a sketch or during a run, for the designer: a stable code (report.json),
+// a sentence naming the values at fault, and the stroke id or JSON path it concerns.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sf {
+
+enum class Code {
+  // the file
+  NotJson,
+  WrongFormat,
+  UnsupportedVersion,
+  MissingField,
+  WrongType,
+  BadValue,
+  UnsupportedUnits,
+  UnknownField,  // warning
+  UnknownView,   // warning
+  DuplicateId,
+  TooFewPoints,
+  NonFiniteCoordinate,
+  CoordinateOutOfRange,
+  // the sketch
+  SilhouetteNotClosed,
+  SilhouetteSelfIntersecting,
+  SilhouetteZeroArea,
+  TooFewSilhouetteViews,
+  ViewsDisagree,
+  PairUnknown,
+  PairSameView,
+  PairTypeMismatch,
+  PairNotSymmetric,
+  PairOnSilhouette,
+  FeatureOutsideSilhouette,
+  MissingBackground,  // warning
+  // the pipeline
+  HullEmpty,
+  HullFailed,
+  BorderEnclosesNothing,  // warning
+  TrimRemovedEverything,
+  Io,
+  Internal,
+};
+
+// The kebab-case code written to report.json, e.g. "silhouette-not-closed".
+const char* codeName(Code code);
+
+struct Diagnostic {
+  Code code = Code::Internal;
+  std::string message;
+  std::string stroke;  // stroke id, when the problem belongs to one
+  std::string path;    // JSON pointer into the project file, when known (e.g. "/views/front/strokes/2")
+};
+
+// Errors stop the run; warnings are reported and the run goes on.
+struct Diagnostics {
+  std::vector<Diagnostic> errors;
+  std::vector<Diagnostic> warnings;
+
+  void error(Code c, std::string message, std::string stroke = {}, std::string path = {}) {
+    errors.push_back({c, std::move(message), std::move(stroke), std::move(path)});
+  }
+  void warning(Code c, std::string message, std::string stroke = {}, std::string path = {}) {
+    warnings.push_back({c, std::move(message), std::move(stroke), std::move(path)});
+  }
+  bool ok() const { return errors.empty(); }
+  void append(const Diagnostics& other) {
+    errors.insert(errors.end(), other.errors.begin(), other.errors.end());
+    warnings.insert(warnings.end(), other.warnings.begin(), other.warnings.end());
+  }
+};
+
+}  // namespace sf

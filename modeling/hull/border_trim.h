@@ -1,0 +1,30 @@
+// Trimming the exact hull by border strokes (private to the hull stage; rule in visual_hull.h).
+#pragma once
+
+#include "diagnostics/diagnostic.h"
+#include "hull/exact_mesh.h"
+#include "mesh/model_mesh.h"
+
+#include <array>
+
+namespace sf::hull {
+
+struct BorderCuts {
+  std::vector<SegmentRef> covered_segments;  // outline segments a border runs along: their walls go
+  struct Side {
+    View view;
+    ExactPolygon polygon;  // the smaller side of a crossing border, in the view's canvas
+    std::string stroke;
+  };
+  std::vector<Side> removed_sides;
+};
+
+// Cuts `hull` along the extrusion of every border part that crosses a silhouette, and
+// returns what trimming removes. depth_range[axis] bounds the hull along each world axis (mm).
+BorderCuts cutAlongBorders(ExactMesh& hull, const Sketch& sketch, const std::array<ViewRegion, 3>& regions,
+                           const std::array<std::array<double, 2>, 3>& depth_range, Diagnostics& diag);
+
+// True when the face lies in something `cuts` removes.
+bool isTrimmed(const ExactMesh& hull, ExactMesh::Face_index f, const HullSource& source, const BorderCuts& cuts);
+
+}  // namespace sf::hull

@@ -1,0 +1,52 @@
+// Exact geometry shared by the visual-hull translation units (not a public header: it pulls in
+// CGAL). The hull is built and trimmed with exact constructions (CGAL Epeck) so that walls of
+// different views meet exactly and provenance is decided by exact predicates, not tolerances.
+#pragma once
+
+#include "sketch/outline.h"
+#include "sketch/sketch.h"
+#include "sketch/view_frame.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <vector>
+
+namespace sf::hull {
+
+using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+using ExactMesh = CGAL::Surface_mesh<EK::Point_3>;
+using ExactPolygon = std::vector<EK::Point_2>;
+
+// One silhouette outline of a view, in its canvas (mm), counter-clockwise.
+struct RegionOutline {
+  int stroke = -1;                // index into the view's strokes
+  Outline outline;                // cleaned stroke; outline segment k -> stroke segment
+  std::vector<int> ccw_segment;   // segment k of `polygon` is outline segment ccw_segment[k]
+  ExactPolygon polygon;           // counter-clockwise copy of outline.points
+  bool hole = false;              // inside an odd number of other outlines of the view
+};
+
+// The silhouette region of one view: solids minus holes.
+struct ViewRegion {
+  View view = View::Front;
+  std::vector<RegionOutline> outlines;
+  bool empty() const { return outlines.empty(); }
+};
+
+ViewRegion buildViewRegion(const Sketch& sketch, View view);
+
+inline EK::Point_3 toWorld(const ViewFrame& f, const EK::Point_2& uv, const EK::FT& depth) {
+  EK::FT c[3];
+  c[f.u_axis] = uv.x();
+  c[f.v_axis] = uv.y();
+  c[f.depth_axis] = depth;
+  return {c[0], c[1], c[2]};
+}
+inline EK::Point_2 toCanvas(const ViewFrame& f, const EK::Point_3& p) { return {p[f.u_axis], p[f.v_axis]}; }
+
+// The closed prism extruding a counter-clockwise canvas polygon along the view's depth axis
+// from depth d0 to d1 (world mm), triangulated, outward oriented.
+ExactMesh extrudeOutline(const ExactPolygon& polygon, const ViewFrame& frame, double d0, double d1);
+
+}  // namespace sf::hull

@@ -1,0 +1,60 @@
+#include "hull/exact_to_model.h"
+
+#include <map>
+#include <stdexcept>
+#include <numeric>
+
+namespace sf::hull {
+namespace {
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); }
+  void unite(int a, int b) { parent[find(a)] = find(b); }
+};
+
+}  // namespace
+
+ModelMesh toModelMesh(const ExactMesh& mesh, const std::vector<HullSource>& sources, const std::vector<char>& keep) {
+  // Corners (face, vertex) of kept faces; corners of one vertex joined across kept shared edges.
+  std::map<std::pair<int, int>, int> corner_id;  // (face, vertex) -> corner
+  for (auto f : mesh.faces()) {
+    if (!keep[f.idx()]) continue;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      corner_id.emplace(std::make_pair(static_cast<int>(f.idx()), static_cast<int>(v.idx())), static_cast<int>(corner_id.size()));
+  }
+  UnionFind fans(corner_id.size());
+  for (auto h : mesh.halfedges()) {
+    const auto f = mesh.face(h), g = mesh.face(mesh.opposite(h));
+    if (f == ExactMesh::null_face() || g == ExactMesh::null_face() || !keep[f.idx()] || !keep[g.idx()]) continue;
+    // Faces f and g share the edge (source, target): their corners at both ends are in one fan.
+    for (auto v : {mesh.source(h), mesh.target(h)})
+      fans.unite(corner_id.at({static_cast<int>(f.idx()), static_cast<int>(v.idx())}),
+                 corner_id.at({static_cast<int>(g.idx()), static_cast<int>(v.idx())}));
+  }
+
+  ModelMesh out;
+  std::map<int, TriMesh::VertexHandle> fan_vertex;  // fan root -> output vertex
+  for (auto f : mesh.faces()) {
+    if (!keep[f.idx()]) continue;
+    std::vector<TriMesh::VertexHandle> vs;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      const int root = fans.find(corner_id.at({static_cast<int>(f.idx()), static_cast<int>(v.idx())}));
+      auto it = fan_vertex.find(root);
+      if (it == fan_vertex.end()) {
+        const auto& p = mesh.point(v);
+        it = fan_vertex.emplace(root, out.mesh.add_vertex({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())})).first;
+      }
+      vs.push_back(it->second);
+    }
+    const auto fh = out.mesh.add_face(vs);
+    if (!fh.is_valid()) throw std::runtime_error("hull conversion: a face could not be added (non-manifold edge)");
+    out.hullSource(fh) = sources[f.idx()];
+    out.panel(fh) = 0;
+  }
+  out.mesh.update_face_normals();
+  return out;
+}
+
+}  // namespace sf::hull

@@ -1,0 +1,14 @@
+// Conversion of the exact hull to the modeling mesh (private to the hull stage).
+#pragma once
+
+#include "hull/exact_mesh.h"
+#include "mesh/model_mesh.h"
+
+namespace sf::hull {
+
+// Copies the faces with keep[f] set, rounding coordinates to double. A vertex where the kept
+// faces form several fans (two trimmed regions touching at a point) becomes one vertex per fan,
+// so the result is always a manifold surface.
+ModelMesh toModelMesh(const ExactMesh& mesh, const std::vector<HullSource>& sources, const std::vector<char>& keep);
+
+}  // namespace sf::hull

@@ -1,0 +1,77 @@
+#include "mesh/model_mesh.h"
+
+namespace sf {
+
+namespace {
+constexpr const char* kHullSource = "sf:hull_source";
+constexpr const char* kPanel = "sf:panel";
+constexpr const char* kEdgeFeature = "sf:edge_feature";
+}  // namespace
+
+ModelMesh::ModelMesh() { addProperties(); }
+
+ModelMesh::ModelMesh(const ModelMesh& other) : mesh(other.mesh) { findProperties(); }
+
+ModelMesh& ModelMesh::operator=(const ModelMesh& other) {
+  mesh = other.mesh;
+  findProperties();
+  return *this;
+}
+
+void ModelMesh::addProperties() {
+  mesh.add_property(hull_source_, kHullSource);
+  mesh.add_property(panel_, kPanel);
+  mesh.add_property(edge_feature_, kEdgeFeature);
+}
+
+void ModelMesh::findProperties() {
+  // OpenMesh copies properties with the mesh; only the handles need looking up again.
+  if (!mesh.get_property_handle(hull_source_, kHullSource) || !mesh.get_property_handle(panel_, kPanel) ||
+      !mesh.get_property_handle(edge_feature_, kEdgeFeature))
+    addProperties();
+}
+
+double surfaceArea(const TriMesh& mesh) {
+  double a = 0;
+  for (auto f : mesh.faces()) {
+    auto it = mesh.cfv_iter(f);
+    const auto p0 = mesh.point(*it++), p1 = mesh.point(*it++), p2 = mesh.point(*it);
+    a += 0.5 * ((p1 - p0) % (p2 - p0)).norm();
+  }
+  return a;
+}
+
+double enclosedVolume(const TriMesh& mesh) {
+  double v = 0;
+  for (auto f : mesh.faces()) {
+    auto it = mesh.cfv_iter(f);
+    const auto p0 = mesh.point(*it++), p1 = mesh.point(*it++), p2 = mesh.point(*it);
+    v += (p0 | (p1 % p2)) / 6.0;
+  }
+  return v;
+}
+
+int boundaryLoopCount(const TriMesh& mesh) {
+  std::vector<char> seen(mesh.n_halfedges(), 0);
+  int loops = 0;
+  for (auto h : mesh.halfedges()) {
+    if (!mesh.is_boundary(h) || seen[h.idx()]) continue;
+    ++loops;
+    for (auto g = h; !seen[g.idx()]; g = mesh.next_halfedge_handle(g)) seen[g.idx()] = 1;
+  }
+  return loops;
+}
+
+bool isClosed(const TriMesh& mesh) {
+  for (auto e : mesh.edges())
+    if (mesh.is_boundary(e)) return false;
+  return true;
+}
+
+bool isEdgeManifold(const TriMesh& mesh) {
+  for (auto v : mesh.vertices())
+    if (!mesh.is_manifold(v)) return false;
+  return true;
+}
+
+}  // namespace sf

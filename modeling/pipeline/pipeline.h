@@ -1,0 +1,38 @@
+// The sketchfold pipeline as the paper's §3.3 lays it out. Stage 1, implemented here: the
+// visual hull of the silhouettes, trimmed by the borders.
+#pragma once
+
+#include "diagnostics/diagnostic.h"
+#include "hull/visual_hull.h"
+#include "mesh/model_mesh.h"
+#include "sketch/sketch.h"
+
+#include <functional>
+#include <string>
+
+namespace sf {
+
+struct PipelineOptions {
+  int target_vertices = 0;  // > 0 overrides settings.target_edge_mm (from the tessellation stage on)
+  int max_iterations = -1;  // >= 0 overrides settings.max_iterations
+  std::function<void(const std::string&)> progress;  // one line per stage; may be empty
+};
+
+struct StageTimes {
+  double hull_s = 0;        // visual hull and trimming
+  double initialize_s = 0;  // the whole initialization stage
+  double total_s = 0;
+};
+
+struct PipelineResult {
+  bool ok = false;
+  Diagnostics diag;
+  ModelMesh model;  // the current model (world mm)
+  HullStats hull;
+  StageTimes times;
+};
+
+// Validates the sketch, then runs every stage. Never throws: failures become diag errors.
+PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options);
+
+}  // namespace sf

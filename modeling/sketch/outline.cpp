@@ -1,0 +1,102 @@
+#include "sketch/outline.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
+
+#include <algorithm>
+
+namespace sf {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+std::vector<K::Point_2> toCgal(const std::vector<Eigen::Vector2d>& pts) {
+  std::vector<K::Point_2> out;
+  out.reserve(pts.size());
+  for (const auto& p : pts) out.emplace_back(p.x(), p.y());
+  return out;
+}
+
+double distanceToSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& q) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - q).norm();
+}
+
+}  // namespace
+
+Outline Outline::fromStroke(const Stroke& stroke) {
+  Outline o;
+  const int n = static_cast<int>(stroke.points.size());
+  for (int i = 0; i < n; ++i) {
+    // Point i starts segment i; skip it when it repeats the point before (a zero-length segment).
+    if (!o.points.empty() && stroke.points[i] == o.points.back()) {
+      o.source_segment.back() = i;  // the non-degenerate segment now starts at point i
+      continue;
+    }
+    o.points.push_back(stroke.points[i]);
+    o.source_segment.push_back(i);
+  }
+  while (o.points.size() > 1 && o.points.back() == o.points.front()) {
+    o.points.pop_back();
+    o.source_segment.pop_back();
+  }
+  return o;
+}
+
+double signedArea(const std::vector<Eigen::Vector2d>& polygon) {
+  double a = 0;
+  const size_t n = polygon.size();
+  for (size_t i = 0; i < n; ++i) {
+    const auto& p = polygon[i];
+    const auto& q = polygon[(i + 1) % n];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * a;
+}
+
+bool isSimplePolygon(const std::vector<Eigen::Vector2d>& polygon) {
+  if (polygon.size() < 3) return false;
+  const auto pts = toCgal(polygon);
+  return CGAL::is_simple_2(pts.begin(), pts.end(), K());
+}
+
+Side locate(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& q) {
+  const auto pts = toCgal(polygon);
+  switch (CGAL::bounded_side_2(pts.begin(), pts.end(), K::Point_2(q.x(), q.y()), K())) {
+    case CGAL::ON_BOUNDED_SIDE: return Side::Inside;
+    case CGAL::ON_BOUNDARY: return Side::Boundary;
+    default: return Side::Outside;
+  }
+}
+
+bool polylineMeetsRegion(const std::vector<Eigen::Vector2d>& polyline, bool closed,
+                         const std::vector<Eigen::Vector2d>& polygon) {
+  const auto poly = toCgal(polygon);
+  const auto line = toCgal(polyline);
+  for (const auto& p : line)
+    if (CGAL::bounded_side_2(poly.begin(), poly.end(), p, K()) != CGAL::ON_UNBOUNDED_SIDE) return true;
+  // No vertex inside: the polyline still meets the region if one of its segments crosses an edge.
+  const size_t nl = closed ? line.size() : line.size() - 1;
+  for (size_t i = 0; i < nl; ++i) {
+    const K::Segment_2 s(line[i], line[(i + 1) % line.size()]);
+    const auto sb = s.bbox();
+    for (size_t j = 0; j < poly.size(); ++j) {
+      const K::Segment_2 e(poly[j], poly[(j + 1) % poly.size()]);
+      if (CGAL::do_overlap(sb, e.bbox()) && CGAL::do_intersect(s, e)) return true;
+    }
+  }
+  return false;
+}
+
+double distanceToPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q) {
+  double best = std::numeric_limits<double>::infinity();
+  const size_t n = polyline.size();
+  if (n == 1) return (polyline[0] - q).norm();
+  const size_t ns = closed ? n : n - 1;
+  for (size_t i = 0; i < ns; ++i) best = std::min(best, distanceToSegment(polyline[i], polyline[(i + 1) % n], q));
+  return best;
+}
+
+}  // namespace sf

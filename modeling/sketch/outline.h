@@ -1,0 +1,38 @@
+// Silhouette strokes as polygons in their view's canvas (mm): cleaning, area, simplicity and
+// point location. Exact predicates (CGAL Epick) so validation never depends on rounding.
+#pragma once
+
+#include "sketch/sketch.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace sf {
+
+// A closed stroke with consecutive duplicate points removed (including a last point repeating
+// the first). Segment k of the outline is segment `source_segment[k]` of the stroke.
+struct Outline {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<int> source_segment;
+
+  static Outline fromStroke(const Stroke& stroke);
+  int size() const { return static_cast<int>(points.size()); }
+  const Eigen::Vector2d& point(int k) const { return points[static_cast<size_t>(k)]; }
+  const Eigen::Vector2d& next(int k) const { return points[static_cast<size_t>((k + 1) % size())]; }
+};
+
+// Signed area in mm^2, positive for counter-clockwise outlines.
+double signedArea(const std::vector<Eigen::Vector2d>& polygon);
+// True when no two non-adjacent edges meet and adjacent edges meet only at their shared point.
+bool isSimplePolygon(const std::vector<Eigen::Vector2d>& polygon);
+// Where a point lies relative to a simple polygon.
+enum class Side { Inside, Boundary, Outside };
+Side locate(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& q);
+// True when the polyline (open, or closed when `closed`) meets the closed region of the polygon.
+bool polylineMeetsRegion(const std::vector<Eigen::Vector2d>& polyline, bool closed,
+                         const std::vector<Eigen::Vector2d>& polygon);
+// Distance in mm from q to the closest point of a polyline.
+double distanceToPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q);
+
+}  // namespace sf

@@ -1,0 +1,106 @@
+// The designer's sketch: three orthographic views holding typed strokes (FORMAT.md, version 1).
+// All coordinates are view-canvas millimetres (u, v), v pointing up; see view_frame.h for the
+// mapping to world space.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sf {
+
+enum class View { Front = 0, Side = 1, Top = 2 };
+inline constexpr std::array<View, 3> kAllViews{View::Front, View::Side, View::Top};
+
+enum class StrokeType { Silhouette, Border, Seam, Fold };
+
+// Which side of a fold contour bulges toward the viewer (FORMAT.md, `fold.bulge`).
+enum class Bulge { Out, In };
+
+struct Stroke {
+  std::string id;
+  StrokeType type = StrokeType::Silhouette;
+  bool closed = false;
+  std::vector<Eigen::Vector2d> points;  // view (u, v) in mm, in drawing order
+  std::string pair;                     // id of the same feature in another view, or empty
+  Bulge bulge = Bulge::Out;             // folds only
+
+  // Number of segments: point i to i+1, plus the closing one for a closed stroke.
+  int segmentCount() const {
+    const int n = static_cast<int>(points.size());
+    return closed ? n : n - 1;
+  }
+  // Segment i goes from point i to point (i+1) mod n.
+  Eigen::Vector2d segmentStart(int i) const { return points[i]; }
+  Eigen::Vector2d segmentEnd(int i) const { return points[(i + 1) % points.size()]; }
+};
+
+// Concept art under a view; it never influences the model.
+struct Background {
+  std::string image;                            // path relative to the project file's folder
+  Eigen::Vector2d origin_mm = Eigen::Vector2d::Zero();  // canvas position of the image's bottom-left corner
+  double mm_per_px = 1.0;
+  double opacity = 0.5;
+};
+
+struct ViewSketch {
+  bool present = false;  // the view appears in the file
+  std::optional<Background> background;
+  std::vector<Stroke> strokes;
+};
+
+struct Material {
+  double thickness_mm = 1.4;
+  double fold_angle_deg = 60.0;
+};
+
+struct Settings {
+  double target_edge_mm = 6.0;
+  int max_iterations = 10;
+  double developable_threshold_deg_per_m2 = 5.0;
+};
+
+struct Sketch {
+  std::string name;
+  Material material;
+  Settings settings;
+  std::array<ViewSketch, 3> views;
+
+  ViewSketch& view(View v) { return views[static_cast<int>(v)]; }
+  const ViewSketch& view(View v) const { return views[static_cast<int>(v)]; }
+};
+
+// A stroke addressed by view and index into that view's strokes.
+struct StrokeRef {
+  View view = View::Front;
+  int stroke = -1;
+  bool valid() const { return stroke >= 0; }
+  friend bool operator==(const StrokeRef& a, const StrokeRef& b) {
+    return a.view == b.view && a.stroke == b.stroke;
+  }
+};
+
+// One segment of a silhouette stroke: the provenance of visual-hull faces.
+struct SegmentRef {
+  View view = View::Front;
+  int stroke = -1;   // index into the view's strokes
+  int segment = -1;  // segment index within the stroke (see Stroke::segmentStart)
+  bool valid() const { return stroke >= 0 && segment >= 0; }
+  friend bool operator==(const SegmentRef& a, const SegmentRef& b) {
+    return a.view == b.view && a.stroke == b.stroke && a.segment == b.segment;
+  }
+};
+
+const char* viewName(View v);        // "front", "side", "top"
+const char* strokeTypeName(StrokeType t);
+std::optional<View> viewFromName(const std::string& name);
+std::optional<StrokeType> strokeTypeFromName(const std::string& name);
+
+// The stroke with this id, searched across all views.
+std::optional<StrokeRef> findStroke(const Sketch& sketch, const std::string& id);
+const Stroke& strokeAt(const Sketch& sketch, StrokeRef ref);
+
+}  // namespace sf

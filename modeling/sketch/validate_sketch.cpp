@@ -1,0 +1,188 @@
+#include "sketch/validate_sketch.h"
+
+#include "sketch/outline.h"
+#include "sketch/view_frame.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace sf {
+namespace {
+
+std::string strokePath(View v, int index) {
+  return std::string("/views/") + viewName(v) + "/strokes/" + std::to_string(index);
+}
+
+std::string mm(double x) {
+  std::ostringstream s;
+  s.precision(4);
+  s << x << " mm";
+  return s.str();
+}
+
+const char* axisName(int axis) { return axis == 0 ? "x" : axis == 1 ? "y" : "z"; }
+
+// Silhouettes: closed, at least three distinct points, non-zero area, no self-intersection.
+bool checkSilhouettes(const Sketch& sketch, Diagnostics& diag) {
+  bool ok = true;
+  for (View v : kAllViews) {
+    const auto& strokes = sketch.view(v).strokes;
+    for (int i = 0; i < static_cast<int>(strokes.size()); ++i) {
+      const Stroke& s = strokes[i];
+      if (s.type != StrokeType::Silhouette) continue;
+      if (!s.closed) {
+        const double gap = (s.points.front() - s.points.back()).norm();
+        diag.error(Code::SilhouetteNotClosed,
+                   "Silhouette '" + s.id + "' in the " + viewName(v) + " view is not closed (its ends are " + mm(gap) +
+                       " apart); a silhouette must be a closed outline (\"closed\": true).",
+                   s.id, strokePath(v, i));
+        ok = false;
+        continue;
+      }
+      const Outline o = Outline::fromStroke(s);
+      const double area = std::abs(signedArea(o.points));
+      if (o.size() < 3 || area <= 1e-9) {
+        diag.error(Code::SilhouetteZeroArea,
+                   "Silhouette '" + s.id + "' in the " + viewName(v) + " view encloses no area (" +
+                       std::to_string(o.size()) + " distinct points); draw the outline around the object.",
+                   s.id, strokePath(v, i));
+        ok = false;
+        continue;
+      }
+      if (!isSimplePolygon(o.points)) {
+        diag.error(Code::SilhouetteSelfIntersecting,
+                   "Silhouette '" + s.id + "' in the " + viewName(v) +
+                       " view crosses itself; an outline must not intersect itself.",
+                   s.id, strokePath(v, i));
+        ok = false;
+      }
+    }
+  }
+  return ok;
+}
+
+bool hasSilhouette(const Sketch& sketch, View v) {
+  for (const Stroke& s : sketch.view(v).strokes)
+    if (s.type == StrokeType::Silhouette) return true;
+  return false;
+}
+
+void checkSharedAxes(const Sketch& sketch, Diagnostics& diag) {
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b) {
+      const View va = kAllViews[a], vb = kAllViews[b];
+      const int axis = sharedAxis(va, vb);
+      double alo, ahi, blo, bhi;
+      if (!silhouetteExtent(sketch, va, axis, alo, ahi) || !silhouetteExtent(sketch, vb, axis, blo, bhi)) continue;
+      const double diff = std::max(std::abs(alo - blo), std::abs(ahi - bhi));
+      const double tol = std::max(kSharedAxisTolerance_mm, kSharedAxisRelativeTolerance * std::max(ahi - alo, bhi - blo));
+      const std::string what = std::string("The ") + viewName(va) + " silhouettes span " + axisName(axis) + " from " +
+                               mm(alo) + " to " + mm(ahi) + ", the " + viewName(vb) + " silhouettes from " + mm(blo) +
+                               " to " + mm(bhi);
+      if (diff > tol)
+        diag.error(Code::ViewsDisagree, what + "; the views must agree on their shared axis (tolerance " + mm(tol) + ").");
+      else if (diff > 1e-9)
+        diag.warning(Code::ViewsDisagree, what + "; the model follows the narrower extent, so the outlines are not matched exactly there.");
+    }
+}
+
+void checkPairs(const Sketch& sketch, Diagnostics& diag) {
+  for (View v : kAllViews) {
+    const auto& strokes = sketch.view(v).strokes;
+    for (int i = 0; i < static_cast<int>(strokes.size()); ++i) {
+      const Stroke& s = strokes[i];
+      if (s.pair.empty()) continue;
+      const std::string path = strokePath(v, i) + "/pair";
+      if (s.type == StrokeType::Silhouette) {
+        diag.error(Code::PairOnSilhouette,
+                   "Silhouette '" + s.id + "' names a pair ('" + s.pair + "'); only borders, seams and folds can be paired.",
+                   s.id, path);
+        continue;
+      }
+      const auto ref = findStroke(sketch, s.pair);
+      if (!ref) {
+        diag.error(Code::PairUnknown, "Stroke '" + s.id + "' is paired with '" + s.pair + "', but no stroke has that id.",
+                   s.id, path);
+        continue;
+      }
+      const Stroke& partner = strokeAt(sketch, *ref);
+      if (ref->view == v) {
+        diag.error(Code::PairSameView,
+                   "Stroke '" + s.id + "' is paired with '" + s.pair + "' in the same (" + viewName(v) +
+                       ") view; a pair is the same feature drawn in a second view.",
+                   s.id, path);
+      } else if (partner.type != s.type) {
+        diag.error(Code::PairTypeMismatch,
+                   "Stroke '" + s.id + "' is a " + strokeTypeName(s.type) + " but its pair '" + s.pair + "' is a " +
+                       strokeTypeName(partner.type) + "; both must be of the same type.",
+                   s.id, path);
+      } else if (partner.pair != s.id) {
+        diag.error(Code::PairNotSymmetric,
+                   "Stroke '" + s.id + "' pairs '" + s.pair + "', but '" + s.pair + "' " +
+                       (partner.pair.empty() ? std::string("pairs nothing") : "pairs '" + partner.pair + "'") +
+                       "; pairing must be symmetric.",
+                   s.id, path);
+      }
+    }
+  }
+}
+
+void checkFeaturesMeetSilhouette(const Sketch& sketch, Diagnostics& diag) {
+  for (View v : kAllViews) {
+    const auto& strokes = sketch.view(v).strokes;
+    std::vector<Outline> outlines;
+    for (const Stroke& s : strokes)
+      if (s.type == StrokeType::Silhouette) outlines.push_back(Outline::fromStroke(s));
+    if (outlines.empty()) continue;  // a view without silhouette is clipped by the model's projection later
+    for (int i = 0; i < static_cast<int>(strokes.size()); ++i) {
+      const Stroke& s = strokes[i];
+      if (s.type == StrokeType::Silhouette) continue;
+      bool meets = false;
+      for (const Outline& o : outlines) meets = meets || polylineMeetsRegion(s.points, s.closed, o.points);
+      if (!meets)
+        diag.error(Code::FeatureOutsideSilhouette,
+                   std::string("The ") + strokeTypeName(s.type) + " '" + s.id + "' lies entirely outside the " +
+                       viewName(v) + " silhouette; draw it on the object.",
+                   s.id, strokePath(v, i));
+    }
+  }
+}
+
+}  // namespace
+
+bool silhouetteExtent(const Sketch& sketch, View view, int world_axis, double& lo, double& hi) {
+  const ViewFrame f = ViewFrame::of(view);
+  if (world_axis != f.u_axis && world_axis != f.v_axis) return false;
+  const int c = world_axis == f.u_axis ? 0 : 1;
+  bool any = false;
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  for (const Stroke& s : sketch.view(view).strokes) {
+    if (s.type != StrokeType::Silhouette) continue;
+    for (const auto& p : s.points) {
+      lo = std::min(lo, p[c]);
+      hi = std::max(hi, p[c]);
+      any = true;
+    }
+  }
+  return any;
+}
+
+bool validateSketch(const Sketch& sketch, Diagnostics& diag) {
+  const size_t before = diag.errors.size();
+  const bool silhouettes_ok = checkSilhouettes(sketch, diag);
+  int silhouetted = 0;
+  for (View v : kAllViews) silhouetted += hasSilhouette(sketch, v) ? 1 : 0;
+  if (silhouetted < 2)
+    diag.error(Code::TooFewSilhouetteViews,
+               std::string(silhouetted == 0 ? "No view holds" : "Only one view holds") +
+                   " a silhouette; draw the outline in at least two views (front and side, for example).");
+  checkPairs(sketch, diag);
+  if (silhouettes_ok) {
+    checkSharedAxes(sketch, diag);
+    checkFeaturesMeetSilhouette(sketch, diag);
+  }
+  return diag.errors.size() == before;
+}
+
+}  // namespace sf

@@ -1,0 +1,23 @@
+// Checks of a sketch's geometry and consistency that FORMAT.md requires before modeling:
+// closed, simple, non-degenerate silhouettes in at least two views, views that agree on their
+// shared axes, symmetric pairs of the same type across views, features that meet their
+// view's silhouette.
+#pragma once
+
+#include "diagnostics/diagnostic.h"
+#include "sketch/sketch.h"
+
+namespace sf {
+
+// Two views must agree on a shared axis's extent within this many mm (the snapping tolerance
+// the app shows), or within kSharedAxisRelativeTolerance of the larger extent if that is more.
+inline constexpr double kSharedAxisTolerance_mm = 1.0;
+inline constexpr double kSharedAxisRelativeTolerance = 0.01;
+
+// Appends errors and warnings; returns true when no error was found.
+bool validateSketch(const Sketch& sketch, Diagnostics& diag);
+
+// Extent [min, max] of a view's silhouettes along a world axis the view shows; false if none.
+bool silhouetteExtent(const Sketch& sketch, View view, int world_axis, double& lo, double& hi);
+
+}  // namespace sf

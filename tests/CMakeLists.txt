@@ -1,0 +1,19 @@
+# Qt Test suites, one executable per source file, paths mirroring the code they test.
+set(SKETCHFOLD_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(SKETCHFOLD_EXAMPLES ${CMAKE_SOURCE_DIR}/examples)
+
+function(sketchfold_test name source)
+  add_executable(${name} ${source} ${ARGN})
+  target_link_libraries(${name} PRIVATE sketchfold_io Qt6::Test)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    SKETCHFOLD_TEST_DATA="${SKETCHFOLD_TEST_DATA}" SKETCHFOLD_EXAMPLES="${SKETCHFOLD_EXAMPLES}"
+    SKETCHFOLD_CLI="$<TARGET_FILE:sketchfold-cli>")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+sketchfold_test(test_project_file io/test_project_file.cpp)
+sketchfold_test(test_view_frame modeling/sketch/test_view_frame.cpp)
+sketchfold_test(test_visual_hull modeling/hull/test_visual_hull.cpp)
+sketchfold_test(test_border_trim modeling/hull/test_border_trim.cpp)
+sketchfold_test(test_cli app/test_cli.cpp)

@@ -15,6 +15,29 @@ namespace {
 // Sketches are leather goods: a coordinate beyond 100 m is a unit mistake, not a design.
 constexpr double kMaxCoordinate_mm = 1e5;
 
+// JSON has no infinity; a number too large for a double (1e999) is how one gets in. The parser
+// refuses such numbers without saying where they are, so they are replaced by this marker and
+// reported as non-finite where the reader meets them.
+const char* const kOverflowMarker = "\x01sketchfold-number-overflow";
+
+bool isOverflowMarker(const Json& j) { return j.is_string() && j.get<std::string>() == kOverflowMarker; }
+
+// Parses, replacing each number the parser finds out of range by the marker string.
+Json parseMarkingOverflows(std::string text) {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      return Json::parse(text);
+    } catch (const Json::out_of_range& e) {
+      const std::string what = e.what();
+      const size_t a = what.find('\''), b = what.rfind('\'');
+      const std::string token = a != std::string::npos && b > a ? what.substr(a + 1, b - a - 1) : std::string();
+      const size_t at = token.empty() ? std::string::npos : text.find(token);
+      if (attempt > 10000 || at == std::string::npos) throw;
+      text.replace(at, token.size(), Json(kOverflowMarker).dump());
+    }
+  }
+}
+
 std::string typeName(const Json& j) {
   if (j.is_object()) return "an object";
   if (j.is_array()) return "a list";
@@ -52,8 +75,8 @@ class ObjectReader {
   void number(const char* key, double& out, Valid valid, const char* rule) {
     const Json* j = get(key);
     if (!j) return;
-    if (!j->is_number()) return wrongType(key, "a number", *j);
-    const double x = j->get<double>();
+    if (!j->is_number() && !isOverflowMarker(*j)) return wrongType(key, "a number", *j);
+    const double x = j->is_number() ? j->get<double>() : HUGE_VAL;
     if (!std::isfinite(x) || !valid(x))
       return badValue(key, "\"" + std::string(key) + "\" at " + at(key) + " is " + j->dump() + "; it must be " + rule + ".");
     out = x;
@@ -139,6 +162,10 @@ void readPoints(const Json& j, const std::string& path, const std::string& id, S
       return;
     }
     for (int c = 0; c < 2; ++c) {
+      if (isOverflowMarker(pt[c])) {
+        diag.error(Code::NonFiniteCoordinate, "Stroke '" + id + "': point " + std::to_string(i) + " has a coordinate too large to be a number.", id, ppath);
+        return;
+      }
       if (!pt[c].is_number()) {
         diag.error(Code::WrongType, "Stroke '" + id + "': point " + std::to_string(i) + " has a coordinate that is not a number (" + pt[c].dump() + ").", id, ppath);
         return;
@@ -290,9 +317,12 @@ LoadResult parseProject(const std::string& text) {
   Diagnostics& diag = result.diag;
   Json root;
   try {
-    root = Json::parse(text);
+    root = parseMarkingOverflows(text);
   } catch (const Json::parse_error& e) {
     diag.error(Code::NotJson, "The file is not valid JSON (at byte " + std::to_string(e.byte) + "); a .sfold project is a JSON file.", {}, "/");
+    return result;
+  } catch (const Json::exception& e) {
+    diag.error(Code::NotJson, std::string("The file could not be read as JSON: ") + e.what(), {}, "/");
     return result;
   }
   if (!root.is_object()) {

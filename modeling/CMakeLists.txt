@@ -12,6 +12,7 @@ add_library(sketchfold_modeling STATIC
   hull/border_trim.cpp
   hull/exact_to_model.cpp
   hull/visual_hull.cpp
+  silhouette/projection.cpp
   pipeline/pipeline.cpp
 )
 target_include_directories(sketchfold_modeling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

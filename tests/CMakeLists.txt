@@ -1,4 +1,5 @@
 # Qt Test suites, one executable per source file, paths mirroring the code they test.
+set(CMAKE_AUTOMOC ON)
 set(SKETCHFOLD_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(SKETCHFOLD_EXAMPLES ${CMAKE_SOURCE_DIR}/examples)
 
@@ -17,3 +18,4 @@ sketchfold_test(test_view_frame modeling/sketch/test_view_frame.cpp)
 sketchfold_test(test_visual_hull modeling/hull/test_visual_hull.cpp)
 sketchfold_test(test_border_trim modeling/hull/test_border_trim.cpp)
 sketchfold_test(test_cli app/test_cli.cpp)
+add_dependencies(test_cli sketchfold-cli)

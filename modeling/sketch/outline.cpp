@@ -56,6 +56,13 @@ double signedArea(const std::vector<Eigen::Vector2d>& polygon) {
   return 0.5 * a;
 }
 
+bool allCollinear(const std::vector<Eigen::Vector2d>& points) {
+  const auto pts = toCgal(points);
+  for (size_t i = 2; i < pts.size(); ++i)
+    if (!CGAL::collinear(pts[0], pts[1], pts[i])) return false;
+  return true;
+}
+
 bool isSimplePolygon(const std::vector<Eigen::Vector2d>& polygon) {
   if (polygon.size() < 3) return false;
   const auto pts = toCgal(polygon);

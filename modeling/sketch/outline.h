@@ -24,6 +24,8 @@ struct Outline {
 
 // Signed area in mm^2, positive for counter-clockwise outlines.
 double signedArea(const std::vector<Eigen::Vector2d>& polygon);
+// True when all points lie on one line (exact predicate).
+bool allCollinear(const std::vector<Eigen::Vector2d>& points);
 // True when no two non-adjacent edges meet and adjacent edges meet only at their shared point.
 bool isSimplePolygon(const std::vector<Eigen::Vector2d>& polygon);
 // Where a point lies relative to a simple polygon.

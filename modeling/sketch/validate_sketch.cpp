@@ -40,8 +40,7 @@ bool checkSilhouettes(const Sketch& sketch, Diagnostics& diag) {
         continue;
       }
       const Outline o = Outline::fromStroke(s);
-      const double area = std::abs(signedArea(o.points));
-      if (o.size() < 3 || area <= 1e-9) {
+      if (o.size() < 3 || allCollinear(o.points)) {
         diag.error(Code::SilhouetteZeroArea,
                    "Silhouette '" + s.id + "' in the " + viewName(v) + " view encloses no area (" +
                        std::to_string(o.size()) + " distinct points); draw the outline around the object.",

@@ -1,0 +1,58 @@
+// Shared by the test suites: the example projects and small sketches built in code.
+#pragma once
+
+#include "io/project_file.h"
+
+#include <QtTest/QtTest>
+
+#include <string>
+#include <vector>
+
+namespace sf::test {
+
+inline const std::vector<std::string>& exampleNames() {
+  static const std::vector<std::string> names{"cylinder", "box", "boot", "doctor-bag", "purse"};
+  return names;
+}
+
+inline std::string examplePath(const std::string& name) {
+  return std::string(SKETCHFOLD_EXAMPLES) + "/" + name + "/" + name + ".sfold";
+}
+
+// Loads an example or fails the current test with the loader's first error.
+inline Sketch loadExample(const std::string& name) {
+  io::LoadResult r = io::readProject(examplePath(name));
+  if (!r.project) {
+    QTest::qFail(("cannot load example " + name + ": " + (r.diag.errors.empty() ? "" : r.diag.errors[0].message)).c_str(),
+                 __FILE__, __LINE__);
+    return {};
+  }
+  return r.project->sketch;
+}
+
+inline Stroke makeStroke(const std::string& id, StrokeType type, std::vector<Eigen::Vector2d> points, bool closed) {
+  Stroke s;
+  s.id = id;
+  s.type = type;
+  s.points = std::move(points);
+  s.closed = closed;
+  return s;
+}
+
+inline std::vector<Eigen::Vector2d> rectangle(double u0, double v0, double u1, double v1) {
+  return {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
+}
+
+// An axis-aligned box [-w, w] x [-d, d] x [0, h] drawn in all three views.
+inline Sketch boxSketch(double w, double d, double h) {
+  Sketch s;
+  s.view(View::Front).present = s.view(View::Side).present = s.view(View::Top).present = true;
+  s.view(View::Front).strokes.push_back(makeStroke("f-sil", StrokeType::Silhouette, rectangle(-w, 0, w, h), true));
+  s.view(View::Side).strokes.push_back(makeStroke("s-sil", StrokeType::Silhouette, rectangle(-d, 0, d, h), true));
+  s.view(View::Top).strokes.push_back(makeStroke("t-sil", StrokeType::Silhouette, rectangle(-w, -d, w, d), true));
+  return s;
+}
+
+inline bool relativelyEqual(double a, double b, double rel) { return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)); }
+
+}  // namespace sf::test

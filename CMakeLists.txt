@@ -21,7 +21,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(OpenMesh CONFIG REQUIRED)        # Debian ships no version file: no version here.
 find_package(CGAL REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(Qt6 REQUIRED COMPONENTS Core Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Test)
 
 add_subdirectory(modeling)
 add_subdirectory(io)

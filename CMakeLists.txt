@@ -2,6 +2,9 @@ cmake_minimum_required(VERSION 3.25)
 # C is required: VTK's config looks for MPI's C bindings (see shared notes on dependencies).
 project(sketchfold VERSION 0.1.0 LANGUAGES C CXX)
 
+# Before any find_package: some package configs define BUILD_TESTING=OFF in the cache first.
+include(CTest)
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -27,7 +30,6 @@ add_subdirectory(modeling)
 add_subdirectory(io)
 add_subdirectory(app)
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

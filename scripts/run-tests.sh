@@ -5,4 +5,4 @@ cd "$(dirname "$0")/.."
 ./scripts/setup-debian.sh
 ./scripts/build.sh
 cd build
-xvfb-run -a ctest --output-on-failure --timeout 600 -j 2
+xvfb-run -a ctest --output-on-failure --no-tests=error --timeout 600 -j 2

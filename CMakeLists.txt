@@ -25,10 +25,13 @@ find_package(OpenMesh CONFIG REQUIRED)        # Debian ships no version file: no
 find_package(CGAL REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Test)
+# List VTK's components: a bare find_package(VTK) asks for its Qt5 module, which must not be linked.
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
 add_subdirectory(modeling)
 add_subdirectory(io)
 add_subdirectory(app)
+vtk_module_autoinit(TARGETS sketchfold_io MODULES ${VTK_LIBRARIES})
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -131,6 +131,7 @@ def boot():
             stroke("f-sil", "silhouette", front, closed=True),
             stroke("f-top", "border", [(-44, 200), (44, 200)], pair="s-top"),
             stroke("f-sole", "border", [(-48, 0), (48, 0)], pair="s-sole"),
+            stroke("f-seam-front", "seam", [(0, 200), (0, 0)]),
             stroke("f-fold", "fold", catmull_rom([(-36, 150), (-12, 158), (14, 162), (36, 156)], 6), bulge="out"),
         ]},
         "side": {"background": art("side", "boot", (-190, -20, 130, 220)), "strokes": [

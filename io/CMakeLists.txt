@@ -4,6 +4,7 @@ add_library(sketchfold_io STATIC
   project_file.cpp
   write_mesh.cpp
   write_report.cpp
+  write_vtp.cpp
 )
 target_include_directories(sketchfold_io PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(sketchfold_io PUBLIC sketchfold_modeling nlohmann_json::nlohmann_json)
+target_link_libraries(sketchfold_io PUBLIC sketchfold_modeling nlohmann_json::nlohmann_json PRIVATE ${VTK_LIBRARIES})

@@ -22,7 +22,14 @@ std::vector<int> vertexPanels(const ModelMesh& model) {
 
 }  // namespace
 
-bool writeObj(const ModelMesh& model, const std::string& path, std::string& error) {
+std::vector<std::pair<std::string, std::vector<TriMesh::EdgeHandle>>> featureEdges(const ModelMesh& model, const Sketch& sketch) {
+  std::map<std::string, std::vector<TriMesh::EdgeHandle>> by_id;
+  for (auto e : model.mesh.edges())
+    if (model.feature(e).valid()) by_id[strokeAt(sketch, model.feature(e).stroke).id].push_back(e);
+  return {by_id.begin(), by_id.end()};
+}
+
+bool writeObj(const ModelMesh& model, const Sketch& sketch, const std::string& path, std::string& error) {
   const TriMesh& m = model.mesh;
   std::ostringstream out;
   out.precision(17);
@@ -41,19 +48,31 @@ bool writeObj(const ModelMesh& model, const std::string& path, std::string& erro
       out << '\n';
     }
   }
+  for (const auto& [id, edges] : featureEdges(model, sketch)) {
+    out << "g feature_" << id << '\n';
+    for (auto e : edges) {
+      const auto h = m.halfedge_handle(e, 0);
+      out << "l " << m.from_vertex_handle(h).idx() + 1 << ' ' << m.to_vertex_handle(h).idx() + 1 << '\n';
+    }
+  }
   return writeFileAtomically(path, out.str(), error);
 }
 
-bool writePly(const ModelMesh& model, const std::vector<double>& defect_deg_per_m2, const std::string& path,
-              std::string& error) {
+bool writePly(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect_deg_per_m2,
+              const std::string& path, std::string& error) {
   const TriMesh& m = model.mesh;
   const auto vpanel = vertexPanels(model);
+  const auto features = featureEdges(model, sketch);
+  size_t feature_edge_count = 0;
+  for (const auto& f : features) feature_edge_count += f.second.size();
   std::ostringstream out;
   out.precision(17);
-  out << "ply\nformat ascii 1.0\ncomment sketchfold model, millimetres\n"
-      << "element vertex " << m.n_vertices() << "\nproperty double x\nproperty double y\nproperty double z\n"
+  out << "ply\nformat ascii 1.0\ncomment sketchfold model, millimetres\n";
+  for (size_t i = 0; i < features.size(); ++i) out << "comment feature " << i << ' ' << features[i].first << '\n';
+  out << "element vertex " << m.n_vertices() << "\nproperty double x\nproperty double y\nproperty double z\n"
       << "property double defect\nproperty int panel\n"
-      << "element face " << m.n_faces() << "\nproperty list uchar int vertex_indices\nproperty int panel\nend_header\n";
+      << "element face " << m.n_faces() << "\nproperty list uchar int vertex_indices\nproperty int panel\n"
+      << "element edge " << feature_edge_count << "\nproperty int vertex1\nproperty int vertex2\nproperty int feature\nend_header\n";
   for (auto v : m.vertices()) {
     const auto& p = m.point(v);
     const double d = defect_deg_per_m2.empty() ? 0.0 : defect_deg_per_m2[v.idx()];
@@ -64,6 +83,11 @@ bool writePly(const ModelMesh& model, const std::vector<double>& defect_deg_per_
     for (auto v : m.fv_range(f)) out << ' ' << v.idx();
     out << ' ' << model.panel(f) << '\n';
   }
+  for (size_t i = 0; i < features.size(); ++i)
+    for (auto e : features[i].second) {
+      const auto h = m.halfedge_handle(e, 0);
+      out << m.from_vertex_handle(h).idx() << ' ' << m.to_vertex_handle(h).idx() << ' ' << i << '\n';
+    }
   return writeFileAtomically(path, out.str(), error);
 }
 

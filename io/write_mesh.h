@@ -9,12 +9,18 @@
 
 namespace sf::io {
 
-// Wavefront OBJ, one group `panel_<id>` per panel. False and `error` on failure.
-bool writeObj(const ModelMesh& model, const std::string& path, std::string& error);
+// Wavefront OBJ: one group `panel_<id>` of faces per panel, one group `feature_<stroke id>` of
+// line elements per feature stroke. False and `error` on failure.
+bool writeObj(const ModelMesh& model, const Sketch& sketch, const std::string& path, std::string& error);
 
 // ASCII PLY with per-vertex `defect` (deg/m^2; zeros when `defect_deg_per_m2` is empty) and
-// `panel` (the smallest panel id among the vertex's faces), and per-face `panel`.
-bool writePly(const ModelMesh& model, const std::vector<double>& defect_deg_per_m2, const std::string& path,
-              std::string& error);
+// `panel` (the smallest panel id among the vertex's faces), per-face `panel`, and an `edge`
+// element of the feature edges with `feature` (an index; `comment feature <index> <stroke id>`
+// lines in the header name them).
+bool writePly(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect_deg_per_m2,
+              const std::string& path, std::string& error);
+
+// Feature strokes present on the mesh, in a stable order, with their edges.
+std::vector<std::pair<std::string, std::vector<TriMesh::EdgeHandle>>> featureEdges(const ModelMesh& model, const Sketch& sketch);
 
 }  // namespace sf::io

@@ -22,7 +22,7 @@ Json diagnosticsJson(const std::vector<Diagnostic>& list) {
 
 }  // namespace
 
-Json reportJson(const Diagnostics& diag, const PipelineResult* result) {
+Json reportJson(const Diagnostics& diag, const PipelineResult* result, double threshold) {
   Json r = Json::object();
   const bool ok = diag.ok() && result && result->ok;
   r["status"] = ok ? "ok" : "error";
@@ -39,7 +39,27 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result) {
                {"volume_mm3", result->hull.hull_volume_mm3},
                {"trimmed_faces", result->hull.removed_faces},
                {"boundary_loops", boundaryLoopCount(m)}};
-  r["timing_s"] = {{"hull", result->times.hull_s}, {"initialize", result->times.initialize_s}, {"total", result->times.total_s}};
+  const TessellationStats& ts = result->tessellation.stats;
+  r["tessellation"] = {{"target_edge_mm", result->target_edge_mm},
+                       {"sheets", ts.sheets},
+                       {"feature_curves", ts.feature_runs},
+                       {"mesh_rounds", ts.mesh_rounds},
+                       {"min_angle_deg", ts.min_angle_deg},
+                       {"triangles_below_20_deg", ts.small_angle_triangles},
+                       {"triangles_below_20_deg_not_at_a_constraint", ts.unforced_small_angles}};
+  r["iterations"] = 0;
+  r["timing_s"] = {{"hull", result->times.hull_s},
+                   {"tessellate", result->times.tessellate_s},
+                   {"smooth", result->times.smooth_s},
+                   {"initialize", result->times.initialize_s},
+                   {"per_iteration", Json::array()},
+                   {"total", result->times.total_s}};
+  const DevelopabilityFigures& d = result->developability;
+  r["developability"] = {{"percent_developable", d.percent_developable},
+                         {"threshold_deg_per_m2", threshold},
+                         {"mean_defect_deg", d.mean_defect_deg},
+                         {"max_defect_deg", d.max_defect_deg},
+                         {"history", Json::array()}};
   return r;
 }
 

@@ -11,7 +11,8 @@
 namespace sf::io {
 
 // The report of a run; `result` is null when the input was rejected before modeling.
-nlohmann::ordered_json reportJson(const Diagnostics& diag, const PipelineResult* result);
+// `threshold` is the project's developable_threshold_deg_per_m2.
+nlohmann::ordered_json reportJson(const Diagnostics& diag, const PipelineResult* result, double threshold);
 bool writeReport(const nlohmann::ordered_json& report, const std::string& path, std::string& error);
 
 }  // namespace sf::io

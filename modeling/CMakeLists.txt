@@ -13,6 +13,14 @@ add_library(sketchfold_modeling STATIC
   hull/exact_to_model.cpp
   hull/visual_hull.cpp
   silhouette/projection.cpp
+  tessellate/curve_reconstruction.cpp
+  tessellate/hull_sheets.cpp
+  tessellate/feature_curves.cpp
+  tessellate/sheet_mesher.cpp
+  tessellate/panels.cpp
+  tessellate/tessellation.cpp
+  smooth/taubin_smoothing.cpp
+  develop/angle_defect.cpp
   pipeline/pipeline.cpp
 )
 target_include_directories(sketchfold_modeling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

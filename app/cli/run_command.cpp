@@ -3,6 +3,7 @@
 #include "io/project_file.h"
 #include "io/write_mesh.h"
 #include "io/write_report.h"
+#include "io/write_vtp.h"
 #include "pipeline/pipeline.h"
 
 #include <filesystem>
@@ -40,7 +41,7 @@ int runCommand(const RunArgs& args) {
   io::LoadResult load = io::readProject(args.project);
   if (!load.project) {
     printDiagnostics(load.diag);
-    if (!io::writeReport(io::reportJson(load.diag, nullptr), report_path, io_error)) std::cerr << "error: " << io_error << "\n";
+    if (!io::writeReport(io::reportJson(load.diag, nullptr, 0), report_path, io_error)) std::cerr << "error: " << io_error << "\n";
     return 2;
   }
   io::checkBackgroundImages(*load.project, args.project, load.diag);
@@ -57,14 +58,17 @@ int runCommand(const RunArgs& args) {
   int status = result.ok ? 0 : (hasInternalError(diag) ? 1 : 2);
   if (result.ok) {
     const fs::path out(args.out_dir);
-    if (!io::writeObj(result.model, (out / "model.obj").string(), io_error) ||
-        !io::writePly(result.model, {}, (out / "model.ply").string(), io_error)) {
+    const Sketch& sketch = load.project->sketch;
+    const auto& defect = result.developability.defect_deg_per_m2;
+    if (!io::writeObj(result.model, sketch, (out / "model.obj").string(), io_error) ||
+        !io::writePly(result.model, sketch, defect, (out / "model.ply").string(), io_error) ||
+        !io::writeVtp(result.model, sketch, defect, (out / "model.vtp").string(), io_error)) {
       diag.error(Code::Io, io_error);
       std::cerr << "error: " << io_error << "\n";
       status = 1;
     }
   }
-  if (!io::writeReport(io::reportJson(diag, &result), report_path, io_error)) {
+  if (!io::writeReport(io::reportJson(diag, &result, load.project->sketch.settings.developable_threshold_deg_per_m2), report_path, io_error)) {
     std::cerr << "error: " << io_error << "\n";
     return 1;
   }

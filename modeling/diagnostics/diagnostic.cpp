@@ -32,6 +32,9 @@ const char* codeName(Code code) {
     case Code::HullEmpty: return "hull-empty";
     case Code::HullFailed: return "hull-failed";
     case Code::BorderEnclosesNothing: return "border-encloses-nothing";
+    case Code::PairNoOverlap: return "pair-no-overlap";
+    case Code::FeatureMissesModel: return "feature-misses-model";
+    case Code::TessellationFailed: return "tessellation-failed";
     case Code::TrimRemovedEverything: return "trim-removed-everything";
     case Code::Io: return "io-error";
     case Code::Internal: return "internal-error";

@@ -39,6 +39,9 @@ enum class Code {
   HullEmpty,
   HullFailed,
   BorderEnclosesNothing,  // warning
+  PairNoOverlap,          // warning
+  FeatureMissesModel,     // warning
+  TessellationFailed,
   TrimRemovedEverything,
   Io,
   Internal,

@@ -38,7 +38,8 @@ struct HullSource {
 
 // What a feature edge or vertex belongs to (filled by the tessellation stage).
 struct FeatureTag {
-  StrokeRef stroke;  // invalid when the element is on no feature
+  StrokeRef stroke;   // invalid when the element is on no feature
+  StrokeRef partner;  // the same feature in a second view, if paired
   StrokeType type = StrokeType::Border;
   bool valid() const { return stroke.valid(); }
 };

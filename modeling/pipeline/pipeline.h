@@ -1,9 +1,12 @@
-// The sketchfold pipeline as the paper's §3.3 lays it out. Stage 1, implemented here: the
-// visual hull of the silhouettes, trimmed by the borders.
+// The sketchfold pipeline as the paper's §3.3 lays it out. Implemented so far, the
+// initialization: (1) the visual hull of the silhouettes, trimmed by the borders; (2) the
+// feature-aware tessellation; (3) Taubin smoothing into the draft model.
 #pragma once
 
 #include "diagnostics/diagnostic.h"
+#include "develop/angle_defect.h"
 #include "hull/visual_hull.h"
+#include "tessellate/tessellation.h"
 #include "mesh/model_mesh.h"
 #include "sketch/sketch.h"
 
@@ -20,6 +23,8 @@ struct PipelineOptions {
 
 struct StageTimes {
   double hull_s = 0;        // visual hull and trimming
+  double tessellate_s = 0;  // feature curves and tessellation
+  double smooth_s = 0;      // Taubin smoothing
   double initialize_s = 0;  // the whole initialization stage
   double total_s = 0;
 };
@@ -27,8 +32,11 @@ struct StageTimes {
 struct PipelineResult {
   bool ok = false;
   Diagnostics diag;
-  ModelMesh model;  // the current model (world mm)
+  ModelMesh model;  // the current model M (world mm): the draft model after initialization
   HullStats hull;
+  Tessellation tessellation;  // H, the per-vertex constraints and the features as laid
+  double target_edge_mm = 0;  // the edge length used
+  DevelopabilityFigures developability;  // of `model`
   StageTimes times;
 };
 

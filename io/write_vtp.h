@@ -1,0 +1,16 @@
+// VTK XML poly data (.vtp) of the model for ParaView, through VTK's XML writer. Point arrays
+// `defect_deg_per_m2`, `panel`, `feature` (index of the feature stroke through the vertex, -1
+// for none, see the field array `feature_ids`), cell array `panel`; coordinates in world mm.
+#pragma once
+
+#include "mesh/model_mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace sf::io {
+
+bool writeVtp(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect_deg_per_m2,
+              const std::string& path, std::string& error);
+
+}  // namespace sf::io

@@ -1,0 +1,260 @@
+#include "tessellate/feature_curves.h"
+
+#include "sketch/view_frame.h"
+#include "tessellate/curve_reconstruction.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
+
+#include <algorithm>
+#include <optional>
+
+namespace sf {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriMesh>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+
+Eigen::Vector3d eig(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
+
+struct Hit {
+  Eigen::Vector3d point;
+  int face;
+};
+
+// Casts rays from a view's viewer onto the hull.
+class Projector {
+ public:
+  Projector(const TriMesh& mesh, View view) : mesh_(mesh), tree_(faces(mesh).first, faces(mesh).second, mesh), frame_(ViewFrame::of(view)) {
+    tree_.accelerate_distance_queries();
+    double lo = 1e300, hi = -1e300;
+    for (auto v : mesh.vertices()) lo = std::min(lo, mesh.point(v)[frame_.depth_axis]), hi = std::max(hi, mesh.point(v)[frame_.depth_axis]);
+    const Eigen::Vector3d toward = frame_.towardViewer();
+    start_depth_ = toward[frame_.depth_axis] > 0 ? hi + 1 + (hi - lo) : lo - 1 - (hi - lo);
+    scale_ = std::max(1.0, hi - lo);
+  }
+
+  // The visible hull point under canvas point q, with q's canvas coordinates kept exactly.
+  std::optional<Hit> cast(const Eigen::Vector2d& q) const {
+    const Eigen::Vector3d o = frame_.toWorld(q, start_depth_);
+    const Eigen::Vector3d d = -frame_.towardViewer();
+    const K::Ray_3 ray(K::Point_3(o.x(), o.y(), o.z()), K::Vector_3(d.x(), d.y(), d.z()));
+    const auto hit = tree_.first_intersection(ray);
+    if (!hit) return std::nullopt;
+    K::Point_3 p;
+    if (const K::Point_3* pt = boost::get<K::Point_3>(&hit->first)) p = *pt;
+    else if (const K::Segment_3* s = boost::get<K::Segment_3>(&hit->first))
+      p = CGAL::squared_distance(s->source(), ray.source()) < CGAL::squared_distance(s->target(), ray.source()) ? s->source() : s->target();
+    else
+      return std::nullopt;
+    return Hit{frame_.toWorld(q, p[frame_.depth_axis]), static_cast<int>(hit->second.idx())};
+  }
+
+  double scale() const { return scale_; }
+
+ private:
+  const TriMesh& mesh_;
+  Tree tree_;
+  ViewFrame frame_;
+  double start_depth_ = 0, scale_ = 1;
+};
+
+// A candidate point along a stroke segment: sigma in [0, 1] along the segment.
+struct Breakpoint {
+  double sigma;
+  FeaturePoint point;
+  bool hit;
+};
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// The point on the reconstructed curve that projects (in `frame`) onto canvas point q.
+Eigen::Vector3d onCurve(const std::vector<Eigen::Vector3d>& curve, const ViewFrame& frame, const Eigen::Vector2d& q) {
+  double best = 1e300;
+  Eigen::Vector3d out = curve.front();
+  for (size_t k = 0; k + 1 < curve.size(); ++k) {
+    const Eigen::Vector2d a = frame.toCanvas(curve[k]), b = frame.toCanvas(curve[k + 1]);
+    const double len2 = (b - a).squaredNorm();
+    const double t = len2 > 0 ? std::clamp((q - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + t * (b - a) - q).norm();
+    if (d < best) best = d, out = curve[k] + t * (curve[k + 1] - curve[k]);
+  }
+  return out;
+}
+
+class Layer {
+ public:
+  Layer(const Sketch& sketch, const ModelMesh& hull, const HullSheets& sheets) : sketch_(sketch), hull_(hull), sheets_(sheets) {}
+
+  // Lays the stroke `ref` along its view; `curve3d`, when given, supplies targets and breakpoints.
+  std::vector<FeatureCurve> lay(StrokeRef ref, StrokeRef partner, const std::vector<Eigen::Vector3d>* curve3d) {
+    const Stroke& stroke = strokeAt(sketch_, ref);
+    const TriMesh& m = hull_.mesh;
+    const ViewFrame frame = ViewFrame::of(ref.view);
+    Projector& proj = projector(ref.view);
+    const double tol = 1e-9 * proj.scale();
+
+    // Break edges projected into the view.
+    std::vector<std::pair<TriMesh::EdgeHandle, std::array<Eigen::Vector2d, 2>>> edges;
+    for (auto e : m.edges()) {
+      if (!sheets_.break_edge[e.idx()]) continue;
+      const auto h = m.halfedge_handle(e, 0);
+      edges.push_back({e, {frame.toCanvas(eig(m.point(m.from_vertex_handle(h)))), frame.toCanvas(eig(m.point(m.to_vertex_handle(h))))}});
+    }
+
+    std::vector<Breakpoint> all;
+    std::vector<Eigen::Vector2d> pts = stroke.points;
+    if (stroke.closed) pts.push_back(pts.front());
+    for (size_t i = 0; i + 1 < pts.size(); ++i) {
+      const Eigen::Vector2d a = pts[i], b = pts[i + 1], ab = b - a;
+      std::vector<Breakpoint> seg;
+      auto castAt = [&](double sigma) {
+        const auto hit = proj.cast(a + sigma * ab);
+        Breakpoint bp{sigma, {}, hit.has_value()};
+        if (hit) bp.point.position = bp.point.target = hit->point;
+        seg.push_back(bp);
+      };
+      castAt(0.0);
+      if (i + 2 == pts.size()) castAt(1.0);
+      if (curve3d)
+        for (const auto& c : *curve3d) {
+          const Eigen::Vector2d q = frame.toCanvas(c);
+          const double len2 = ab.squaredNorm();
+          const double s = len2 > 0 ? (q - a).dot(ab) / len2 : 0;
+          if (s > 0 && s < 1 && std::abs(cross2(ab, q - a)) <= 1e-9 * std::max(1.0, len2)) castAt(s);
+        }
+      for (const auto& [e, pq] : edges) {
+        const Eigen::Vector2d& p = pq[0];
+        const Eigen::Vector2d r = pq[1] - p;
+        const double den = cross2(ab, r);
+        if (std::abs(den) <= 1e-14 * std::max(1.0, ab.norm() * r.norm())) continue;  // parallel: seen edge-on or along
+        const double sigma = cross2(p - a, r) / den, t = cross2(p - a, ab) / den;
+        if (sigma < -1e-12 || sigma > 1 + 1e-12 || t < -1e-12 || t > 1 + 1e-12) continue;
+        const auto h = m.halfedge_handle(e, 0);
+        const Eigen::Vector3d p0 = eig(m.point(m.from_vertex_handle(h))), p1 = eig(m.point(m.to_vertex_handle(h)));
+        FeaturePoint fp;
+        fp.position = p0 + std::clamp(t, 0.0, 1.0) * (p1 - p0);
+        // Keep it only where that edge is what the viewer sees (not a hidden crease behind).
+        const auto hit = proj.cast(a + std::clamp(sigma, 0.0, 1.0) * ab);
+        if (hit && (hit->point - fp.position).norm() > 1e-6 * proj.scale()) continue;
+        if (t <= 1e-12) fp.hull_vertex = m.from_vertex_handle(h).idx();
+        else if (t >= 1 - 1e-12) fp.hull_vertex = m.to_vertex_handle(h).idx();
+        else fp.hull_edge = e.idx(), fp.edge_t = t;
+        if (fp.hull_vertex >= 0) fp.position = eig(m.point(TriMesh::VertexHandle(fp.hull_vertex)));
+        fp.target = fp.position;
+        seg.push_back({std::clamp(sigma, 0.0, 1.0), fp, true});
+      }
+      std::stable_sort(seg.begin(), seg.end(), [](const Breakpoint& x, const Breakpoint& y) { return x.sigma < y.sigma; });
+      // Merge coincident breakpoints, preferring points on hull edges/vertices over ray hits.
+      for (const Breakpoint& bp : seg) {
+        if (!all.empty() && all.back().hit && bp.hit && (all.back().point.position - bp.point.position).norm() <= tol) {
+          if (all.back().point.hull_vertex < 0 && all.back().point.hull_edge < 0) all.back() = bp;
+          continue;
+        }
+        all.push_back(bp);
+      }
+    }
+
+    // Runs of hits whose segments lie on one planar hull face region.
+    std::vector<FeatureCurve> runs;
+    FeatureCurve run;
+    auto flush = [&]() {
+      if (run.points.size() >= 2) runs.push_back(run);
+      run = FeatureCurve{};
+    };
+    for (size_t k = 0; k < all.size(); ++k) {
+      if (!all[k].hit) {
+        flush();
+        continue;
+      }
+      if (!run.points.empty()) {
+        const FeaturePoint& prev = run.points.back();
+        const Eigen::Vector3d mid3 = 0.5 * (prev.position + all[k].point.position);
+        const auto mid = proj.cast(frame.toCanvas(mid3));
+        bool ok = mid.has_value();
+        if (ok) {
+          const auto f = TriMesh::FaceHandle(mid->face);
+          const auto n = m.normal(f);
+          const auto p0 = m.point(*m.cfv_iter(f));
+          const Eigen::Vector3d nn(n[0], n[1], n[2]), o = eig(p0);
+          ok = std::abs(nn.dot(prev.position - o)) <= 1e-6 * proj.scale() && std::abs(nn.dot(all[k].point.position - o)) <= 1e-6 * proj.scale();
+        }
+        if (!ok) {
+          flush();
+        } else {
+          run.segment_face.push_back(mid->face);
+        }
+      }
+      if (run.points.empty()) {
+        run.stroke = ref;
+        run.partner = partner;
+        run.type = stroke.type;
+      }
+      run.points.push_back(all[k].point);
+    }
+    flush();
+    if (curve3d)
+      for (auto& r : runs)
+        for (auto& p : r.points) p.target = onCurve(*curve3d, frame, frame.toCanvas(p.position));
+    return runs;
+  }
+
+ private:
+  Projector& projector(View v) {
+    auto& slot = projectors_[static_cast<size_t>(v)];
+    if (!slot) slot.emplace(hull_.mesh, v);
+    return *slot;
+  }
+  const Sketch& sketch_;
+  const ModelMesh& hull_;
+  const HullSheets& sheets_;
+  std::array<std::optional<Projector>, 3> projectors_;
+};
+
+}  // namespace
+
+std::vector<FeatureCurve> layFeatureCurves(const Sketch& sketch, const ModelMesh& hull, const HullSheets& sheets,
+                                           Diagnostics& diag) {
+  Layer layer(sketch, hull, sheets);
+  std::vector<FeatureCurve> out;
+  for (View v : kAllViews) {
+    const auto& strokes = sketch.view(v).strokes;
+    for (int i = 0; i < static_cast<int>(strokes.size()); ++i) {
+      const Stroke& s = strokes[i];
+      if (s.type != StrokeType::Seam && s.type != StrokeType::Fold) continue;
+      const StrokeRef ref{v, i};
+      std::optional<StrokeRef> partner = s.pair.empty() ? std::nullopt : findStroke(sketch, s.pair);
+      if (partner && static_cast<int>(partner->view) < static_cast<int>(v)) continue;  // laid with its partner
+      std::vector<FeatureCurve> runs;
+      if (partner) {
+        const Stroke& p = strokeAt(sketch, *partner);
+        auto curve = reconstructPairedCurve({v, partner->view, s.points, p.points});
+        if (curve) {
+          runs = layer.lay(ref, *partner, &curve->points);
+        } else {
+          diag.warning(Code::PairNoOverlap,
+                       "The paired strokes '" + s.id + "' and '" + s.pair +
+                           "' do not overlap on their shared axis, so no 3D curve joins them; '" + s.id +
+                           "' is used alone.",
+                       s.id);
+          runs = layer.lay(ref, {}, nullptr);
+        }
+      } else {
+        runs = layer.lay(ref, {}, nullptr);
+      }
+      if (runs.empty())
+        diag.warning(Code::FeatureMissesModel,
+                     std::string("The ") + strokeTypeName(s.type) + " '" + s.id + "' does not meet the model as seen in the " +
+                         viewName(v) + " view; it is left out.",
+                     s.id);
+      out.insert(out.end(), runs.begin(), runs.end());
+    }
+  }
+  return out;
+}
+
+}  // namespace sf

@@ -1,0 +1,47 @@
+// Feature strokes (seams, folds) laid onto the trimmed hull as 3D polylines (paper §3.3).
+//
+// A stroke drawn in one view is projected along that view's depth onto the surface the viewer
+// sees: the first hull face hit by the ray coming from the viewer (nearer sheets hide farther
+// ones). The polyline bends where the stroke crosses a hull crease or sheet boundary, so each of
+// its segments is straight on one planar piece of the hull and projects exactly onto the stroke.
+// Parts of a stroke outside the hull's projection are clipped.
+//
+// A feature paired across two views is first reconstructed as a 3D curve (curve_reconstruction.h);
+// it is laid onto the hull along its first stroke's view, with the reconstructed curve's points
+// among the breakpoints, and every laid point remembers its position on the 3D curve (target).
+#pragma once
+
+#include "diagnostics/diagnostic.h"
+#include "mesh/model_mesh.h"
+#include "sketch/sketch.h"
+#include "tessellate/hull_sheets.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace sf {
+
+struct FeaturePoint {
+  Eigen::Vector3d position;  // on the hull, world mm
+  Eigen::Vector3d target;    // where the draft model keeps it: `position`, or on the paired 3D curve
+  int hull_vertex = -1;      // set when the point is a hull vertex
+  int hull_edge = -1;        // set when the point lies inside a hull edge...
+  double edge_t = 0;         // ...at this parameter from the edge's halfedge-0 source
+};
+
+// One visible run of a feature stroke.
+struct FeatureCurve {
+  StrokeRef stroke;   // the stroke laid (its view is the projection direction)
+  StrokeRef partner;  // the paired stroke, or invalid
+  StrokeType type = StrokeType::Seam;
+  std::vector<FeaturePoint> points;
+  std::vector<int> segment_face;  // per segment k (points k, k+1): the hull face holding it
+};
+
+// Lays every seam and fold (one curve per visible run). Strokes that miss the hull entirely, and
+// pairs whose 3D reconstruction fails, are reported as warnings.
+std::vector<FeatureCurve> layFeatureCurves(const Sketch& sketch, const ModelMesh& hull, const HullSheets& sheets,
+                                           Diagnostics& diag);
+
+}  // namespace sf

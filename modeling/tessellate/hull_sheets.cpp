@@ -1,0 +1,96 @@
+#include "tessellate/hull_sheets.h"
+
+#include "sketch/view_frame.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace sf {
+
+StrokeChart::StrokeChart(const Sketch& sketch, View view, int stroke) : view_(view) {
+  const Stroke& s = sketch.view(view).strokes.at(static_cast<size_t>(stroke));
+  closed_ = s.closed;
+  points_ = s.points;
+  cumulative_.push_back(0);
+  for (int k = 0; k < s.segmentCount(); ++k)
+    cumulative_.push_back(cumulative_.back() + (s.segmentEnd(k) - s.segmentStart(k)).norm());
+}
+
+Eigen::Vector2d StrokeChart::toChart(const Eigen::Vector3d& world, int segment) const {
+  const ViewFrame f = ViewFrame::of(view_);
+  const Eigen::Vector2d a = points_[static_cast<size_t>(segment)];
+  const Eigen::Vector2d b = points_[static_cast<size_t>(segment + 1) % points_.size()];
+  const double len = (b - a).norm();
+  const Eigen::Vector2d dir = len > 0 ? Eigen::Vector2d((b - a) / len) : Eigen::Vector2d(1, 0);
+  return {cumulative_[static_cast<size_t>(segment)] + (f.toCanvas(world) - a).dot(dir), f.depthOf(world)};
+}
+
+Eigen::Vector3d StrokeChart::toWorld(const Eigen::Vector2d& sd) const {
+  const int n = static_cast<int>(cumulative_.size()) - 1;
+  auto it = std::upper_bound(cumulative_.begin(), cumulative_.end() - 1, sd.x());
+  int k = std::clamp(static_cast<int>(it - cumulative_.begin()) - 1, 0, n - 1);
+  while (k < n - 1 && cumulative_[static_cast<size_t>(k) + 1] == cumulative_[static_cast<size_t>(k)]) ++k;  // skip zero-length segments
+  const Eigen::Vector2d a = points_[static_cast<size_t>(k)];
+  const Eigen::Vector2d b = points_[static_cast<size_t>(k + 1) % points_.size()];
+  const double len = cumulative_[static_cast<size_t>(k) + 1] - cumulative_[static_cast<size_t>(k)];
+  const Eigen::Vector2d uv = len > 0 ? Eigen::Vector2d(a + (b - a) * ((sd.x() - cumulative_[static_cast<size_t>(k)]) / len)) : a;
+  return ViewFrame::of(view_).toWorld(uv, sd.y());
+}
+
+HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull) {
+  const TriMesh& m = hull.mesh;
+  HullSheets out;
+  out.sheet_of_face.assign(m.n_faces(), -1);
+  out.break_edge.assign(m.n_edges(), 0);
+  out.sheet_boundary.assign(m.n_edges(), 0);
+  auto key = [&](TriMesh::FaceHandle f) {
+    const HullSource& s = hull.hullSource(f);
+    if (s.count == 0) throw std::runtime_error("tessellation: a hull face has no source segment");
+    return s.segments[0];
+  };
+  // Faces on segments 0 and n-1 of a closed stroke meet across the chart's cut.
+  auto acrossCut = [&](const SegmentRef& a, const SegmentRef& b) {
+    const Stroke& s = sketch.view(a.view).strokes[static_cast<size_t>(a.stroke)];
+    const int last = s.segmentCount() - 1;
+    return s.closed && last > 0 && ((a.segment == 0 && b.segment == last) || (a.segment == last && b.segment == 0));
+  };
+  auto sameSheet = [&](TriMesh::FaceHandle f, TriMesh::FaceHandle g) {
+    const SegmentRef a = key(f), b = key(g);
+    return a.view == b.view && a.stroke == b.stroke && !acrossCut(a, b);
+  };
+  for (auto f : m.faces()) {
+    if (out.sheet_of_face[f.idx()] >= 0) continue;
+    Sheet sheet;
+    sheet.view = key(f).view;
+    sheet.stroke = key(f).stroke;
+    const int id = static_cast<int>(out.sheets.size());
+    std::vector<TriMesh::FaceHandle> stack{f};
+    out.sheet_of_face[f.idx()] = id;
+    while (!stack.empty()) {
+      const auto g = stack.back();
+      stack.pop_back();
+      sheet.faces.push_back(g.idx());
+      for (auto h : m.fh_range(g)) {
+        const auto nb = m.opposite_face_handle(h);
+        if (!nb.is_valid() || out.sheet_of_face[nb.idx()] >= 0 || !sameSheet(g, nb)) continue;
+        out.sheet_of_face[nb.idx()] = id;
+        stack.push_back(nb);
+      }
+    }
+    out.sheets.push_back(std::move(sheet));
+  }
+  for (auto e : m.edges()) {
+    const auto f0 = m.face_handle(m.halfedge_handle(e, 0)), f1 = m.face_handle(m.halfedge_handle(e, 1));
+    if (!f0.is_valid() || !f1.is_valid() || out.sheet_of_face[f0.idx()] != out.sheet_of_face[f1.idx()] ||
+        !sameSheet(f0, f1)) {
+      out.sheet_boundary[e.idx()] = 1;
+      out.break_edge[e.idx()] = 1;
+      continue;
+    }
+    const auto n0 = m.normal(f0), n1 = m.normal(f1);
+    if ((n0 | n1) < 1.0 - 1e-12) out.break_edge[e.idx()] = 1;  // a crease: the prism's corner line
+  }
+  return out;
+}
+
+}  // namespace sf

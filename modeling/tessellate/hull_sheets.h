@@ -1,0 +1,56 @@
+// The trimmed hull split into sheets: connected pieces of one silhouette stroke's prism wall.
+// A sheet is unrolled isometrically into its stroke's chart, where it is tessellated (§3.3).
+#pragma once
+
+#include "mesh/model_mesh.h"
+#include "sketch/sketch.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace sf {
+
+// The unrolled prism of a silhouette stroke: s = arclength along the stroke from its point 0,
+// d = the view's depth coordinate, both mm. The map to world space is an isometry on each wall
+// segment; a closed stroke's prism is cut along the depth line through point 0 (s = 0 and
+// s = length() are the two sides of that cut).
+class StrokeChart {
+ public:
+  StrokeChart(const Sketch& sketch, View view, int stroke);
+
+  // Chart coordinates of a world point on the wall of `segment` (the segment's line is used,
+  // so a point on a neighbouring collinear segment maps correctly too).
+  Eigen::Vector2d toChart(const Eigen::Vector3d& world, int segment) const;
+  // World point (mm) of chart coordinates, on the segment holding s.
+  Eigen::Vector3d toWorld(const Eigen::Vector2d& sd) const;
+  double length() const { return cumulative_.back(); }
+  bool closed() const { return closed_; }
+  View view() const { return view_; }
+
+ private:
+  View view_;
+  bool closed_;
+  std::vector<Eigen::Vector2d> points_;  // canvas (mm)
+  std::vector<double> cumulative_;       // arclength at each segment start, then the total
+};
+
+struct Sheet {
+  View view = View::Front;
+  int stroke = -1;         // silhouette stroke (index in the view) whose wall holds the sheet
+  std::vector<int> faces;  // hull face indices
+};
+
+struct HullSheets {
+  std::vector<Sheet> sheets;
+  std::vector<int> sheet_of_face;  // per hull face
+  // Per hull edge: true where a feature curve must bend or a tessellation must conform
+  // (sheet boundaries, creases between non-coplanar faces, the hull's own boundary).
+  std::vector<char> break_edge;
+  std::vector<char> sheet_boundary;  // per hull edge: between two sheets, or on the hull boundary
+};
+
+// Requires a hull whose faces all have a HullSource.
+HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull);
+
+}  // namespace sf

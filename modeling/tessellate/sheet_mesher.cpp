@@ -1,0 +1,144 @@
+#include "tessellate/sheet_mesher.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <map>
+#include <queue>
+#include <set>
+
+namespace sf {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+struct Index {
+  int value = -1;  // the input point, or -1 for a point the mesher or an intersection added
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<Index, K>;
+using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
+using FixedEdgeMesher = CGAL::Delaunay_mesher_no_edge_refinement_2<CDT, Criteria>;
+using SplittingMesher = CGAL::Delaunay_mesher_2<CDT, Criteria>;
+
+// CGAL's size criterion bounds each triangle's longest edge; with the angle bound the meshes
+// come out with a mean edge of about 0.6 of that bound (measured on the examples), so the bound
+// is set for a mean edge of target_edge_mm.
+constexpr double kMeanToLongestEdge = 0.6;
+
+template <class Mesher>
+void refine(CDT& cdt, double h) {
+  Mesher mesher(cdt, Criteria(0.125, h / kMeanToLongestEdge));
+  mesher.init(true);
+  mesher.refine_mesh();
+}
+
+std::pair<int, int> key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
+// Marks the faces inside the sheet: crossing a boundary edge flips inside/outside, crossing a
+// feature edge does not.
+void markDomain(CDT& cdt, const std::set<std::pair<int, int>>& boundary) {
+  for (auto f : cdt.all_face_handles()) f->set_in_domain(false);
+  std::map<CDT::Face_handle, bool> seen;
+  std::queue<std::pair<CDT::Face_handle, bool>> queue;
+  queue.push({cdt.infinite_face(), false});
+  seen[cdt.infinite_face()] = true;
+  while (!queue.empty()) {
+    auto [f, inside] = queue.front();
+    queue.pop();
+    f->set_in_domain(inside && !cdt.is_infinite(f));
+    for (int i = 0; i < 3; ++i) {
+      const auto nb = f->neighbor(i);
+      if (seen.count(nb)) continue;
+      const int a = f->vertex(CDT::cw(i))->info().value, b = f->vertex(CDT::ccw(i))->info().value;
+      const bool crosses = f->is_constrained(i) && a >= 0 && b >= 0 && boundary.count(key(a, b));
+      seen[nb] = true;
+      queue.push({nb, crosses ? !inside : inside});
+    }
+  }
+}
+
+// The input segment a new point lies on, and where.
+void addSplit(const SheetMeshInput& in, const K::Point_2& p, std::vector<SheetMeshOutput::Split>& splits) {
+  auto test = [&](const std::array<int, 2>& seg, bool boundary, int tag) {
+    const Eigen::Vector2d a = in.points[seg[0]], b = in.points[seg[1]];
+    const K::Segment_2 s(K::Point_2(a.x(), a.y()), K::Point_2(b.x(), b.y()));
+    const double len = std::sqrt(s.squared_length());
+    if (len == 0 || std::sqrt(CGAL::squared_distance(s, p)) > 1e-9 * (1 + len)) return false;
+    splits.push_back({boundary, tag, (Eigen::Vector2d(p.x(), p.y()) - a).norm() / len});
+    return true;
+  };
+  for (size_t k = 0; k < in.boundary.size(); ++k)
+    if (test(in.boundary[k], true, in.boundary_tag[k])) return;
+  for (size_t k = 0; k < in.features.size(); ++k)
+    if (test(in.features[k], false, in.feature_tag[k])) return;
+}
+
+}  // namespace
+
+SheetMeshOutput meshSheet(const SheetMeshInput& in) {
+  CDT cdt;
+  std::vector<CDT::Vertex_handle> vh(in.points.size());
+  for (size_t i = 0; i < in.points.size(); ++i) {
+    vh[i] = cdt.insert(K::Point_2(in.points[i].x(), in.points[i].y()));
+    vh[i]->info().value = static_cast<int>(i);
+  }
+  std::set<std::pair<int, int>> boundary;
+  for (const auto& e : in.boundary) {
+    if (vh[e[0]] == vh[e[1]]) continue;
+    cdt.insert_constraint(vh[e[0]], vh[e[1]]);
+    boundary.insert(key(vh[e[0]]->info().value, vh[e[1]]->info().value));
+  }
+  std::map<std::pair<int, int>, int> feature_of;
+  for (size_t k = 0; k < in.features.size(); ++k) {
+    const auto& e = in.features[k];
+    if (vh[e[0]] == vh[e[1]]) continue;
+    cdt.insert_constraint(vh[e[0]], vh[e[1]]);
+    feature_of[key(vh[e[0]]->info().value, vh[e[1]]->info().value)] = in.feature_tag[k];
+  }
+  markDomain(cdt, boundary);
+  if (in.split_constraints) refine<SplittingMesher>(cdt, in.target_edge_mm);
+  else refine<FixedEdgeMesher>(cdt, in.target_edge_mm);
+
+  SheetMeshOutput out;
+  out.points = in.points;
+  for (auto v : cdt.finite_vertex_handles()) {
+    if (v->info().value >= 0) continue;
+    v->info().value = static_cast<int>(out.points.size());
+    out.points.emplace_back(v->point().x(), v->point().y());
+    if (in.split_constraints && cdt.are_there_incident_constraints(v)) addSplit(in, v->point(), out.splits);
+  }
+  for (auto f : cdt.finite_face_handles()) {
+    if (!f->is_in_domain()) continue;
+    out.triangles.push_back({f->vertex(0)->info().value, f->vertex(1)->info().value, f->vertex(2)->info().value});
+  }
+  // Feature edges: the input segments, and the pieces of those split where two features cross.
+  for (auto e : cdt.finite_edges()) {
+    if (!cdt.is_constrained(e)) continue;
+    const auto va = e.first->vertex(CDT::cw(e.second)), vb = e.first->vertex(CDT::ccw(e.second));
+    const int a = va->info().value, b = vb->info().value;
+    if (auto it = feature_of.find(key(a, b)); it != feature_of.end()) {
+      out.feature_edges.push_back({a, b, it->second});
+      continue;
+    }
+    if (boundary.count(key(a, b))) continue;
+    // A piece of a split feature segment: find the input segment holding both ends.
+    for (size_t k = 0; k < in.features.size(); ++k) {
+      const K::Segment_2 s(vh[in.features[k][0]]->point(), vh[in.features[k][1]]->point());
+      const double tol = 1e-9 * (1 + std::sqrt(s.squared_length()));
+      if (std::sqrt(CGAL::squared_distance(s, va->point())) <= tol && std::sqrt(CGAL::squared_distance(s, vb->point())) <= tol) {
+        out.feature_edges.push_back({a, b, in.feature_tag[k]});
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace sf

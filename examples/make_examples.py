@@ -169,8 +169,8 @@ def doctor_bag():
         "front": {"background": art("front", "doctor-bag", (-200, -20, 200, 270)), "strokes": [
             stroke("f-sil", "silhouette", front, closed=True),
             stroke("f-opening", "border", front_top, pair="s-opening"),
-            stroke("f-seam-left", "seam", catmull_rom([(-120, 228), (-128, 110), (-130, 0)], 6)),
-            stroke("f-seam-right", "seam", catmull_rom([(120, 228), (128, 110), (130, 0)], 6)),
+            stroke("f-seam-left", "seam", catmull_rom([(-119, 240), (-128, 110), (-130, 0)], 6)),
+            stroke("f-seam-right", "seam", catmull_rom([(119, 240), (128, 110), (130, 0)], 6)),
         ]},
         "side": {"strokes": [
             stroke("s-sil", "silhouette", side, closed=True),

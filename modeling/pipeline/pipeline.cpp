@@ -17,20 +17,33 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 }
 
 // Tessellates at settings.target_edge_mm, or, for --target-vertices N, at the edge length that
-// lands near N vertices: a first guess from the hull's area (equilateral triangles), then one
-// correction from the count obtained.
+// lands near N vertices: a first guess from the hull's area (equilateral triangles), then secant
+// steps on log(count) against log(edge), since the rims' fixed vertices make the count fall
+// slower than 1/edge^2. Keeps the closest of at most five tries.
 std::optional<Tessellation> tessellate(const Sketch& sketch, const ModelMesh& hull, const PipelineOptions& options,
                                        PipelineResult& result) {
-  double h = sketch.settings.target_edge_mm;
-  if (options.target_vertices > 0) h = std::sqrt(2.0 * surfaceArea(hull.mesh) / (std::sqrt(3.0) * options.target_vertices));
-  for (int attempt = 0;; ++attempt) {
-    result.target_edge_mm = h;
-    auto tess = tessellateHull(sketch, hull, h, result.diag);
-    if (!tess || options.target_vertices <= 0 || attempt == 1) return tess;
-    const double ratio = static_cast<double>(tess->mesh.mesh.n_vertices()) / options.target_vertices;
-    if (std::abs(ratio - 1) < 0.05) return tess;
-    h *= std::sqrt(ratio);
+  if (options.target_vertices <= 0) {
+    result.target_edge_mm = sketch.settings.target_edge_mm;
+    return tessellateHull(sketch, hull, result.target_edge_mm, result.diag);
   }
+  const double goal = options.target_vertices;
+  double h = std::sqrt(2.0 * surfaceArea(hull.mesh) / (std::sqrt(3.0) * goal));
+  double slope = -2;  // d log(count) / d log(h) for a uniform mesh
+  std::optional<Tessellation> best;
+  double best_error = 1e300, prev_log_h = 0, prev_log_n = 0;
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    auto tess = tessellateHull(sketch, hull, h, result.diag);
+    if (!tess) return tess;
+    const double n = static_cast<double>(tess->mesh.mesh.n_vertices());
+    const double error = std::abs(std::log(n / goal));
+    if (error < best_error) best_error = error, best = std::move(tess), result.target_edge_mm = h;
+    if (error < 0.03) break;
+    if (attempt > 0 && std::log(h) != prev_log_h) slope = std::min(-0.2, (std::log(n) - prev_log_n) / (std::log(h) - prev_log_h));
+    prev_log_h = std::log(h);
+    prev_log_n = std::log(n);
+    h = std::exp(prev_log_h + (std::log(goal) - prev_log_n) / slope);
+  }
+  return best;
 }
 
 }  // namespace

@@ -138,9 +138,10 @@ class Layer {
         const Eigen::Vector3d p0 = eig(m.point(m.from_vertex_handle(h))), p1 = eig(m.point(m.to_vertex_handle(h)));
         FeaturePoint fp;
         fp.position = p0 + std::clamp(t, 0.0, 1.0) * (p1 - p0);
-        // Keep it only where that edge is what the viewer sees (not a hidden crease behind).
+        // Keep it only where that edge is what the viewer sees: nothing of the hull nearer to
+        // the viewer along the ray (a ray grazing the edge may pass it and hit a farther sheet).
         const auto hit = proj.cast(a + std::clamp(sigma, 0.0, 1.0) * ab);
-        if (hit && (hit->point - fp.position).norm() > 1e-6 * proj.scale()) continue;
+        if (hit && (hit->point - fp.position).dot(frame.towardViewer()) > 1e-6 * proj.scale()) continue;
         if (t <= 1e-12) fp.hull_vertex = m.from_vertex_handle(h).idx();
         else if (t >= 1 - 1e-12) fp.hull_vertex = m.to_vertex_handle(h).idx();
         else fp.hull_edge = e.idx(), fp.edge_t = t;

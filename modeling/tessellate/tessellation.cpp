@@ -44,6 +44,7 @@ class Builder {
     features_ = layFeatureCurves(sketch_, hull_, sheets_, diag_);
     for (auto v : m_.vertices()) table_.add(eig(m_.point(v)));
     registerFeatures();
+    splitAtCrossings();
     splitSheetBoundaries();
     Tessellation t;
     t.features = features_;
@@ -101,6 +102,45 @@ class Builder {
         }
       }
     }
+  }
+
+  // Where two feature curves cross on a sheet, both get the crossing point: the sheet mesher is
+  // never handed intersecting constraints (CGAL's mesher is fragile with constructed crossings).
+  void splitAtCrossings() {
+    struct Piece {
+      int curve, k;
+      Eigen::Vector2d a, b;
+    };
+    std::map<int, std::vector<Piece>> by_sheet;
+    for (size_t c = 0; c < feature_chain_.size(); ++c) {
+      const Chain& chain = feature_chain_[c];
+      for (size_t k = 0; k + 1 < chain.ids.size(); ++k) {
+        const int face = chain.face[k];
+        const Sheet& sheet = sheets_.sheets[static_cast<size_t>(sheets_.sheet_of_face[static_cast<size_t>(face)])];
+        const StrokeChart chart(sketch_, sheet.view, sheet.stroke);
+        const int seg = hull_.hullSource(TriMesh::FaceHandle(face)).segments[0].segment;
+        by_sheet[sheets_.sheet_of_face[static_cast<size_t>(face)]].push_back(
+            {static_cast<int>(c), static_cast<int>(k), chart.toChart(table_.position[chain.ids[k]], seg),
+             chart.toChart(table_.position[chain.ids[k + 1]], seg)});
+      }
+    }
+    auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+    for (auto& [sheet, pieces] : by_sheet)
+      for (size_t i = 0; i < pieces.size(); ++i)
+        for (size_t j = i + 1; j < pieces.size(); ++j) {
+          const Piece &p = pieces[i], &q = pieces[j];
+          if (p.curve == q.curve && std::abs(p.k - q.k) <= 1) continue;
+          const Eigen::Vector2d r = p.b - p.a, s = q.b - q.a;
+          const double den = cross(r, s);
+          if (std::abs(den) <= 1e-12 * r.norm() * s.norm()) continue;
+          const double t = cross(q.a - p.a, s) / den, u = cross(q.a - p.a, r) / den;
+          if (t <= 1e-9 || t >= 1 - 1e-9 || u <= 1e-9 || u >= 1 - 1e-9) continue;
+          const auto& pc = feature_chain_[static_cast<size_t>(p.curve)];
+          const int id = table_.add(table_.position[pc.ids[p.k]] + t * (table_.position[pc.ids[p.k + 1]] - table_.position[pc.ids[p.k]]));
+          feature_splits_[{p.curve, p.k}].push_back({t, id});
+          feature_splits_[{q.curve, q.k}].push_back({u, id});
+        }
+    if (!feature_splits_.empty()) refineFeatureChains();
   }
 
   int edgePoint(int edge, double t, const Eigen::Vector3d& p) {
@@ -164,6 +204,10 @@ class Builder {
       std::sort(chain.begin(), chain.end());
     }
     boundary_splits_.clear();
+    refineFeatureChains();
+  }
+
+  void refineFeatureChains() {
     for (size_t c = 0; c < feature_chain_.size(); ++c) {
       Chain& chain = feature_chain_[c];
       Chain out;
@@ -174,9 +218,9 @@ class Builder {
         const int a = chain.ids[k], b = chain.ids[k + 1];
         const Eigen::Vector3d ta = targetOf(a), tb = targetOf(b);
         double last = 0;
-        for (double f : fr) {
+        for (const auto& [f, given] : fr) {
           if (f - last <= 1e-9 || f >= 1 - 1e-9) continue;
-          const int id = table_.add(table_.position[a] + f * (table_.position[b] - table_.position[a]));
+          const int id = given >= 0 ? given : table_.add(table_.position[a] + f * (table_.position[b] - table_.position[a]));
           noteFeature(id, static_cast<int>(c), ta + f * (tb - ta));
           out.ids.push_back(id);
           out.face.push_back(chain.face[k]);
@@ -272,7 +316,7 @@ class Builder {
           const BoundaryPiece& bp = boundary_pieces_[static_cast<size_t>(sp.tag)];
           boundary_splits_[bp.edge].push_back(bp.t0 + sp.fraction * (bp.t1 - bp.t0));
         } else {
-          feature_splits_[feature_pieces_[static_cast<size_t>(sp.tag)]].push_back(sp.fraction);
+          feature_splits_[feature_pieces_[static_cast<size_t>(sp.tag)]].push_back({sp.fraction, -1});
         }
       }
       if (!out.splits.empty()) return true;
@@ -453,7 +497,8 @@ class Builder {
   std::vector<BoundaryPiece> boundary_pieces_;           // per boundary segment handed to a sheet mesher
   std::vector<std::pair<int, int>> feature_pieces_;      // per feature segment handed over: (curve, piece)
   std::map<int, std::vector<double>> boundary_splits_;   // hull edge -> t of points pass 1 added
-  std::map<std::pair<int, int>, std::vector<double>> feature_splits_;  // (curve, piece) -> fractions
+  // (curve, piece) -> (fraction, global id or -1 for a new point) to insert
+  std::map<std::pair<int, int>, std::vector<std::pair<double, int>>> feature_splits_;
 };
 
 }  // namespace

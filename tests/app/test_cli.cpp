@@ -61,6 +61,13 @@ class TestCli : public QObject {
     QVERIFY(header.find("element vertex " + std::to_string(vertices)) != std::string::npos);
     QVERIFY(header.find("property double defect") != std::string::npos);
     QVERIFY(header.find("property int panel") != std::string::npos);
+    // VTK XML poly data with the arrays of the contract.
+    std::ifstream vtp(out.filePath("model.vtp").toStdString());
+    const std::string xml((std::istreambuf_iterator<char>(vtp)), {});
+    QVERIFY(xml.find("NumberOfPoints=\"" + std::to_string(vertices) + "\"") != std::string::npos);
+    for (const char* array : {"Name=\"defect_deg_per_m2\"", "Name=\"panel\"", "Name=\"feature\""})
+      QVERIFY2(xml.find(array) != std::string::npos, array);
+    QVERIFY(r["developability"]["percent_developable"].get<double>() >= 0);
   }
 
   void quietMeansNoProgress() {

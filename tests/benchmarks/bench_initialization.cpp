@@ -1,0 +1,43 @@
+// Benchmark of the initialization stage (hull + tessellation + smoothing) on the ankle boot at
+// about 2k, 8k and 32k vertices. Prints figures; asserts nothing about time.
+#include "pipeline/pipeline.h"
+#include "support/examples.h"
+
+#include <chrono>
+#include <cstdio>
+
+using namespace sf;
+
+int main() {
+  const io::LoadResult load = io::readProject(test::examplePath("boot"));
+  if (!load.project) {
+    std::fprintf(stderr, "cannot load the boot example\n");
+    return 1;
+  }
+  std::printf("boot initialization (median of 3 runs per size)\n");
+  std::printf("%8s %9s %9s %8s %9s %11s %9s %10s %7s\n", "asked", "vertices", "faces", "edge_mm", "hull_ms", "tessell_ms",
+              "smooth_ms", "total_ms", "rounds");
+  for (int asked : {2000, 8000, 32000}) {
+    // Find the edge length for the count once, then time runs at that edge length.
+    PipelineOptions find;
+    find.target_vertices = asked;
+    const PipelineResult found = runPipeline(load.project->sketch, find);
+    Sketch sketch = load.project->sketch;
+    sketch.settings.target_edge_mm = found.target_edge_mm;
+    std::vector<PipelineResult> runs;
+    for (int k = 0; k < 3; ++k) {
+      runs.push_back(runPipeline(sketch, {}));
+      if (!runs.back().ok) {
+        std::fprintf(stderr, "the pipeline failed at %d vertices\n", asked);
+        return 1;
+      }
+    }
+    std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.times.total_s < b.times.total_s; });
+    const PipelineResult& r = runs[1];
+    std::printf("%8d %9zu %9zu %8.2f %9.1f %11.1f %9.1f %10.1f %7d\n", asked, r.model.mesh.n_vertices(),
+                r.model.mesh.n_faces(), r.target_edge_mm, 1e3 * r.times.hull_s, 1e3 * r.times.tessellate_s,
+                1e3 * r.times.smooth_s, 1e3 * r.times.initialize_s, r.tessellation.stats.mesh_rounds);
+  }
+  std::printf("(the boot's rims and creases keep about 3k vertices at any edge length: 2k is out of reach)\n");
+  return 0;
+}

@@ -1,0 +1,251 @@
+// The feature-aware tessellation and the draft model, over every example.
+#include "pipeline/pipeline.h"
+#include "sketch/outline.h"
+#include "sketch/view_frame.h"
+#include "support/examples.h"
+#include "tessellate/panels.h"
+
+#include <QtTest/QtTest>
+
+#include <map>
+
+using namespace sf;
+using namespace sf::test;
+
+namespace {
+
+const PipelineResult& resultFor(const std::string& name) {
+  static std::map<std::string, PipelineResult> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) it = cache.emplace(name, runPipeline(loadExample(name), {})).first;
+  return it->second;
+}
+
+Eigen::Vector3d eig(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
+
+// Arclength position of the point of the polyline closest to q, and the distance to it.
+std::pair<double, double> locateOnStroke(const Stroke& s, const Eigen::Vector2d& q) {
+  double best = 1e300, at = 0, run = 0;
+  for (int k = 0; k < s.segmentCount(); ++k) {
+    const Eigen::Vector2d a = s.segmentStart(k), b = s.segmentEnd(k);
+    const double len = (b - a).norm();
+    const double t = len > 0 ? std::clamp((q - a).dot(b - a) / (len * len), 0.0, 1.0) : 0.0;
+    const double d = (a + t * (b - a) - q).norm();
+    if (d < best) best = d, at = run + t * len;
+    run += len;
+  }
+  return {at, best};
+}
+
+double strokeLength(const Stroke& s) {
+  double l = 0;
+  for (int k = 0; k < s.segmentCount(); ++k) l += (s.segmentEnd(k) - s.segmentStart(k)).norm();
+  return l;
+}
+
+// Length of the part of the stroke inside its view's silhouettes, sampled every 0.1 mm.
+double lengthInsideSilhouette(const Sketch& sketch, View v, const Stroke& s) {
+  std::vector<Outline> outlines;
+  for (const Stroke& o : sketch.view(v).strokes)
+    if (o.type == StrokeType::Silhouette) outlines.push_back(Outline::fromStroke(o));
+  double inside = 0;
+  for (int k = 0; k < s.segmentCount(); ++k) {
+    const Eigen::Vector2d a = s.segmentStart(k), b = s.segmentEnd(k);
+    const int n = std::max(1, static_cast<int>((b - a).norm() / 0.1));
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d q = a + (b - a) * ((i + 0.5) / n);
+      for (const Outline& o : outlines)
+        if (locate(o.points, q) == Side::Inside) {
+          inside += (b - a).norm() / n;
+          break;
+        }
+    }
+  }
+  return inside;
+}
+
+void examplesData() {
+  QTest::addColumn<QString>("name");
+  for (const auto& n : exampleNames()) QTest::newRow(n.c_str()) << QString::fromStdString(n);
+}
+
+}  // namespace
+
+class TestTessellation : public QObject {
+  Q_OBJECT
+ private slots:
+  void featuresAreChainsOfMeshEdgesMatchingTheirStrokes_data() { examplesData(); }
+  void featuresAreChainsOfMeshEdgesMatchingTheirStrokes() {
+    QFETCH(QString, name);
+    const Sketch sketch = loadExample(name.toStdString());
+    const PipelineResult& r = resultFor(name.toStdString());
+    QVERIFY(r.ok);
+    const ModelMesh& M = r.model;
+    for (View v : kAllViews) {
+      const auto& strokes = sketch.view(v).strokes;
+      for (int i = 0; i < static_cast<int>(strokes.size()); ++i) {
+        const Stroke& s = strokes[i];
+        if (s.type != StrokeType::Seam && s.type != StrokeType::Fold) continue;
+        const StrokeRef ref{v, i};
+        const ViewFrame frame = ViewFrame::of(v);
+        std::vector<std::pair<double, double>> spans;
+        for (auto e : M.mesh.edges()) {
+          const FeatureTag& tag = M.feature(e);
+          if (!(tag.stroke == ref) && !(tag.partner == ref)) continue;
+          QCOMPARE(tag.type, s.type);  // every feature edge knows its stroke
+          const auto h = M.mesh.halfedge_handle(e, 0);
+          const auto [ta, da] = locateOnStroke(s, frame.toCanvas(eig(M.mesh.point(M.mesh.from_vertex_handle(h)))));
+          const auto [tb, db] = locateOnStroke(s, frame.toCanvas(eig(M.mesh.point(M.mesh.to_vertex_handle(h)))));
+          QVERIFY2(da <= 1e-6 && db <= 1e-6, qPrintable(QString("%1: a vertex lies %2 mm off its stroke").arg(s.id.c_str()).arg(std::max(da, db))));
+          spans.push_back({std::min(ta, tb), std::max(ta, tb)});
+        }
+        QVERIFY2(!spans.empty(), s.id.c_str());
+        // The edges cover the stroke without gaps wherever it lies on the model.
+        std::sort(spans.begin(), spans.end());
+        double reach = spans.front().second, covered = spans.front().second - spans.front().first, gaps = 0;
+        for (const auto& [lo, hi] : spans) {
+          if (lo > reach + 1e-6) gaps += lo - reach;
+          covered += std::max(0.0, hi - std::max(lo, reach));
+          reach = std::max(reach, hi);
+        }
+        QVERIFY2(gaps <= 1e-6, qPrintable(QString("%1: %2 mm not covered between its edges").arg(s.id.c_str()).arg(gaps)));
+        const double needed = lengthInsideSilhouette(sketch, v, s);
+        QVERIFY2(covered >= needed - 0.2 && covered <= strokeLength(s) + 1e-6,
+                 qPrintable(QString("%1: %2 mm covered of %3 mm inside the outline").arg(s.id.c_str()).arg(covered).arg(needed)));
+      }
+    }
+  }
+
+  void everyBoundaryEdgeIsABorder_data() { examplesData(); }
+  void everyBoundaryEdgeIsABorder() {
+    QFETCH(QString, name);
+    const ModelMesh& M = resultFor(name.toStdString()).model;
+    for (auto e : M.mesh.edges())
+      if (M.mesh.is_boundary(e)) {
+        QVERIFY(M.feature(e).valid());
+        QCOMPARE(M.feature(e).type, StrokeType::Border);
+      }
+  }
+
+  void hullPositionsLieOnTheTrimmedHull_data() { examplesData(); }
+  void hullPositionsLieOnTheTrimmedHull() {
+    QFETCH(QString, name);
+    const Sketch sketch = loadExample(name.toStdString());
+    const PipelineResult& r = resultFor(name.toStdString());
+    // H's vertices lie on the walls of the silhouettes: their projection into a view holding
+    // silhouettes is inside or on that view's outline, and on it for at least one view.
+    std::array<std::vector<Outline>, 3> outlines;
+    for (View v : kAllViews)
+      for (const Stroke& s : sketch.view(v).strokes)
+        if (s.type == StrokeType::Silhouette) outlines[static_cast<size_t>(v)].push_back(Outline::fromStroke(s));
+    for (const auto& p : r.tessellation.hull_position) {
+      bool on_some_wall = false;
+      for (View v : kAllViews) {
+        const auto& os = outlines[static_cast<size_t>(v)];
+        if (os.empty()) continue;
+        const Eigen::Vector2d q = ViewFrame::of(v).toCanvas(p);
+        double d = 1e300;
+        bool inside = false;
+        for (const Outline& o : os) {
+          d = std::min(d, distanceToPolyline(o.points, true, q));
+          inside = inside || locate(o.points, q) != Side::Outside;
+        }
+        QVERIFY2(inside || d <= 1e-9, qPrintable(QString("a hull vertex is %1 mm outside the %2 outline").arg(d).arg(viewName(v))));
+        on_some_wall = on_some_wall || d <= 1e-9;
+      }
+      QVERIFY(on_some_wall);
+    }
+  }
+
+  void panelsFollowTheSeams() {
+    // The cylinder: one seam from rim to rim opens the tube into one disk.
+    const ModelMesh& cylinder = resultFor("cylinder").model;
+    std::set<int> panels;
+    for (auto f : cylinder.mesh.faces()) panels.insert(cylinder.panel(f));
+    QCOMPARE(panels.size(), size_t(1));
+    QCOMPARE(panelEulerCharacteristic(cylinder, 0), 1);
+    // The boot: two seams from the top opening to the sole cut the tube into two disks.
+    const ModelMesh& boot = resultFor("boot").model;
+    panels.clear();
+    for (auto f : boot.mesh.faces()) panels.insert(boot.panel(f));
+    QCOMPARE(panels.size(), size_t(2));
+    for (int p : panels) QCOMPARE(panelEulerCharacteristic(boot, p), 1);
+    // The doctor bag: its two seams end at the bottom, open slits in one panel (still a disk).
+    const ModelMesh& bag = resultFor("doctor-bag").model;
+    panels.clear();
+    for (auto f : bag.mesh.faces()) panels.insert(bag.panel(f));
+    QCOMPARE(panels.size(), size_t(1));
+    QCOMPARE(panelEulerCharacteristic(bag, 0), 1);
+  }
+
+  void smoothingKeepsConstraints_data() { examplesData(); }
+  void smoothingKeepsConstraints() {
+    QFETCH(QString, name);
+    const PipelineResult& r = resultFor(name.toStdString());
+    const TriMesh& m = r.model.mesh;
+    int held = 0;
+    for (auto v : m.vertices()) {
+      const VertexConstraint& c = r.tessellation.constraints[v.idx()];
+      const Eigen::Vector3d p = eig(m.point(v));
+      if (c.kind == VertexConstraint::Kind::Fixed) {
+        QVERIFY((p - c.target).norm() <= 1e-9);
+        ++held;
+      } else if (c.kind == VertexConstraint::Kind::SlideAlongDepth) {
+        const ViewFrame f = ViewFrame::of(c.view);
+        QVERIFY((f.toCanvas(p) - f.toCanvas(c.target)).norm() <= 1e-9);
+        ++held;
+      }
+    }
+    QVERIFY(held > 0);
+    QVERIFY(isEdgeManifold(m));
+    // No degenerate triangles after smoothing: none loses more than 99.9 % of its area on H or
+    // gets an angle below 1 degree.
+    const TriMesh& H = r.tessellation.mesh.mesh;
+    double worst_ratio = 1e300, worst_angle = 180;
+    for (auto f : m.faces()) {
+      std::array<Eigen::Vector3d, 3> p, q;
+      int k = 0;
+      for (auto v : m.fv_range(f)) p[k] = eig(m.point(v)), q[k++] = eig(H.point(v));
+      worst_ratio = std::min(worst_ratio, (p[1] - p[0]).cross(p[2] - p[0]).norm() / (q[1] - q[0]).cross(q[2] - q[0]).norm());
+      for (int i = 0; i < 3; ++i) {
+        const Eigen::Vector3d a = (p[(i + 1) % 3] - p[i]).normalized(), b = (p[(i + 2) % 3] - p[i]).normalized();
+        worst_angle = std::min(worst_angle, std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180 / M_PI);
+      }
+    }
+    qInfo("%s: smallest area ratio draft/hull %.3g, smallest angle %.2f deg", qPrintable(name), worst_ratio, worst_angle);
+    QVERIFY(worst_ratio > 1e-3);
+    QVERIFY(worst_angle > 1.0);
+    // The draft moved away from the hull: smoothing did something.
+    double moved = 0;
+    for (auto v : m.vertices()) moved = std::max(moved, (eig(m.point(v)) - r.tessellation.hull_position[v.idx()]).norm());
+    QVERIFY(moved > 0.1);
+  }
+
+  void anglesOfTheTessellatedHull_data() { examplesData(); }
+  void anglesOfTheTessellatedHull() {
+    QFETCH(QString, name);
+    const TessellationStats& s = resultFor(name.toStdString()).tessellation.stats;
+    qInfo("%s: min angle %.2f deg, %d triangles below 20 deg, %d of them not at a constraint, %d meshing rounds",
+          qPrintable(name), s.min_angle_deg, s.small_angle_triangles, s.unforced_small_angles, s.mesh_rounds);
+    // Triangles below 20 degrees only where a constraint prevents refinement (CGAL's bound is 20.7).
+    QVERIFY(s.unforced_small_angles <= s.small_angle_triangles / 2);
+    if (s.small_angle_triangles == 0) QVERIFY(s.min_angle_deg >= 20.0);
+  }
+
+  void targetVerticesLandsNearTheCount() {
+    // The boot's rims and creases keep about 3000 vertices at any edge length (the strokes'
+    // own vertices, graded away from), so the counts asked for here lie above that.
+    const Sketch boot = loadExample("boot");
+    for (int n : {4000, 8000, 20000}) {
+      PipelineOptions o;
+      o.target_vertices = n;
+      const PipelineResult r = runPipeline(boot, o);
+      QVERIFY(r.ok);
+      const double got = r.model.mesh.n_vertices();
+      QVERIFY2(std::abs(got - n) <= 0.1 * n, qPrintable(QString("asked %1, got %2").arg(n).arg(got)));
+    }
+  }
+};
+
+QTEST_APPLESS_MAIN(TestTessellation)
+#include "test_tessellation.moc"

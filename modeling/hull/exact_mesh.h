@@ -1,6 +1,6 @@
 // Exact geometry shared by the visual-hull translation units (not a public header: it pulls in
 // CGAL). The hull is built and trimmed with exact constructions (CGAL Epeck) so that walls of
-// different views meet exactly and provenance is decided by exact predicates, not tolerances.
+// different views meet exactly; the result is rounded to double only at the end.
 #pragma once
 
 #include "sketch/outline.h"

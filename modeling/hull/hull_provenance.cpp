@@ -1,30 +1,47 @@
 #include "hull/hull_provenance.h"
 
+#include <Eigen/Geometry>
+
 namespace sf::hull {
 
+// Tested on the rounded coordinates, with a tolerance far below any drawn detail and far above
+// the rounding of exact intersection points: asking the exact kernel whether a face normal's
+// component is exactly zero forces the exact evaluation of every constructed point (it doubled
+// the hull's cost).
 std::vector<HullSource> tagHullSources(const ExactMesh& mesh, const std::array<ViewRegion, 3>& regions) {
   std::vector<HullSource> sources(mesh.number_of_faces() + mesh.number_of_removed_faces());
+  double scale = 1;
+  for (auto v : mesh.vertices())
+    for (int k = 0; k < 3; ++k) scale = std::max(scale, std::abs(CGAL::to_double(mesh.point(v)[k])));
+  const double tol = 1e-9 * scale;
   for (auto f : mesh.faces()) {
-    std::array<EK::Point_3, 3> p;
+    std::array<Eigen::Vector3d, 3> p;
     int i = 0;
-    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) p[static_cast<size_t>(i++)] = mesh.point(v);
-    const EK::Vector_3 n = CGAL::cross_product(p[1] - p[0], p[2] - p[0]);
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      const auto& q = mesh.point(v);
+      p[static_cast<size_t>(i++)] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+    }
+    const Eigen::Vector3d n = (p[1] - p[0]).cross(p[2] - p[0]);
+    if (n.norm() == 0) continue;
     for (const ViewRegion& region : regions) {
       if (region.empty()) continue;
       const ViewFrame frame = ViewFrame::of(region.view);
-      if (n[frame.depth_axis] != 0) continue;  // not parallel to this view's line of sight
-      const EK::Point_2 a = toCanvas(frame, p[0]), b = toCanvas(frame, p[1]), c = toCanvas(frame, p[2]);
-      const EK::Point_2 mid = CGAL::centroid(a, b, c);
+      if (std::abs(n[frame.depth_axis]) > 1e-9 * n.norm()) continue;  // not parallel to this view's line of sight
+      std::array<Eigen::Vector2d, 3> c;
+      for (int k = 0; k < 3; ++k) c[static_cast<size_t>(k)] = frame.toCanvas(p[static_cast<size_t>(k)]);
+      const Eigen::Vector2d mid = (c[0] + c[1] + c[2]) / 3;
       bool found = false;
       for (const RegionOutline& r : region.outlines) {
-        const size_t m = r.polygon.size();
-        for (size_t k = 0; k < m && !found; ++k) {
-          const EK::Point_2& s0 = r.polygon[k];
-          const EK::Point_2& s1 = r.polygon[(k + 1) % m];
-          if (!CGAL::collinear(s0, s1, a) || !CGAL::collinear(s0, s1, b) || !CGAL::collinear(s0, s1, c)) continue;
-          if (!CGAL::collinear_are_ordered_along_line(s0, mid, s1)) continue;
-          const int outline_segment = r.ccw_segment[k];
-          sources[f.idx()].add({region.view, r.stroke, r.outline.source_segment[static_cast<size_t>(outline_segment)]});
+        const int m = r.outline.size();
+        for (int k = 0; k < m && !found; ++k) {
+          const Eigen::Vector2d a = r.outline.point(k), b = r.outline.next(k);
+          const double len = (b - a).norm();
+          const Eigen::Vector2d dir = (b - a) / len, normal(-dir.y(), dir.x());
+          bool on_line = true;
+          for (const auto& q : c) on_line = on_line && std::abs((q - a).dot(normal)) <= tol;
+          const double t = (mid - a).dot(dir);
+          if (!on_line || t < -tol || t > len + tol) continue;
+          sources[f.idx()].add({region.view, r.stroke, r.outline.source_segment[static_cast<size_t>(k)]});
           found = true;
         }
         if (found) break;

@@ -7,7 +7,8 @@
 #include "sketch/validate_sketch.h"
 
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
+
+#include <Eigen/Geometry>
 
 #include <optional>
 
@@ -59,6 +60,24 @@ std::optional<ExactMesh> extrudeRegion(const hull::ViewRegion& region, const std
     solid = std::move(out);
   }
   return solid;
+}
+
+// Area and volume of the closed hull from its rounded coordinates. (Exact sums on the lazy
+// kernel would force the exact evaluation of every intersection point: far too slow.)
+void closedHullFigures(const ExactMesh& mesh, HullStats& stats) {
+  double area = 0, volume = 0;
+  for (auto f : mesh.faces()) {
+    std::array<Eigen::Vector3d, 3> p;
+    int i = 0;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      const auto& q = mesh.point(v);
+      p[static_cast<size_t>(i++)] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+    }
+    area += 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    volume += p[0].dot(p[1].cross(p[2])) / 6.0;
+  }
+  stats.hull_area_mm2 = area;
+  stats.hull_volume_mm3 = volume;
 }
 
 }  // namespace
@@ -114,8 +133,7 @@ HullResult buildVisualHull(const Sketch& sketch, const HullOptions& options, Dia
                "The borders remove every face of the visual hull; a border should cut off only an opening.");
     return result;
   }
-  result.stats.hull_area_mm2 = CGAL::to_double(PMP::area(*hull));
-  result.stats.hull_volume_mm3 = CGAL::to_double(PMP::volume(*hull));
+  closedHullFigures(*hull, result.stats);
   result.mesh = hull::toModelMesh(*hull, sources, keep);
   result.ok = true;
   return result;

@@ -54,17 +54,24 @@ class Builder {
     // boundary go into that boundary's chain for both sheets, and the sheets are meshed again,
     // until no sheet adds a point (the meshes then conform). If that takes too many rounds, a
     // last round keeps the constraints as they are.
+    // Only the sheets whose chains changed are meshed again.
     constexpr int kRounds = 6;
+    results_.assign(sheets_.sheets.size(), {});
+    std::vector<char> dirty(sheets_.sheets.size(), 1);
     for (int round = 0; round <= kRounds; ++round) {
       const bool split = round < kRounds;
-      boundary_pieces_.clear();
-      feature_pieces_.clear();
-      triangles_.clear();
-      feature_edges_.clear();
       for (size_t s = 0; s < sheets_.sheets.size(); ++s)
-        if (!meshOneSheet(static_cast<int>(s), split)) return std::nullopt;
+        if (dirty[s] && !meshOneSheet(static_cast<int>(s), split)) return std::nullopt;
       t.stats.mesh_rounds = round + 1;
       if (!split || (boundary_splits_.empty() && feature_splits_.empty())) break;
+      std::fill(dirty.begin(), dirty.end(), 0);
+      for (const auto& [e, ts] : boundary_splits_)
+        for (int side = 0; side < 2; ++side) {
+          const auto f = m_.face_handle(m_.halfedge_handle(TriMesh::EdgeHandle(e), side));
+          if (f.is_valid()) dirty[static_cast<size_t>(sheets_.sheet_of_face[f.idx()])] = 1;
+        }
+      for (const auto& [piece, fr] : feature_splits_)
+        dirty[static_cast<size_t>(sheets_.sheet_of_face[static_cast<size_t>(feature_chain_[static_cast<size_t>(piece.first)].face[static_cast<size_t>(piece.second)])])] = 1;
       refineChains();
     }
     if (!assemble(t)) return std::nullopt;
@@ -240,6 +247,10 @@ class Builder {
   }
 
   bool meshOneSheet(int s, bool split) {
+    std::vector<BoundaryPiece> boundary_pieces;           // per boundary segment handed to the mesher
+    std::vector<std::pair<int, int>> feature_pieces;      // per feature segment handed over: (curve, piece)
+    SheetResult& result = results_[static_cast<size_t>(s)];
+    result = {};
     const Sheet& sheet = sheets_.sheets[static_cast<size_t>(s)];
     const StrokeChart chart(sketch_, sheet.view, sheet.stroke);
     const double L = chart.length(), cut_tol = 1e-9 * std::max(1.0, L);
@@ -284,8 +295,8 @@ class Builder {
           if (prev >= 0) {
             chain_edges_.insert({std::min(id, prev_id), std::max(id, prev_id)});
             in.boundary.push_back({prev, li});
-            in.boundary_tag.push_back(static_cast<int>(boundary_pieces_.size()));
-            boundary_pieces_.push_back({e.idx(), prev_t, t});
+            in.boundary_tag.push_back(static_cast<int>(boundary_pieces.size()));
+            boundary_pieces.push_back({e.idx(), prev_t, t});
           }
           prev = li;
           prev_t = t;
@@ -303,8 +314,8 @@ class Builder {
         const int a = localPoint(chain.ids[k], chart.toChart(table_.position[chain.ids[k]], seg));
         const int b = localPoint(chain.ids[k + 1], chart.toChart(table_.position[chain.ids[k + 1]], seg));
         in.features.push_back({a, b});
-        in.feature_tag.push_back(static_cast<int>(feature_pieces_.size()));
-        feature_pieces_.push_back({static_cast<int>(c), static_cast<int>(k)});
+        in.feature_tag.push_back(static_cast<int>(feature_pieces.size()));
+        feature_pieces.push_back({static_cast<int>(c), static_cast<int>(k)});
       }
     }
     in.split_constraints = split;
@@ -313,10 +324,10 @@ class Builder {
       // Split points go into the chains; the sheets are meshed again next round.
       for (const auto& sp : out.splits) {
         if (sp.boundary) {
-          const BoundaryPiece& bp = boundary_pieces_[static_cast<size_t>(sp.tag)];
+          const BoundaryPiece& bp = boundary_pieces[static_cast<size_t>(sp.tag)];
           boundary_splits_[bp.edge].push_back(bp.t0 + sp.fraction * (bp.t1 - bp.t0));
         } else {
-          feature_splits_[feature_pieces_[static_cast<size_t>(sp.tag)]].push_back({sp.fraction, -1});
+          feature_splits_[feature_pieces[static_cast<size_t>(sp.tag)]].push_back({sp.fraction, -1});
         }
       }
       if (!out.splits.empty()) return true;
@@ -326,9 +337,9 @@ class Builder {
     for (size_t i = 0; i < out.points.size(); ++i)
       gid[i] = i < global.size() ? global[i] : table_.add(chart.toWorld(out.points[i]));
     for (const auto& t : out.triangles)
-      triangles_.push_back(flip ? std::array<int, 3>{gid[t[0]], gid[t[2]], gid[t[1]]} : std::array<int, 3>{gid[t[0]], gid[t[1]], gid[t[2]]});
+      result.triangles.push_back(flip ? std::array<int, 3>{gid[t[0]], gid[t[2]], gid[t[1]]} : std::array<int, 3>{gid[t[0]], gid[t[1]], gid[t[2]]});
     for (const auto& fe : out.feature_edges)
-      feature_edges_.push_back({gid[fe[0]], gid[fe[1]], feature_pieces_[static_cast<size_t>(fe[2])].first});
+      result.feature_edges.push_back({gid[fe[0]], gid[fe[1]], feature_pieces[static_cast<size_t>(fe[2])].first});
     if (out.triangles.empty()) {
       diag_.error(Code::TessellationFailed, std::string("A piece of the hull on the ") + viewName(sheet.view) +
                                                 " silhouette could not be tessellated.");
@@ -348,23 +359,25 @@ class Builder {
       }
       return vh[id];
     };
-    for (const auto& tri : triangles_) {
-      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
-      const auto f = model.mesh.add_face(vertex(tri[0]), vertex(tri[1]), vertex(tri[2]));
-      if (!f.is_valid()) {
-        diag_.error(Code::TessellationFailed, "The tessellated sheets do not join into one manifold surface.");
-        return false;
+    for (const SheetResult& r : results_)
+      for (const auto& tri : r.triangles) {
+        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
+        const auto f = model.mesh.add_face(vertex(tri[0]), vertex(tri[1]), vertex(tri[2]));
+        if (!f.is_valid()) {
+          diag_.error(Code::TessellationFailed, "The tessellated sheets do not join into one manifold surface.");
+          return false;
+        }
       }
-    }
     model.mesh.update_normals();
     // Feature edges.
-    for (const auto& fe : feature_edges_) {
-      if (!vh[fe[0]].is_valid() || !vh[fe[1]].is_valid()) continue;
-      const auto h = model.mesh.find_halfedge(vh[fe[0]], vh[fe[1]]);
-      if (!h.is_valid()) continue;
-      const FeatureCurve& c = features_[static_cast<size_t>(fe[2])];
-      model.feature(model.mesh.edge_handle(h)) = FeatureTag{c.stroke, c.partner, c.type};
-    }
+    for (const SheetResult& r : results_)
+      for (const auto& fe : r.feature_edges) {
+        if (!vh[fe[0]].is_valid() || !vh[fe[1]].is_valid()) continue;
+        const auto h = model.mesh.find_halfedge(vh[fe[0]], vh[fe[1]]);
+        if (!h.is_valid()) continue;
+        const FeatureCurve& c = features_[static_cast<size_t>(fe[2])];
+        model.feature(model.mesh.edge_handle(h)) = FeatureTag{c.stroke, c.partner, c.type};
+      }
     tagBorders(model);
     // Vertex data.
     const size_t nv = model.mesh.n_vertices();
@@ -490,12 +503,13 @@ class Builder {
   std::map<int, std::vector<std::pair<double, int>>> boundary_chain_;  // hull edge -> chain
   std::vector<Chain> feature_chain_;
   std::map<int, PointFeatures> point_features_;
-  std::vector<std::array<int, 3>> triangles_;
-  std::vector<std::array<int, 3>> feature_edges_;
+  struct SheetResult {
+    std::vector<std::array<int, 3>> triangles;      // global point ids, oriented like the hull
+    std::vector<std::array<int, 3>> feature_edges;  // (a, b, feature curve)
+  };
+  std::vector<SheetResult> results_;  // per sheet, from its last meshing
   std::vector<int> global_of_;  // output vertex -> global point
   std::set<std::pair<int, int>> chain_edges_;  // sheet-boundary edges, by global points
-  std::vector<BoundaryPiece> boundary_pieces_;           // per boundary segment handed to a sheet mesher
-  std::vector<std::pair<int, int>> feature_pieces_;      // per feature segment handed over: (curve, piece)
   std::map<int, std::vector<double>> boundary_splits_;   // hull edge -> t of points pass 1 added
   // (curve, piece) -> (fraction, global id or -1 for a new point) to insert
   std::map<std::pair<int, int>, std::vector<std::pair<double, int>>> feature_splits_;

@@ -25,11 +25,16 @@ Eigen::Vector2d StrokeChart::toChart(const Eigen::Vector3d& world, int segment) 
   return {cumulative_[static_cast<size_t>(segment)] + (f.toCanvas(world) - a).dot(dir), f.depthOf(world)};
 }
 
-Eigen::Vector3d StrokeChart::toWorld(const Eigen::Vector2d& sd) const {
+int StrokeChart::segmentAt(double s) const {
   const int n = static_cast<int>(cumulative_.size()) - 1;
-  auto it = std::upper_bound(cumulative_.begin(), cumulative_.end() - 1, sd.x());
+  auto it = std::upper_bound(cumulative_.begin(), cumulative_.end() - 1, s);
   int k = std::clamp(static_cast<int>(it - cumulative_.begin()) - 1, 0, n - 1);
   while (k < n - 1 && cumulative_[static_cast<size_t>(k) + 1] == cumulative_[static_cast<size_t>(k)]) ++k;  // skip zero-length segments
+  return k;
+}
+
+Eigen::Vector3d StrokeChart::toWorld(const Eigen::Vector2d& sd) const {
+  const int k = segmentAt(sd.x());
   const Eigen::Vector2d a = points_[static_cast<size_t>(k)];
   const Eigen::Vector2d b = points_[static_cast<size_t>(k + 1) % points_.size()];
   const double len = cumulative_[static_cast<size_t>(k) + 1] - cumulative_[static_cast<size_t>(k)];

@@ -24,6 +24,8 @@ class StrokeChart {
   Eigen::Vector2d toChart(const Eigen::Vector3d& world, int segment) const;
   // World point (mm) of chart coordinates, on the segment holding s.
   Eigen::Vector3d toWorld(const Eigen::Vector2d& sd) const;
+  // The stroke segment holding arclength s (the last one for s at or beyond the end).
+  int segmentAt(double s) const;
   double length() const { return cumulative_.back(); }
   bool closed() const { return closed_; }
   View view() const { return view_; }

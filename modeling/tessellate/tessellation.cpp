@@ -336,8 +336,11 @@ class Builder {
     std::vector<int> gid(out.points.size());
     for (size_t i = 0; i < out.points.size(); ++i)
       gid[i] = i < global.size() ? global[i] : table_.add(chart.toWorld(out.points[i]));
-    for (const auto& t : out.triangles)
+    for (const auto& t : out.triangles) {
       result.triangles.push_back(flip ? std::array<int, 3>{gid[t[0]], gid[t[2]], gid[t[1]]} : std::array<int, 3>{gid[t[0]], gid[t[1]], gid[t[2]]});
+      const double s_mid = (out.points[t[0]].x() + out.points[t[1]].x() + out.points[t[2]].x()) / 3;
+      result.segment.push_back(chart.segmentAt(s_mid));
+    }
     for (const auto& fe : out.feature_edges)
       result.feature_edges.push_back({gid[fe[0]], gid[fe[1]], feature_pieces[static_cast<size_t>(fe[2])].first});
     if (out.triangles.empty()) {
@@ -359,15 +362,21 @@ class Builder {
       }
       return vh[id];
     };
-    for (const SheetResult& r : results_)
-      for (const auto& tri : r.triangles) {
+    // Faces keep their provenance: the silhouette stroke of their sheet (H(S) for zippering).
+    for (size_t s = 0; s < results_.size(); ++s) {
+      const SheetResult& r = results_[s];
+      const Sheet& sheet = sheets_.sheets[s];
+      for (size_t k = 0; k < r.triangles.size(); ++k) {
+        const auto& tri = r.triangles[k];
         if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
         const auto f = model.mesh.add_face(vertex(tri[0]), vertex(tri[1]), vertex(tri[2]));
         if (!f.is_valid()) {
           diag_.error(Code::TessellationFailed, "The tessellated sheets do not join into one manifold surface.");
           return false;
         }
+        model.hullSource(f).add({sheet.view, sheet.stroke, r.segment[k]});
       }
+    }
     model.mesh.update_normals();
     // Feature edges.
     for (const SheetResult& r : results_)
@@ -505,6 +514,7 @@ class Builder {
   std::map<int, PointFeatures> point_features_;
   struct SheetResult {
     std::vector<std::array<int, 3>> triangles;      // global point ids, oriented like the hull
+    std::vector<int> segment;                       // per triangle: the stroke segment under its centroid
     std::vector<std::array<int, 3>> feature_edges;  // (a, b, feature curve)
   };
   std::vector<SheetResult> results_;  // per sheet, from its last meshing

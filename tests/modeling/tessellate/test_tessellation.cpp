@@ -157,6 +157,24 @@ class TestTessellation : public QObject {
     }
   }
 
+  void facesKnowTheirSilhouetteStroke_data() { examplesData(); }
+  void facesKnowTheirSilhouetteStroke() {
+    // Each face of H lies on the prism wall of the silhouette stroke it records (H(S)).
+    QFETCH(QString, name);
+    const Sketch sketch = loadExample(name.toStdString());
+    const ModelMesh& H = resultFor(name.toStdString()).tessellation.mesh;
+    for (auto f : H.mesh.faces()) {
+      const HullSource& src = H.hullSource(f);
+      QCOMPARE(src.count, 1);
+      const SegmentRef& s = src.segments[0];
+      const Stroke& stroke = strokeAt(sketch, {s.view, s.stroke});
+      QCOMPARE(stroke.type, StrokeType::Silhouette);
+      QVERIFY(s.segment >= 0 && s.segment < stroke.segmentCount());
+      for (auto v : H.mesh.fv_range(f))
+        QVERIFY(distanceToPolyline(stroke.points, true, ViewFrame::of(s.view).toCanvas(eig(H.mesh.point(v)))) <= 1e-9);
+    }
+  }
+
   void panelsFollowTheSeams() {
     // The cylinder: one seam from rim to rim opens the tube into one disk.
     const ModelMesh& cylinder = resultFor("cylinder").model;

@@ -21,10 +21,11 @@ add_library(sketchfold_modeling STATIC
   tessellate/tessellation.cpp
   smooth/taubin_smoothing.cpp
   develop/angle_defect.cpp
+  deform/as_2d_as_possible.cpp
   pipeline/pipeline.cpp
 )
 target_include_directories(sketchfold_modeling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sketchfold_modeling
   PUBLIC Eigen3::Eigen OpenMeshCore
-  PRIVATE CGAL::CGAL)
+  PRIVATE CGAL::CGAL SuiteSparse::CHOLMOD)
 target_compile_definitions(sketchfold_modeling PUBLIC _USE_MATH_DEFINES)

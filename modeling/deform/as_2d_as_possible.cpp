@@ -1,0 +1,141 @@
+#include "deform/as_2d_as_possible.h"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/Sparse>
+
+namespace sf {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+// One coordinate's factorization, kept while its set of fixed vertices stays the same.
+struct As2DAsPossibleSolver::Coordinate {
+  std::vector<char> fixed_mask;
+  std::vector<int> free_index;  // per vertex: row in the reduced system, or -1
+  int free_count = 0;
+  Eigen::CholmodSupernodalLLT<SparseMatrix> llt;
+  bool analysed = false;
+};
+
+As2DAsPossibleSolver::As2DAsPossibleSolver() {
+  for (auto& c : coordinate_) {
+    c = std::make_unique<Coordinate>();
+    c->llt.cholmod().print = 0;  // failures are reported to the caller, not printed by CHOLMOD
+  }
+}
+As2DAsPossibleSolver::~As2DAsPossibleSolver() = default;
+
+namespace {
+
+// Per triangle, the Schur-reduced normal matrix (3 x 3) over its vertices and the map from
+// target rows to reduced right-hand sides (3 x 3): rhs_k = R * row_k(T)^T.
+struct TriangleSystem {
+  std::array<int, 3> v{};
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d rhs = Eigen::Matrix3d::Zero();
+  bool valid = false;
+};
+
+TriangleSystem triangleSystem(const TriMesh& mesh, TriMesh::FaceHandle f) {
+  TriangleSystem ts;
+  std::array<Eigen::Vector3d, 3> p;
+  int i = 0;
+  for (auto v : mesh.fv_range(f)) {
+    ts.v[static_cast<size_t>(i)] = v.idx();
+    const auto& q = mesh.point(v);
+    p[static_cast<size_t>(i++)] = {q[0], q[1], q[2]};
+  }
+  const Eigen::Vector3d cross = (p[1] - p[0]).cross(p[2] - p[0]);
+  const double area2 = cross.norm();
+  if (!(area2 > 0)) return ts;
+  const Eigen::Vector3d p4 = p[0] + cross / area2 * std::sqrt(area2);
+  Eigen::Matrix3d P;
+  P << p4 - p[0], p4 - p[1], p4 - p[2];
+  Eigen::Matrix<double, 4, 3> E;
+  E << -1, 0, 0, 0, -1, 0, 0, 0, -1, 1, 1, 1;
+  const Eigen::Matrix<double, 4, 3> G = E * P.inverse();  // row_k(P~) P^-1 = x_k^T G
+  const Eigen::Matrix4d M = G * G.transpose();
+  // Eliminate the fourth vertex (index 3): it appears in this triangle only.
+  const double c = M(3, 3);
+  const Eigen::Vector3d b = M.block<3, 1>(0, 3);
+  ts.normal = M.topLeftCorner<3, 3>() - b * b.transpose() / c;
+  ts.rhs = G.topRows<3>() - b * G.row(3) / c;
+  ts.valid = true;
+  return ts;
+}
+
+}  // namespace
+
+std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const TriMesh& rest,
+                                                                        const std::vector<Eigen::Matrix3d>& targets,
+                                                                        const FixedCoordinates& fixed) {
+  const int n = static_cast<int>(rest.n_vertices());
+  std::vector<TriangleSystem> tris;
+  tris.reserve(rest.n_faces());
+  for (auto f : rest.faces()) tris.push_back(triangleSystem(rest, f));
+
+  std::vector<Eigen::Vector3d> out(static_cast<size_t>(n));
+  for (auto v : rest.vertices()) {
+    const auto& q = rest.point(v);
+    out[static_cast<size_t>(v.idx())] = {q[0], q[1], q[2]};
+  }
+  for (int k = 0; k < 3; ++k) {
+    Coordinate& c = *coordinate_[static_cast<size_t>(k)];
+    std::vector<char> mask(static_cast<size_t>(n));
+    for (int v = 0; v < n; ++v) mask[static_cast<size_t>(v)] = fixed.fixed[static_cast<size_t>(v)][static_cast<size_t>(k)];
+    const bool same_pattern = c.analysed && mask == c.fixed_mask;
+    if (!same_pattern) {
+      c.fixed_mask = mask;
+      c.free_index.assign(static_cast<size_t>(n), -1);
+      c.free_count = 0;
+      for (int v = 0; v < n; ++v)
+        if (!mask[static_cast<size_t>(v)]) c.free_index[static_cast<size_t>(v)] = c.free_count++;
+    }
+    for (int v = 0; v < n; ++v)
+      if (mask[static_cast<size_t>(v)]) out[static_cast<size_t>(v)][k] = fixed.value[static_cast<size_t>(v)][k];
+    if (c.free_count == 0) continue;
+
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(tris.size() * 9);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(c.free_count);
+    for (size_t t = 0; t < tris.size(); ++t) {
+      const TriangleSystem& ts = tris[t];
+      if (!ts.valid) continue;
+      const Eigen::Vector3d target_row = targets[t].row(k).transpose();
+      const Eigen::Vector3d local = ts.rhs * target_row;
+      for (int a = 0; a < 3; ++a) {
+        const int ia = c.free_index[static_cast<size_t>(ts.v[static_cast<size_t>(a)])];
+        if (ia < 0) continue;
+        rhs[ia] += local[a];
+        for (int b = 0; b < 3; ++b) {
+          const int vb = ts.v[static_cast<size_t>(b)];
+          const int ib = c.free_index[static_cast<size_t>(vb)];
+          if (ib >= 0) entries.emplace_back(ia, ib, ts.normal(a, b));
+          else rhs[ia] -= ts.normal(a, b) * out[static_cast<size_t>(vb)][k];  // fixed: move to the right side
+        }
+      }
+    }
+    SparseMatrix N(c.free_count, c.free_count);
+    N.setFromTriplets(entries.begin(), entries.end());
+    if (!same_pattern) {
+      c.llt.analyzePattern(N);
+      c.analysed = true;
+      ++analyses_;
+    }
+    c.llt.factorize(N);
+    if (c.llt.info() != Eigen::Success) {
+      c.analysed = false;
+      return std::nullopt;
+    }
+    const Eigen::VectorXd x = c.llt.solve(rhs);
+    if (c.llt.info() != Eigen::Success || !x.allFinite()) return std::nullopt;
+    for (int v = 0; v < n; ++v) {
+      const int i = c.free_index[static_cast<size_t>(v)];
+      if (i >= 0) out[static_cast<size_t>(v)][k] = x[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace sf

@@ -1,0 +1,62 @@
+// The As-2D-as-possible deformation (paper eq. 2, after Brouet et al. 2012 and Sumner & Popovic
+// 2004): one solver for fold initialization, developability and silhouette matching.
+//
+// Each triangle t = (p1, p2, p3) of the rest mesh gets a fourth vertex p4 = p1 + n_t sqrt(|e1 x e2|)
+// (n_t its unit normal, e1, e2 two edges: a length of the triangle's own scale). With the frame
+// P^t = [p4-p1, p4-p2, p4-p3] of the rest mesh and P~^t of the unknown one, the energy
+//     E = sum_t || P~^t (P^t)^-1 - T^t ||_F^2
+// asks every triangle to deform by its target gradient T^t (identity: keep its shape and
+// orientation; a rotation: turn its normal). E separates into one linear least-squares system
+// per world coordinate over the V vertices and T fourth vertices; the fourth vertices appear in
+// their own triangle only and are eliminated by a diagonal Schur complement, leaving a V x V
+// system per coordinate. Fixed coordinates are removed from the unknowns of that coordinate's
+// system and keep their values bit for bit. Systems are solved by sparse Cholesky (CHOLMOD); the
+// symbolic factorization is kept while a coordinate's set of fixed vertices does not change.
+//
+// All positions are world millimetres.
+#pragma once
+
+#include "mesh/model_mesh.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace sf {
+
+// Which coordinates of which vertices are held, and at what value (world mm).
+struct FixedCoordinates {
+  std::vector<std::array<char, 3>> fixed;  // per vertex, per coordinate x, y, z
+  std::vector<Eigen::Vector3d> value;      // per vertex; read only where fixed
+
+  explicit FixedCoordinates(size_t vertices = 0) : fixed(vertices, {0, 0, 0}), value(vertices, Eigen::Vector3d::Zero()) {}
+  void fix(int v, int coordinate, double x) {
+    fixed[static_cast<size_t>(v)][static_cast<size_t>(coordinate)] = 1;
+    value[static_cast<size_t>(v)][coordinate] = x;
+  }
+};
+
+class As2DAsPossibleSolver {
+ public:
+  As2DAsPossibleSolver();
+  ~As2DAsPossibleSolver();
+
+  // New positions for the vertices of `rest` (same order). `targets` holds T^t per face
+  // (identity or a rotation). nullopt when a system cannot be factored (e.g. a coordinate with
+  // no fixed value in a component: the solution would not be unique).
+  std::optional<std::vector<Eigen::Vector3d>> solve(const TriMesh& rest, const std::vector<Eigen::Matrix3d>& targets,
+                                                    const FixedCoordinates& fixed);
+
+  // Times a system had to be analysed anew (the rest of the solves reused the analysis).
+  int symbolicAnalyses() const { return analyses_; }
+
+ private:
+  struct Coordinate;
+  std::array<std::unique_ptr<Coordinate>, 3> coordinate_;
+  int analyses_ = 0;
+};
+
+}  // namespace sf

@@ -1,0 +1,101 @@
+// The As-2D-as-possible solver: identity and rotation targets, fixed coordinates.
+#include "deform/as_2d_as_possible.h"
+
+#include <Eigen/Geometry>
+#include <QtTest/QtTest>
+
+using namespace sf;
+
+namespace {
+
+// A grid of (nu x nv) quads split in two, mapped through `shape` (world mm).
+TriMesh grid(int nu, int nv, const std::function<Eigen::Vector3d(double, double)>& shape) {
+  TriMesh m;
+  std::vector<TriMesh::VertexHandle> vh;
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i <= nu; ++i) {
+      const Eigen::Vector3d p = shape(static_cast<double>(i) / nu, static_cast<double>(j) / nv);
+      vh.push_back(m.add_vertex({p.x(), p.y(), p.z()}));
+    }
+  auto at = [&](int i, int j) { return vh[static_cast<size_t>(j * (nu + 1) + i)]; };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return m;
+}
+
+Eigen::Vector3d pos(const TriMesh& m, int v) {
+  const auto& p = m.point(TriMesh::VertexHandle(v));
+  return {p[0], p[1], p[2]};
+}
+
+}  // namespace
+
+class TestAs2DAsPossible : public QObject {
+  Q_OBJECT
+ private slots:
+  void identityTargetsKeepTheMesh() {
+    // A curved sheet (a quarter cylinder of radius 40 mm, 100 mm long).
+    const TriMesh m = grid(12, 10, [](double u, double v) {
+      const double a = u * M_PI / 2;
+      return Eigen::Vector3d(40 * std::cos(a), 40 * std::sin(a), 100 * v);
+    });
+    FixedCoordinates fixed(m.n_vertices());
+    for (int k = 0; k < 3; ++k) fixed.fix(0, k, pos(m, 0)[k]);  // removes the translation
+    As2DAsPossibleSolver solver;
+    const auto out = solver.solve(m, std::vector<Eigen::Matrix3d>(m.n_faces(), Eigen::Matrix3d::Identity()), fixed);
+    QVERIFY(out.has_value());
+    double worst = 0;
+    for (auto v : m.vertices()) worst = std::max(worst, ((*out)[v.idx()] - pos(m, v.idx())).norm());
+    QVERIFY2(worst <= 1e-9, qPrintable(QString::number(worst)));
+  }
+
+  void rotationTargetRotatesAPlaneRigidly() {
+    const TriMesh m = grid(8, 6, [](double u, double v) { return Eigen::Vector3d(80 * u, 60 * v, 0); });
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    FixedCoordinates fixed(m.n_vertices());
+    const Eigen::Vector3d pivot = pos(m, 20);
+    for (int k = 0; k < 3; ++k) fixed.fix(20, k, pivot[k]);
+    As2DAsPossibleSolver solver;
+    const auto out = solver.solve(m, std::vector<Eigen::Matrix3d>(m.n_faces(), R), fixed);
+    QVERIFY(out.has_value());
+    double worst = 0;
+    for (auto v : m.vertices()) worst = std::max(worst, ((*out)[v.idx()] - (pivot + R * (pos(m, v.idx()) - pivot))).norm());
+    QVERIFY2(worst <= 1e-9, qPrintable(QString::number(worst)));
+  }
+
+  void fixedCoordinatesAreBitExactAndAnalysisIsReused() {
+    const TriMesh m = grid(10, 10, [](double u, double v) { return Eigen::Vector3d(100 * u, 100 * v, 10 * std::sin(3 * u)); });
+    FixedCoordinates fixed(m.n_vertices());
+    // A one-view feature: x and z fixed along a row; a corner fully fixed; odd values on purpose.
+    for (int i = 0; i <= 10; ++i) {
+      fixed.fix(i, 0, pos(m, i).x() + 0.1234567890123);
+      fixed.fix(i, 2, pos(m, i).z() - 3.3333333333333);
+    }
+    for (int k = 0; k < 3; ++k) fixed.fix(120, k, pos(m, 120)[k] + 1.0 / 3.0);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    std::vector<Eigen::Matrix3d> targets(m.n_faces(), Eigen::Matrix3d::Identity());
+    for (size_t t = 0; t < targets.size(); t += 3) targets[t] = R;
+    As2DAsPossibleSolver solver;
+    for (int round = 0; round < 2; ++round) {
+      const auto out = solver.solve(m, targets, fixed);
+      QVERIFY(out.has_value());
+      for (auto v : m.vertices())
+        for (int k = 0; k < 3; ++k)
+          if (fixed.fixed[v.idx()][k]) QCOMPARE((*out)[v.idx()][k], fixed.value[v.idx()][k]);  // bit for bit
+    }
+    QCOMPARE(solver.symbolicAnalyses(), 3);  // once per coordinate; the second solve reused them
+  }
+
+  void anUndeterminedSystemIsReported() {
+    const TriMesh m = grid(3, 3, [](double u, double v) { return Eigen::Vector3d(u, v, 0); });
+    As2DAsPossibleSolver solver;
+    const auto out = solver.solve(m, std::vector<Eigen::Matrix3d>(m.n_faces(), Eigen::Matrix3d::Identity()), FixedCoordinates(m.n_vertices()));
+    QVERIFY(!out.has_value());
+  }
+};
+
+QTEST_APPLESS_MAIN(TestAs2DAsPossible)
+#include "test_as_2d_as_possible.moc"

@@ -150,11 +150,11 @@ def doctor_bag():
         catmull_rom([(150, 215), (90, 240), (0, 250), (-90, 240), (-150, 215)], 6),
         catmull_rom([(-150, 215), (-170, 110), (-180, 8), (-172, 0)], 6),
     )
+    # The frame closes the top: seen from the side the bag comes to a ridge at its top.
     side = polyline(
         [(-82, 0), (82, 0)],
-        catmull_rom([(82, 0), (90, 10), (70, 120), (30, 230), (10, 250)], 6),
-        [(10, 250), (-10, 250)],
-        catmull_rom([(-10, 250), (-30, 230), (-70, 120), (-90, 10), (-82, 0)], 6),
+        catmull_rom([(82, 0), (90, 10), (70, 120), (30, 230), (0, 250)], 6),
+        catmull_rom([(0, 250), (-30, 230), (-70, 120), (-90, 10), (-82, 0)], 6),
     )
     front = clamp(front, -180, 0, 180, 250)
     side = clamp(side, -90, 0, 90, 250)
@@ -168,14 +168,11 @@ def doctor_bag():
     return project("doctor bag", {
         "front": {"background": art("front", "doctor-bag", (-200, -20, 200, 270)), "strokes": [
             stroke("f-sil", "silhouette", front, closed=True),
-            stroke("f-opening", "border", front_top, pair="s-opening"),
+            stroke("f-opening", "border", front_top),
             stroke("f-seam-left", "seam", catmull_rom([(-119, 240), (-128, 110), (-130, 0)], 6)),
             stroke("f-seam-right", "seam", catmull_rom([(119, 240), (128, 110), (130, 0)], 6)),
         ]},
-        "side": {"strokes": [
-            stroke("s-sil", "silhouette", side, closed=True),
-            stroke("s-opening", "border", [(-10, 250), (10, 250)], pair="f-opening"),
-        ]},
+        "side": {"strokes": [stroke("s-sil", "silhouette", side, closed=True)]},
         "top": {"strokes": [stroke("t-sil", "silhouette", top, closed=True)]},
     })
 

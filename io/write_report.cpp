@@ -47,19 +47,26 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                        {"min_angle_deg", ts.min_angle_deg},
                        {"triangles_below_20_deg", ts.small_angle_triangles},
                        {"triangles_below_20_deg_not_at_a_constraint", ts.unforced_small_angles}};
-  r["iterations"] = 0;
+  r["iterations"] = result->loop.iterations;
   r["timing_s"] = {{"hull", result->times.hull_s},
                    {"tessellate", result->times.tessellate_s},
                    {"smooth", result->times.smooth_s},
                    {"initialize", result->times.initialize_s},
-                   {"per_iteration", Json::array()},
+                   {"per_iteration", result->times.per_iteration_s},
                    {"total", result->times.total_s}};
   const DevelopabilityFigures& d = result->developability;
   r["developability"] = {{"percent_developable", d.percent_developable},
                          {"threshold_deg_per_m2", threshold},
                          {"mean_defect_deg", d.mean_defect_deg},
                          {"max_defect_deg", d.max_defect_deg},
-                         {"history", Json::array()}};
+                         {"draft_percent_developable", result->draft_percent_developable},
+                         {"history", result->loop.history}};
+  const ConstraintFigures& c = result->constraints;
+  r["constraints"] = {{"silhouette_max_dev_mm", c.silhouette_max_dev_mm},
+                      {"silhouette_coverage", c.silhouette_coverage},
+                      {"least_covered_silhouette", c.least_covered_stroke},
+                      {"silhouette_max_protrusion_mm", c.silhouette_max_protrusion_mm},
+                      {"feature_max_dev_mm", c.feature_max_dev_mm}};
   return r;
 }
 

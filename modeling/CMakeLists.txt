@@ -22,6 +22,12 @@ add_library(sketchfold_modeling STATIC
   smooth/taubin_smoothing.cpp
   develop/angle_defect.cpp
   deform/as_2d_as_possible.cpp
+  develop/cone_fitting.cpp
+  develop/local_flattening.cpp
+  silhouette/zippering.cpp
+  silhouette/silhouette_matching.cpp
+  silhouette/constraint_figures.cpp
+  optimize/optimization_loop.cpp
   pipeline/pipeline.cpp
 )
 target_include_directories(sketchfold_modeling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

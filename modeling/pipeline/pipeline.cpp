@@ -78,9 +78,21 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     taubinSmooth(result.model.mesh, tess->constraints);
     result.times.smooth_s = secondsSince(ts);
     result.tessellation = std::move(*tess);
-    result.developability = measureDevelopability(result.model, sketch.settings.developable_threshold_deg_per_m2);
-    say("initialize: draft model smoothed, " + std::to_string(result.developability.percent_developable) + " % developable");
+    const double threshold = sketch.settings.developable_threshold_deg_per_m2;
+    result.draft_percent_developable = measureDevelopability(result.model, threshold).percent_developable;
+    say("initialize: draft model smoothed, " + std::to_string(result.draft_percent_developable) + " % developable");
     result.times.initialize_s = secondsSince(t0);
+
+    LoopOptions loop;
+    loop.max_iterations = options.max_iterations >= 0 ? options.max_iterations : sketch.settings.max_iterations;
+    loop.threshold_deg_per_m2 = threshold;
+    loop.progress = options.progress;
+    result.loop = runOptimizationLoop(sketch, result.tessellation, result.model, loop, result.diag);
+    if (!result.loop.ok) return result;
+    result.times.per_iteration_s = result.loop.seconds;
+    // The report's figures, measured on the final mesh.
+    result.developability = measureDevelopability(result.model, threshold);
+    result.constraints = measureConstraints(sketch, result.model, result.loop.selection);
     result.ok = true;
   } catch (const std::exception& e) {
     result.diag.error(Code::Internal, std::string("Internal failure while modeling: ") + e.what());

@@ -1,11 +1,13 @@
-// The sketchfold pipeline as the paper's §3.3 lays it out. Implemented so far, the
-// initialization: (1) the visual hull of the silhouettes, trimmed by the borders; (2) the
-// feature-aware tessellation; (3) Taubin smoothing into the draft model.
+// The sketchfold pipeline as the paper's §3.3 lays it out. The initialization: (1) the visual
+// hull of the silhouettes, trimmed by the borders; (2) the feature-aware tessellation; (3) Taubin
+// smoothing into the draft model. Then the optimization loop (developability, silhouettes).
 #pragma once
 
 #include "diagnostics/diagnostic.h"
 #include "develop/angle_defect.h"
 #include "hull/visual_hull.h"
+#include "optimize/optimization_loop.h"
+#include "silhouette/constraint_figures.h"
 #include "tessellate/tessellation.h"
 #include "mesh/model_mesh.h"
 #include "sketch/sketch.h"
@@ -26,6 +28,7 @@ struct StageTimes {
   double tessellate_s = 0;  // feature curves and tessellation
   double smooth_s = 0;      // Taubin smoothing
   double initialize_s = 0;  // the whole initialization stage
+  std::vector<double> per_iteration_s;  // the optimization loop
   double total_s = 0;
 };
 
@@ -37,6 +40,9 @@ struct PipelineResult {
   Tessellation tessellation;  // H, the per-vertex constraints and the features as laid
   double target_edge_mm = 0;  // the edge length used
   DevelopabilityFigures developability;  // of `model`
+  double draft_percent_developable = 0;
+  LoopResult loop;
+  ConstraintFigures constraints;          // of `model`
   StageTimes times;
 };
 

@@ -68,6 +68,7 @@ struct Breakpoint {
   double sigma;
   FeaturePoint point;
   bool hit;
+  size_t segment = 0;  // the stroke segment it lies on
 };
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -141,7 +142,7 @@ class Layer {
         // Keep it only where that edge is what the viewer sees: nothing of the hull nearer to
         // the viewer along the ray (a ray grazing the edge may pass it and hit a farther sheet).
         const auto hit = proj.cast(a + std::clamp(sigma, 0.0, 1.0) * ab);
-        if (hit && (hit->point - fp.position).dot(frame.towardViewer()) > 1e-6 * proj.scale()) continue;
+        if (hit && (hit->point - fp.position).dot(frame.towardViewer()) > 1e-4 * proj.scale()) continue;
         if (t <= 1e-12) fp.hull_vertex = m.from_vertex_handle(h).idx();
         else if (t >= 1 - 1e-12) fp.hull_vertex = m.to_vertex_handle(h).idx();
         else fp.hull_edge = e.idx(), fp.edge_t = t;
@@ -151,9 +152,17 @@ class Layer {
       }
       std::stable_sort(seg.begin(), seg.end(), [](const Breakpoint& x, const Breakpoint& y) { return x.sigma < y.sigma; });
       // Merge coincident breakpoints, preferring points on hull edges/vertices over ray hits.
-      for (const Breakpoint& bp : seg) {
+      // Points at the same place along the stroke but different depths (a ray grazing a rim sees
+      // through an opening): the viewer sees the nearest.
+      const Eigen::Vector3d toward = frame.towardViewer();
+      for (Breakpoint bp : seg) {
+        bp.segment = i;
         if (!all.empty() && all.back().hit && bp.hit && (all.back().point.position - bp.point.position).norm() <= tol) {
           if (all.back().point.hull_vertex < 0 && all.back().point.hull_edge < 0) all.back() = bp;
+          continue;
+        }
+        if (!all.empty() && all.back().hit && bp.hit && std::abs(all.back().sigma - bp.sigma) <= 1e-12 && all.back().segment == i) {
+          if (bp.point.position.dot(toward) > all.back().point.position.dot(toward)) all.back() = bp;
           continue;
         }
         all.push_back(bp);

@@ -42,12 +42,54 @@ Eigen::Vector3d StrokeChart::toWorld(const Eigen::Vector2d& sd) const {
   return ViewFrame::of(view_).toWorld(uv, sd.y());
 }
 
+namespace {
+
+// True when both ends of the edge lie on one segment of a silhouette of a view whose walls
+// neither neighbouring face lies on: the hull touches that wall along this edge only.
+bool onOtherSilhouette(const Sketch& sketch, const ModelMesh& hull, TriMesh::EdgeHandle e) {
+  const TriMesh& m = hull.mesh;
+  const auto h = m.halfedge_handle(e, 0);
+  const auto p = m.point(m.from_vertex_handle(h)), q = m.point(m.to_vertex_handle(h));
+  const double tol = 1e-9 * std::max({1.0, p.max_abs(), q.max_abs()});
+  auto faceOnView = [&](TriMesh::HalfedgeHandle hh, View v) {
+    const auto f = m.face_handle(hh);
+    if (!f.is_valid()) return false;
+    const HullSource& s = hull.hullSource(f);
+    for (int i = 0; i < s.count; ++i)
+      if (s.segments[static_cast<size_t>(i)].view == v) return true;
+    return false;
+  };
+  for (View v : kAllViews) {
+    if (faceOnView(h, v) || faceOnView(m.opposite_halfedge_handle(h), v)) continue;
+    const ViewFrame f = ViewFrame::of(v);
+    const Eigen::Vector2d a2 = f.toCanvas({p[0], p[1], p[2]}), b2 = f.toCanvas({q[0], q[1], q[2]});
+    for (const Stroke& s : sketch.view(v).strokes) {
+      if (s.type != StrokeType::Silhouette) continue;
+      for (int k = 0; k < s.segmentCount(); ++k) {
+        const Eigen::Vector2d a = s.segmentStart(k), b = s.segmentEnd(k);
+        const double len = (b - a).norm();
+        if (len == 0) continue;
+        const Eigen::Vector2d n(-(b - a).y() / len, (b - a).x() / len);
+        auto on = [&](const Eigen::Vector2d& x) {
+          const double t = (x - a).dot(b - a) / (len * len);
+          return std::abs((x - a).dot(n)) <= tol && t >= -1e-12 && t <= 1 + 1e-12;
+        };
+        if (on(a2) && on(b2)) return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull) {
   const TriMesh& m = hull.mesh;
   HullSheets out;
   out.sheet_of_face.assign(m.n_faces(), -1);
   out.break_edge.assign(m.n_edges(), 0);
   out.sheet_boundary.assign(m.n_edges(), 0);
+  out.touch_line.assign(m.n_edges(), 0);
   auto key = [&](TriMesh::FaceHandle f) {
     const HullSource& s = hull.hullSource(f);
     if (s.count == 0) throw std::runtime_error("tessellation: a hull face has no source segment");
@@ -94,6 +136,7 @@ HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull) {
     }
     const auto n0 = m.normal(f0), n1 = m.normal(f1);
     if ((n0 | n1) < 1.0 - 1e-12) out.break_edge[e.idx()] = 1;  // a crease: the prism's corner line
+    if (onOtherSilhouette(sketch, hull, e)) out.touch_line[e.idx()] = out.break_edge[e.idx()] = 1;
   }
   return out;
 }

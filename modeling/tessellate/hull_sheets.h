@@ -50,6 +50,9 @@ struct HullSheets {
   // (sheet boundaries, creases between non-coplanar faces, the hull's own boundary).
   std::vector<char> break_edge;
   std::vector<char> sheet_boundary;  // per hull edge: between two sheets, or on the hull boundary
+  // Per hull edge inside a sheet: lies on another silhouette's extrusion, where the hull only
+  // touches that extrusion (a cylinder's tangent lines). Kept as mesh edges for zippering.
+  std::vector<char> touch_line;
 };
 
 // Requires a hull whose faces all have a HullSource.

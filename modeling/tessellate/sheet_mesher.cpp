@@ -8,6 +8,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <cmath>
 #include <map>
 #include <queue>
 #include <set>
@@ -90,10 +91,11 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
     vh[i]->info().value = static_cast<int>(i);
   }
   std::set<std::pair<int, int>> boundary;
-  for (const auto& e : in.boundary) {
+  for (size_t k = 0; k < in.boundary.size(); ++k) {
+    const auto& e = in.boundary[k];
     if (vh[e[0]] == vh[e[1]]) continue;
     cdt.insert_constraint(vh[e[0]], vh[e[1]]);
-    boundary.insert(key(vh[e[0]]->info().value, vh[e[1]]->info().value));
+    if (!in.boundary_inside[k]) boundary.insert(key(vh[e[0]]->info().value, vh[e[1]]->info().value));
   }
   std::map<std::pair<int, int>, int> feature_of;
   for (size_t k = 0; k < in.features.size(); ++k) {
@@ -118,7 +120,16 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
     if (!f->is_in_domain()) continue;
     out.triangles.push_back({f->vertex(0)->info().value, f->vertex(1)->info().value, f->vertex(2)->info().value});
   }
-  // Feature edges: the input segments, and the pieces of those split where two features cross.
+  // Feature edges: the input segments, and the pieces of those split by another constraint (two
+  // features crossing, a feature along a kept hull line), found through a grid of the features.
+  const double cell = std::max(1e-6, in.target_edge_mm);
+  auto cellOf = [&](double x) { return static_cast<long>(std::floor(x / cell)); };
+  std::map<std::pair<long, long>, std::vector<int>> grid;
+  for (size_t k = 0; k < in.features.size(); ++k) {
+    const Eigen::Vector2d a = in.points[in.features[k][0]], b = in.points[in.features[k][1]];
+    for (long x = cellOf(std::min(a.x(), b.x())); x <= cellOf(std::max(a.x(), b.x())); ++x)
+      for (long y = cellOf(std::min(a.y(), b.y())); y <= cellOf(std::max(a.y(), b.y())); ++y) grid[{x, y}].push_back(static_cast<int>(k));
+  }
   for (auto e : cdt.finite_edges()) {
     if (!cdt.is_constrained(e)) continue;
     const auto va = e.first->vertex(CDT::cw(e.second)), vb = e.first->vertex(CDT::ccw(e.second));
@@ -127,9 +138,10 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
       out.feature_edges.push_back({a, b, it->second});
       continue;
     }
-    if (boundary.count(key(a, b))) continue;
-    // A piece of a split feature segment: find the input segment holding both ends.
-    for (size_t k = 0; k < in.features.size(); ++k) {
+    const K::Point_2 mid = CGAL::midpoint(va->point(), vb->point());
+    auto cellIt = grid.find({cellOf(mid.x()), cellOf(mid.y())});
+    if (cellIt == grid.end()) continue;
+    for (int k : cellIt->second) {
       const K::Segment_2 s(vh[in.features[k][0]]->point(), vh[in.features[k][1]]->point());
       const double tol = 1e-9 * (1 + std::sqrt(s.squared_length()));
       if (std::sqrt(CGAL::squared_distance(s, va->point())) <= tol && std::sqrt(CGAL::squared_distance(s, vb->point())) <= tol) {

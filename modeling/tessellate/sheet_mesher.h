@@ -18,6 +18,7 @@ struct SheetMeshInput {
   std::vector<Eigen::Vector2d> points;       // chart coordinates (mm)
   std::vector<std::array<int, 2>> boundary;  // the sheet's outline, as point index pairs
   std::vector<int> boundary_tag;             // per boundary segment, passed through to the output
+  std::vector<char> boundary_inside;         // per boundary segment: a line inside the sheet (does not bound it)
   std::vector<std::array<int, 2>> features;  // feature segments inside the sheet
   std::vector<int> feature_tag;              // per feature segment, passed through to the output
   double target_edge_mm = 6;

@@ -169,7 +169,7 @@ class Builder {
   // on it included; both sheets along the edge use this one chain.
   void splitSheetBoundaries() {
     for (auto e : m_.edges()) {
-      if (!sheets_.sheet_boundary[e.idx()]) continue;
+      if (!sheets_.sheet_boundary[e.idx()] && !sheets_.touch_line[e.idx()]) continue;
       const auto h = m_.halfedge_handle(e, 0);
       const int a = m_.from_vertex_handle(h).idx(), b = m_.to_vertex_handle(h).idx();
       std::vector<std::pair<double, int>> stops{{0.0, a}};
@@ -282,7 +282,8 @@ class Builder {
       }
       for (auto h : m_.fh_range(f)) {
         const auto e = m_.edge_handle(h);
-        if (!sheets_.sheet_boundary[e.idx()]) continue;
+        const bool inside = sheets_.touch_line[e.idx()] != 0;
+        if (!sheets_.sheet_boundary[e.idx()] && !(inside && h == m_.halfedge_handle(e, 0))) continue;
         const auto& chain = boundary_chain_.at(e.idx());
         const bool reversed = h != m_.halfedge_handle(e, 0);
         const Eigen::Vector2d ca = chart.toChart(table_.position[chain.front().second], seg);
@@ -295,6 +296,7 @@ class Builder {
           if (prev >= 0) {
             chain_edges_.insert({std::min(id, prev_id), std::max(id, prev_id)});
             in.boundary.push_back({prev, li});
+            in.boundary_inside.push_back(inside ? 1 : 0);
             in.boundary_tag.push_back(static_cast<int>(boundary_pieces.size()));
             boundary_pieces.push_back({e.idx(), prev_t, t});
           }
@@ -442,10 +444,11 @@ class Builder {
         consider(FeatureTag{fc.stroke, fc.partner, fc.type});
         if (fc.partner.valid()) c.target = it->second.target;
       }
+    // Feature edges through the vertex count too: where a feature runs along a kept hull line,
+    // the line's points become vertices of the feature without being laid as its points.
     bool on_boundary = false;
     for (auto e : model.mesh.ve_range(v)) {
-      if (!model.mesh.is_boundary(e)) continue;
-      on_boundary = true;
+      on_boundary = on_boundary || model.mesh.is_boundary(e);
       consider(model.feature(e));
     }
     if (fixed || views.size() > 1 || (on_boundary && views.empty())) {

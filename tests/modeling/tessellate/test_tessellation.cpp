@@ -1,5 +1,6 @@
 // The feature-aware tessellation and the draft model, over every example.
 #include "pipeline/pipeline.h"
+#include "smooth/taubin_smoothing.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 #include "support/examples.h"
@@ -200,7 +201,9 @@ class TestTessellation : public QObject {
   void smoothingKeepsConstraints() {
     QFETCH(QString, name);
     const PipelineResult& r = resultFor(name.toStdString());
-    const TriMesh& m = r.model.mesh;
+    ModelMesh draft = r.tessellation.mesh;
+    taubinSmooth(draft.mesh, r.tessellation.constraints);
+    const TriMesh& m = draft.mesh;
     int held = 0;
     for (auto v : m.vertices()) {
       const VertexConstraint& c = r.tessellation.constraints[v.idx()];

@@ -1,0 +1,19 @@
+// Fold-preserving developability, second half (paper §5.3, after Wang & Tang 2004): vertices
+// whose angle defect is still large move a little along their normal to reduce it.
+#pragma once
+
+#include "mesh/model_mesh.h"
+#include "tessellate/tessellation.h"
+
+#include <vector>
+
+namespace sf {
+
+// One pass over the panel-interior vertices (not on a boundary, seam or border) whose D(V)
+// (angle defect per 1-ring area, develop/angle_defect.h) exceeds the threshold: each moves by delta along its normal minimizing
+// (2 pi - sum of its corner angles)^2, |delta| within a quarter of its mean edge length, by a few
+// secant steps. A one-view feature vertex moves along its view's depth instead; a fixed vertex
+// does not move. Returns the number of vertices moved.
+int flattenLocally(ModelMesh& model, const std::vector<VertexConstraint>& constraints, double threshold_deg_per_m2);
+
+}  // namespace sf

@@ -1,0 +1,75 @@
+#include "optimize/optimization_loop.h"
+
+#include "deform/as_2d_as_possible.h"
+#include "develop/angle_defect.h"
+#include "develop/cone_fitting.h"
+#include "develop/local_flattening.h"
+#include "silhouette/silhouette_matching.h"
+
+#include <chrono>
+#include <cstdio>
+
+namespace sf {
+namespace {
+
+std::vector<Eigen::Vector3d> positions(const TriMesh& m) {
+  std::vector<Eigen::Vector3d> p;
+  p.reserve(m.n_vertices());
+  for (auto v : m.vertices()) p.push_back({m.point(v)[0], m.point(v)[1], m.point(v)[2]});
+  return p;
+}
+
+void setPositions(TriMesh& m, const std::vector<Eigen::Vector3d>& p) {
+  for (auto v : m.vertices()) m.set_point(v, {p[v.idx()].x(), p[v.idx()].y(), p[v.idx()].z()});
+  m.update_normals();
+}
+
+}  // namespace
+
+LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, ModelMesh& M, const LoopOptions& options,
+                               Diagnostics& diag) {
+  LoopResult result;
+  const TriMesh& H = tess.mesh.mesh;
+  As2DAsPossibleSolver solver;
+  std::vector<Eigen::Vector3d> best;
+  double best_percent = -1;
+  for (int it = 0; it < options.max_iterations; ++it) {
+    const auto t0 = std::chrono::steady_clock::now();
+    // (a) Developability: every triangle toward its fitted cone, features held.
+    FixedCoordinates fixed = featureCoordinates(tess.constraints);
+    fixGauge(fixed, M.mesh);
+    auto developed = solver.solve(M.mesh, coneFittingTargets(M.mesh), fixed);
+    if (!developed) {
+      diag.error(Code::Internal, "The developability system could not be solved (iteration " + std::to_string(it + 1) + ").");
+      return result;
+    }
+    setPositions(M.mesh, *developed);
+    flattenLocally(M, tess.constraints, options.threshold_deg_per_m2);
+    // (b) Silhouettes: select s-edges on H against M, pull them back.
+    auto selection = selectSilhouetteEdges(sketch, H, positions(M.mesh));
+    auto matched = matchSilhouettes(solver, M.mesh, H, selection, tess.constraints);
+    if (!matched) {
+      diag.error(Code::Internal, "The silhouette matching system could not be solved (iteration " + std::to_string(it + 1) + ").");
+      return result;
+    }
+    setPositions(M.mesh, *matched);
+    const double percent = measureDevelopability(M, options.threshold_deg_per_m2).percent_developable;
+    result.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    result.history.push_back(percent);
+    result.iterations = it + 1;
+    if (options.progress) {
+      char line[160];
+      std::snprintf(line, sizeof line, "iteration %d: %.2f %% developable (%.3f s)", it + 1, percent, result.seconds.back());
+      options.progress(line);
+    }
+    if (percent <= best_percent) break;  // stopped improving: keep the best iteration
+    best_percent = percent;
+    best = *matched;
+    result.selection = std::move(selection);
+  }
+  if (!best.empty()) setPositions(M.mesh, best);
+  result.ok = true;
+  return result;
+}
+
+}  // namespace sf

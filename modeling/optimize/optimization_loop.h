@@ -1,0 +1,37 @@
+// Stage 3 (paper §3.3, step 2): the optimization loop. While developability improves (and at
+// most max_iterations times): (a) optimize developability (cone fitting + one deformation, then
+// local flattening), (b) select the silhouette edges by zippering and match the silhouettes.
+// Every iteration ends with all constraints met; the best iteration is kept.
+#pragma once
+
+#include "diagnostics/diagnostic.h"
+#include "mesh/model_mesh.h"
+#include "silhouette/zippering.h"
+#include "sketch/sketch.h"
+#include "tessellate/tessellation.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sf {
+
+struct LoopOptions {
+  int max_iterations = 10;
+  double threshold_deg_per_m2 = 5;
+  std::function<void(const std::string&)> progress;
+};
+
+struct LoopResult {
+  bool ok = false;
+  int iterations = 0;                     // iterations run
+  std::vector<double> history;            // percent_developable after each iteration
+  std::vector<double> seconds;            // time of each iteration
+  std::vector<StrokeSelection> selection; // the s-edges of the kept iteration
+};
+
+// M starts as the draft model and ends as the kept iteration's mesh (world mm).
+LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, ModelMesh& M, const LoopOptions& options,
+                               Diagnostics& diag);
+
+}  // namespace sf

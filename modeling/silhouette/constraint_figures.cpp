@@ -1,0 +1,134 @@
+#include "silhouette/constraint_figures.h"
+
+#include "sketch/outline.h"
+#include "sketch/view_frame.h"
+
+#include <cmath>
+#include <map>
+
+namespace sf {
+namespace {
+
+constexpr double kSampleStep_mm = 0.5;
+constexpr double kCoverageTolerance_mm = 0.05;
+
+Eigen::Vector3d eig(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
+
+double pointSegment(const Eigen::Vector2d& q, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double len2 = (b - a).squaredNorm();
+  const double t = len2 > 0 ? std::clamp((q - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * (b - a) - q).norm();
+}
+
+double pointTriangle(const Eigen::Vector2d& q, const std::array<Eigen::Vector2d, 3>& t) {
+  auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  const double c0 = cross(t[1] - t[0], q - t[0]), c1 = cross(t[2] - t[1], q - t[1]), c2 = cross(t[0] - t[2], q - t[2]);
+  if ((c0 >= 0 && c1 >= 0 && c2 >= 0) || (c0 <= 0 && c1 <= 0 && c2 <= 0)) return 0;
+  return std::min({pointSegment(q, t[0], t[1]), pointSegment(q, t[1], t[2]), pointSegment(q, t[2], t[0])});
+}
+
+// The model's projected triangles in a view, bucketed on a grid for distance queries.
+class Projection {
+ public:
+  Projection(const TriMesh& m, View view) {
+    const ViewFrame f = ViewFrame::of(view);
+    Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+    double edge = 0;
+    for (auto face : m.faces()) {
+      std::array<Eigen::Vector2d, 3> t;
+      int k = 0;
+      for (auto v : m.fv_range(face)) t[static_cast<size_t>(k++)] = f.toCanvas(eig(m.point(v)));
+      for (const auto& p : t) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      edge += (t[1] - t[0]).norm();
+      tris_.push_back(t);
+    }
+    cell_ = std::max(1e-3, 2 * edge / std::max<size_t>(1, tris_.size()));
+    origin_ = lo;
+    for (size_t i = 0; i < tris_.size(); ++i) {
+      Eigen::Vector2d a = tris_[i][0].cwiseMin(tris_[i][1]).cwiseMin(tris_[i][2]), b = tris_[i][0].cwiseMax(tris_[i][1]).cwiseMax(tris_[i][2]);
+      for (long x = cellOf(a.x() - origin_.x()); x <= cellOf(b.x() - origin_.x()); ++x)
+        for (long y = cellOf(a.y() - origin_.y()); y <= cellOf(b.y() - origin_.y()); ++y) grid_[{x, y}].push_back(static_cast<int>(i));
+    }
+  }
+  // Distance from q to the projection, exact when below `reach` (else some value above it).
+  double distance(const Eigen::Vector2d& q, double reach) const {
+    double best = 1e300;
+    for (long x = cellOf(q.x() - reach - origin_.x()); x <= cellOf(q.x() + reach - origin_.x()); ++x)
+      for (long y = cellOf(q.y() - reach - origin_.y()); y <= cellOf(q.y() + reach - origin_.y()); ++y) {
+        auto it = grid_.find({x, y});
+        if (it == grid_.end()) continue;
+        for (int i : it->second) best = std::min(best, pointTriangle(q, tris_[static_cast<size_t>(i)]));
+      }
+    return best;
+  }
+
+ private:
+  long cellOf(double x) const { return static_cast<long>(std::floor(x / cell_)); }
+  std::vector<std::array<Eigen::Vector2d, 3>> tris_;
+  std::map<std::pair<long, long>, std::vector<int>> grid_;
+  Eigen::Vector2d origin_;
+  double cell_ = 1;
+};
+
+}  // namespace
+
+ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& model, const std::vector<StrokeSelection>& selection) {
+  const TriMesh& m = model.mesh;
+  ConstraintFigures fig;
+  for (const StrokeSelection& s : selection) {
+    const Stroke& stroke = strokeAt(sketch, s.stroke);
+    const ViewFrame f = ViewFrame::of(s.stroke.view);
+    for (const SilhouetteEdge& e : s.edges)
+      for (int v : {e.a, e.b})
+        fig.silhouette_max_dev_mm = std::max(fig.silhouette_max_dev_mm, distanceToPolyline(stroke.points, true, f.toCanvas(eig(m.point(TriMesh::VertexHandle(v))))));
+  }
+  fig.silhouette_coverage = 1;
+  for (View v : kAllViews) {
+    const ViewFrame f = ViewFrame::of(v);
+    std::vector<Outline> outlines;
+    std::vector<std::string> ids;
+    for (const Stroke& s : sketch.view(v).strokes)
+      if (s.type == StrokeType::Silhouette) outlines.push_back(Outline::fromStroke(s)), ids.push_back(s.id);
+    if (outlines.empty()) continue;
+    const Projection projection(m, v);
+    for (size_t oi = 0; oi < outlines.size(); ++oi) {
+      const Outline& o = outlines[oi];
+      int samples = 0, covered = 0;
+      for (int k = 0; k < o.size(); ++k) {
+        const Eigen::Vector2d a = o.point(k), b = o.next(k);
+        const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kSampleStep_mm)));
+        for (int i = 0; i < n; ++i, ++samples)
+          covered += projection.distance(a + (b - a) * (static_cast<double>(i) / n), kCoverageTolerance_mm) <= kCoverageTolerance_mm ? 1 : 0;
+      }
+      const double share = samples ? static_cast<double>(covered) / samples : 1.0;
+      if (fig.least_covered_stroke.empty() || share < fig.silhouette_coverage) {
+        fig.silhouette_coverage = share;
+        fig.least_covered_stroke = ids[oi];
+      }
+    }
+    for (auto vh : m.vertices()) {
+      const Eigen::Vector2d q = f.toCanvas(eig(m.point(vh)));
+      int inside = 0;
+      double d = 1e300;
+      for (const Outline& o : outlines) {
+        inside += locate(o.points, q) != Side::Outside ? 1 : 0;
+        d = std::min(d, distanceToPolyline(o.points, true, q));
+      }
+      if (inside % 2 == 0) fig.silhouette_max_protrusion_mm = std::max(fig.silhouette_max_protrusion_mm, d);
+    }
+  }
+  for (auto e : m.edges()) {
+    const FeatureTag& t = model.feature(e);
+    if (!t.valid()) continue;
+    const auto h = m.halfedge_handle(e, 0);
+    for (auto v : {m.from_vertex_handle(h), m.to_vertex_handle(h)})
+      for (const StrokeRef& ref : {t.stroke, t.partner}) {
+        if (!ref.valid()) continue;
+        const Stroke& s = strokeAt(sketch, ref);
+        fig.feature_max_dev_mm = std::max(fig.feature_max_dev_mm, distanceToPolyline(s.points, s.closed, ViewFrame::of(ref.view).toCanvas(eig(m.point(v)))));
+      }
+  }
+  return fig;
+}
+
+}  // namespace sf

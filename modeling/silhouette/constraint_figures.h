@@ -1,0 +1,24 @@
+// The constraint figures of CLI-AND-REPORT.md, measured on the final mesh (world mm, each in
+// the canvas of the view a stroke was drawn in).
+#pragma once
+
+#include "mesh/model_mesh.h"
+#include "silhouette/zippering.h"
+#include "sketch/sketch.h"
+
+#include <string>
+#include <vector>
+
+namespace sf {
+
+struct ConstraintFigures {
+  double silhouette_max_dev_mm = 0;        // s-edge vertices to their stroke
+  double silhouette_coverage = 0;          // min over strokes of the share within 0.05 mm of the projection
+  std::string least_covered_stroke;        // the stroke of that minimum
+  double silhouette_max_protrusion_mm = 0; // the projection beyond a view's silhouettes
+  double feature_max_dev_mm = 0;           // border/seam/fold vertices to their strokes
+};
+
+ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& model, const std::vector<StrokeSelection>& selection);
+
+}  // namespace sf

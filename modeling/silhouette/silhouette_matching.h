@@ -1,0 +1,30 @@
+// Silhouette matching (paper §4.2): the s-edges go back onto their hull positions in their
+// view's two coordinates, every feature constraint holds, and every other triangle keeps its
+// shape and orientation as well as it can (identity targets of the As-2D-as-possible solver).
+#pragma once
+
+#include "deform/as_2d_as_possible.h"
+#include "silhouette/zippering.h"
+#include "tessellate/tessellation.h"
+
+#include <optional>
+
+namespace sf {
+
+// The coordinates the features hold (VertexConstraint).
+FixedCoordinates featureCoordinates(const std::vector<VertexConstraint>& constraints);
+// For a coordinate no vertex holds, holds vertex 0 where it is, so the solution is unique (the
+// translation gauge).
+void fixGauge(FixedCoordinates& fixed, const TriMesh& current);
+
+// Adds the s-edge ends: their view's two canvas coordinates at their hull positions H (a
+// coordinate a feature already holds keeps the feature's value).
+void holdSilhouetteEdges(const std::vector<StrokeSelection>& selection, const TriMesh& H, FixedCoordinates& fixed,
+                         const FixedCoordinates& features);
+
+// One matching step: new positions, or nullopt if the system cannot be solved.
+std::optional<std::vector<Eigen::Vector3d>> matchSilhouettes(As2DAsPossibleSolver& solver, const TriMesh& M,
+                                                             const TriMesh& H, const std::vector<StrokeSelection>& selection,
+                                                             const std::vector<VertexConstraint>& constraints);
+
+}  // namespace sf

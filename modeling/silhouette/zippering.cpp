@@ -1,0 +1,106 @@
+#include "silhouette/zippering.h"
+
+#include "sketch/outline.h"
+#include "sketch/view_frame.h"
+
+#include <algorithm>
+
+namespace sf {
+namespace {
+
+Eigen::Vector3d eig(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
+
+// The stroke segments a canvas point lies on (within tol), each with the point's arclength.
+std::vector<std::pair<int, double>> onSegments(const Stroke& s, const std::vector<double>& start, const Eigen::Vector2d& q, double tol) {
+  std::vector<std::pair<int, double>> out;
+  for (int k = 0; k < s.segmentCount(); ++k) {
+    const Eigen::Vector2d a = s.segmentStart(k), b = s.segmentEnd(k);
+    const double len2 = (b - a).squaredNorm();
+    if (len2 == 0) continue;
+    const double t = std::clamp((q - a).dot(b - a) / len2, 0.0, 1.0);
+    if ((a + t * (b - a) - q).norm() <= tol) out.push_back({k, start[static_cast<size_t>(k)] + t * std::sqrt(len2)});
+  }
+  return out;
+}
+
+struct Candidate {
+  double s0, s1;  // arclength interval, s0 <= s1
+  int edge;
+};
+
+}  // namespace
+
+std::vector<StrokeSelection> selectSilhouetteEdges(const Sketch& sketch, const TriMesh& H,
+                                                   const std::vector<Eigen::Vector3d>& M) {
+  std::vector<StrokeSelection> out;
+  double scale = 1;
+  for (auto v : H.vertices()) scale = std::max(scale, eig(H.point(v)).cwiseAbs().maxCoeff());
+  const double on_tol = 1e-9 * scale;
+  for (View view : kAllViews) {
+    const ViewFrame frame = ViewFrame::of(view);
+    const auto& strokes = sketch.view(view).strokes;
+    for (int si = 0; si < static_cast<int>(strokes.size()); ++si) {
+      const Stroke& stroke = strokes[si];
+      if (stroke.type != StrokeType::Silhouette) continue;
+      std::vector<double> start{0};
+      for (int k = 0; k < stroke.segmentCount(); ++k) start.push_back(start.back() + (stroke.segmentEnd(k) - stroke.segmentStart(k)).norm());
+      const double L = start.back();
+      const Outline outline = Outline::fromStroke(stroke);
+
+      // Candidates: edges whose ends lie on one segment's wall, so that the edge projects onto
+      // the stroke itself (an edge across a corner of the stroke would cut it short).
+      std::vector<std::vector<std::pair<int, double>>> on(H.n_vertices());
+      for (auto v : H.vertices()) on[v.idx()] = onSegments(stroke, start, frame.toCanvas(eig(H.point(v))), on_tol);
+      std::vector<Candidate> cands;
+      for (auto e : H.edges()) {
+        const auto h = H.halfedge_handle(e, 0);
+        for (const auto& [ka, sa] : on[H.from_vertex_handle(h).idx()])
+          for (const auto& [kb, sb] : on[H.to_vertex_handle(h).idx()])
+            if (ka == kb) cands.push_back({std::min(sa, sb), std::max(sa, sb), e.idx()});
+      }
+      auto protrusion = [&](int edge) {
+        const auto h = H.halfedge_handle(TriMesh::EdgeHandle(edge), 0);
+        const int a = H.from_vertex_handle(h).idx(), b = H.to_vertex_handle(h).idx();
+        const Eigen::Vector3d mh = 0.5 * (eig(H.point(TriMesh::VertexHandle(a))) + eig(H.point(TriMesh::VertexHandle(b))));
+        const Eigen::Vector3d mm = 0.5 * (M[static_cast<size_t>(a)] + M[static_cast<size_t>(b)]);
+        const bool outside = locate(outline.points, frame.toCanvas(mm)) == Side::Outside;
+        return (outside ? 1.0 : -1.0) * (mm - mh).norm();
+      };
+      // March along the arclength.
+      StrokeSelection sel;
+      sel.stroke = {view, si};
+      std::sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) { return x.s0 < y.s0; });
+      const double eps = 1e-9 * std::max(1.0, L);
+      double p = 0;
+      std::vector<char> taken(H.n_edges(), 0);
+      while (p < L - eps) {
+        int best = -1;
+        double best_value = -1e300;
+        for (const Candidate& c : cands) {
+          if (c.s0 > p + eps) break;
+          if (c.s1 <= p + eps) continue;  // does not reach past the marching line
+          const double value = protrusion(c.edge);
+          if (value > best_value) best_value = value, best = static_cast<int>(&c - cands.data());
+        }
+        if (best < 0) {  // nothing spans p: a gap up to the next candidate
+          auto next = std::find_if(cands.begin(), cands.end(), [&](const Candidate& c) { return c.s0 > p + eps; });
+          const double to = next == cands.end() ? L : next->s0;
+          sel.uncovered_mm += to - p;
+          p = to;
+          continue;
+        }
+        const Candidate& c = cands[static_cast<size_t>(best)];
+        if (!taken[static_cast<size_t>(c.edge)]) {
+          taken[static_cast<size_t>(c.edge)] = 1;
+          const auto h = H.halfedge_handle(TriMesh::EdgeHandle(c.edge), 0);
+          sel.edges.push_back({H.from_vertex_handle(h).idx(), H.to_vertex_handle(h).idx()});
+        }
+        p = c.s1;
+      }
+      out.push_back(std::move(sel));
+    }
+  }
+  return out;
+}
+
+}  // namespace sf

@@ -1,0 +1,35 @@
+// Zippering (paper §4.1): the selection of silhouette edges (s-edges) for every silhouette stroke.
+//
+// For a stroke S in view v, the candidates are the edges of the tessellated hull H whose two
+// ends lie on S's extrusion (its prism wall): the edges of H(S), and edges where the hull only
+// touches the extrusion along a line. A marching line moves along S's arclength (the unrolled
+// chart the sheets were meshed in); at each position the candidate crossing it whose counterpart
+// on the current mesh M protrudes most (eq. 1: the distance between the edge's midpoints on H and
+// on M, positive when M's midpoint lies outside S's outline in v) is selected, and the line
+// advances to that edge's far end. The selected edges overlap and cover S.
+#pragma once
+
+#include "mesh/model_mesh.h"
+#include "sketch/sketch.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace sf {
+
+struct SilhouetteEdge {
+  int a = -1, b = -1;  // vertex indices (of H and M alike)
+};
+
+struct StrokeSelection {
+  StrokeRef stroke;
+  std::vector<SilhouetteEdge> edges;
+  double uncovered_mm = 0;  // arclength of the stroke no candidate edge spans
+};
+
+// H: the tessellated hull (positions on the hull); M: current positions, same connectivity.
+std::vector<StrokeSelection> selectSilhouetteEdges(const Sketch& sketch, const TriMesh& H,
+                                                   const std::vector<Eigen::Vector3d>& M);
+
+}  // namespace sf

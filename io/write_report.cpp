@@ -53,6 +53,7 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                    {"smooth", result->times.smooth_s},
                    {"initialize", result->times.initialize_s},
                    {"per_iteration", result->times.per_iteration_s},
+                   {"polish", result->times.polish_s},
                    {"total", result->times.total_s}};
   const DevelopabilityFigures& d = result->developability;
   r["developability"] = {{"percent_developable", d.percent_developable},
@@ -60,7 +61,13 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                          {"mean_defect_deg", d.mean_defect_deg},
                          {"max_defect_deg", d.max_defect_deg},
                          {"draft_percent_developable", result->draft_percent_developable},
+                         {"before_polish_percent_developable", result->loop_percent_developable},
                          {"history", result->loop.history}};
+  r["polish"] = {{"ran", result->polish.ran},
+                 {"iterations", result->polish.iterations},
+                 {"initial_cost", result->polish.initial_cost},
+                 {"final_cost", result->polish.final_cost},
+                 {"kept", result->developability.percent_developable > result->loop_percent_developable}};
   const ConstraintFigures& c = result->constraints;
   r["constraints"] = {{"silhouette_max_dev_mm", c.silhouette_max_dev_mm},
                       {"silhouette_coverage", c.silhouette_coverage},

@@ -24,6 +24,7 @@ add_library(sketchfold_modeling STATIC
   deform/as_2d_as_possible.cpp
   develop/cone_fitting.cpp
   develop/local_flattening.cpp
+  develop/developability_polish.cpp
   silhouette/zippering.cpp
   silhouette/silhouette_matching.cpp
   silhouette/constraint_figures.cpp
@@ -33,5 +34,5 @@ add_library(sketchfold_modeling STATIC
 target_include_directories(sketchfold_modeling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sketchfold_modeling
   PUBLIC Eigen3::Eigen OpenMeshCore
-  PRIVATE CGAL::CGAL SuiteSparse::CHOLMOD)
+  PRIVATE CGAL::CGAL SuiteSparse::CHOLMOD Ceres::ceres)
 target_compile_definitions(sketchfold_modeling PUBLIC _USE_MATH_DEFINES)

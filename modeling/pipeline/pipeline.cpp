@@ -82,6 +82,12 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     result.draft_percent_developable = measureDevelopability(result.model, threshold).percent_developable;
     say("initialize: draft model smoothed, " + std::to_string(result.draft_percent_developable) + " % developable");
     result.times.initialize_s = secondsSince(t0);
+    result.developability = measureDevelopability(result.model, threshold);
+    if (options.initialize_only) {
+      result.ok = true;
+      result.times.total_s = secondsSince(t0);
+      return result;
+    }
 
     LoopOptions loop;
     loop.max_iterations = options.max_iterations >= 0 ? options.max_iterations : sketch.settings.max_iterations;
@@ -90,6 +96,15 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     result.loop = runOptimizationLoop(sketch, result.tessellation, result.model, loop, result.diag);
     if (!result.loop.ok) return result;
     result.times.per_iteration_s = result.loop.seconds;
+    result.loop_percent_developable = measureDevelopability(result.model, threshold).percent_developable;
+
+    // The Ceres polish; kept only if it raises the share of developable vertices.
+    const auto tp = std::chrono::steady_clock::now();
+    ModelMesh polished = result.model;
+    result.polish = polishDevelopability(polished, result.tessellation.constraints, result.loop.selection);
+    if (result.polish.ran && measureDevelopability(polished, threshold).percent_developable > result.loop_percent_developable)
+      result.model = std::move(polished);
+    result.times.polish_s = secondsSince(tp);
     // The report's figures, measured on the final mesh.
     result.developability = measureDevelopability(result.model, threshold);
     result.constraints = measureConstraints(sketch, result.model, result.loop.selection);

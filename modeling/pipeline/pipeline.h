@@ -5,6 +5,7 @@
 
 #include "diagnostics/diagnostic.h"
 #include "develop/angle_defect.h"
+#include "develop/developability_polish.h"
 #include "hull/visual_hull.h"
 #include "optimize/optimization_loop.h"
 #include "silhouette/constraint_figures.h"
@@ -20,6 +21,7 @@ namespace sf {
 struct PipelineOptions {
   int target_vertices = 0;  // > 0 overrides settings.target_edge_mm (from the tessellation stage on)
   int max_iterations = -1;  // >= 0 overrides settings.max_iterations
+  bool initialize_only = false;  // stop after the draft model (benchmarks of the initialization)
   std::function<void(const std::string&)> progress;  // one line per stage; may be empty
 };
 
@@ -29,6 +31,7 @@ struct StageTimes {
   double smooth_s = 0;      // Taubin smoothing
   double initialize_s = 0;  // the whole initialization stage
   std::vector<double> per_iteration_s;  // the optimization loop
+  double polish_s = 0;
   double total_s = 0;
 };
 
@@ -42,6 +45,8 @@ struct PipelineResult {
   DevelopabilityFigures developability;  // of `model`
   double draft_percent_developable = 0;
   LoopResult loop;
+  double loop_percent_developable = 0;    // before the polish
+  PolishResult polish;
   ConstraintFigures constraints;          // of `model`
   StageTimes times;
 };

@@ -20,13 +20,16 @@ int main() {
   for (int asked : {2000, 8000, 32000}) {
     // Find the edge length for the count once, then time runs at that edge length.
     PipelineOptions find;
+    find.initialize_only = true;
     find.target_vertices = asked;
     const PipelineResult found = runPipeline(load.project->sketch, find);
     Sketch sketch = load.project->sketch;
     sketch.settings.target_edge_mm = found.target_edge_mm;
     std::vector<PipelineResult> runs;
     for (int k = 0; k < 3; ++k) {
-      runs.push_back(runPipeline(sketch, {}));
+      PipelineOptions options;
+      options.initialize_only = true;
+      runs.push_back(runPipeline(sketch, options));
       if (!runs.back().ok) {
         std::fprintf(stderr, "the pipeline failed at %d vertices\n", asked);
         return 1;

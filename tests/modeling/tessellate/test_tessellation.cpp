@@ -1,6 +1,5 @@
 // The feature-aware tessellation and the draft model, over every example.
 #include "pipeline/pipeline.h"
-#include "smooth/taubin_smoothing.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 #include "support/examples.h"
@@ -18,7 +17,11 @@ namespace {
 const PipelineResult& resultFor(const std::string& name) {
   static std::map<std::string, PipelineResult> cache;
   auto it = cache.find(name);
-  if (it == cache.end()) it = cache.emplace(name, runPipeline(loadExample(name), {})).first;
+  if (it == cache.end()) {
+    PipelineOptions options;
+    options.initialize_only = true;  // this suite checks the tessellation and the draft model
+    it = cache.emplace(name, runPipeline(loadExample(name), options)).first;
+  }
   return it->second;
 }
 
@@ -201,9 +204,7 @@ class TestTessellation : public QObject {
   void smoothingKeepsConstraints() {
     QFETCH(QString, name);
     const PipelineResult& r = resultFor(name.toStdString());
-    ModelMesh draft = r.tessellation.mesh;
-    taubinSmooth(draft.mesh, r.tessellation.constraints);
-    const TriMesh& m = draft.mesh;
+    const TriMesh& m = r.model.mesh;  // the draft
     int held = 0;
     for (auto v : m.vertices()) {
       const VertexConstraint& c = r.tessellation.constraints[v.idx()];
@@ -261,6 +262,7 @@ class TestTessellation : public QObject {
     const Sketch boot = loadExample("boot");
     for (int n : {4000, 8000, 20000}) {
       PipelineOptions o;
+      o.initialize_only = true;
       o.target_vertices = n;
       const PipelineResult r = runPipeline(boot, o);
       QVERIFY(r.ok);

@@ -28,6 +28,7 @@ add_library(sketchfold_modeling STATIC
   silhouette/zippering.cpp
   silhouette/silhouette_matching.cpp
   silhouette/constraint_figures.cpp
+  folds/fold_initialization.cpp
   optimize/optimization_loop.cpp
   pipeline/pipeline.cpp
 )

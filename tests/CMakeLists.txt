@@ -24,9 +24,14 @@ sketchfold_test(test_optimization_loop modeling/optimize/test_optimization_loop.
 sketchfold_test(test_cli app/test_cli.cpp)
 add_dependencies(test_cli sketchfold-cli)
 
-# Benchmarks print their figures; ctest runs them so they keep working.
-add_executable(bench_initialization benchmarks/bench_initialization.cpp)
-target_link_libraries(bench_initialization PRIVATE sketchfold_io Qt6::Test)
-target_include_directories(bench_initialization PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(bench_initialization PRIVATE SKETCHFOLD_EXAMPLES="${SKETCHFOLD_EXAMPLES}")
+# Benchmarks print their figures (build/bin/bench_*). ctest runs the quick one so it keeps working;
+# bench_optimization's 32k case takes minutes and is run by hand.
+function(sketchfold_benchmark name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE sketchfold_io Qt6::Test)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE SKETCHFOLD_EXAMPLES="${SKETCHFOLD_EXAMPLES}")
+endfunction()
+sketchfold_benchmark(bench_initialization benchmarks/bench_initialization.cpp)
 add_test(NAME bench_initialization COMMAND bench_initialization)
+sketchfold_benchmark(bench_optimization benchmarks/bench_optimization.cpp)

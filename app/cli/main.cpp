@@ -47,7 +47,6 @@ int main(int argc, char** argv) {
   if (args[0] != "run") return usageError("unknown command '" + args[0] + "'");
 
   sf::cli::RunArgs run;
-  int threads = 0;
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string* { return i + 1 < args.size() ? &args[++i] : nullptr; };
@@ -63,7 +62,7 @@ int main(int argc, char** argv) {
       if (!v || !parseCount(*v, 0, run.max_iterations)) return usageError("--max-iterations needs a whole number >= 0");
     } else if (a == "--threads") {
       const std::string* v = value();
-      if (!v || !parseCount(*v, 1, threads)) return usageError("--threads needs a whole number >= 1");
+      if (!v || !parseCount(*v, 1, run.threads)) return usageError("--threads needs a whole number >= 1");
     } else if (a == "--quiet") {
       run.quiet = true;
     } else if (!a.empty() && a[0] == '-') {

@@ -49,6 +49,7 @@ int runCommand(const RunArgs& args) {
   PipelineOptions options;
   options.target_vertices = args.target_vertices;
   options.max_iterations = args.max_iterations;
+  options.threads = args.threads;
   if (!args.quiet) options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   PipelineResult result = runPipeline(load.project->sketch, options);
   Diagnostics diag = load.diag;

@@ -10,6 +10,7 @@ struct RunArgs {
   std::string out_dir;
   int target_vertices = 0;
   int max_iterations = -1;
+  int threads = 2;
   bool quiet = false;
 };
 

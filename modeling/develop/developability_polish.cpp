@@ -56,7 +56,7 @@ bool panelInterior(const ModelMesh& model, TriMesh::VertexHandle v) {
 }  // namespace
 
 PolishResult polishDevelopability(ModelMesh& model, const std::vector<VertexConstraint>& constraints,
-                                  const std::vector<StrokeSelection>& selection) {
+                                  const std::vector<StrokeSelection>& selection, int threads) {
   TriMesh& m = model.mesh;
   const size_t n = m.n_vertices();
   std::vector<std::array<double, 3>> x(n);
@@ -98,7 +98,7 @@ PolishResult polishDevelopability(ModelMesh& model, const std::vector<VertexCons
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.max_num_iterations = 30;
   options.function_tolerance = 1e-12;
-  options.num_threads = 2;
+  options.num_threads = std::max(1, threads);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   result.ran = true;

@@ -22,6 +22,6 @@ struct PolishResult {
 };
 
 PolishResult polishDevelopability(ModelMesh& model, const std::vector<VertexConstraint>& constraints,
-                                  const std::vector<StrokeSelection>& selection);
+                                  const std::vector<StrokeSelection>& selection, int threads);
 
 }  // namespace sf

@@ -26,8 +26,8 @@ void setPositions(TriMesh& m, const std::vector<Eigen::Vector3d>& p) {
 
 }  // namespace
 
-LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, ModelMesh& M, const LoopOptions& options,
-                               Diagnostics& diag) {
+LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, const FoldTargets& folds, ModelMesh& M,
+                               const LoopOptions& options, Diagnostics& diag) {
   LoopResult result;
   const TriMesh& H = tess.mesh.mesh;
   As2DAsPossibleSolver solver;
@@ -38,7 +38,13 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, M
     // (a) Developability: every triangle toward its fitted cone, features held.
     FixedCoordinates fixed = featureCoordinates(tess.constraints);
     fixGauge(fixed, M.mesh);
-    auto developed = solver.solve(M.mesh, coneFittingTargets(M.mesh), fixed);
+    auto targets = coneFittingTargets(M.mesh);
+    for (auto f : M.mesh.faces()) {
+      if (folds.in_fold.empty() || !folds.in_fold[f.idx()]) continue;
+      const auto n = M.mesh.calc_face_normal(f);
+      targets[f.idx()] = rotationBetween(Eigen::Vector3d(n[0], n[1], n[2]).normalized(), folds.normal[f.idx()]);
+    }
+    auto developed = solver.solve(M.mesh, targets, fixed);
     if (!developed) {
       diag.error(Code::Internal, "The developability system could not be solved (iteration " + std::to_string(it + 1) + ").");
       return result;

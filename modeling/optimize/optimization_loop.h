@@ -5,6 +5,7 @@
 #pragma once
 
 #include "diagnostics/diagnostic.h"
+#include "folds/fold_initialization.h"
 #include "mesh/model_mesh.h"
 #include "silhouette/zippering.h"
 #include "sketch/sketch.h"
@@ -30,8 +31,9 @@ struct LoopResult {
   std::vector<StrokeSelection> selection; // the s-edges of the kept iteration
 };
 
-// M starts as the draft model and ends as the kept iteration's mesh (world mm).
-LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, ModelMesh& M, const LoopOptions& options,
-                               Diagnostics& diag);
+// M starts as the draft model and ends as the kept iteration's mesh (world mm). Fold triangles
+// keep their fold normals as targets in the developability step (§5.3).
+LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, const FoldTargets& folds, ModelMesh& M,
+                               const LoopOptions& options, Diagnostics& diag);
 
 }  // namespace sf

@@ -79,6 +79,14 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     result.times.smooth_s = secondsSince(ts);
     result.tessellation = std::move(*tess);
     const double threshold = sketch.settings.developable_threshold_deg_per_m2;
+    As2DAsPossibleSolver fold_solver;
+    auto folds = initializeFolds(sketch, result.model, result.tessellation.constraints, fold_solver);
+    if (!folds) {
+      result.diag.error(Code::Internal, "The fold deformation could not be solved.");
+      return result;
+    }
+    result.folds = std::move(*folds);
+    if (result.folds.fold_faces > 0) say("initialize: folds bend " + std::to_string(result.folds.fold_faces) + " triangles");
     result.draft_percent_developable = measureDevelopability(result.model, threshold).percent_developable;
     say("initialize: draft model smoothed, " + std::to_string(result.draft_percent_developable) + " % developable");
     result.times.initialize_s = secondsSince(t0);
@@ -93,7 +101,7 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     loop.max_iterations = options.max_iterations >= 0 ? options.max_iterations : sketch.settings.max_iterations;
     loop.threshold_deg_per_m2 = threshold;
     loop.progress = options.progress;
-    result.loop = runOptimizationLoop(sketch, result.tessellation, result.model, loop, result.diag);
+    result.loop = runOptimizationLoop(sketch, result.tessellation, result.folds, result.model, loop, result.diag);
     if (!result.loop.ok) return result;
     result.times.per_iteration_s = result.loop.seconds;
     result.loop_percent_developable = measureDevelopability(result.model, threshold).percent_developable;
@@ -101,7 +109,7 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     // The Ceres polish; kept only if it raises the share of developable vertices.
     const auto tp = std::chrono::steady_clock::now();
     ModelMesh polished = result.model;
-    result.polish = polishDevelopability(polished, result.tessellation.constraints, result.loop.selection);
+    result.polish = polishDevelopability(polished, result.tessellation.constraints, result.loop.selection, options.threads);
     if (result.polish.ran && measureDevelopability(polished, threshold).percent_developable > result.loop_percent_developable)
       result.model = std::move(polished);
     result.times.polish_s = secondsSince(tp);

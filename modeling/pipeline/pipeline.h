@@ -21,6 +21,7 @@ namespace sf {
 struct PipelineOptions {
   int target_vertices = 0;  // > 0 overrides settings.target_edge_mm (from the tessellation stage on)
   int max_iterations = -1;  // >= 0 overrides settings.max_iterations
+  int threads = 2;          // for the stages that run in parallel (the Ceres polish)
   bool initialize_only = false;  // stop after the draft model (benchmarks of the initialization)
   std::function<void(const std::string&)> progress;  // one line per stage; may be empty
 };
@@ -44,6 +45,7 @@ struct PipelineResult {
   double target_edge_mm = 0;  // the edge length used
   DevelopabilityFigures developability;  // of `model`
   double draft_percent_developable = 0;
+  FoldTargets folds;
   LoopResult loop;
   double loop_percent_developable = 0;    // before the polish
   PolishResult polish;

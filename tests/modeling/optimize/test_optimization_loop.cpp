@@ -2,6 +2,7 @@
 // silhouettes and features matched exactly, and the loop improves on the draft.
 #include "pipeline/pipeline.h"
 #include "silhouette/zippering.h"
+#include "sketch/view_frame.h"
 #include "support/examples.h"
 
 #include <QtTest/QtTest>
@@ -41,6 +42,43 @@ class TestOptimizationLoop : public QObject {
     QVERIFY(r.loop.iterations >= 1);
     QCOMPARE(r.loop.history.size(), static_cast<size_t>(r.loop.iterations));
     QVERIFY(r.developability.percent_developable > r.draft_percent_developable);
+  }
+
+  void foldsBulgeOutOrIn() {
+    // The boot's fold drawn "out" and the same fold drawn "in" bend the shaft opposite ways.
+    Sketch out = loadExample("boot");
+    const auto ref = findStroke(out, "f-fold");
+    QVERIFY(ref.has_value());
+    out.view(ref->view).strokes[static_cast<size_t>(ref->stroke)].bulge = Bulge::Out;
+    Sketch in = out;
+    in.view(ref->view).strokes[static_cast<size_t>(ref->stroke)].bulge = Bulge::In;
+    PipelineOptions o;
+    o.initialize_only = true;
+    const PipelineResult a = runPipeline(out, o), b = runPipeline(in, o);
+    QVERIFY(a.ok && b.ok);
+    QVERIFY(a.folds.fold_faces > 20);
+    // How far the fold region stands out toward the front viewer from its contour (FORMAT.md:
+    // "out" turns the fold's side toward the viewer). The two runs tessellate alike but not
+    // vertex for vertex (CGAL's mesher orders equal-quality triangles by address), so each run is
+    // measured on its own.
+    const Eigen::Vector3d toward = ViewFrame::of(View::Front).towardViewer();
+    auto standOut = [&](const PipelineResult& r) {
+      const TriMesh& m = r.model.mesh;
+      double region = 0, contour = 0;
+      int nr = 0, nc = 0;
+      for (auto f : m.faces())
+        if (r.folds.in_fold[f.idx()])
+          for (auto v : m.fv_range(f)) region += (m.point(v)[0] * toward.x() + m.point(v)[1] * toward.y() + m.point(v)[2] * toward.z()), ++nr;
+      for (auto e : m.edges())
+        if (r.model.feature(e).valid() && r.model.feature(e).type == StrokeType::Fold)
+          for (auto v : {m.from_vertex_handle(m.halfedge_handle(e, 0)), m.to_vertex_handle(m.halfedge_handle(e, 0))})
+            contour += (m.point(v)[0] * toward.x() + m.point(v)[1] * toward.y() + m.point(v)[2] * toward.z()), ++nc;
+      return region / std::max(nr, 1) - contour / std::max(nc, 1);
+    };
+    const double out_mm = standOut(a), in_mm = standOut(b);
+    qInfo("fold region stands out from its contour toward the viewer: out %.3f mm, in %.3f mm", out_mm, in_mm);
+    QVERIFY(out_mm > 0.1);
+    QVERIFY(in_mm < -0.1);
   }
 
   void iterationsFollowTheSetting() {

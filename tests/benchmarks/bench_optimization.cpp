@@ -1,0 +1,37 @@
+// Benchmark of the optimization loop on the ankle boot at about 2k, 8k and 32k vertices: time
+// per iteration, iterations, percent_developable of the draft, after the loop and after the Ceres
+// polish. Prints figures; asserts nothing about time. Not run by ctest (the 32k case takes
+// minutes): build/bin/bench_optimization.
+#include "pipeline/pipeline.h"
+#include "support/examples.h"
+
+#include <cstdio>
+#include <numeric>
+
+using namespace sf;
+
+int main() {
+  const io::LoadResult load = io::readProject(test::examplePath("boot"));
+  if (!load.project) {
+    std::fprintf(stderr, "cannot load the boot example\n");
+    return 1;
+  }
+  std::printf("boot optimization loop\n");
+  std::printf("%8s %9s %6s %12s %9s %9s %9s %10s\n", "asked", "vertices", "iters", "ms_per_iter", "draft_%", "loop_%",
+              "polish_%", "polish_ms");
+  for (int asked : {2000, 8000, 32000}) {
+    PipelineOptions options;
+    options.target_vertices = asked;
+    const PipelineResult r = runPipeline(load.project->sketch, options);
+    if (!r.ok) {
+      std::fprintf(stderr, "the pipeline failed at %d vertices\n", asked);
+      return 1;
+    }
+    const auto& t = r.times.per_iteration_s;
+    const double mean_ms = t.empty() ? 0 : 1e3 * std::accumulate(t.begin(), t.end(), 0.0) / t.size();
+    std::printf("%8d %9zu %6d %12.1f %9.2f %9.2f %9.2f %10.0f\n", asked, r.model.mesh.n_vertices(), r.loop.iterations, mean_ms,
+                r.draft_percent_developable, r.loop_percent_developable, r.developability.percent_developable,
+                1e3 * r.times.polish_s);
+  }
+  return 0;
+}

@@ -12,6 +12,7 @@ namespace {
 // Weights: residual units per radian of defect, and per mm of displacement from the loop's mesh.
 constexpr double kDefectWeight = 1e3;  // residual per radian of defect
 constexpr double kShapeWeight = 1e-3;  // residual per mm of displacement
+constexpr double kTimeBudget_s = 2.0;   // the polish is a refinement: bounded, whatever the mesh size
 
 // 2 pi minus the corner angles at the centre vertex (block 0) of its fan (blocks 1..n, in order;
 // `closed` is always true for an interior vertex).
@@ -97,6 +98,7 @@ PolishResult polishDevelopability(ModelMesh& model, const std::vector<VertexCons
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.max_num_iterations = 30;
+  options.max_solver_time_in_seconds = kTimeBudget_s;
   options.function_tolerance = 1e-12;
   options.num_threads = std::max(1, threads);
   ceres::Solver::Summary summary;

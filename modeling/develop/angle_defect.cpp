@@ -4,6 +4,15 @@
 
 namespace sf {
 
+bool isPanelInterior(const ModelMesh& model, TriMesh::VertexHandle v) {
+  if (model.mesh.is_boundary(v)) return false;
+  for (auto e : model.mesh.ve_range(v)) {
+    const FeatureTag& t = model.feature(e);
+    if (t.valid() && (t.type == StrokeType::Seam || t.type == StrokeType::Border)) return false;
+  }
+  return true;
+}
+
 DevelopabilityFigures measureDevelopability(const ModelMesh& model, double threshold_deg_per_m2) {
   const TriMesh& m = model.mesh;
   DevelopabilityFigures d;
@@ -24,12 +33,7 @@ DevelopabilityFigures measureDevelopability(const ModelMesh& model, double thres
     const double defect = std::abs(2 * M_PI - angles) * 180.0 / M_PI;
     d.defect_deg[v.idx()] = defect;
     d.defect_deg_per_m2[v.idx()] = ring_area > 0 ? defect / (ring_area * 1e-6) : 0.0;
-    bool interior = true;
-    for (auto e : m.ve_range(v)) {
-      const FeatureTag& t = model.feature(e);
-      if (t.valid() && (t.type == StrokeType::Seam || t.type == StrokeType::Border)) interior = false;
-    }
-    if (!interior) continue;
+    if (!isPanelInterior(model, v)) continue;
     ++d.interior_vertices;
     sum += defect;
     d.max_defect_deg = std::max(d.max_defect_deg, defect);

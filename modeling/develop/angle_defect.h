@@ -16,6 +16,9 @@ struct DevelopabilityFigures {
   int interior_vertices = 0;
 };
 
+// A panel-interior vertex: not on the mesh boundary and not on a seam or border edge.
+bool isPanelInterior(const ModelMesh& model, TriMesh::VertexHandle v);
+
 // Panel-interior vertices: not on the mesh boundary and not on a seam or border edge.
 DevelopabilityFigures measureDevelopability(const ModelMesh& model, double threshold_deg_per_m2);
 

@@ -1,5 +1,6 @@
 #include "develop/developability_polish.h"
 
+#include "develop/angle_defect.h"
 #include "sketch/view_frame.h"
 
 #include <ceres/ceres.h>
@@ -45,15 +46,6 @@ struct StayResidual {
   }
 };
 
-bool panelInterior(const ModelMesh& model, TriMesh::VertexHandle v) {
-  if (model.mesh.is_boundary(v)) return false;
-  for (auto e : model.mesh.ve_range(v)) {
-    const FeatureTag& t = model.feature(e);
-    if (t.valid() && (t.type == StrokeType::Seam || t.type == StrokeType::Border)) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 PolishResult polishDevelopability(ModelMesh& model, const std::vector<VertexConstraint>& constraints,
@@ -79,7 +71,7 @@ PolishResult polishDevelopability(ModelMesh& model, const std::vector<VertexCons
   PolishResult result;
   int residuals = 0;
   for (auto v : m.vertices()) {
-    if (!panelInterior(model, v)) continue;
+    if (!isPanelInterior(model, v)) continue;
     std::vector<double*> blocks{x[v.idx()].data()};
     for (auto w : m.vv_range(v)) blocks.push_back(x[w.idx()].data());
     auto* cost = new ceres::DynamicAutoDiffCostFunction<DefectResidual, 8>(new DefectResidual{static_cast<int>(blocks.size()) - 1});

@@ -1,5 +1,6 @@
 #include "develop/local_flattening.h"
 
+#include "develop/angle_defect.h"
 #include "sketch/view_frame.h"
 
 #include <cmath>
@@ -19,15 +20,6 @@ double defectAt(const TriMesh& m, TriMesh::VertexHandle v, const OpenMesh::Vec3d
   return 2 * M_PI - sum;
 }
 
-bool onPanelBoundary(const ModelMesh& model, TriMesh::VertexHandle v) {
-  if (model.mesh.is_boundary(v)) return true;
-  for (auto e : model.mesh.ve_range(v)) {
-    const FeatureTag& t = model.feature(e);
-    if (t.valid() && (t.type == StrokeType::Seam || t.type == StrokeType::Border)) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 int flattenLocally(ModelMesh& model, const std::vector<VertexConstraint>& constraints, double threshold_deg_per_m2) {
@@ -35,7 +27,7 @@ int flattenLocally(ModelMesh& model, const std::vector<VertexConstraint>& constr
   int moved = 0;
   for (auto v : m.vertices()) {
     const VertexConstraint& c = constraints[v.idx()];
-    if (c.kind == VertexConstraint::Kind::Fixed || onPanelBoundary(model, v)) continue;
+    if (c.kind == VertexConstraint::Kind::Fixed || !isPanelInterior(model, v)) continue;
     const OpenMesh::Vec3d p0 = m.point(v);
     const double f0 = defectAt(m, v, p0);
     double ring_area_m2 = 0;

@@ -1,6 +1,7 @@
 #include "folds/fold_initialization.h"
 
 #include "silhouette/silhouette_matching.h"
+#include "sketch/outline.h"
 #include "sketch/view_frame.h"
 
 #include <Eigen/Geometry>
@@ -11,37 +12,21 @@
 namespace sf {
 namespace {
 
-Eigen::Vector3d eig(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
-
 struct Segment {
   Eigen::Vector3d a, b;  // along the stroke's drawing direction
   View view;
   Bulge bulge;
 };
 
-// Arclength position of q along the stroke (canvas mm).
-double arclength(const Stroke& s, const Eigen::Vector2d& q) {
-  double best = 1e300, at = 0, run = 0;
-  for (int k = 0; k < s.segmentCount(); ++k) {
-    const Eigen::Vector2d a = s.segmentStart(k), b = s.segmentEnd(k);
-    const double len = (b - a).norm();
-    const double t = len > 0 ? std::clamp((q - a).dot(b - a) / (len * len), 0.0, 1.0) : 0.0;
-    const double d = (a + t * (b - a) - q).norm();
-    if (d < best) best = d, at = run + t * len;
-    run += len;
-  }
-  return at;
-}
-
 Eigen::Vector3d faceNormal(const TriMesh& m, TriMesh::FaceHandle f) {
   auto it = m.cfv_iter(f);
-  const Eigen::Vector3d p0 = eig(m.point(*it++)), p1 = eig(m.point(*it++)), p2 = eig(m.point(*it));
+  const Eigen::Vector3d p0 = toEigen(m.point(*it++)), p1 = toEigen(m.point(*it++)), p2 = toEigen(m.point(*it));
   return (p1 - p0).cross(p2 - p0).normalized();
 }
 
 Eigen::Vector3d faceCentroid(const TriMesh& m, TriMesh::FaceHandle f) {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (auto v : m.fv_range(f)) c += eig(m.point(v));
+  for (auto v : m.fv_range(f)) c += toEigen(m.point(v));
   return c / 3;
 }
 
@@ -99,8 +84,8 @@ std::optional<FoldTargets> initializeFolds(const Sketch& sketch, ModelMesh& M, c
     const Stroke& s = strokeAt(sketch, t.stroke);
     const ViewFrame f = ViewFrame::of(t.stroke.view);
     const auto h = m.halfedge_handle(e, 0);
-    Eigen::Vector3d a = eig(m.point(m.from_vertex_handle(h))), b = eig(m.point(m.to_vertex_handle(h)));
-    if (arclength(s, f.toCanvas(a)) > arclength(s, f.toCanvas(b))) std::swap(a, b);
+    Eigen::Vector3d a = toEigen(m.point(m.from_vertex_handle(h))), b = toEigen(m.point(m.to_vertex_handle(h)));
+    if (locateOnStroke(s, f.toCanvas(a)).arclength_mm > locateOnStroke(s, f.toCanvas(b)).arclength_mm) std::swap(a, b);
     const auto key = std::make_pair(static_cast<int>(t.stroke.view), t.stroke.stroke);
     folds[key].push_back({a, b, t.stroke.view, s.bulge});
     sources[key].push_back(m.from_vertex_handle(h).idx());

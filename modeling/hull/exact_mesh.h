@@ -10,6 +10,9 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <Eigen/Core>
+
+#include <array>
 #include <vector>
 
 namespace sf::hull {
@@ -44,6 +47,15 @@ inline EK::Point_3 toWorld(const ViewFrame& f, const EK::Point_2& uv, const EK::
   return {c[0], c[1], c[2]};
 }
 inline EK::Point_2 toCanvas(const ViewFrame& f, const EK::Point_3& p) { return {p[f.u_axis], p[f.v_axis]}; }
+// The point rounded to double (world mm).
+inline Eigen::Vector3d rounded(const EK::Point_3& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}; }
+// The corners of a face, rounded.
+inline std::array<Eigen::Vector3d, 3> roundedCorners(const ExactMesh& mesh, ExactMesh::Face_index f) {
+  std::array<Eigen::Vector3d, 3> p;
+  size_t i = 0;
+  for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) p[i++] = rounded(mesh.point(v));
+  return p;
+}
 
 // The closed prism extruding a counter-clockwise canvas polygon along the view's depth axis
 // from depth d0 to d1 (world mm), triangulated, outward oriented.

@@ -12,15 +12,10 @@ std::vector<HullSource> tagHullSources(const ExactMesh& mesh, const std::array<V
   std::vector<HullSource> sources(mesh.number_of_faces() + mesh.number_of_removed_faces());
   double scale = 1;
   for (auto v : mesh.vertices())
-    for (int k = 0; k < 3; ++k) scale = std::max(scale, std::abs(CGAL::to_double(mesh.point(v)[k])));
+    scale = std::max(scale, rounded(mesh.point(v)).cwiseAbs().maxCoeff());
   const double tol = 1e-9 * scale;
   for (auto f : mesh.faces()) {
-    std::array<Eigen::Vector3d, 3> p;
-    int i = 0;
-    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
-      const auto& q = mesh.point(v);
-      p[static_cast<size_t>(i++)] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
-    }
+    const auto p = roundedCorners(mesh, f);
     const Eigen::Vector3d n = (p[1] - p[0]).cross(p[2] - p[0]);
     if (n.norm() == 0) continue;
     for (const ViewRegion& region : regions) {

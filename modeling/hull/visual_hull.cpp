@@ -67,12 +67,7 @@ std::optional<ExactMesh> extrudeRegion(const hull::ViewRegion& region, const std
 void closedHullFigures(const ExactMesh& mesh, HullStats& stats) {
   double area = 0, volume = 0;
   for (auto f : mesh.faces()) {
-    std::array<Eigen::Vector3d, 3> p;
-    int i = 0;
-    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
-      const auto& q = mesh.point(v);
-      p[static_cast<size_t>(i++)] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
-    }
+    const auto p = hull::roundedCorners(mesh, f);
     area += 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
     volume += p[0].dot(p[1].cross(p[2])) / 6.0;
   }

@@ -4,6 +4,7 @@
 
 #include "sketch/sketch.h"
 
+#include <Eigen/Core>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <array>
@@ -19,6 +20,9 @@ struct MeshTraits : public OpenMesh::DefaultTraits {
   HalfedgeAttributes(OpenMesh::Attributes::Status | OpenMesh::Attributes::PrevHalfedge);
 };
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
+
+// A mesh point (world mm) as an Eigen vector.
+inline Eigen::Vector3d toEigen(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
 
 // The silhouette segments whose extrusion (wall) a hull face lies on. A face lies on at most
 // two walls: a plane can contain the depth axes of two views (the top of a box is on the walls

@@ -12,8 +12,6 @@ namespace {
 constexpr double kSampleStep_mm = 0.5;
 constexpr double kCoverageTolerance_mm = 0.05;
 
-Eigen::Vector3d eig(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
-
 double pointSegment(const Eigen::Vector2d& q, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const double len2 = (b - a).squaredNorm();
   const double t = len2 > 0 ? std::clamp((q - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
@@ -37,7 +35,7 @@ class Projection {
     for (auto face : m.faces()) {
       std::array<Eigen::Vector2d, 3> t;
       int k = 0;
-      for (auto v : m.fv_range(face)) t[static_cast<size_t>(k++)] = f.toCanvas(eig(m.point(v)));
+      for (auto v : m.fv_range(face)) t[static_cast<size_t>(k++)] = f.toCanvas(toEigen(m.point(v)));
       for (const auto& p : t) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
       edge += (t[1] - t[0]).norm();
       tris_.push_back(t);
@@ -80,7 +78,7 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
     const ViewFrame f = ViewFrame::of(s.stroke.view);
     for (const SilhouetteEdge& e : s.edges)
       for (int v : {e.a, e.b})
-        fig.silhouette_max_dev_mm = std::max(fig.silhouette_max_dev_mm, distanceToPolyline(stroke.points, true, f.toCanvas(eig(m.point(TriMesh::VertexHandle(v))))));
+        fig.silhouette_max_dev_mm = std::max(fig.silhouette_max_dev_mm, distanceToPolyline(stroke.points, true, f.toCanvas(toEigen(m.point(TriMesh::VertexHandle(v))))));
   }
   fig.silhouette_coverage = 1;
   for (View v : kAllViews) {
@@ -107,7 +105,7 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
       }
     }
     for (auto vh : m.vertices()) {
-      const Eigen::Vector2d q = f.toCanvas(eig(m.point(vh)));
+      const Eigen::Vector2d q = f.toCanvas(toEigen(m.point(vh)));
       int inside = 0;
       double d = 1e300;
       for (const Outline& o : outlines) {
@@ -125,7 +123,7 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
       for (const StrokeRef& ref : {t.stroke, t.partner}) {
         if (!ref.valid()) continue;
         const Stroke& s = strokeAt(sketch, ref);
-        fig.feature_max_dev_mm = std::max(fig.feature_max_dev_mm, distanceToPolyline(s.points, s.closed, ViewFrame::of(ref.view).toCanvas(eig(m.point(v)))));
+        fig.feature_max_dev_mm = std::max(fig.feature_max_dev_mm, distanceToPolyline(s.points, s.closed, ViewFrame::of(ref.view).toCanvas(toEigen(m.point(v)))));
       }
   }
   return fig;

@@ -8,8 +8,6 @@
 namespace sf {
 namespace {
 
-Eigen::Vector3d eig(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
-
 // The stroke segments a canvas point lies on (within tol), each with the point's arclength.
 std::vector<std::pair<int, double>> onSegments(const Stroke& s, const std::vector<double>& start, const Eigen::Vector2d& q, double tol) {
   std::vector<std::pair<int, double>> out;
@@ -34,7 +32,7 @@ std::vector<StrokeSelection> selectSilhouetteEdges(const Sketch& sketch, const T
                                                    const std::vector<Eigen::Vector3d>& M) {
   std::vector<StrokeSelection> out;
   double scale = 1;
-  for (auto v : H.vertices()) scale = std::max(scale, eig(H.point(v)).cwiseAbs().maxCoeff());
+  for (auto v : H.vertices()) scale = std::max(scale, toEigen(H.point(v)).cwiseAbs().maxCoeff());
   const double on_tol = 1e-9 * scale;
   for (View view : kAllViews) {
     const ViewFrame frame = ViewFrame::of(view);
@@ -50,7 +48,7 @@ std::vector<StrokeSelection> selectSilhouetteEdges(const Sketch& sketch, const T
       // Candidates: edges whose ends lie on one segment's wall, so that the edge projects onto
       // the stroke itself (an edge across a corner of the stroke would cut it short).
       std::vector<std::vector<std::pair<int, double>>> on(H.n_vertices());
-      for (auto v : H.vertices()) on[v.idx()] = onSegments(stroke, start, frame.toCanvas(eig(H.point(v))), on_tol);
+      for (auto v : H.vertices()) on[v.idx()] = onSegments(stroke, start, frame.toCanvas(toEigen(H.point(v))), on_tol);
       std::vector<Candidate> cands;
       for (auto e : H.edges()) {
         const auto h = H.halfedge_handle(e, 0);
@@ -61,7 +59,7 @@ std::vector<StrokeSelection> selectSilhouetteEdges(const Sketch& sketch, const T
       auto protrusion = [&](int edge) {
         const auto h = H.halfedge_handle(TriMesh::EdgeHandle(edge), 0);
         const int a = H.from_vertex_handle(h).idx(), b = H.to_vertex_handle(h).idx();
-        const Eigen::Vector3d mh = 0.5 * (eig(H.point(TriMesh::VertexHandle(a))) + eig(H.point(TriMesh::VertexHandle(b))));
+        const Eigen::Vector3d mh = 0.5 * (toEigen(H.point(TriMesh::VertexHandle(a))) + toEigen(H.point(TriMesh::VertexHandle(b))));
         const Eigen::Vector3d mm = 0.5 * (M[static_cast<size_t>(a)] + M[static_cast<size_t>(b)]);
         const bool outside = locate(outline.points, frame.toCanvas(mm)) == Side::Outside;
         return (outside ? 1.0 : -1.0) * (mm - mh).norm();

@@ -97,6 +97,20 @@ bool polylineMeetsRegion(const std::vector<Eigen::Vector2d>& polyline, bool clos
   return false;
 }
 
+StrokePosition locateOnStroke(const Stroke& s, const Eigen::Vector2d& q) {
+  StrokePosition best{0, std::numeric_limits<double>::infinity()};
+  double run = 0;
+  for (int k = 0; k < s.segmentCount(); ++k) {
+    const Eigen::Vector2d a = s.segmentStart(k), b = s.segmentEnd(k);
+    const double len = (b - a).norm();
+    const double t = len > 0 ? std::clamp((q - a).dot(b - a) / (len * len), 0.0, 1.0) : 0.0;
+    const double d = (a + t * (b - a) - q).norm();
+    if (d < best.distance_mm) best = {run + t * len, d};
+    run += len;
+  }
+  return best;
+}
+
 double distanceToPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q) {
   double best = std::numeric_limits<double>::infinity();
   const size_t n = polyline.size();

@@ -34,6 +34,14 @@ Side locate(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& 
 // True when the polyline (open, or closed when `closed`) meets the closed region of the polygon.
 bool polylineMeetsRegion(const std::vector<Eigen::Vector2d>& polyline, bool closed,
                          const std::vector<Eigen::Vector2d>& polygon);
+// The point of a stroke closest to q (canvas mm): its arclength from the stroke's start and its
+// distance to q.
+struct StrokePosition {
+  double arclength_mm;
+  double distance_mm;
+};
+StrokePosition locateOnStroke(const Stroke& stroke, const Eigen::Vector2d& q);
+
 // Distance in mm from q to the closest point of a polyline.
 double distanceToPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q);
 

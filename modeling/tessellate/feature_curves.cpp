@@ -19,8 +19,6 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriMesh>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
-Eigen::Vector3d eig(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
-
 struct Hit {
   Eigen::Vector3d point;
   int face;
@@ -104,7 +102,7 @@ class Layer {
     for (auto e : m.edges()) {
       if (!sheets_.break_edge[e.idx()]) continue;
       const auto h = m.halfedge_handle(e, 0);
-      edges.push_back({e, {frame.toCanvas(eig(m.point(m.from_vertex_handle(h)))), frame.toCanvas(eig(m.point(m.to_vertex_handle(h))))}});
+      edges.push_back({e, {frame.toCanvas(toEigen(m.point(m.from_vertex_handle(h)))), frame.toCanvas(toEigen(m.point(m.to_vertex_handle(h))))}});
     }
 
     std::vector<Breakpoint> all;
@@ -136,7 +134,7 @@ class Layer {
         const double sigma = cross2(p - a, r) / den, t = cross2(p - a, ab) / den;
         if (sigma < -1e-12 || sigma > 1 + 1e-12 || t < -1e-12 || t > 1 + 1e-12) continue;
         const auto h = m.halfedge_handle(e, 0);
-        const Eigen::Vector3d p0 = eig(m.point(m.from_vertex_handle(h))), p1 = eig(m.point(m.to_vertex_handle(h)));
+        const Eigen::Vector3d p0 = toEigen(m.point(m.from_vertex_handle(h))), p1 = toEigen(m.point(m.to_vertex_handle(h)));
         FeaturePoint fp;
         fp.position = p0 + std::clamp(t, 0.0, 1.0) * (p1 - p0);
         // Keep it only where that edge is what the viewer sees: nothing of the hull nearer to
@@ -146,7 +144,7 @@ class Layer {
         if (t <= 1e-12) fp.hull_vertex = m.from_vertex_handle(h).idx();
         else if (t >= 1 - 1e-12) fp.hull_vertex = m.to_vertex_handle(h).idx();
         else fp.hull_edge = e.idx(), fp.edge_t = t;
-        if (fp.hull_vertex >= 0) fp.position = eig(m.point(TriMesh::VertexHandle(fp.hull_vertex)));
+        if (fp.hull_vertex >= 0) fp.position = toEigen(m.point(TriMesh::VertexHandle(fp.hull_vertex)));
         fp.target = fp.position;
         seg.push_back({std::clamp(sigma, 0.0, 1.0), fp, true});
       }
@@ -190,7 +188,7 @@ class Layer {
           const auto f = TriMesh::FaceHandle(mid->face);
           const auto n = m.normal(f);
           const auto p0 = m.point(*m.cfv_iter(f));
-          const Eigen::Vector3d nn(n[0], n[1], n[2]), o = eig(p0);
+          const Eigen::Vector3d nn(n[0], n[1], n[2]), o = toEigen(p0);
           ok = std::abs(nn.dot(prev.position - o)) <= 1e-6 * proj.scale() && std::abs(nn.dot(all[k].point.position - o)) <= 1e-6 * proj.scale();
         }
         if (!ok) {

@@ -15,8 +15,6 @@
 namespace sf {
 namespace {
 
-Eigen::Vector3d eig(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
-
 // Points shared by the sheets: hull vertices first, then points on hull edges and on features.
 struct PointTable {
   std::vector<Eigen::Vector3d> position;
@@ -42,7 +40,7 @@ class Builder {
   std::optional<Tessellation> run() {
     sheets_ = findSheets(sketch_, hull_);
     features_ = layFeatureCurves(sketch_, hull_, sheets_, diag_);
-    for (auto v : m_.vertices()) table_.add(eig(m_.point(v)));
+    for (auto v : m_.vertices()) table_.add(toEigen(m_.point(v)));
     registerFeatures();
     splitAtCrossings();
     splitSheetBoundaries();
@@ -276,7 +274,7 @@ class Builder {
       const int seg = segmentOf(fi);
       if (!orientation_known) {
         std::vector<Eigen::Vector2d> c;
-        for (auto v : m_.fv_range(f)) c.push_back(chart.toChart(eig(m_.point(v)), seg));
+        for (auto v : m_.fv_range(f)) c.push_back(chart.toChart(toEigen(m_.point(v)), seg));
         flip = signedArea(c) < 0;
         orientation_known = true;
       }
@@ -410,7 +408,7 @@ class Builder {
     for (auto e : model.mesh.edges()) {
       if (!model.mesh.is_boundary(e)) continue;
       const auto h = model.mesh.halfedge_handle(e, 0);
-      const Eigen::Vector3d mid = 0.5 * (eig(model.mesh.point(model.mesh.from_vertex_handle(h))) + eig(model.mesh.point(model.mesh.to_vertex_handle(h))));
+      const Eigen::Vector3d mid = 0.5 * (toEigen(model.mesh.point(model.mesh.from_vertex_handle(h))) + toEigen(model.mesh.point(model.mesh.to_vertex_handle(h))));
       double best = kBorderOnOutline_mm;
       for (View v : kAllViews) {
         const auto& strokes = sketch_.view(v).strokes;
@@ -476,7 +474,7 @@ class Builder {
       for (auto h : m.fh_range(f)) {
         // The angle at the target of h, between h and the next halfedge.
         const auto n = m.next_halfedge_handle(h);
-        const Eigen::Vector3d a = eig(m.point(m.from_vertex_handle(h))), b = eig(m.point(m.to_vertex_handle(h))), c = eig(m.point(m.to_vertex_handle(n)));
+        const Eigen::Vector3d a = toEigen(m.point(m.from_vertex_handle(h))), b = toEigen(m.point(m.to_vertex_handle(h))), c = toEigen(m.point(m.to_vertex_handle(n)));
         const double cosang = (a - b).normalized().dot((c - b).normalized());
         const double deg = std::acos(std::clamp(cosang, -1.0, 1.0)) * 180.0 / M_PI;
         stats.min_angle_deg = std::min(stats.min_angle_deg, deg);

@@ -25,22 +25,6 @@ const PipelineResult& resultFor(const std::string& name) {
   return it->second;
 }
 
-Eigen::Vector3d eig(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
-
-// Arclength position of the point of the polyline closest to q, and the distance to it.
-std::pair<double, double> locateOnStroke(const Stroke& s, const Eigen::Vector2d& q) {
-  double best = 1e300, at = 0, run = 0;
-  for (int k = 0; k < s.segmentCount(); ++k) {
-    const Eigen::Vector2d a = s.segmentStart(k), b = s.segmentEnd(k);
-    const double len = (b - a).norm();
-    const double t = len > 0 ? std::clamp((q - a).dot(b - a) / (len * len), 0.0, 1.0) : 0.0;
-    const double d = (a + t * (b - a) - q).norm();
-    if (d < best) best = d, at = run + t * len;
-    run += len;
-  }
-  return {at, best};
-}
-
 double strokeLength(const Stroke& s) {
   double l = 0;
   for (int k = 0; k < s.segmentCount(); ++k) l += (s.segmentEnd(k) - s.segmentStart(k)).norm();
@@ -98,8 +82,8 @@ class TestTessellation : public QObject {
           if (!(tag.stroke == ref) && !(tag.partner == ref)) continue;
           QCOMPARE(tag.type, s.type);  // every feature edge knows its stroke
           const auto h = M.mesh.halfedge_handle(e, 0);
-          const auto [ta, da] = locateOnStroke(s, frame.toCanvas(eig(M.mesh.point(M.mesh.from_vertex_handle(h)))));
-          const auto [tb, db] = locateOnStroke(s, frame.toCanvas(eig(M.mesh.point(M.mesh.to_vertex_handle(h)))));
+          const auto [ta, da] = locateOnStroke(s, frame.toCanvas(toEigen(M.mesh.point(M.mesh.from_vertex_handle(h)))));
+          const auto [tb, db] = locateOnStroke(s, frame.toCanvas(toEigen(M.mesh.point(M.mesh.to_vertex_handle(h)))));  // (arclength, distance)
           QVERIFY2(da <= 1e-6 && db <= 1e-6, qPrintable(QString("%1: a vertex lies %2 mm off its stroke").arg(s.id.c_str()).arg(std::max(da, db))));
           spans.push_back({std::min(ta, tb), std::max(ta, tb)});
         }
@@ -175,7 +159,7 @@ class TestTessellation : public QObject {
       QCOMPARE(stroke.type, StrokeType::Silhouette);
       QVERIFY(s.segment >= 0 && s.segment < stroke.segmentCount());
       for (auto v : H.mesh.fv_range(f))
-        QVERIFY(distanceToPolyline(stroke.points, true, ViewFrame::of(s.view).toCanvas(eig(H.mesh.point(v)))) <= 1e-9);
+        QVERIFY(distanceToPolyline(stroke.points, true, ViewFrame::of(s.view).toCanvas(toEigen(H.mesh.point(v)))) <= 1e-9);
     }
   }
 
@@ -208,7 +192,7 @@ class TestTessellation : public QObject {
     int held = 0;
     for (auto v : m.vertices()) {
       const VertexConstraint& c = r.tessellation.constraints[v.idx()];
-      const Eigen::Vector3d p = eig(m.point(v));
+      const Eigen::Vector3d p = toEigen(m.point(v));
       if (c.kind == VertexConstraint::Kind::Fixed) {
         QVERIFY((p - c.target).norm() <= 1e-9);
         ++held;
@@ -229,7 +213,7 @@ class TestTessellation : public QObject {
     for (auto f : m.faces()) {
       std::array<Eigen::Vector3d, 3> p, q;
       int k = 0;
-      for (auto v : m.fv_range(f)) p[k] = eig(m.point(v)), q[k++] = eig(H.point(v));
+      for (auto v : m.fv_range(f)) p[k] = toEigen(m.point(v)), q[k++] = toEigen(H.point(v));
       worst_ratio = std::min(worst_ratio, (p[1] - p[0]).cross(p[2] - p[0]).norm() / (q[1] - q[0]).cross(q[2] - q[0]).norm());
       for (int i = 0; i < 3; ++i) {
         const Eigen::Vector3d a = (p[(i + 1) % 3] - p[i]).normalized(), b = (p[(i + 2) % 3] - p[i]).normalized();
@@ -241,7 +225,7 @@ class TestTessellation : public QObject {
     QVERIFY(worst_angle > 0.2);
     // The draft moved away from the hull: smoothing did something.
     double moved = 0;
-    for (auto v : m.vertices()) moved = std::max(moved, (eig(m.point(v)) - r.tessellation.hull_position[v.idx()]).norm());
+    for (auto v : m.vertices()) moved = std::max(moved, (toEigen(m.point(v)) - r.tessellation.hull_position[v.idx()]).norm());
     QVERIFY(moved > 0.1);
   }
 

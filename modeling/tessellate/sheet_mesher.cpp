@@ -8,6 +8,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <queue>
@@ -81,10 +82,20 @@ void addSplit(const SheetMeshInput& in, const K::Point_2& p, std::vector<SheetMe
     if (test(in.features[k], false, in.feature_tag[k])) return;
 }
 
+// True when the interiors of segments pq and rs cross at a single point. CGAL would construct
+// that point inexactly, and its mesher can then fail inside the refinement. Touching at an end
+// point and collinear overlaps need no construction and are fine.
+bool crosses(const K::Point_2& p, const K::Point_2& q, const K::Point_2& r, const K::Point_2& s) {
+  const auto o1 = CGAL::orientation(p, q, r), o2 = CGAL::orientation(p, q, s);
+  const auto o3 = CGAL::orientation(r, s, p), o4 = CGAL::orientation(r, s, q);
+  return o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o1 != o2 && o3 != CGAL::COLLINEAR && o4 != CGAL::COLLINEAR && o3 != o4;
+}
+
 }  // namespace
 
 SheetMeshOutput meshSheet(const SheetMeshInput& in) {
   CDT cdt;
+  std::vector<int> out_dropped;
   std::vector<CDT::Vertex_handle> vh(in.points.size());
   for (size_t i = 0; i < in.points.size(); ++i) {
     vh[i] = cdt.insert(K::Point_2(in.points[i].x(), in.points[i].y()));
@@ -97,10 +108,29 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
     cdt.insert_constraint(vh[e[0]], vh[e[1]]);
     if (!in.boundary_inside[k]) boundary.insert(key(vh[e[0]]->info().value, vh[e[1]]->info().value));
   }
+  // Feature segments that would cross a constraint where no point was given are left out
+  // (feature crossings are split before meshing, so this only catches rounding misses).
+  std::vector<char> usable(in.features.size(), 1);
+  std::vector<std::array<int, 2>> others = in.boundary;
+  for (size_t k = 0; k < in.features.size(); ++k) {
+    const auto& e = in.features[k];
+    const K::Point_2 &p = vh[e[0]]->point(), &q = vh[e[1]]->point();
+    const auto box = K::Segment_2(p, q).bbox();
+    auto clash = [&](const std::array<int, 2>& o) {
+      const K::Point_2 &r = vh[o[0]]->point(), &t = vh[o[1]]->point();
+      return CGAL::do_overlap(box, K::Segment_2(r, t).bbox()) && crosses(p, q, r, t);
+    };
+    bool bad = std::any_of(others.begin(), others.end(), clash);
+    for (size_t j = 0; j < k && !bad; ++j) bad = usable[j] && clash(in.features[j]);
+    if (bad) {
+      usable[k] = 0;
+      out_dropped.push_back(in.feature_tag[k]);
+    }
+  }
   std::map<std::pair<int, int>, int> feature_of;
   for (size_t k = 0; k < in.features.size(); ++k) {
     const auto& e = in.features[k];
-    if (vh[e[0]] == vh[e[1]]) continue;
+    if (vh[e[0]] == vh[e[1]] || !usable[k]) continue;
     cdt.insert_constraint(vh[e[0]], vh[e[1]]);
     feature_of[key(vh[e[0]]->info().value, vh[e[1]]->info().value)] = in.feature_tag[k];
   }
@@ -109,6 +139,7 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
   else refine<FixedEdgeMesher>(cdt, in.target_edge_mm);
 
   SheetMeshOutput out;
+  out.dropped_feature_tags = std::move(out_dropped);
   out.points = in.points;
   for (auto v : cdt.finite_vertex_handles()) {
     if (v->info().value >= 0) continue;
@@ -126,6 +157,7 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
   auto cellOf = [&](double x) { return static_cast<long>(std::floor(x / cell)); };
   std::map<std::pair<long, long>, std::vector<int>> grid;
   for (size_t k = 0; k < in.features.size(); ++k) {
+    if (!usable[k]) continue;
     const Eigen::Vector2d a = in.points[in.features[k][0]], b = in.points[in.features[k][1]];
     for (long x = cellOf(std::min(a.x(), b.x())); x <= cellOf(std::max(a.x(), b.x())); ++x)
       for (long y = cellOf(std::min(a.y(), b.y())); y <= cellOf(std::max(a.y(), b.y())); ++y) grid[{x, y}].push_back(static_cast<int>(k));

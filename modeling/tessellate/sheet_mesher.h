@@ -35,6 +35,7 @@ struct SheetMeshOutput {
     double fraction;  // where along it (0 at its first point)
   };
   std::vector<Split> splits;  // points the mesher put on constrained segments (split_constraints only)
+  std::vector<int> dropped_feature_tags;  // feature segments left out: they cross a constraint where no point was given
 };
 
 SheetMeshOutput meshSheet(const SheetMeshInput& in);

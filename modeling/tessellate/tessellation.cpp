@@ -320,6 +320,12 @@ class Builder {
     }
     in.split_constraints = split;
     const SheetMeshOutput out = meshSheet(in);
+    for (int tag : out.dropped_feature_tags) {
+      const FeatureCurve& fc = features_[static_cast<size_t>(feature_pieces[static_cast<size_t>(tag)].first)];
+      const std::string& id = strokeAt(sketch_, fc.stroke).id;
+      if (!dropped_warned_.insert(id).second) continue;
+      diag_.warning(Code::FeatureMissesModel, "A piece of '" + id + "' crosses another line of the mesh where the two could not be joined; that piece is left out.", id);
+    }
     if (split) {
       // Split points go into the chains; the sheets are meshed again next round.
       for (const auto& sp : out.splits) {
@@ -521,6 +527,7 @@ class Builder {
   std::vector<SheetResult> results_;  // per sheet, from its last meshing
   std::vector<int> global_of_;  // output vertex -> global point
   std::set<std::pair<int, int>> chain_edges_;  // sheet-boundary edges, by global points
+  std::set<std::string> dropped_warned_;       // strokes already warned about
   std::map<int, std::vector<double>> boundary_splits_;   // hull edge -> t of points pass 1 added
   // (curve, piece) -> (fraction, global id or -1 for a new point) to insert
   std::map<std::pair<int, int>, std::vector<std::pair<double, int>>> feature_splits_;

@@ -96,6 +96,21 @@ class TestCli : public QObject {
     QCOMPARE(runCli({"validate", bad}), 2);
   }
 
+  void perturbedSketchesDoNotCrash_data() {
+    // Inputs that once crashed CGAL's mesher (a feature piece crossing a mesh line where no
+    // point joined them), found by jittering the boot's strokes.
+    QTest::addColumn<QString>("file");
+    QTest::newRow("jittered fold") << "boot-jittered-fold.sfold";
+    QTest::newRow("perturbed 2") << "boot-perturbed-2.sfold";
+  }
+  void perturbedSketchesDoNotCrash() {
+    QFETCH(QString, file);
+    QTemporaryDir out;
+    const int rc = runCli({"run", QString(SKETCHFOLD_TEST_DATA) + "/regression/" + file, "-o", out.path(), "--max-iterations", "1", "--quiet"});
+    QVERIFY2(rc == 0 || rc == 2, qPrintable(QString("exit status %1").arg(rc)));
+    QVERIFY(QFile::exists(out.filePath("report.json")));
+  }
+
   void validateAcceptsTheExamples() {
     for (const auto& n : exampleNames()) QCOMPARE(runCli({"validate", QString::fromStdString(examplePath(n))}), 0);
   }

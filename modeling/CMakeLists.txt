@@ -18,6 +18,7 @@ add_library(sketchfold_modeling STATIC
   tessellate/feature_curves.cpp
   tessellate/sheet_mesher.cpp
   tessellate/panels.cpp
+  tessellate/border_tags.cpp
   tessellate/tessellation.cpp
   smooth/taubin_smoothing.cpp
   develop/angle_defect.cpp

@@ -3,6 +3,7 @@
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 #include "tessellate/hull_sheets.h"
+#include "tessellate/border_tags.h"
 #include "tessellate/panels.h"
 #include "tessellate/sheet_mesher.h"
 #include "hull/visual_hull.h"
@@ -393,7 +394,7 @@ class Builder {
         const FeatureCurve& c = features_[static_cast<size_t>(fe[2])];
         model.feature(model.mesh.edge_handle(h)) = FeatureTag{c.stroke, c.partner, c.type};
       }
-    tagBorders(model);
+    tagBorderEdges(sketch_, model);
     // Vertex data.
     const size_t nv = model.mesh.n_vertices();
     t.hull_position.resize(nv);
@@ -406,29 +407,6 @@ class Builder {
     labelPanels(model);
     measureAngles(model, t.stats);
     return true;
-  }
-
-  // Hull boundary edges belong to the border strokes that cut them: tag with the border whose
-  // stroke they project onto (within the trimming tolerance).
-  void tagBorders(ModelMesh& model) {
-    for (auto e : model.mesh.edges()) {
-      if (!model.mesh.is_boundary(e)) continue;
-      const auto h = model.mesh.halfedge_handle(e, 0);
-      const Eigen::Vector3d mid = 0.5 * (toEigen(model.mesh.point(model.mesh.from_vertex_handle(h))) + toEigen(model.mesh.point(model.mesh.to_vertex_handle(h))));
-      double best = kBorderOnOutline_mm;
-      for (View v : kAllViews) {
-        const auto& strokes = sketch_.view(v).strokes;
-        for (int i = 0; i < static_cast<int>(strokes.size()); ++i) {
-          if (strokes[i].type != StrokeType::Border) continue;
-          const double d = distanceToPolyline(strokes[i].points, strokes[i].closed, ViewFrame::of(v).toCanvas(mid));
-          if (d <= best) {
-            best = d;
-            const auto partner = strokes[i].pair.empty() ? std::nullopt : findStroke(sketch_, strokes[i].pair);
-            model.feature(e) = FeatureTag{{v, i}, partner.value_or(StrokeRef{}), StrokeType::Border};
-          }
-        }
-      }
-    }
   }
 
   VertexConstraint constraintOf(const ModelMesh& model, TriMesh::VertexHandle v, int id) const {

@@ -24,6 +24,10 @@ void setPositions(TriMesh& m, const std::vector<Eigen::Vector3d>& p) {
   m.update_normals();
 }
 
+// The report's tolerance for silhouette protrusion, with a margin.
+constexpr double kProtrusionTolerance_mm = 0.02;
+constexpr int kProtrusionRounds = 6;
+
 }  // namespace
 
 LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, const FoldTargets& folds, ModelMesh& M,
@@ -74,6 +78,9 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
     result.selection = std::move(selection);
   }
   if (!best.empty()) setPositions(M.mesh, best);
+  if (!result.selection.empty())
+    result.protrusion_rounds = pullBackProtrusions(solver, M.mesh, H, sketch, result.selection, tess.constraints,
+                                                   kProtrusionTolerance_mm, kProtrusionRounds);
   result.ok = true;
   return result;
 }

@@ -29,6 +29,7 @@ struct LoopResult {
   std::vector<double> history;            // percent_developable after each iteration
   std::vector<double> seconds;            // time of each iteration
   std::vector<StrokeSelection> selection; // the s-edges of the kept iteration
+  int protrusion_rounds = 0;              // pull-back rounds after the loop
 };
 
 // M starts as the draft model and ends as the kept iteration's mesh (world mm). Fold triangles

@@ -1,5 +1,6 @@
 #include "silhouette/silhouette_matching.h"
 
+#include "sketch/outline.h"
 #include "sketch/view_frame.h"
 
 namespace sf {
@@ -48,6 +49,75 @@ std::optional<std::vector<Eigen::Vector3d>> matchSilhouettes(As2DAsPossibleSolve
   holdSilhouetteEdges(selection, H, fixed, features);
   fixGauge(fixed, M);
   return solver.solve(M, std::vector<Eigen::Matrix3d>(M.n_faces(), Eigen::Matrix3d::Identity()), fixed);
+}
+
+namespace {
+
+// The outline point with the same canvas coordinate `c` as q, nearest to q along the other one.
+std::optional<Eigen::Vector2d> alongAxisOnto(const std::vector<Outline>& outlines, const Eigen::Vector2d& q, int c) {
+  std::optional<Eigen::Vector2d> best;
+  for (const Outline& o : outlines)
+    for (int k = 0; k < o.size(); ++k) {
+      const Eigen::Vector2d a = o.point(k), b = o.next(k);
+      if ((a[c] - q[c]) * (b[c] - q[c]) > 0 || a[c] == b[c]) continue;
+      const Eigen::Vector2d x = a + (b - a) * ((q[c] - a[c]) / (b[c] - a[c]));
+      if (!best || (x - q).norm() < (*best - q).norm()) best = x;
+    }
+  return best;
+}
+
+}  // namespace
+
+int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh& H, const Sketch& sketch,
+                        const std::vector<StrokeSelection>& selection, const std::vector<VertexConstraint>& constraints,
+                        double tolerance_mm, int rounds) {
+  const FixedCoordinates features = featureCoordinates(constraints);
+  FixedCoordinates held = features;
+  holdSilhouetteEdges(selection, H, held, features);
+  int done = 0;
+  for (; done < rounds; ++done) {
+    bool outside_any = false;
+    for (View view : kAllViews) {
+      std::vector<Outline> outlines;
+      for (const Stroke& s : sketch.view(view).strokes)
+        if (s.type == StrokeType::Silhouette) outlines.push_back(Outline::fromStroke(s));
+      if (outlines.empty()) continue;
+      const ViewFrame f = ViewFrame::of(view);
+      for (auto v : M.vertices()) {
+        const Eigen::Vector2d q = f.toCanvas(toEigen(M.point(v)));
+        int inside = 0;
+        Eigen::Vector2d nearest = q;
+        double d = 1e300;
+        for (const Outline& o : outlines) {
+          inside += locate(o.points, q) != Side::Outside ? 1 : 0;
+          const Eigen::Vector2d c = closestPointOnPolyline(o.points, true, q);
+          if ((c - q).norm() < d) d = (c - q).norm(), nearest = c;
+        }
+        if (inside % 2 == 1 || d <= tolerance_mm) continue;
+        outside_any = true;
+        const auto& h = held.fixed[static_cast<size_t>(v.idx())];
+        const bool hu = h[static_cast<size_t>(f.u_axis)], hv = h[static_cast<size_t>(f.v_axis)];
+        if (hu != hv) {
+          // One coordinate is held: slide along the other onto the outline.
+          const int fixed_c = hu ? 0 : 1;
+          if (auto onto = alongAxisOnto(outlines, q, fixed_c)) nearest = *onto;
+          else continue;
+        }
+        for (int k = 0; k < 2; ++k) {
+          const int axis = k == 0 ? f.u_axis : f.v_axis;
+          if (!h[static_cast<size_t>(axis)]) held.fix(v.idx(), axis, nearest[k]);
+        }
+      }
+    }
+    if (!outside_any) break;
+    FixedCoordinates fixed = held;
+    fixGauge(fixed, M);
+    const auto out = solver.solve(M, std::vector<Eigen::Matrix3d>(M.n_faces(), Eigen::Matrix3d::Identity()), fixed);
+    if (!out) break;
+    for (auto v : M.vertices()) M.set_point(v, {(*out)[v.idx()].x(), (*out)[v.idx()].y(), (*out)[v.idx()].z()});
+  }
+  M.update_normals();
+  return done;
 }
 
 }  // namespace sf

@@ -7,6 +7,8 @@
 #include "silhouette/zippering.h"
 #include "tessellate/tessellation.h"
 
+#include "sketch/sketch.h"
+
 #include <optional>
 
 namespace sf {
@@ -26,5 +28,14 @@ void holdSilhouetteEdges(const std::vector<StrokeSelection>& selection, const Tr
 std::optional<std::vector<Eigen::Vector3d>> matchSilhouettes(As2DAsPossibleSolver& solver, const TriMesh& M,
                                                              const TriMesh& H, const std::vector<StrokeSelection>& selection,
                                                              const std::vector<VertexConstraint>& constraints);
+
+// After matching, parts of the model may still reach beyond an outline. Each round holds every
+// vertex found outside a view's silhouettes at the nearest outline point (that view's two
+// coordinates, unless a feature or an s-edge already holds them) with the features and s-edges, and solves
+// again with identity targets. Stops when nothing reaches beyond `tolerance_mm` or after `rounds`.
+// Returns the rounds run.
+int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh& H, const Sketch& sketch,
+                        const std::vector<StrokeSelection>& selection, const std::vector<VertexConstraint>& constraints,
+                        double tolerance_mm, int rounds);
 
 }  // namespace sf

@@ -17,12 +17,6 @@ std::vector<K::Point_2> toCgal(const std::vector<Eigen::Vector2d>& pts) {
   return out;
 }
 
-double distanceToSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& q) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - q).norm();
-}
 
 }  // namespace
 
@@ -111,13 +105,24 @@ StrokePosition locateOnStroke(const Stroke& s, const Eigen::Vector2d& q) {
   return best;
 }
 
-double distanceToPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q) {
-  double best = std::numeric_limits<double>::infinity();
+Eigen::Vector2d closestPointOnPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q) {
   const size_t n = polyline.size();
-  if (n == 1) return (polyline[0] - q).norm();
+  if (n == 1) return polyline[0];
+  Eigen::Vector2d best = polyline[0];
+  double best_d = std::numeric_limits<double>::infinity();
   const size_t ns = closed ? n : n - 1;
-  for (size_t i = 0; i < ns; ++i) best = std::min(best, distanceToSegment(polyline[i], polyline[(i + 1) % n], q));
+  for (size_t i = 0; i < ns; ++i) {
+    const Eigen::Vector2d a = polyline[i], b = polyline[(i + 1) % n];
+    const double len2 = (b - a).squaredNorm();
+    const Eigen::Vector2d c = len2 > 0 ? Eigen::Vector2d(a + std::clamp((q - a).dot(b - a) / len2, 0.0, 1.0) * (b - a)) : a;
+    if ((c - q).norm() < best_d) best_d = (c - q).norm(), best = c;
+  }
   return best;
+}
+
+double distanceToPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q) {
+  if (polyline.empty()) return std::numeric_limits<double>::infinity();
+  return (closestPointOnPolyline(polyline, closed, q) - q).norm();
 }
 
 }  // namespace sf

@@ -42,6 +42,9 @@ struct StrokePosition {
 };
 StrokePosition locateOnStroke(const Stroke& stroke, const Eigen::Vector2d& q);
 
+// The closest point of a polyline to q (canvas mm).
+Eigen::Vector2d closestPointOnPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q);
+
 // Distance in mm from q to the closest point of a polyline.
 double distanceToPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q);
 

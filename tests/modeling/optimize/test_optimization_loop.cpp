@@ -1,5 +1,6 @@
-// The optimization loop: zippering covers every silhouette, every iteration ends with the
-// silhouettes and features matched exactly, and the loop improves on the draft.
+// The optimization loop: zippering covers every silhouette; at the end the silhouettes and
+// features are matched exactly, nothing reaches beyond an outline by more than 0.05 mm, and the
+// loop improves on the draft.
 #include "pipeline/pipeline.h"
 #include "silhouette/zippering.h"
 #include "sketch/view_frame.h"
@@ -37,6 +38,7 @@ class TestOptimizationLoop : public QObject {
     QVERIFY2(c.silhouette_max_dev_mm <= 1e-6, qPrintable(QString::number(c.silhouette_max_dev_mm)));
     QCOMPARE(c.silhouette_coverage, 1.0);
     QVERIFY2(c.feature_max_dev_mm <= 1e-6, qPrintable(QString::number(c.feature_max_dev_mm)));
+    QVERIFY2(c.silhouette_max_protrusion_mm <= 0.05, qPrintable(QString::number(c.silhouette_max_protrusion_mm)));
     qInfo("%s: %d iterations, %.2f %% developable (draft %.2f %%), protrusion %.3f mm", qPrintable(name), r.loop.iterations,
           r.developability.percent_developable, r.draft_percent_developable, c.silhouette_max_protrusion_mm);
     QVERIFY(r.loop.iterations >= 1);

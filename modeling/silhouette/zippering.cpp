@@ -2,6 +2,7 @@
 
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
+#include "tessellate/hull_sheets.h"
 
 #include <algorithm>
 
@@ -9,14 +10,14 @@ namespace sf {
 namespace {
 
 // The stroke segments a canvas point lies on (within tol), each with the point's arclength.
-std::vector<std::pair<int, double>> onSegments(const Stroke& s, const std::vector<double>& start, const Eigen::Vector2d& q, double tol) {
+std::vector<std::pair<int, double>> onSegments(const Stroke& s, const StrokeChart& chart, const Eigen::Vector2d& q, double tol) {
   std::vector<std::pair<int, double>> out;
   for (int k = 0; k < s.segmentCount(); ++k) {
     const Eigen::Vector2d a = s.segmentStart(k), b = s.segmentEnd(k);
     const double len2 = (b - a).squaredNorm();
     if (len2 == 0) continue;
     const double t = std::clamp((q - a).dot(b - a) / len2, 0.0, 1.0);
-    if ((a + t * (b - a) - q).norm() <= tol) out.push_back({k, start[static_cast<size_t>(k)] + t * std::sqrt(len2)});
+    if ((a + t * (b - a) - q).norm() <= tol) out.push_back({k, chart.segmentStartArclength(k) + t * std::sqrt(len2)});
   }
   return out;
 }
@@ -40,15 +41,14 @@ std::vector<StrokeSelection> selectSilhouetteEdges(const Sketch& sketch, const T
     for (int si = 0; si < static_cast<int>(strokes.size()); ++si) {
       const Stroke& stroke = strokes[si];
       if (stroke.type != StrokeType::Silhouette) continue;
-      std::vector<double> start{0};
-      for (int k = 0; k < stroke.segmentCount(); ++k) start.push_back(start.back() + (stroke.segmentEnd(k) - stroke.segmentStart(k)).norm());
-      const double L = start.back();
+      const StrokeChart chart(sketch, view, si);  // the chart the sheets were meshed in
+      const double L = chart.length();
       const Outline outline = Outline::fromStroke(stroke);
 
       // Candidates: edges whose ends lie on one segment's wall, so that the edge projects onto
       // the stroke itself (an edge across a corner of the stroke would cut it short).
       std::vector<std::vector<std::pair<int, double>>> on(H.n_vertices());
-      for (auto v : H.vertices()) on[v.idx()] = onSegments(stroke, start, frame.toCanvas(toEigen(H.point(v))), on_tol);
+      for (auto v : H.vertices()) on[v.idx()] = onSegments(stroke, chart, frame.toCanvas(toEigen(H.point(v))), on_tol);
       std::vector<Candidate> cands;
       for (auto e : H.edges()) {
         const auto h = H.halfedge_handle(e, 0);

@@ -27,6 +27,8 @@ class StrokeChart {
   // The stroke segment holding arclength s (the last one for s at or beyond the end).
   int segmentAt(double s) const;
   double length() const { return cumulative_.back(); }
+  // Arclength (mm) at the start of stroke segment k.
+  double segmentStartArclength(int k) const { return cumulative_[static_cast<size_t>(k)]; }
   bool closed() const { return closed_; }
   View view() const { return view_; }
 

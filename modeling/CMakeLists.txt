@@ -31,6 +31,14 @@ add_library(sketchfold_modeling STATIC
   silhouette/constraint_figures.cpp
   folds/fold_initialization.cpp
   optimize/optimization_loop.cpp
+  unfold/panel_cut.cpp
+  unfold/abf_plus_plus.cpp
+  unfold/angles_to_positions.cpp
+  unfold/lscm.cpp
+  unfold/pattern_figures.cpp
+  unfold/pattern_layout.cpp
+  unfold/seam_suggestion.cpp
+  unfold/unfolding.cpp
   pipeline/pipeline.cpp
 )
 target_include_directories(sketchfold_modeling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -38,3 +46,4 @@ target_link_libraries(sketchfold_modeling
   PUBLIC Eigen3::Eigen OpenMeshCore
   PRIVATE CGAL::CGAL SuiteSparse::CHOLMOD Ceres::ceres)
 target_compile_definitions(sketchfold_modeling PUBLIC _USE_MATH_DEFINES)
+set_source_files_properties(unfold/lscm.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)  # its LSCM solver

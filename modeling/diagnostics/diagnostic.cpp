@@ -36,6 +36,9 @@ const char* codeName(Code code) {
     case Code::FeatureMissesModel: return "feature-misses-model";
     case Code::TessellationFailed: return "tessellation-failed";
     case Code::TrimRemovedEverything: return "trim-removed-everything";
+    case Code::PanelNotDisk: return "panel-not-disk";
+    case Code::UnfoldFallback: return "unfold-fallback";
+    case Code::UnfoldFailed: return "unfold-failed";
     case Code::Io: return "io-error";
     case Code::Internal: return "internal-error";
   }

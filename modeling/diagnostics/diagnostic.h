@@ -43,6 +43,9 @@ enum class Code {
   FeatureMissesModel,     // warning
   TessellationFailed,
   TrimRemovedEverything,
+  PanelNotDisk,
+  UnfoldFallback,  // warning
+  UnfoldFailed,
   Io,
   Internal,
 };

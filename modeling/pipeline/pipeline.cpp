@@ -116,6 +116,14 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     // The report's figures, measured on the final mesh.
     result.developability = measureDevelopability(result.model, threshold);
     result.constraints = measureConstraints(sketch, result.model, result.loop.selection);
+    // Stage 4: the patterns. A panel that cannot be flattened is an error of the sketch (it
+    // needs a seam), but the model and the other patterns are still results.
+    result.unfolding = unfoldModel(result.model, result.developability.defect_deg_per_m2, &sketch);
+    result.diag.append(result.unfolding.diag);
+    result.times.unfold_s = result.unfolding.seconds;
+    if (options.progress)
+      options.progress("unfold: " + std::to_string(result.unfolding.patterns.size()) + " pattern(s), L2 stretch " +
+                       std::to_string(result.unfolding.l2_stretch));
     result.ok = true;
   } catch (const std::exception& e) {
     result.diag.error(Code::Internal, std::string("Internal failure while modeling: ") + e.what());

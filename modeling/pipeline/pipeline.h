@@ -1,6 +1,7 @@
 // The sketchfold pipeline as the paper's §3.3 lays it out. The initialization: (1) the visual
 // hull of the silhouettes, trimmed by the borders; (2) the feature-aware tessellation; (3) Taubin
-// smoothing into the draft model. Then the optimization loop (developability, silhouettes).
+// smoothing into the draft model. Then the optimization loop (developability, silhouettes), and
+// the unfolding of every panel into its pattern.
 #pragma once
 
 #include "diagnostics/diagnostic.h"
@@ -10,6 +11,7 @@
 #include "optimize/optimization_loop.h"
 #include "silhouette/constraint_figures.h"
 #include "tessellate/tessellation.h"
+#include "unfold/unfolding.h"
 #include "mesh/model_mesh.h"
 #include "sketch/sketch.h"
 
@@ -33,6 +35,7 @@ struct StageTimes {
   double initialize_s = 0;  // the whole initialization stage
   std::vector<double> per_iteration_s;  // the optimization loop
   double polish_s = 0;
+  double unfold_s = 0;      // cutting, flattening, measuring and laying out the patterns
   double total_s = 0;
 };
 
@@ -50,6 +53,7 @@ struct PipelineResult {
   double loop_percent_developable = 0;    // before the polish
   PolishResult polish;
   ConstraintFigures constraints;          // of `model`
+  UnfoldResult unfolding;                 // the patterns of `model`
   StageTimes times;
 };
 

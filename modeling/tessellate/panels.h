@@ -5,12 +5,10 @@
 
 namespace sf {
 
+// True for the edges a panel is cut along: those on a seam or a border stroke.
+bool separatesPanels(const ModelMesh& model, TriMesh::EdgeHandle e);
+
 // Sets ModelMesh::panel for every face (0, 1, ... in order of first face); returns the count.
 int labelPanels(ModelMesh& model);
-
-// Euler characteristic V - E + F of one panel's faces (1 for a topological disk).
-int panelEulerCharacteristic(const ModelMesh& model, int panel);
-// Boundary loops of one panel, cut along its seams.
-int panelBoundaryLoops(const ModelMesh& model, int panel);
 
 }  // namespace sf

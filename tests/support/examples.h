@@ -2,9 +2,11 @@
 #pragma once
 
 #include "io/project_file.h"
+#include "pipeline/pipeline.h"
 
 #include <QtTest/QtTest>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,19 @@ inline Sketch loadExample(const std::string& name) {
     return {};
   }
   return r.project->sketch;
+}
+
+// The pipeline's result for an example, computed once per test process (default options, or
+// up to the draft model only).
+inline const PipelineResult& exampleResult(const std::string& name, bool initialize_only = false) {
+  static std::map<std::pair<std::string, bool>, PipelineResult> cache;
+  auto it = cache.find({name, initialize_only});
+  if (it == cache.end()) {
+    PipelineOptions options;
+    options.initialize_only = initialize_only;
+    it = cache.emplace(std::make_pair(name, initialize_only), runPipeline(loadExample(name), options)).first;
+  }
+  return it->second;
 }
 
 inline Stroke makeStroke(const std::string& id, StrokeType type, std::vector<Eigen::Vector2d> points, bool closed) {

@@ -4,6 +4,7 @@
 #include "sketch/view_frame.h"
 #include "support/examples.h"
 #include "tessellate/panels.h"
+#include "unfold/panel_cut.h"
 
 #include <QtTest/QtTest>
 
@@ -14,16 +15,8 @@ using namespace sf::test;
 
 namespace {
 
-const PipelineResult& resultFor(const std::string& name) {
-  static std::map<std::string, PipelineResult> cache;
-  auto it = cache.find(name);
-  if (it == cache.end()) {
-    PipelineOptions options;
-    options.initialize_only = true;  // this suite checks the tessellation and the draft model
-    it = cache.emplace(name, runPipeline(loadExample(name), options)).first;
-  }
-  return it->second;
-}
+// This suite checks the tessellation and the draft model.
+const PipelineResult& resultFor(const std::string& name) { return exampleResult(name, true); }
 
 double strokeLength(const Stroke& s) {
   double l = 0;
@@ -169,19 +162,19 @@ class TestTessellation : public QObject {
     std::set<int> panels;
     for (auto f : cylinder.mesh.faces()) panels.insert(cylinder.panel(f));
     QCOMPARE(panels.size(), size_t(1));
-    QCOMPARE(panelEulerCharacteristic(cylinder, 0), 1);
+    QVERIFY(cutPanels(cylinder).at(0).isDisk());
     // The boot: two seams from the top opening to the sole cut the tube into two disks.
     const ModelMesh& boot = resultFor("boot").model;
     panels.clear();
     for (auto f : boot.mesh.faces()) panels.insert(boot.panel(f));
     QCOMPARE(panels.size(), size_t(2));
-    for (int p : panels) QCOMPARE(panelEulerCharacteristic(boot, p), 1);
+    for (const PanelMesh& p : cutPanels(boot)) QVERIFY(p.isDisk());
     // The doctor bag: its two seams end at the bottom, open slits in one panel (still a disk).
     const ModelMesh& bag = resultFor("doctor-bag").model;
     panels.clear();
     for (auto f : bag.mesh.faces()) panels.insert(bag.panel(f));
     QCOMPARE(panels.size(), size_t(1));
-    QCOMPARE(panelEulerCharacteristic(bag, 0), 1);
+    QVERIFY(cutPanels(bag).at(0).isDisk());
   }
 
   void smoothingKeepsConstraints_data() { examplesData(); }

@@ -1,0 +1,107 @@
+#include "unfold/panel_cut.h"
+
+#include "tessellate/panels.h"
+
+#include <map>
+#include <numeric>
+
+namespace sf {
+namespace {
+
+// Union-find over face corners (3 per face): corners joined across uncut edges become one vertex.
+struct Corners {
+  std::vector<int> parent;
+  explicit Corners(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int c) {
+    while (parent[static_cast<size_t>(c)] != c) c = parent[static_cast<size_t>(c)] = parent[static_cast<size_t>(parent[static_cast<size_t>(c)])];
+    return c;
+  }
+  void join(int a, int b) { parent[static_cast<size_t>(find(a))] = find(b); }
+};
+
+int cornerOf(const TriMesh& m, TriMesh::FaceHandle f, TriMesh::VertexHandle v, int face_slot) {
+  int k = 0;
+  for (auto w : m.fv_range(f)) {
+    if (w == v) return 3 * face_slot + k;
+    ++k;
+  }
+  return -1;
+}
+
+PanelMesh cutOne(const ModelMesh& model, int panel) {
+  const TriMesh& m = model.mesh;
+  PanelMesh out;
+  out.panel = panel;
+  std::map<int, int> slot;  // model face -> panel face
+  for (auto f : m.faces())
+    if (model.panel(f) == panel) {
+      slot[f.idx()] = static_cast<int>(out.model_face.size());
+      out.model_face.push_back(f.idx());
+    }
+  Corners corners(3 * out.model_face.size());
+  int edges = 0;
+  for (auto e : m.edges()) {
+    const auto h0 = m.halfedge_handle(e, 0), h1 = m.halfedge_handle(e, 1);
+    const auto f0 = m.face_handle(h0), f1 = m.face_handle(h1);
+    const bool in0 = f0.is_valid() && model.panel(f0) == panel, in1 = f1.is_valid() && model.panel(f1) == panel;
+    if (!in0 && !in1) continue;
+    if (!(in0 && in1) || separatesPanels(model, e)) {
+      edges += (in0 ? 1 : 0) + (in1 ? 1 : 0);  // each side of a cut is its own edge
+      continue;
+    }
+    ++edges;
+    const int s0 = slot[f0.idx()], s1 = slot[f1.idx()];
+    for (auto v : {m.from_vertex_handle(h0), m.to_vertex_handle(h0)}) corners.join(cornerOf(m, f0, v, s0), cornerOf(m, f1, v, s1));
+  }
+  std::map<int, int> vertex_of_root;
+  out.F.resize(static_cast<Eigen::Index>(out.model_face.size()), 3);
+  for (size_t s = 0; s < out.model_face.size(); ++s) {
+    int k = 0;
+    for (auto v : m.fv_range(TriMesh::FaceHandle(out.model_face[s]))) {
+      const int root = corners.find(static_cast<int>(3 * s) + k);
+      auto [it, fresh] = vertex_of_root.emplace(root, static_cast<int>(out.model_vertex.size()));
+      if (fresh) out.model_vertex.push_back(v.idx());
+      out.F(static_cast<Eigen::Index>(s), k++) = it->second;
+    }
+  }
+  out.V.resize(static_cast<Eigen::Index>(out.model_vertex.size()), 3);
+  for (size_t i = 0; i < out.model_vertex.size(); ++i)
+    out.V.row(static_cast<Eigen::Index>(i)) = toEigen(m.point(TriMesh::VertexHandle(out.model_vertex[i]))).transpose();
+  out.euler_characteristic = static_cast<int>(out.V.rows()) - edges + static_cast<int>(out.F.rows());
+  out.boundary_loops = boundaryLoops(out.F, static_cast<int>(out.V.rows()));
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> boundaryLoops(const Eigen::MatrixX3i& F, int vertex_count) {
+  // A directed edge without its reverse is on the boundary; follow them head to tail.
+  std::map<std::pair<int, int>, int> directed;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) ++directed[{F(f, k), F(f, (k + 1) % 3)}];
+  std::vector<int> next(static_cast<size_t>(vertex_count), -1);
+  for (const auto& [e, count] : directed)
+    if (!directed.count({e.second, e.first})) next[static_cast<size_t>(e.first)] = e.second;
+  std::vector<std::vector<int>> loops;
+  std::vector<bool> seen(next.size(), false);
+  for (int start = 0; start < vertex_count; ++start) {
+    if (next[static_cast<size_t>(start)] < 0 || seen[static_cast<size_t>(start)]) continue;
+    std::vector<int> loop;
+    for (int v = start; v >= 0 && !seen[static_cast<size_t>(v)]; v = next[static_cast<size_t>(v)]) {
+      seen[static_cast<size_t>(v)] = true;
+      loop.push_back(v);
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+std::vector<PanelMesh> cutPanels(const ModelMesh& model) {
+  int count = 0;
+  for (auto f : model.mesh.faces()) count = std::max(count, model.panel(f) + 1);
+  std::vector<PanelMesh> panels;
+  for (int p = 0; p < count; ++p) panels.push_back(cutOne(model, p));
+  return panels;
+}
+
+}  // namespace sf

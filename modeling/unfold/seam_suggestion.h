@@ -1,0 +1,18 @@
+// What to tell the designer about a panel that is not a topological disk: where to add a seam.
+#pragma once
+
+#include "mesh/model_mesh.h"
+#include "unfold/panel_cut.h"
+
+#include <string>
+#include <vector>
+
+namespace sf {
+
+// A sentence naming the panel, its topology, and a seam to add: from one boundary to another
+// (or, on a closed panel, from its worst point to the farthest one) along the shortest path
+// on the panel through its vertex of highest D(V). Coordinates in world mm.
+// defect: per model vertex D(V) (deg/m^2).
+std::string describeNonDiskPanel(const PanelMesh& panel, const std::vector<double>& defect, const std::string& name);
+
+}  // namespace sf

@@ -1,0 +1,167 @@
+#include "unfold/unfolding.h"
+
+#include "unfold/abf_plus_plus.h"
+#include "unfold/angles_to_positions.h"
+#include "unfold/lscm.h"
+#include "unfold/pattern_layout.h"
+#include "unfold/seam_suggestion.h"
+
+#include <chrono>
+#include <map>
+#include <sstream>
+
+namespace sf {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Which kind of line a model edge draws on a pattern, and the key of the seam it belongs to.
+struct EdgeRole {
+  PatternLine::Kind kind = PatternLine::Kind::Cut;
+  bool drawn = false;
+  std::string seam;  // for sewn edges
+};
+
+EdgeRole roleOf(const ModelMesh& model, TriMesh::EdgeHandle e, const Sketch* sketch) {
+  const TriMesh& m = model.mesh;
+  const FeatureTag& tag = model.feature(e);
+  const auto f0 = m.face_handle(m.halfedge_handle(e, 0)), f1 = m.face_handle(m.halfedge_handle(e, 1));
+  EdgeRole role;
+  if (!f0.is_valid() || !f1.is_valid()) return {PatternLine::Kind::Cut, true, {}};
+  const int p0 = model.panel(f0), p1 = model.panel(f1);
+  const bool sewn = p0 != p1 || (tag.valid() && tag.type == StrokeType::Seam);
+  if (sewn) {
+    role.kind = PatternLine::Kind::Sew;
+    role.drawn = true;
+    if (tag.valid() && sketch) role.seam = strokeAt(*sketch, tag.stroke).id;
+    else role.seam = "panels-" + std::to_string(std::min(p0, p1)) + "-" + std::to_string(std::max(p0, p1));
+  } else if (tag.valid() && tag.type == StrokeType::Fold) {
+    role.kind = PatternLine::Kind::Fold;
+    role.drawn = true;
+  }
+  return role;
+}
+
+// The pattern vertex of model vertex v in panel face `slot` (the corner copy on that side).
+int patternVertex(const PanelMesh& panel, int slot, int model_vertex) {
+  for (int k = 0; k < 3; ++k)
+    if (panel.model_vertex[static_cast<size_t>(panel.F(slot, k))] == model_vertex) return panel.F(slot, k);
+  return -1;
+}
+
+bool flatten(Pattern& pattern, Diagnostics& diag) {
+  const PanelMesh& p = pattern.panel;
+  const auto t0 = std::chrono::steady_clock::now();
+  const AbfResult abf = abfPlusPlus(p.V, p.F);
+  pattern.newton_iterations = abf.iterations;
+  std::optional<Eigen::MatrixX2d> uv;
+  if (abf.converged) uv = positionsFromAngles(p.V, p.F, abf.angles);
+  pattern.abf_seconds = secondsSince(t0);
+  pattern.method = "abf++";
+  if (!uv) {
+    std::ostringstream why;
+    why << pattern.name << ": ABF++ " << (abf.converged ? "angles could not be laid out" : "did not converge")
+        << " (constraint residual " << abf.residual << " after " << abf.iterations << " Newton steps); the pattern comes from CGAL's LSCM instead";
+    diag.warning(Code::UnfoldFallback, why.str());
+    uv = cgalLscm(p.V, p.F);
+    pattern.method = "lscm";
+  }
+  if (!uv) {
+    diag.error(Code::UnfoldFailed, pattern.name + ": neither ABF++ nor LSCM could flatten this panel");
+    return false;
+  }
+  pattern.uv = *uv;
+  return true;
+}
+
+}  // namespace
+
+UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defect, const Sketch* sketch) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const TriMesh& m = model.mesh;
+  UnfoldResult result;
+  std::vector<int> pattern_of_panel;
+  std::vector<std::map<int, int>> slot_of_face;  // per pattern: model face -> panel face
+  for (PanelMesh& panel : cutPanels(model)) {
+    Pattern pattern;
+    pattern.name = "panel " + std::to_string(panel.panel);
+    if (!panel.isDisk()) {
+      result.diag.error(Code::PanelNotDisk, describeNonDiskPanel(panel, defect, pattern.name));
+      pattern_of_panel.push_back(-1);
+      continue;
+    }
+    pattern.panel = std::move(panel);
+    if (!flatten(pattern, result.diag)) {
+      pattern_of_panel.push_back(-1);
+      continue;
+    }
+    pattern_of_panel.push_back(static_cast<int>(result.patterns.size()));
+    std::map<int, int> slots;
+    for (size_t s = 0; s < pattern.panel.model_face.size(); ++s) slots[pattern.panel.model_face[s]] = static_cast<int>(s);
+    slot_of_face.push_back(std::move(slots));
+    result.patterns.push_back(std::move(pattern));
+  }
+
+  // Lines on the patterns and the seams' lengths, edge by edge, on each side.
+  std::map<std::string, SeamFigures> seams;
+  for (auto e : m.edges()) {
+    const EdgeRole role = roleOf(model, e, sketch);
+    if (!role.drawn) continue;
+    const double length3 = m.calc_edge_length(e);
+    // Side a is the face in the lower-numbered panel (for a seam inside one panel: halfedge 0's).
+    const auto f0 = m.face_handle(m.halfedge_handle(e, 0)), f1 = m.face_handle(m.halfedge_handle(e, 1));
+    const int first = f0.is_valid() && f1.is_valid() && model.panel(f1) < model.panel(f0) ? 1 : 0;
+    for (int side = 0; side < 2; ++side) {
+      const auto h = m.halfedge_handle(e, side == 0 ? first : 1 - first);
+      const auto f = m.face_handle(h);
+      if (!f.is_valid()) continue;
+      const int pi = pattern_of_panel[static_cast<size_t>(model.panel(f))];
+      if (pi < 0) continue;
+      Pattern& pattern = result.patterns[static_cast<size_t>(pi)];
+      const int slot = slot_of_face[static_cast<size_t>(pi)].at(f.idx());
+      const int a = patternVertex(pattern.panel, slot, m.from_vertex_handle(h).idx());
+      const int b = patternVertex(pattern.panel, slot, m.to_vertex_handle(h).idx());
+      // A fold is interior to its panel: draw it once, from the first side.
+      if (role.kind != PatternLine::Kind::Fold || side == 0) pattern.lines.push_back({a, b, role.kind});
+      if (role.kind != PatternLine::Kind::Sew) continue;
+      SeamFigures& seam = seams[role.seam];
+      seam.id = role.seam;
+      const double length2 = (pattern.uv.row(a) - pattern.uv.row(b)).norm();
+      if (side == 0) {
+        seam.panel_a = model.panel(f);
+        seam.length_a_mm += length2;
+        seam.length_3d_mm += length3;
+      } else {
+        seam.panel_b = model.panel(f);
+        seam.length_b_mm += length2;
+      }
+    }
+  }
+  for (auto& [id, seam] : seams) result.seams.push_back(seam);
+
+  // Figures, then the layout (rigid motions only, so the figures stay valid).
+  double l2_weight = 0, area_weight = 0, angle_sum = 0;
+  int corners = 0;
+  result.linf_stretch = result.patterns.empty() ? 1.0 : 0.0;
+  for (Pattern& pattern : result.patterns) {
+    pattern.figures = measurePattern(pattern.panel.V, pattern.panel.F, pattern.uv, pattern.panel.boundary_loops);
+    const PatternFigures& f = pattern.figures;
+    l2_weight += f.l2_weight;
+    area_weight += f.area_weight;
+    angle_sum += f.angle_error_mean_deg * f.corner_count;
+    corners += f.corner_count;
+    result.linf_stretch = std::max(result.linf_stretch, f.linf_stretch);
+    result.angle_error_max_deg = std::max(result.angle_error_max_deg, f.angle_error_max_deg);
+  }
+  result.l2_stretch = area_weight > 0 ? std::sqrt(l2_weight / area_weight) : 1.0;
+  result.angle_error_mean_deg = corners > 0 ? angle_sum / corners : 0.0;
+  const SheetExtent sheet = layOutPatterns(result.patterns);
+  result.sheet_width_mm = sheet.width_mm;
+  result.sheet_height_mm = sheet.height_mm;
+  result.seconds = secondsSince(t0);
+  return result;
+}
+
+}  // namespace sf

@@ -1,0 +1,56 @@
+// Pipeline stage 4: every panel of the final model unfolded into a pattern (ABF++, CGAL's
+// LSCM as a reported fallback), measured, oriented as it sits in the front view, and laid
+// out on one sheet. Pattern coordinates are millimetres of material, y up.
+#pragma once
+
+#include "diagnostics/diagnostic.h"
+#include "mesh/model_mesh.h"
+#include "sketch/sketch.h"
+#include "unfold/panel_cut.h"
+#include "unfold/pattern_figures.h"
+
+#include <string>
+#include <vector>
+
+namespace sf {
+
+// A line drawn on a pattern, between two of its vertices.
+struct PatternLine {
+  enum class Kind { Cut, Sew, Fold };  // outline not sewn; outline sewn to another panel; fold line
+  int a = 0, b = 0;
+  Kind kind = Kind::Cut;
+};
+
+struct Pattern {
+  std::string name;         // "panel 0", ...
+  PanelMesh panel;          // the 3D panel (mm)
+  Eigen::MatrixX2d uv;      // its pattern on the sheet (mm)
+  std::string method;       // "abf++" or "lscm"
+  int newton_iterations = 0;
+  double abf_seconds = 0;
+  PatternFigures figures;
+  std::vector<PatternLine> lines;
+};
+
+// A sewn edge: the model edges of one seam (or border) stroke between two panels, or for an
+// unlabelled model, those between one pair of panels.
+struct SeamFigures {
+  std::string id;
+  int panel_a = 0, panel_b = 0;
+  double length_3d_mm = 0, length_a_mm = 0, length_b_mm = 0;
+};
+
+struct UnfoldResult {
+  std::vector<Pattern> patterns;   // the panels that could be flattened
+  std::vector<SeamFigures> seams;
+  double sheet_width_mm = 0, sheet_height_mm = 0;  // the layout's extent, patterns from (0, 0)
+  double l2_stretch = 1, linf_stretch = 1, angle_error_mean_deg = 0, angle_error_max_deg = 0;
+  Diagnostics diag;                // errors: panels that are not disks; warnings: fallbacks
+  double seconds = 0;
+};
+
+// model: the final mesh with panel labels; defect: per model vertex D(V) (deg/m^2), used to route
+// the seam suggested for a panel that is not a disk; sketch: for stroke ids (may be null).
+UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defect, const Sketch* sketch);
+
+}  // namespace sf

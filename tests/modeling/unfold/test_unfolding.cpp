@@ -1,0 +1,162 @@
+// Unfolding: ABF++ and its layout against analytic oracles, CGAL's LSCM as the reference,
+// and the figures of every example's patterns.
+#include "pipeline/pipeline.h"
+#include "support/examples.h"
+#include "support/grid_meshes.h"
+#include "unfold/abf_plus_plus.h"
+#include "unfold/angles_to_positions.h"
+#include "unfold/lscm.h"
+#include "unfold/panel_cut.h"
+#include "unfold/pattern_figures.h"
+
+#include <QtTest/QtTest>
+
+using namespace sf;
+
+namespace {
+
+Eigen::MatrixX2d unfold(const test::GridMesh& g, AbfResult* abf_out = nullptr) {
+  const AbfResult abf = abfPlusPlus(g.V, g.F);
+  if (abf_out) *abf_out = abf;
+  if (!abf.converged) return {};
+  return positionsFromAngles(g.V, g.F, abf.angles).value_or(Eigen::MatrixX2d());
+}
+
+PatternFigures figures(const test::GridMesh& g, const Eigen::MatrixX2d& uv) {
+  return measurePattern(g.V, g.F, uv, boundaryLoops(g.F, static_cast<int>(g.V.rows())));
+}
+
+// Mean |3D angle - pattern angle| in degrees.
+double meanAngleError(const test::GridMesh& g, const Eigen::MatrixX2d& uv) { return figures(g, uv).angle_error_mean_deg; }
+
+}  // namespace
+
+class TestUnfolding : public QObject {
+  Q_OBJECT
+ private slots:
+  void cylinderUnfoldsToItsRectangle() {
+    const double r = 40, h = 100;
+    const int sides = 48;
+    const test::GridMesh g = test::openCylinder(r, h, sides, 20);
+    AbfResult abf;
+    const Eigen::MatrixX2d uv = unfold(g, &abf);
+    QVERIFY(abf.converged);
+    QVERIFY2(abf.iterations <= 10, qPrintable(QString::number(abf.iterations)));
+    QCOMPARE(uv.rows(), g.V.rows());
+    // The rectangle's sides: the bottom row's length is the polygon's perimeter, the first column h.
+    const double perimeter = sides * 2 * r * std::sin(M_PI / sides);
+    const int row = sides + 1;
+    double bottom = 0;
+    for (int i = 0; i < sides; ++i) bottom += (uv.row(i + 1) - uv.row(i)).norm();
+    const double width = (uv.row(sides) - uv.row(0)).norm();  // straight: the corners of the rectangle
+    const double height = (uv.row(20 * row) - uv.row(0)).norm();
+    QVERIFY2(std::abs(width / perimeter - 1) < 1e-3, qPrintable(QString("width %1 vs %2").arg(width).arg(perimeter)));
+    QVERIFY2(std::abs(bottom / perimeter - 1) < 1e-3, qPrintable(QString("bottom %1").arg(bottom)));
+    QVERIFY2(std::abs(height / h - 1) < 1e-3, qPrintable(QString("height %1").arg(height)));
+    const PatternFigures f = figures(g, uv);
+    QCOMPARE(f.flipped_triangles, 0);
+    QVERIFY2(f.l2_stretch <= 1.001, qPrintable(QString::number(f.l2_stretch, 'g', 10)));
+    QVERIFY(!f.self_overlap);
+    QVERIFY2(std::abs(f.area_2d_mm2 / f.area_3d_mm2 - 1) < 1e-6, "1:1, not normalised");
+  }
+
+  void planarPanelUnfoldsIsometrically() {
+    // A tilted plane, irregularly triangulated: every pattern length equals its 3D length.
+    const test::GridMesh g = test::gridMesh(15, 10, [](double s, double t) {
+      return Eigen::Vector3d(120 * s, 80 * t * std::cos(0.6), 80 * t * std::sin(0.6));
+    });
+    const Eigen::MatrixX2d uv = unfold(g);
+    QCOMPARE(uv.rows(), g.V.rows());
+    double worst = 0;
+    for (Eigen::Index f = 0; f < g.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = g.F(f, k), b = g.F(f, (k + 1) % 3);
+        worst = std::max(worst, std::abs((uv.row(a) - uv.row(b)).norm() - (g.V.row(a) - g.V.row(b)).norm()));
+      }
+    QVERIFY2(worst < 1e-6, qPrintable(QString("worst length error %1 mm").arg(worst)));
+    QVERIFY(figures(g, uv).linf_stretch < 1 + 1e-9);
+  }
+
+  void sphereCapBeatsLscm() {
+    const test::GridMesh g = test::sphereCap(100, 60, 24);
+    AbfResult abf;
+    const Eigen::MatrixX2d uv = unfold(g, &abf);
+    QVERIFY(abf.converged);
+    QVERIFY(abf.residual < 1e-9);
+    const PatternFigures f = figures(g, uv);
+    QCOMPARE(f.flipped_triangles, 0);
+    QVERIFY(std::isfinite(f.l2_stretch) && f.l2_stretch > 1.0);
+    const auto lscm = cgalLscm(g.V, g.F);
+    QVERIFY(lscm.has_value());
+    const double abf_error = meanAngleError(g, uv), lscm_error = meanAngleError(g, *lscm);
+    qInfo("sphere cap angle error: ABF++ %.4f deg, LSCM %.4f deg; L2 %.4f", abf_error, lscm_error, f.l2_stretch);
+    QVERIFY2(abf_error <= lscm_error, qPrintable(QString("%1 > %2").arg(abf_error).arg(lscm_error)));
+  }
+
+  void abfMeetsItsConstraints() {
+    // Many interior vertices (the trap of algorithms.md): every constraint holds at the end.
+    const test::GridMesh g = test::sphereCap(80, 50, 30);
+    const AbfResult abf = abfPlusPlus(g.V, g.F);
+    QVERIFY(abf.converged);
+    for (Eigen::Index f = 0; f < g.F.rows(); ++f) QVERIFY(std::abs(abf.angles.row(f).sum() - M_PI) < 1e-9);
+    std::vector<double> sum(static_cast<size_t>(g.V.rows()), 0.0);
+    for (Eigen::Index f = 0; f < g.F.rows(); ++f)
+      for (int k = 0; k < 3; ++k) sum[static_cast<size_t>(g.F(f, k))] += abf.angles(f, k);
+    const int n = 31;
+    for (int j = 1; j < n - 1; ++j)
+      for (int i = 1; i < n - 1; ++i) QVERIFY(std::abs(sum[static_cast<size_t>(j * n + i)] - 2 * M_PI) < 1e-9);
+  }
+
+  void examplesGiveCleanPatterns() {
+    // Every example with its seams: disks only, no flips, no overlap, the sides of each seam agree.
+    for (const char* name : {"cylinder", "boot", "doctor-bag", "box"}) {
+      const PipelineResult& r = test::exampleResult(name);
+      QVERIFY2(r.ok, name);
+      const UnfoldResult& u = r.unfolding;
+      QVERIFY2(u.diag.errors.empty(), name);
+      QVERIFY2(!u.patterns.empty(), name);
+      for (const Pattern& p : u.patterns) {
+        QVERIFY2(p.figures.flipped_triangles == 0, qPrintable(QString("%1 %2: %3 flips").arg(name).arg(p.name.c_str()).arg(p.figures.flipped_triangles)));
+        QVERIFY2(!p.figures.self_overlap, name);
+      }
+      double worst = 0;
+      for (const SeamFigures& s : u.seams) worst = std::max(worst, std::abs(s.length_a_mm / s.length_b_mm - 1));
+      qInfo("%s: %zu pattern(s), L2 %.4f, Linf %.3f, worst seam mismatch %.3f %%", name, u.patterns.size(), u.l2_stretch,
+            u.linf_stretch, 100 * worst);
+      if (std::string(name) == "boot")
+        QEXPECT_FAIL("", "the boot model is only ~10 % developable (issue 4), so its patterns stretch near the seams", Continue);
+      QVERIFY2(worst <= 0.005, qPrintable(QString("%1: seam sides differ by %2 %").arg(name).arg(100 * worst)));
+    }
+  }
+
+  void cylinderExampleIsItsRectangle() {
+    // The calibration cylinder of the examples (radius 40 as the top view's 96-gon, height 100),
+    // cut along its seam: the rims' pattern lengths are the polygon's perimeter, the seam's sides
+    // the height. The exact-prism oracle (0.1 %) is cylinderUnfoldsToItsRectangle; this model comes
+    // out of the loop about 1 % developable (issue 4), so it gets the seam tolerance, 0.5 %.
+    const UnfoldResult& u = test::exampleResult("cylinder").unfolding;
+    QCOMPARE(u.patterns.size(), size_t(1));
+    const Pattern& p = u.patterns[0];
+    double rims = 0;
+    for (const PatternLine& l : p.lines)
+      if (l.kind == PatternLine::Kind::Cut) rims += (p.uv.row(l.a) - p.uv.row(l.b)).norm();
+    const double perimeter = 96 * 2 * 40 * std::sin(M_PI / 96);
+    QVERIFY2(std::abs(rims / (2 * perimeter) - 1) < 5e-3, qPrintable(QString("rims %1 vs 2 x %2").arg(rims).arg(perimeter)));
+    QCOMPARE(u.seams.size(), size_t(1));
+    for (double side : {u.seams[0].length_a_mm, u.seams[0].length_b_mm})
+      QVERIFY2(std::abs(side / 100 - 1) < 5e-3, qPrintable(QString("seam side %1").arg(side)));
+    QVERIFY(u.l2_stretch <= 1.001);
+  }
+
+  void nonDiskPanelIsNamed() {
+    const PipelineResult& r = test::exampleResult("purse");
+    QVERIFY(r.ok);  // the model is still a result
+    bool named = false;
+    for (const Diagnostic& d : r.diag.errors)
+      named = named || (d.code == Code::PanelNotDisk && d.message.find("add a seam from") != std::string::npos);
+    QVERIFY(named);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestUnfolding)
+#include "test_unfolding.moc"

@@ -27,7 +27,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(Ceres REQUIRED)                  # also defines SuiteSparse::CHOLMOD
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Test)
 # List VTK's components: a bare find_package(VTK) asks for its Qt5 module, which must not be linked.
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage FiltersCore
+  RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle)
+find_package(X11 REQUIRED)                    # the error map checks for a display before VTK does
 
 add_subdirectory(modeling)
 add_subdirectory(io)

@@ -193,7 +193,8 @@ def purse():
         "front": {"background": art("front", "purse", (-130, -20, 130, 160)), "strokes": [
             stroke("f-sil", "silhouette", front, closed=True),
             stroke("f-opening", "border", [(-110, 140), (110, 140)], pair="s-opening"),
-            stroke("f-flap-seam", "seam", catmull_rom([(-108, 100), (-50, 84), (0, 80), (50, 84), (108, 100)], 6)),
+            # The flap: a seam from the opening down, across and back up, so both panels are disks.
+            stroke("f-flap-seam", "seam", catmull_rom([(-96, 140), (-100, 104), (-50, 84), (0, 80), (50, 84), (100, 104), (96, 140)], 6)),
         ]},
         "side": {"background": art("side", "purse", (-50, -20, 50, 160)), "strokes": [
             stroke("s-sil", "silhouette", side, closed=True),

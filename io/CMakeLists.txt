@@ -1,10 +1,17 @@
-# Project file, meshes, patterns and reports on disk. Depends on modeling/, not on Qt.
+# Project file, meshes, patterns and reports on disk. Depends on modeling/; Qt only for the PDF
+# writer (QPdfWriter) and VTK only for .vtp and the offscreen error map.
 add_library(sketchfold_io STATIC
   atomic_file.cpp
   project_file.cpp
   write_mesh.cpp
   write_report.cpp
   write_vtp.cpp
+  pattern_sheet.cpp
+  write_patterns_svg.cpp
+  write_patterns_pdf.cpp
+  write_patterns_dxf.cpp
+  render_errormap.cpp
+  write_outputs.cpp
 )
 target_include_directories(sketchfold_io PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(sketchfold_io PUBLIC sketchfold_modeling nlohmann_json::nlohmann_json PRIVATE ${VTK_LIBRARIES})
+target_link_libraries(sketchfold_io PUBLIC sketchfold_modeling nlohmann_json::nlohmann_json PRIVATE ${VTK_LIBRARIES} Qt6::Gui X11::X11)

@@ -22,9 +22,41 @@ Json diagnosticsJson(const std::vector<Diagnostic>& list) {
 
 }  // namespace
 
+void addUnfoldingJson(const UnfoldResult& u, Json& r) {
+  r["stretch"] = {{"l2", u.l2_stretch}, {"linf", u.linf_stretch}};
+  r["angle_error_deg"] = {{"mean", u.angle_error_mean_deg}, {"max", u.angle_error_max_deg}};
+  Json patterns = Json::array();
+  for (const Pattern& p : u.patterns) {
+    const PatternFigures& f = p.figures;
+    patterns.push_back({{"panel", p.panel.panel},
+                        {"name", p.name},
+                        {"method", p.method},
+                        {"newton_iterations", p.newton_iterations},
+                        {"flatten_s", p.abf_seconds},
+                        {"faces", p.panel.F.rows()},
+                        {"area_3d_mm2", f.area_3d_mm2},
+                        {"area_2d_mm2", f.area_2d_mm2},
+                        {"l2_stretch", f.l2_stretch},
+                        {"linf_stretch", f.linf_stretch},
+                        {"angle_error_deg", {{"mean", f.angle_error_mean_deg}, {"max", f.angle_error_max_deg}}},
+                        {"flipped_triangles", f.flipped_triangles},
+                        {"self_overlap", f.self_overlap}});
+  }
+  r["patterns"] = patterns;
+  Json seams = Json::array();
+  for (const SeamFigures& s : u.seams)
+    seams.push_back({{"id", s.id},
+                     {"panels", {s.panel_a, s.panel_b}},
+                     {"length_3d_mm", s.length_3d_mm},
+                     {"length_a_mm", s.length_a_mm},
+                     {"length_b_mm", s.length_b_mm}});
+  r["seams"] = seams;
+  r["sheet_mm"] = {u.sheet_width_mm, u.sheet_height_mm};
+}
+
 Json reportJson(const Diagnostics& diag, const PipelineResult* result, double threshold) {
   Json r = Json::object();
-  const bool ok = diag.ok() && result && result->ok;
+  const bool ok = diag.ok() && result && result->ok;  // e.g. a panel that is not a disk: outputs, but "error"
   r["status"] = ok ? "ok" : "error";
   r["errors"] = diagnosticsJson(diag.errors);
   r["warnings"] = diagnosticsJson(diag.warnings);
@@ -54,6 +86,7 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                    {"initialize", result->times.initialize_s},
                    {"per_iteration", result->times.per_iteration_s},
                    {"polish", result->times.polish_s},
+                   {"unfold", result->times.unfold_s},
                    {"total", result->times.total_s}};
   const DevelopabilityFigures& d = result->developability;
   r["developability"] = {{"percent_developable", d.percent_developable},
@@ -74,6 +107,7 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                       {"least_covered_silhouette", c.least_covered_stroke},
                       {"silhouette_max_protrusion_mm", c.silhouette_max_protrusion_mm},
                       {"feature_max_dev_mm", c.feature_max_dev_mm}};
+  addUnfoldingJson(result->unfolding, r);
   return r;
 }
 

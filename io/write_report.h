@@ -13,6 +13,8 @@ namespace sf::io {
 // The report of a run; `result` is null when the input was rejected before modeling.
 // `threshold` is the project's developable_threshold_deg_per_m2.
 nlohmann::ordered_json reportJson(const Diagnostics& diag, const PipelineResult* result, double threshold);
+// The pattern fields (stretch, angle_error_deg, patterns, seams, sheet_mm), added to `report`.
+void addUnfoldingJson(const UnfoldResult& unfolding, nlohmann::ordered_json& report);
 bool writeReport(const nlohmann::ordered_json& report, const std::string& path, std::string& error);
 
 }  // namespace sf::io

@@ -18,8 +18,8 @@
 
 namespace sf::io {
 
-bool writeVtp(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect_deg_per_m2,
-              const std::string& path, std::string& error) {
+vtkSmartPointer<vtkPolyData> modelPolyData(const ModelMesh& model, const Sketch& sketch,
+                                           const std::vector<double>& defect_deg_per_m2) {
   const TriMesh& m = model.mesh;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -62,7 +62,7 @@ bool writeVtp(const ModelMesh& model, const Sketch& sketch, const std::vector<do
     }
     feature->InsertNextValue(index);
   }
-  vtkNew<vtkPolyData> poly;
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(points);
   poly->SetPolys(polys);
   poly->GetCellData()->AddArray(cell_panel);
@@ -70,6 +70,12 @@ bool writeVtp(const ModelMesh& model, const Sketch& sketch, const std::vector<do
   poly->GetPointData()->AddArray(point_panel);
   poly->GetPointData()->AddArray(feature);
   poly->GetFieldData()->AddArray(feature_ids);
+  return poly;
+}
+
+bool writeVtp(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect_deg_per_m2,
+              const std::string& path, std::string& error) {
+  const vtkSmartPointer<vtkPolyData> poly = modelPolyData(model, sketch, defect_deg_per_m2);
 
   // VTK writes in place; write beside the target and rename so a failed write leaves nothing half done.
   const std::string tmp = path + ".saving";

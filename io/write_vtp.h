@@ -5,10 +5,17 @@
 
 #include "mesh/model_mesh.h"
 
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
 #include <string>
 #include <vector>
 
 namespace sf::io {
+
+// The model as VTK poly data with the arrays above (also what the error map renders).
+vtkSmartPointer<vtkPolyData> modelPolyData(const ModelMesh& model, const Sketch& sketch,
+                                           const std::vector<double>& defect_deg_per_m2);
 
 bool writeVtp(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect_deg_per_m2,
               const std::string& path, std::string& error);

@@ -14,6 +14,8 @@ function(sketchfold_test name source)
 endfunction()
 
 sketchfold_test(test_project_file io/test_project_file.cpp)
+sketchfold_test(test_write_patterns io/test_write_patterns.cpp)
+target_link_libraries(test_write_patterns PRIVATE Qt6::Gui)
 sketchfold_test(test_view_frame modeling/sketch/test_view_frame.cpp)
 sketchfold_test(test_visual_hull modeling/hull/test_visual_hull.cpp)
 sketchfold_test(test_border_trim modeling/hull/test_border_trim.cpp)
@@ -24,6 +26,7 @@ sketchfold_test(test_optimization_loop modeling/optimize/test_optimization_loop.
 sketchfold_test(test_unfolding modeling/unfold/test_unfolding.cpp)
 sketchfold_test(test_cli app/test_cli.cpp)
 add_dependencies(test_cli sketchfold-cli)
+target_link_libraries(test_cli PRIVATE Qt6::Gui)
 
 # Benchmarks print their figures (build/bin/bench_*). ctest runs the quick one so it keeps working;
 # bench_optimization's 32k case takes minutes and is run by hand.

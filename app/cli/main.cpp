@@ -1,6 +1,8 @@
 // sketchfold-cli: the sketchfold pipeline without a window (shared/spec/CLI-AND-REPORT.md).
 #include "app/cli/run_command.h"
 
+#include <QGuiApplication>
+
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -75,5 +77,9 @@ int main(int argc, char** argv) {
   }
   if (run.project.empty()) return usageError("run needs a project file");
   if (run.out_dir.empty()) return usageError("run needs an output folder (-o OUTDIR)");
+  // The PDF writer needs a QGuiApplication (fonts); the CLI never opens a window, so it always
+  // uses Qt's offscreen platform, whatever the environment says.
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  QGuiApplication app(argc, argv);
   return sf::cli::runCommand(run);
 }

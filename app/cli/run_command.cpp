@@ -1,9 +1,9 @@
 #include "app/cli/run_command.h"
 
+#include "app/cli/headless_display.h"
 #include "io/project_file.h"
-#include "io/write_mesh.h"
+#include "io/write_outputs.h"
 #include "io/write_report.h"
-#include "io/write_vtp.h"
 #include "pipeline/pipeline.h"
 
 #include <filesystem>
@@ -56,19 +56,22 @@ int runCommand(const RunArgs& args) {
   diag.append(result.diag);
   printDiagnostics(diag);
 
-  int status = result.ok ? 0 : (hasInternalError(diag) ? 1 : 2);
   if (result.ok) {
-    const fs::path out(args.out_dir);
-    const Sketch& sketch = load.project->sketch;
-    const auto& defect = result.developability.defect_deg_per_m2;
-    if (!io::writeObj(result.model, sketch, (out / "model.obj").string(), io_error) ||
-        !io::writePly(result.model, sketch, defect, (out / "model.ply").string(), io_error) ||
-        !io::writeVtp(result.model, sketch, defect, (out / "model.vtp").string(), io_error)) {
-      diag.error(Code::Io, io_error);
-      std::cerr << "error: " << io_error << "\n";
-      status = 1;
-    }
+    // Outputs whenever there is a model, also when a panel could not be flattened (an error).
+    HeadlessDisplay display;
+    io::RunOutputs outputs;
+    outputs.model = &result.model;
+    outputs.sketch = &load.project->sketch;
+    outputs.defect = &result.developability.defect_deg_per_m2;
+    outputs.unfolding = &result.unfolding;
+    outputs.threshold = load.project->sketch.settings.developable_threshold_deg_per_m2;
+    outputs.render_errormap = display.ensure(outputs.no_render_reason);
+    Diagnostics written;
+    io::writeRunOutputs(outputs, args.out_dir, written);
+    printDiagnostics(written);
+    diag.append(written);
   }
+  const int status = diag.ok() && result.ok ? 0 : (hasInternalError(diag) || diag.ok() ? 1 : 2);
   if (!io::writeReport(io::reportJson(diag, &result, load.project->sketch.settings.developable_threshold_deg_per_m2), report_path, io_error)) {
     std::cerr << "error: " << io_error << "\n";
     return 1;

@@ -39,6 +39,7 @@ const char* codeName(Code code) {
     case Code::PanelNotDisk: return "panel-not-disk";
     case Code::UnfoldFallback: return "unfold-fallback";
     case Code::UnfoldFailed: return "unfold-failed";
+    case Code::ErrorMapNotRendered: return "errormap-not-rendered";
     case Code::Io: return "io-error";
     case Code::Internal: return "internal-error";
   }

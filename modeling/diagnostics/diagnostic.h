@@ -46,6 +46,7 @@ enum class Code {
   PanelNotDisk,
   UnfoldFallback,  // warning
   UnfoldFailed,
+  ErrorMapNotRendered,  // warning
   Io,
   Internal,
 };

@@ -72,11 +72,15 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
                         const std::vector<StrokeSelection>& selection, const std::vector<VertexConstraint>& constraints,
                         double tolerance_mm, int rounds) {
   const FixedCoordinates features = featureCoordinates(constraints);
-  FixedCoordinates held = features;
-  holdSilhouetteEdges(selection, H, held, features);
+  FixedCoordinates base = features;
+  holdSilhouetteEdges(selection, H, base, features);
+  FixedCoordinates held = base;
+  std::vector<char> released(M.n_vertices(), 0);  // pulling these collapsed a triangle: left free
   int done = 0;
   for (; done < rounds; ++done) {
     bool outside_any = false;
+    FixedCoordinates round = held;
+    std::vector<int> pulled;
     for (View view : kAllViews) {
       std::vector<Outline> outlines;
       for (const Stroke& s : sketch.view(view).strokes)
@@ -84,6 +88,7 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
       if (outlines.empty()) continue;
       const ViewFrame f = ViewFrame::of(view);
       for (auto v : M.vertices()) {
+        if (released[static_cast<size_t>(v.idx())]) continue;
         const Eigen::Vector2d q = f.toCanvas(toEigen(M.point(v)));
         int inside = 0;
         Eigen::Vector2d nearest = q;
@@ -95,7 +100,7 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
         }
         if (inside % 2 == 1 || d <= tolerance_mm) continue;
         outside_any = true;
-        const auto& h = held.fixed[static_cast<size_t>(v.idx())];
+        const auto& h = round.fixed[static_cast<size_t>(v.idx())];
         const bool hu = h[static_cast<size_t>(f.u_axis)], hv = h[static_cast<size_t>(f.v_axis)];
         if (hu != hv) {
           // One coordinate is held: slide along the other onto the outline.
@@ -105,15 +110,33 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
         }
         for (int k = 0; k < 2; ++k) {
           const int axis = k == 0 ? f.u_axis : f.v_axis;
-          if (!h[static_cast<size_t>(axis)]) held.fix(v.idx(), axis, nearest[k]);
+          if (!h[static_cast<size_t>(axis)]) round.fix(v.idx(), axis, nearest[k]);
         }
+        pulled.push_back(v.idx());
       }
     }
     if (!outside_any) break;
-    FixedCoordinates fixed = held;
+    FixedCoordinates fixed = round;
     fixGauge(fixed, M);
     const auto out = solver.solve(M, std::vector<Eigen::Matrix3d>(M.n_faces(), Eigen::Matrix3d::Identity()), fixed);
     if (!out) break;
+    // Outline points nearest to several vertices (at a corner of the outline) would stack them
+    // up: a triangle whose area collapses or whose normal turns over releases the vertices this
+    // round pulled, and the round is tried again without them.
+    std::vector<char> pulled_now(M.n_vertices(), 0);
+    for (int v : pulled) pulled_now[static_cast<size_t>(v)] = 1;
+    bool collapsed = false;
+    for (auto face : M.faces()) {
+      Eigen::Vector3d p[3], q[3];
+      int k = 0;
+      for (auto v : M.fv_range(face)) p[k] = toEigen(M.point(v)), q[k++] = (*out)[v.idx()];
+      const Eigen::Vector3d n0 = (p[1] - p[0]).cross(p[2] - p[0]), n1 = (q[1] - q[0]).cross(q[2] - q[0]);
+      if (n1.dot(n0) > 0.1 * n0.squaredNorm()) continue;
+      for (auto v : M.fv_range(face))
+        if (pulled_now[static_cast<size_t>(v.idx())]) released[static_cast<size_t>(v.idx())] = 1, collapsed = true;
+    }
+    if (collapsed) continue;
+    held = round;
     for (auto v : M.vertices()) M.set_point(v, {(*out)[v.idx()].x(), (*out)[v.idx()].y(), (*out)[v.idx()].z()});
   }
   M.update_normals();

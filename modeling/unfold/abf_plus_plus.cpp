@@ -14,8 +14,10 @@ namespace {
 using Sparse = Eigen::SparseMatrix<double>;
 using Triplet = Eigen::Triplet<double>;
 
-// Angles below this are clamped (radians): keeps log(sin) and the weights finite on slivers.
-constexpr double kMinAngle = 1e-6;
+// The optimal angles are kept within [1 deg, 179 deg] (as common ABF implementations do): a
+// sliver's near-0 or near-pi 3D angle would otherwise get a near-infinite weight and a target
+// at the edge of the feasible range, where the Newton steps stall.
+constexpr double kMinOptimalAngle = M_PI / 180;
 
 struct Wheel {
   std::vector<int> interior;  // interior vertex -> mesh vertex
@@ -78,8 +80,11 @@ AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, cons
     for (int k = 0; k < 3; ++k) {
       const int v = F(f, k);
       double b = angles3d(f, k);
-      if (wheel.row_of[static_cast<size_t>(v)] >= 0 && sum[static_cast<size_t>(v)] > 0) b *= 2 * M_PI / sum[static_cast<size_t>(v)];
-      b = std::clamp(b, kMinAngle, M_PI - kMinAngle);
+      // Only near-flat vertices are scaled: at a sharp cone or saddle (|defect| > 72 or 90 deg) the
+      // scaled angles can reach pi, where the damped Newton steps stall; those keep their 3D angles.
+      const double total = sum[static_cast<size_t>(v)];
+      if (wheel.row_of[static_cast<size_t>(v)] >= 0 && total > 1.6 * M_PI && total < 2.5 * M_PI) b *= 2 * M_PI / total;
+      b = std::clamp(b, kMinOptimalAngle, M_PI - kMinOptimalAngle);
       beta(3 * f + k) = b;
       weight(3 * f + k) = 1.0 / (b * b);
     }
@@ -95,6 +100,16 @@ AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, cons
   for (int it = 0;; ++it) {
     // Constraints: C1 (triangle sums), C2 = [planarity; wheel], and J2.
     Eigen::VectorXd c1(m), c2 = Eigen::VectorXd::Zero(2 * ni);
+    // Wheel: prod sin(next) - prod sin(prev) around each interior vertex (the product form keeps
+    // the rows bounded where a sliver's angle nears 0, where the log form's cotangents blow up).
+    Eigen::VectorXd log_next = Eigen::VectorXd::Zero(ni), log_prev = Eigen::VectorXd::Zero(ni);
+    for (Eigen::Index f = 0; f < m; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int row = wheel.row_of[static_cast<size_t>(F(f, k))];
+        if (row < 0) continue;
+        log_next(row) += std::log(std::sin(alpha(3 * f + (k + 1) % 3)));
+        log_prev(row) += std::log(std::sin(alpha(3 * f + (k + 2) % 3)));
+      }
     std::vector<Triplet> j2;
     j2.reserve(static_cast<size_t>(9 * m));
     for (Eigen::Index f = 0; f < m; ++f) {
@@ -105,14 +120,11 @@ AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, cons
         const Eigen::Index a = 3 * f + k, next = 3 * f + (k + 1) % 3, prev = 3 * f + (k + 2) % 3;
         c2(row) += alpha(a);
         j2.emplace_back(row, a, 1.0);
-        // Wheel in log form, log prod sin(next) - log prod sin(prev): the same zero set as the
-        // product form, scaled independently of the valence.
-        const double sn = std::max(std::sin(alpha(next)), kMinAngle), sp = std::max(std::sin(alpha(prev)), kMinAngle);
-        c2(ni + row) += std::log(sn) - std::log(sp);
-        j2.emplace_back(ni + row, next, std::cos(alpha(next)) / sn);
-        j2.emplace_back(ni + row, prev, -std::cos(alpha(prev)) / sp);
+        j2.emplace_back(ni + row, next, std::exp(log_next(row)) / std::tan(alpha(next)));
+        j2.emplace_back(ni + row, prev, -std::exp(log_prev(row)) / std::tan(alpha(prev)));
       }
     }
+    for (Eigen::Index r = 0; r < ni; ++r) c2(ni + r) = std::exp(log_next(r)) - std::exp(log_prev(r));
     for (Eigen::Index r = 0; r < ni; ++r) c2(r) -= 2 * M_PI;
     Sparse J2(2 * ni, na);
     J2.setFromTriplets(j2.begin(), j2.end());
@@ -159,13 +171,21 @@ AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, cons
       if (llt.info() != Eigen::Success || !dlambda2.allFinite()) break;
     }
     const Eigen::VectorXd u = inv_hessian.cwiseProduct(J2.transpose() * dlambda2);
+    Eigen::VectorXd dalpha(na), dlambda1(m);
     for (Eigen::Index f = 0; f < m; ++f) {
-      const double dl1 = (y.segment<3>(3 * f).sum() + c1(f) - u.segment<3>(3 * f).sum()) / d(f);
-      lambda_tri(f) += dl1;
-      alpha.segment<3>(3 * f) += y.segment<3>(3 * f) - inv_hessian.segment<3>(3 * f) * dl1 - u.segment<3>(3 * f);
+      dlambda1(f) = (y.segment<3>(3 * f).sum() + c1(f) - u.segment<3>(3 * f).sum()) / d(f);
+      dalpha.segment<3>(3 * f) = y.segment<3>(3 * f) - inv_hessian.segment<3>(3 * f) * dlambda1(f) - u.segment<3>(3 * f);
     }
-    lambda2 += dlambda2;
-    alpha = alpha.cwiseMax(kMinAngle).cwiseMin(M_PI - kMinAngle);
+    // Damped step: no angle may lose more than 90 % of its distance to 0 or to pi in one step,
+    // so sin stays positive and the wheel constraint stays smooth on badly shaped triangles.
+    double step = 1;
+    for (Eigen::Index a = 0; a < na; ++a) {
+      if (dalpha(a) < 0) step = std::min(step, 0.9 * alpha(a) / -dalpha(a));
+      if (dalpha(a) > 0) step = std::min(step, 0.9 * (M_PI - alpha(a)) / dalpha(a));
+    }
+    alpha += step * dalpha;
+    lambda_tri += step * dlambda1;
+    lambda2 += step * dlambda2;
   }
   result.angles.resize(m, 3);
   for (Eigen::Index f = 0; f < m; ++f) result.angles.row(f) = alpha.segment<3>(3 * f).transpose();

@@ -1,6 +1,7 @@
 // sketchfold-cli as a user runs it: exit codes, report.json and the mesh files.
 #include "support/examples.h"
 
+#include <QImage>
 #include <QtTest/QtTest>
 
 #include <nlohmann/json.hpp>
@@ -12,12 +13,20 @@ using Json = nlohmann::json;
 
 namespace {
 
-int runCli(const QStringList& args, QString* err = nullptr) {
+int runCli(const QStringList& args, QString* err = nullptr, bool without_display = false) {
   QProcess p;
+  if (without_display) {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove("DISPLAY");
+    p.setProcessEnvironment(env);
+  }
   p.start(SKETCHFOLD_CLI, args);
   if (!p.waitForFinished(120000)) return -1;
-  if (err) *err = QString::fromUtf8(p.readAllStandardError());
-  return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+  const QString stderr_text = QString::fromUtf8(p.readAllStandardError());
+  if (err) *err = stderr_text;
+  if (p.exitStatus() == QProcess::NormalExit) return p.exitCode();
+  qWarning("sketchfold-cli %s crashed; its stderr:\n%s", qPrintable(args.join(' ')), qPrintable(stderr_text));
+  return -2;
 }
 
 Json readJson(const QString& path) {
@@ -68,6 +77,41 @@ class TestCli : public QObject {
     for (const char* array : {"Name=\"defect_deg_per_m2\"", "Name=\"panel\"", "Name=\"feature\""})
       QVERIFY2(xml.find(array) != std::string::npos, array);
     QVERIFY(r["developability"]["percent_developable"].get<double>() >= 0);
+    // Patterns and the error map.
+    for (const char* file : {"patterns.svg", "patterns.pdf", "patterns.dxf", "errormap.png"})
+      QVERIFY2(QFileInfo(out.filePath(file)).size() > 0, file);
+    QVERIFY(!r["patterns"].empty());
+    QVERIFY(r["stretch"]["l2"].get<double>() >= 1.0);
+    for (const auto& p : r["patterns"]) QCOMPARE(p["flipped_triangles"].get<int>(), 0);
+    QVERIFY(r["timing_s"]["unfold"].get<double>() > 0);
+  }
+
+  void errorMapWithoutADisplay() {
+    // No DISPLAY (CI, servers): the CLI starts its own Xvfb instead of letting VTK abort.
+    QTemporaryDir out;
+    QString err;
+    QCOMPARE(runCli({"run", QString::fromStdString(examplePath("box")), "-o", out.path(), "--quiet"}, &err, true), 0);
+    QVERIFY2(QFileInfo(out.filePath("errormap.png")).size() > 0, qPrintable(err));
+    const QImage image(out.filePath("errormap.png"));
+    QCOMPARE(image.size(), QSize(1200, 900));
+    const Json r = readJson(out.filePath("report.json"));
+    QVERIFY(r["warnings"].empty());
+  }
+
+  void panelThatIsNotADiskIsAnError() {
+    // The cylinder without its seam: outputs are written, the report names the panel, exit 2.
+    QTemporaryDir out;
+    std::ifstream in(examplePath("cylinder"));
+    Json project = Json::parse(in);
+    auto& strokes = project["views"]["front"]["strokes"];
+    for (auto it = strokes.begin(); it != strokes.end();)
+      it = (*it)["id"] == "f-seam" ? strokes.erase(it) : it + 1;
+    std::ofstream(out.filePath("tube.sfold").toStdString()) << project.dump();
+    QCOMPARE(runCli({"run", out.filePath("tube.sfold"), "-o", out.filePath("o"), "--quiet"}), 2);
+    const Json r = readJson(out.filePath("o/report.json"));
+    QCOMPARE(r["status"].get<std::string>(), std::string("error"));
+    QCOMPARE(r["errors"][0]["code"].get<std::string>(), std::string("panel-not-disk"));
+    QVERIFY(QFileInfo(out.filePath("o/model.obj")).size() > 0);
   }
 
   void quietMeansNoProgress() {

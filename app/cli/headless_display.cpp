@@ -1,0 +1,59 @@
+#include "app/cli/headless_display.h"
+
+#include "io/render_errormap.h"
+
+#include <csignal>
+#include <cstdlib>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace sf::cli {
+
+bool HeadlessDisplay::ensure(std::string& why) {
+  if (io::displayAvailable()) return true;
+  int fds[2];
+  if (pipe(fds) != 0) {
+    why = "no X display, and no pipe to start Xvfb";
+    return false;
+  }
+  xvfb_ = fork();
+  if (xvfb_ == 0) {
+    close(fds[0]);
+    const std::string fd = std::to_string(fds[1]);
+    // Xvfb's own messages would only confuse the CLI's stderr.
+    if (freopen("/dev/null", "w", stderr)) {}
+    execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1600x1200x24", "-nolisten", "tcp", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(fds[1]);
+  if (xvfb_ < 0) {
+    close(fds[0]);
+    why = "no X display, and Xvfb could not be started";
+    return false;
+  }
+  // Xvfb writes its display number when it is ready; give it 10 s.
+  std::string number;
+  pollfd p{fds[0], POLLIN, 0};
+  char c = 0;
+  while (poll(&p, 1, 10000) > 0 && read(fds[0], &c, 1) == 1 && c != '\n') number += c;
+  close(fds[0]);
+  if (number.empty()) {
+    why = "no X display, and Xvfb (from the xvfb package) did not start";
+    return false;
+  }
+  setenv("DISPLAY", (":" + number).c_str(), 1);
+  if (!io::displayAvailable()) {
+    why = "the private Xvfb on :" + number + " does not answer";
+    return false;
+  }
+  return true;
+}
+
+HeadlessDisplay::~HeadlessDisplay() {
+  if (xvfb_ <= 0) return;
+  kill(xvfb_, SIGTERM);
+  waitpid(xvfb_, nullptr, 0);
+}
+
+}  // namespace sf::cli

@@ -1,0 +1,36 @@
+#include "io/write_outputs.h"
+
+#include "io/pattern_sheet.h"
+#include "io/render_errormap.h"
+#include "io/write_mesh.h"
+#include "io/write_patterns.h"
+#include "io/write_vtp.h"
+
+#include <filesystem>
+
+namespace sf::io {
+
+bool writeRunOutputs(const RunOutputs& run, const std::string& out_dir, Diagnostics& diag) {
+  const std::filesystem::path out(out_dir);
+  auto file = [&](const char* name) { return (out / name).string(); };
+  std::string error;
+  const PatternSheet sheet = buildPatternSheet(*run.unfolding, *run.defect, run.threshold);
+  const bool written = writeObj(*run.model, *run.sketch, file("model.obj"), error) &&
+                       writePly(*run.model, *run.sketch, *run.defect, file("model.ply"), error) &&
+                       writeVtp(*run.model, *run.sketch, *run.defect, file("model.vtp"), error) &&
+                       writePatternsSvg(sheet, file("patterns.svg"), error) &&
+                       writePatternsPdf(sheet, file("patterns.pdf"), error) &&
+                       writePatternsDxf(*run.unfolding, file("patterns.dxf"), error);
+  if (!written) {
+    diag.error(Code::Io, error);
+    return false;
+  }
+  if (!run.render_errormap) {
+    diag.warning(Code::ErrorMapNotRendered, "errormap.png not written: " + run.no_render_reason);
+  } else if (!renderErrorMap(*run.model, *run.sketch, *run.defect, run.threshold, file("errormap.png"), error)) {
+    diag.warning(Code::ErrorMapNotRendered, error);
+  }
+  return true;
+}
+
+}  // namespace sf::io

@@ -1,0 +1,29 @@
+// Every output file of a run into one folder (CLI-AND-REPORT.md): model.obj, model.ply,
+// model.vtp, patterns.svg, patterns.pdf, patterns.dxf, errormap.png. report.json is written by
+// the caller, last, so it can list what happened here.
+#pragma once
+
+#include "diagnostics/diagnostic.h"
+#include "mesh/model_mesh.h"
+#include "unfold/unfolding.h"
+
+#include <string>
+#include <vector>
+
+namespace sf::io {
+
+struct RunOutputs {
+  const ModelMesh* model = nullptr;
+  const Sketch* sketch = nullptr;
+  const std::vector<double>* defect = nullptr;  // D(V) per model vertex (deg/m^2)
+  const UnfoldResult* unfolding = nullptr;
+  double threshold = 5;                         // developable_threshold_deg_per_m2
+  bool render_errormap = true;                  // false when no display could be found (see `why`)
+  std::string no_render_reason;
+};
+
+// Returns false on the first file that cannot be written (a Code::Io error in diag); a missing
+// error map is a warning (Code::ErrorMapNotRendered).
+bool writeRunOutputs(const RunOutputs& run, const std::string& out_dir, Diagnostics& diag);
+
+}  // namespace sf::io

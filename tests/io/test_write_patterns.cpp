@@ -1,0 +1,152 @@
+// The pattern files read back: the SVG's and the DXF's outlines are the patterns' (lengths to
+// 1e-3 mm), both at 1:1 with a 100 mm scale bar; the PDF page is the sheet's size.
+#include "io/pattern_sheet.h"
+#include "io/write_patterns.h"
+#include "support/examples.h"
+
+#include <QGuiApplication>
+#include <QRegularExpression>
+#include <QtTest/QtTest>
+
+#include <fstream>
+#include <map>
+
+using namespace sf;
+
+namespace {
+
+using Outline = std::vector<Eigen::Vector2d>;
+
+double perimeter(const Outline& o) {
+  double l = 0;
+  for (size_t i = 0; i < o.size(); ++i) l += (o[(i + 1) % o.size()] - o[i]).norm();
+  return l;
+}
+
+std::string readAll(const QString& path) {
+  std::ifstream in(path.toStdString(), std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// Outlines per piece from the SVG's <path class="cut" data-piece=... d="M x y L x y ... Z">.
+std::map<std::string, Outline> svgOutlines(const std::string& svg) {
+  std::map<std::string, Outline> out;
+  const QRegularExpression path(R"re(<path class="cut" data-piece="([^"]+)" d="([^"]+)")re");
+  for (auto it = path.globalMatch(QString::fromStdString(svg)); it.hasNext();) {
+    const auto m = it.next();
+    Outline o;
+    const QStringList tokens = m.captured(2).split(' ', Qt::SkipEmptyParts);
+    for (int i = 0; i + 1 < tokens.size(); i += 2) {
+      QString x = tokens[i];
+      if (x == "Z") break;
+      if (x.startsWith('M') || x.startsWith('L')) x = x.mid(1);
+      o.push_back({x.toDouble(), tokens[i + 1].toDouble()});
+    }
+    out[m.captured(1).toStdString()] = o;
+  }
+  return out;
+}
+
+// Boundary polylines (layer 1) per block from an R12 DXF.
+std::map<std::string, Outline> dxfOutlines(const std::string& dxf) {
+  std::map<std::string, Outline> out;
+  std::istringstream in(dxf);
+  std::vector<std::pair<int, std::string>> pairs;
+  for (std::string code, value; std::getline(in, code) && std::getline(in, value);) pairs.push_back({std::stoi(code), value});
+  std::string block;
+  bool in_boundary = false;
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    const auto& [code, value] = pairs[i];
+    if (code == 0 && value == "BLOCK") block.clear();
+    if (code == 2 && block.empty() && i > 0 && pairs[i - 2].second == "BLOCK") block = value;
+    if (code == 0 && value == "POLYLINE") in_boundary = pairs[i + 1].second == "1";
+    if (code == 0 && value == "SEQEND") in_boundary = false;
+    if (code == 0 && value == "VERTEX" && in_boundary) {
+      Eigen::Vector2d p;
+      for (size_t j = i + 1; j < pairs.size() && pairs[j].first != 0; ++j) {
+        if (pairs[j].first == 10) p.x() = std::stod(pairs[j].second);
+        if (pairs[j].first == 20) p.y() = std::stod(pairs[j].second);
+      }
+      out[block].push_back(p);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+class TestWritePatterns : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    const PipelineResult& r = test::exampleResult("boot");
+    QVERIFY(r.ok);
+    QVERIFY(dir_.isValid());
+    sheet_ = io::buildPatternSheet(r.unfolding, r.developability.defect_deg_per_m2, 5);
+    std::string error;
+    QVERIFY2(io::writePatternsSvg(sheet_, dir_.filePath("p.svg").toStdString(), error), error.c_str());
+    QVERIFY2(io::writePatternsDxf(r.unfolding, dir_.filePath("p.dxf").toStdString(), error), error.c_str());
+    QVERIFY2(io::writePatternsPdf(sheet_, dir_.filePath("p.pdf").toStdString(), error), error.c_str());
+  }
+
+  void outlinesReadBackAlike() {
+    const UnfoldResult& u = test::exampleResult("boot").unfolding;
+    const auto svg = svgOutlines(readAll(dir_.filePath("p.svg")));
+    const auto dxf = dxfOutlines(readAll(dir_.filePath("p.dxf")));
+    QCOMPARE(svg.size(), u.patterns.size());
+    QCOMPARE(dxf.size(), u.patterns.size());
+    for (const Pattern& p : u.patterns) {
+      Outline truth;
+      for (int v : p.panel.boundary_loops.at(0)) truth.push_back(p.uv.row(v).transpose());
+      const Outline& s = svg.at(p.name);
+      const std::string block = "PIECE_" + QString::fromStdString(p.name).replace(' ', '_').toStdString();
+      QVERIFY2(dxf.count(block), block.c_str());
+      const Outline& d = dxf.at(block);
+      QCOMPARE(s.size(), truth.size());
+      QCOMPARE(d.size(), truth.size());
+      QVERIFY2(std::abs(perimeter(s) - perimeter(truth)) < 1e-3, qPrintable(QString("svg %1 vs %2").arg(perimeter(s)).arg(perimeter(truth))));
+      QVERIFY2(std::abs(perimeter(d) - perimeter(truth)) < 1e-3, qPrintable(QString("dxf %1 vs %2").arg(perimeter(d)).arg(perimeter(truth))));
+      // The DXF is the sheet without its flip: point for point, up to 1e-4 mm of rounding.
+      for (size_t i = 0; i < d.size(); ++i) QVERIFY((d[i] - truth[i]).norm() < 1e-3);
+    }
+  }
+
+  void svgIsOneToOne() {
+    const std::string svg = readAll(dir_.filePath("p.svg"));
+    const QRegularExpression size(R"svg(width="([0-9.]+)mm" height="([0-9.]+)mm" viewBox="0 0 ([0-9.]+) ([0-9.]+)")svg");
+    const auto m = size.match(QString::fromStdString(svg));
+    QVERIFY(m.hasMatch());
+    QCOMPARE(m.captured(1).toDouble(), m.captured(3).toDouble());  // one user unit is one millimetre
+    QCOMPARE(m.captured(2).toDouble(), m.captured(4).toDouble());
+    QVERIFY(std::abs(m.captured(1).toDouble() - sheet_.width_mm) < 1e-3);
+    // The scale bar: the first scalebar path is 100 mm long.
+    const QRegularExpression bar(R"svg(<path class="scalebar" d="M([0-9.]+) ([0-9.]+) L([0-9.]+) ([0-9.]+)")svg");
+    const auto b = bar.match(QString::fromStdString(svg));
+    QVERIFY(b.hasMatch());
+    QVERIFY(std::abs(b.captured(3).toDouble() - b.captured(1).toDouble() - 100.0) < 1e-6);
+    QCOMPARE(b.captured(2), b.captured(4));
+  }
+
+  void pdfPageIsTheSheet() {
+    const std::string pdf = readAll(dir_.filePath("p.pdf"));
+    QVERIFY(pdf.rfind("%PDF-", 0) == 0);
+    const QRegularExpression box(R"(/MediaBox \[0 0 ([0-9.]+) ([0-9.]+)\])");
+    const auto m = box.match(QString::fromLatin1(pdf.data(), static_cast<int>(pdf.size())));
+    QVERIFY(m.hasMatch());
+    // Points (1/72 inch); Qt rounds the page to whole points, 0.35 mm at most.
+    QVERIFY2(std::abs(m.captured(1).toDouble() / 72 * 25.4 - sheet_.width_mm) < 0.36, qPrintable(m.captured(1)));
+    QVERIFY2(std::abs(m.captured(2).toDouble() / 72 * 25.4 - sheet_.height_mm) < 0.36, qPrintable(m.captured(2)));
+  }
+
+ private:
+  QTemporaryDir dir_;
+  io::PatternSheet sheet_;
+};
+
+int main(int argc, char** argv) {
+  qputenv("QT_QPA_PLATFORM", "offscreen");  // the PDF writer needs a QGuiApplication, not a screen
+  QGuiApplication app(argc, argv);
+  TestWritePatterns t;
+  return QTest::qExec(&t, argc, argv);
+}
+#include "test_write_patterns.moc"

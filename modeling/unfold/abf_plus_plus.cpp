@@ -5,6 +5,7 @@
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -89,45 +90,90 @@ AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, cons
       weight(3 * f + k) = 1.0 / (b * b);
     }
 
+  // J2 restricted to one triangle: the planarity and wheel rows of its interior corners (at most
+  // six), each with a coefficient per angle of the triangle. M = J2 P J2^T is assembled from
+  // these 6 x 6 blocks into a pattern built once (P is block diagonal, one block per triangle).
+  struct LocalRows {
+    int count = 0;
+    std::array<int, 6> row{};
+    std::array<Eigen::RowVector3d, 6> coeff{};
+  };
+  std::vector<LocalRows> local(static_cast<size_t>(m));
+  for (Eigen::Index f = 0; f < m; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int row = wheel.row_of[static_cast<size_t>(F(f, k))];
+      if (row < 0) continue;
+      LocalRows& l = local[static_cast<size_t>(f)];
+      l.row[static_cast<size_t>(l.count++)] = row;
+      l.row[static_cast<size_t>(l.count++)] = static_cast<int>(ni) + row;
+    }
+  Sparse M(2 * ni, 2 * ni);
+  std::vector<int> slot;  // per triangle, per (i, j) of its local rows: index into M's values
+  if (ni > 0) {
+    std::vector<Triplet> pattern;
+    for (const LocalRows& l : local)
+      for (int i = 0; i < l.count; ++i)
+        for (int j = 0; j < l.count; ++j) pattern.emplace_back(l.row[static_cast<size_t>(i)], l.row[static_cast<size_t>(j)], 1.0);
+    M.setFromTriplets(pattern.begin(), pattern.end());
+    M.makeCompressed();
+    for (const LocalRows& l : local)
+      for (int i = 0; i < l.count; ++i)
+        for (int j = 0; j < l.count; ++j) {
+          const int r = l.row[static_cast<size_t>(i)], c = l.row[static_cast<size_t>(j)];
+          const int* begin = M.innerIndexPtr() + M.outerIndexPtr()[c];
+          const int* end = M.innerIndexPtr() + M.outerIndexPtr()[c + 1];
+          slot.push_back(static_cast<int>(std::lower_bound(begin, end, r) - M.innerIndexPtr()));
+        }
+  }
+
   AbfResult result;
   Eigen::VectorXd alpha = beta;
   Eigen::VectorXd lambda_tri = Eigen::VectorXd::Zero(m), lambda2 = Eigen::VectorXd::Zero(2 * ni);
   const Eigen::VectorXd inv_hessian = (2.0 * weight).cwiseInverse();  // Lambda^-1, ABF++'s diagonal Hessian
   Eigen::CholmodSupernodalLLT<Sparse> llt;
   llt.cholmod().print = 0;
-  bool analysed = false;
+  if (ni > 0) llt.analyzePattern(M);
 
   for (int it = 0;; ++it) {
-    // Constraints: C1 (triangle sums), C2 = [planarity; wheel], and J2.
-    Eigen::VectorXd c1(m), c2 = Eigen::VectorXd::Zero(2 * ni);
+    // Constraints: C1 (triangle sums), C2 = [planarity; wheel], and the local rows of J2.
     // Wheel: prod sin(next) - prod sin(prev) around each interior vertex (the product form keeps
     // the rows bounded where a sliver's angle nears 0, where the log form's cotangents blow up).
+    Eigen::VectorXd c1(m), c2 = Eigen::VectorXd::Zero(2 * ni);
     Eigen::VectorXd log_next = Eigen::VectorXd::Zero(ni), log_prev = Eigen::VectorXd::Zero(ni);
     for (Eigen::Index f = 0; f < m; ++f)
       for (int k = 0; k < 3; ++k) {
         const int row = wheel.row_of[static_cast<size_t>(F(f, k))];
         if (row < 0) continue;
+        c2(row) += alpha(3 * f + k);
         log_next(row) += std::log(std::sin(alpha(3 * f + (k + 1) % 3)));
         log_prev(row) += std::log(std::sin(alpha(3 * f + (k + 2) % 3)));
       }
-    std::vector<Triplet> j2;
-    j2.reserve(static_cast<size_t>(9 * m));
+    for (Eigen::Index r = 0; r < ni; ++r) c2(r) -= 2 * M_PI, c2(ni + r) = std::exp(log_next(r)) - std::exp(log_prev(r));
     for (Eigen::Index f = 0; f < m; ++f) {
       c1(f) = alpha(3 * f) + alpha(3 * f + 1) + alpha(3 * f + 2) - M_PI;
+      LocalRows& l = local[static_cast<size_t>(f)];
+      int i = 0;
       for (int k = 0; k < 3; ++k) {
         const int row = wheel.row_of[static_cast<size_t>(F(f, k))];
         if (row < 0) continue;
-        const Eigen::Index a = 3 * f + k, next = 3 * f + (k + 1) % 3, prev = 3 * f + (k + 2) % 3;
-        c2(row) += alpha(a);
-        j2.emplace_back(row, a, 1.0);
-        j2.emplace_back(ni + row, next, std::exp(log_next(row)) / std::tan(alpha(next)));
-        j2.emplace_back(ni + row, prev, -std::exp(log_prev(row)) / std::tan(alpha(prev)));
+        const int next = (k + 1) % 3, prev = (k + 2) % 3;
+        l.coeff[static_cast<size_t>(i)] = Eigen::RowVector3d::Unit(k);
+        Eigen::RowVector3d w = Eigen::RowVector3d::Zero();
+        w(next) = std::exp(log_next(row)) / std::tan(alpha(3 * f + next));
+        w(prev) = -std::exp(log_prev(row)) / std::tan(alpha(3 * f + prev));
+        l.coeff[static_cast<size_t>(i + 1)] = w;
+        i += 2;
       }
     }
-    for (Eigen::Index r = 0; r < ni; ++r) c2(ni + r) = std::exp(log_next(r)) - std::exp(log_prev(r));
-    for (Eigen::Index r = 0; r < ni; ++r) c2(r) -= 2 * M_PI;
-    Sparse J2(2 * ni, na);
-    J2.setFromTriplets(j2.begin(), j2.end());
+    // J2^T x, per triangle.
+    auto j2Transpose = [&](const Eigen::VectorXd& x) {
+      Eigen::VectorXd out = Eigen::VectorXd::Zero(na);
+      for (Eigen::Index f = 0; f < m; ++f) {
+        const LocalRows& l = local[static_cast<size_t>(f)];
+        for (int i = 0; i < l.count; ++i) out.segment<3>(3 * f) += x(l.row[static_cast<size_t>(i)]) * l.coeff[static_cast<size_t>(i)].transpose();
+      }
+      return out;
+    };
 
     result.residual = std::max(c1.lpNorm<Eigen::Infinity>(), ni > 0 ? c2.lpNorm<Eigen::Infinity>() : 0.0);
     result.iterations = it;
@@ -139,38 +185,35 @@ AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, cons
     if (it >= options.max_iterations) break;
 
     // b1 = -grad_alpha L; y = Lambda^-1 b1.
-    Eigen::VectorXd grad = 2.0 * weight.cwiseProduct(alpha - beta) + J2.transpose() * lambda2;
-    for (Eigen::Index f = 0; f < m; ++f)
-      for (int k = 0; k < 3; ++k) grad(3 * f + k) += lambda_tri(f);
+    Eigen::VectorXd grad = 2.0 * weight.cwiseProduct(alpha - beta) + j2Transpose(lambda2);
+    for (Eigen::Index f = 0; f < m; ++f) grad.segment<3>(3 * f).array() += lambda_tri(f);
     const Eigen::VectorXd y = -inv_hessian.cwiseProduct(grad);
-    // Per triangle D = J1 Lambda^-1 J1^T (a scalar) and P = Lambda^-1 - Lambda^-1 1 1^T Lambda^-1 / D.
-    Eigen::VectorXd d(m), z(na);
-    std::vector<Triplet> p;
-    p.reserve(static_cast<size_t>(9 * m));
+    // Per triangle D = J1 Lambda^-1 J1^T (a scalar) and P = Lambda^-1 - Lambda^-1 1 1^T Lambda^-1 / D;
+    // M = J2 P J2^T and the right-hand side J2 z + C2, block by block.
+    Eigen::VectorXd d(m), rhs = c2;
+    std::fill(M.valuePtr(), M.valuePtr() + M.nonZeros(), 0.0);
+    size_t s = 0;
     for (Eigen::Index f = 0; f < m; ++f) {
-      const auto h = inv_hessian.segment<3>(3 * f);
+      const Eigen::Vector3d h = inv_hessian.segment<3>(3 * f);
       d(f) = h.sum();
       const double q = (y.segment<3>(3 * f).sum() + c1(f)) / d(f);
-      z.segment<3>(3 * f) = y.segment<3>(3 * f) - h * q;
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) p.emplace_back(3 * f + a, 3 * f + b, (a == b ? h(a) : 0.0) - h(a) * h(b) / d(f));
+      const Eigen::Vector3d z = y.segment<3>(3 * f) - h * q;
+      const Eigen::Matrix3d P = Eigen::Matrix3d(h.asDiagonal()) - h * h.transpose() / d(f);
+      const LocalRows& l = local[static_cast<size_t>(f)];
+      for (int i = 0; i < l.count; ++i) {
+        rhs(l.row[static_cast<size_t>(i)]) += l.coeff[static_cast<size_t>(i)] * z;
+        const Eigen::RowVector3d cp = l.coeff[static_cast<size_t>(i)] * P;
+        for (int j = 0; j < l.count; ++j) M.valuePtr()[slot[s++]] += cp.dot(l.coeff[static_cast<size_t>(j)]);
+      }
     }
     Eigen::VectorXd dlambda2 = Eigen::VectorXd::Zero(2 * ni);
     if (ni > 0) {
-      Sparse P(na, na);
-      P.setFromTriplets(p.begin(), p.end());
-      const Sparse J2P = J2 * P;
-      const Sparse M = J2P * Sparse(J2.transpose());
-      if (!analysed) {
-        llt.analyzePattern(M);
-        analysed = true;
-      }
       llt.factorize(M);
       if (llt.info() != Eigen::Success) break;
-      dlambda2 = llt.solve(J2 * z + c2);
+      dlambda2 = llt.solve(rhs);
       if (llt.info() != Eigen::Success || !dlambda2.allFinite()) break;
     }
-    const Eigen::VectorXd u = inv_hessian.cwiseProduct(J2.transpose() * dlambda2);
+    const Eigen::VectorXd u = inv_hessian.cwiseProduct(j2Transpose(dlambda2));
     Eigen::VectorXd dalpha(na), dlambda1(m);
     for (Eigen::Index f = 0; f < m; ++f) {
       dlambda1(f) = (y.segment<3>(3 * f).sum() + c1(f) - u.segment<3>(3 * f).sum()) / d(f);

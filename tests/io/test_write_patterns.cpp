@@ -58,8 +58,8 @@ std::map<std::string, Outline> dxfOutlines(const std::string& dxf) {
   for (size_t i = 0; i < pairs.size(); ++i) {
     const auto& [code, value] = pairs[i];
     if (code == 0 && value == "BLOCK") block.clear();
-    if (code == 2 && block.empty() && i > 0 && pairs[i - 2].second == "BLOCK") block = value;
-    if (code == 0 && value == "POLYLINE") in_boundary = pairs[i + 1].second == "1";
+    if (code == 2 && block.empty() && i >= 2 && pairs[i - 2].second == "BLOCK") block = value;  // 0 BLOCK, 8 layer, 2 name
+    if (code == 0 && value == "POLYLINE") in_boundary = i + 1 < pairs.size() && pairs[i + 1].second == "1";
     if (code == 0 && value == "SEQEND") in_boundary = false;
     if (code == 0 && value == "VERTEX" && in_boundary) {
       Eigen::Vector2d p;

@@ -10,7 +10,9 @@ add_library(sketchfold_io STATIC
   write_patterns_svg.cpp
   write_patterns_pdf.cpp
   write_patterns_dxf.cpp
+  errormap_scene.cpp
   render_errormap.cpp
+  pattern_painter.cpp
   write_outputs.cpp
 )
 target_include_directories(sketchfold_io PUBLIC ${CMAKE_SOURCE_DIR})

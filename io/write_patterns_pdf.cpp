@@ -1,35 +1,13 @@
+#include "io/pattern_painter.h"
 #include "io/write_patterns.h"
 
 #include <QFile>
 #include <QPageSize>
 #include <QPainter>
-#include <QPainterPath>
 #include <QPdfWriter>
 #include <QSaveFile>
 
 namespace sf::io {
-namespace {
-
-QPen penFor(SheetPolyline::Style s) {
-  QPen pen(Qt::black, 0.35);
-  pen.setJoinStyle(Qt::RoundJoin);
-  switch (s) {
-    case SheetPolyline::Style::Cut: break;
-    case SheetPolyline::Style::Sew:
-      pen.setColor(QColor(0x1f, 0x4f, 0xbf));
-      pen.setDashPattern({2 / 0.35, 1.2 / 0.35});
-      break;
-    case SheetPolyline::Style::Fold:
-      pen.setColor(QColor(0xc0, 0x20, 0x2a));
-      pen.setDashPattern({4 / 0.35, 1 / 0.35, 1 / 0.35, 1 / 0.35});
-      break;
-    case SheetPolyline::Style::Grain: pen.setColor(QColor(0x44, 0x44, 0x44)), pen.setWidthF(0.3); break;
-    case SheetPolyline::Style::Bar: pen.setWidthF(0.4); break;
-  }
-  return pen;
-}
-
-}  // namespace
 
 bool writePatternsPdf(const PatternSheet& sheet, const std::string& path, std::string& error) {
   // Written to a temporary file and renamed, like every other output.
@@ -50,38 +28,7 @@ bool writePatternsPdf(const PatternSheet& sheet, const std::string& path, std::s
       error = "cannot draw the PDF " + path;
       return false;
     }
-    // Painter units: millimetres with y up, like the sheet.
-    const double dots_per_mm = pdf.resolution() / 25.4;
-    p.scale(dots_per_mm, -dots_per_mm);
-    p.translate(0, -sheet.height_mm);
-    p.setRenderHint(QPainter::Antialiasing);
-    auto at = [](const Eigen::Vector2d& v) { return QPointF(v.x(), v.y()); };
-    for (const SheetTriangle& t : sheet.fills) {
-      const QColor c(t.fill[0], t.fill[1], t.fill[2]);
-      p.setPen(QPen(c, 0.05));
-      p.setBrush(c);
-      const QPointF corners[3] = {at(t.corners[0]), at(t.corners[1]), at(t.corners[2])};
-      p.drawPolygon(corners, 3);
-    }
-    p.setBrush(Qt::NoBrush);
-    for (const SheetPolyline& l : sheet.lines) {
-      p.setPen(penFor(l.style));
-      QPainterPath path_;
-      for (size_t i = 0; i < l.points.size(); ++i) i == 0 ? path_.moveTo(at(l.points[i])) : path_.lineTo(at(l.points[i]));
-      if (l.closed) path_.closeSubpath();
-      p.drawPath(path_);
-    }
-    p.setPen(Qt::black);
-    for (const SheetText& t : sheet.texts) {
-      QFont font("Sans");
-      font.setPixelSize(std::max(1, static_cast<int>(std::lround(t.height_mm * dots_per_mm))));
-      p.save();
-      p.translate(at(t.at));
-      p.scale(1 / dots_per_mm, -1 / dots_per_mm);  // text upright, sized in device pixels
-      p.setFont(font);
-      p.drawText(QPointF(0, 0), QString::fromStdString(t.text));
-      p.restore();
-    }
+    paintPatternSheet(p, sheet, pdf.resolution() / 25.4);
   }
   if (!file.commit()) {
     error = "cannot write " + path + ": " + file.errorString().toStdString();

@@ -5,6 +5,7 @@ add_library(sketchfold_modeling STATIC
   sketch/view_frame.cpp
   sketch/outline.cpp
   sketch/validate_sketch.cpp
+  sketch/freehand.cpp
   mesh/model_mesh.cpp
   hull/view_region.cpp
   hull/extrusion.cpp

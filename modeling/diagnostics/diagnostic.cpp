@@ -40,6 +40,7 @@ const char* codeName(Code code) {
     case Code::UnfoldFallback: return "unfold-fallback";
     case Code::UnfoldFailed: return "unfold-failed";
     case Code::ErrorMapNotRendered: return "errormap-not-rendered";
+    case Code::Cancelled: return "cancelled";
     case Code::Io: return "io-error";
     case Code::Internal: return "internal-error";
   }

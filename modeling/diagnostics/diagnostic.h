@@ -47,6 +47,7 @@ enum class Code {
   UnfoldFallback,  // warning
   UnfoldFailed,
   ErrorMapNotRendered,  // warning
+  Cancelled,
   Io,
   Internal,
 };

@@ -38,6 +38,10 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
   std::vector<Eigen::Vector3d> best;
   double best_percent = -1;
   for (int it = 0; it < options.max_iterations; ++it) {
+    if (options.cancelled && options.cancelled()) {
+      diag.error(Code::Cancelled, "The run was cancelled.");
+      return result;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     // (a) Developability: every triangle toward its fitted cone, features held.
     FixedCoordinates fixed = featureCoordinates(tess.constraints);

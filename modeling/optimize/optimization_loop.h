@@ -21,6 +21,7 @@ struct LoopOptions {
   int max_iterations = 10;
   double threshold_deg_per_m2 = 5;
   std::function<void(const std::string&)> progress;
+  std::function<bool()> cancelled;  // polled before each iteration; may be empty
 };
 
 struct LoopResult {

@@ -54,13 +54,19 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
   auto say = [&](const std::string& line) {
     if (options.progress) options.progress(line);
   };
+  // Between stages: a cancelled run ends with an error and no result.
+  auto stopped = [&] {
+    if (!options.cancelled || !options.cancelled()) return false;
+    result.diag.error(Code::Cancelled, "The run was cancelled.");
+    return true;
+  };
   if (!validateSketch(sketch, result.diag)) return result;
   try {
     say("initialize: visual hull");
     const auto th = std::chrono::steady_clock::now();
     HullResult hull = buildVisualHull(sketch, HullOptions{}, result.diag);
     result.times.hull_s = secondsSince(th);
-    if (!hull.ok) return result;
+    if (!hull.ok || stopped()) return result;
     result.hull = hull.stats;
     say("initialize: hull " + std::to_string(hull.stats.hull_faces) + " faces, " +
         std::to_string(hull.stats.removed_faces) + " trimmed by borders");
@@ -68,7 +74,7 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     const auto tt = std::chrono::steady_clock::now();
     auto tess = tessellate(sketch, hull.mesh, options, result);
     result.times.tessellate_s = secondsSince(tt);
-    if (!tess) return result;
+    if (!tess || stopped()) return result;
     say("initialize: tessellation " + std::to_string(tess->mesh.mesh.n_vertices()) + " vertices at " +
         std::to_string(result.target_edge_mm) + " mm, " + std::to_string(tess->stats.sheets) + " sheets, " +
         std::to_string(tess->stats.feature_runs) + " feature curves");
@@ -101,8 +107,9 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     loop.max_iterations = options.max_iterations >= 0 ? options.max_iterations : sketch.settings.max_iterations;
     loop.threshold_deg_per_m2 = threshold;
     loop.progress = options.progress;
+    loop.cancelled = options.cancelled;
     result.loop = runOptimizationLoop(sketch, result.tessellation, result.folds, result.model, loop, result.diag);
-    if (!result.loop.ok) return result;
+    if (!result.loop.ok || stopped()) return result;
     result.times.per_iteration_s = result.loop.seconds;
     result.loop_percent_developable = measureDevelopability(result.model, threshold).percent_developable;
 

@@ -26,6 +26,7 @@ struct PipelineOptions {
   int threads = 2;          // for the stages that run in parallel (the Ceres polish)
   bool initialize_only = false;  // stop after the draft model (benchmarks of the initialization)
   std::function<void(const std::string&)> progress;  // one line per stage; may be empty
+  std::function<bool()> cancelled;  // polled between stages and iterations; true stops the run (Code::Cancelled)
 };
 
 struct StageTimes {

@@ -25,7 +25,7 @@ find_package(OpenMesh CONFIG REQUIRED)        # Debian ships no version file: no
 find_package(CGAL REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Ceres REQUIRED)                  # also defines SuiteSparse::CHOLMOD
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Test)
 # List VTK's components: a bare find_package(VTK) asks for its Qt5 module, which must not be linked.
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage FiltersCore
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle)

@@ -1,2 +1,3 @@
 add_subdirectory(cli)
 add_subdirectory(concept_art)
+add_subdirectory(gui)

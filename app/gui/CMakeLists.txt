@@ -1,0 +1,16 @@
+# The sketching application. Everything but main.cpp is a library, for the GUI tests.
+set(CMAKE_AUTOMOC ON)
+add_library(sketchfold_gui STATIC
+  document.cpp
+  stroke_commands.cpp
+  sketch_canvas.cpp
+  model_view.cpp
+  pattern_view.cpp
+  pipeline_runner.cpp
+  main_window.cpp
+)
+target_include_directories(sketchfold_gui PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(sketchfold_gui PUBLIC sketchfold_io Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})
+add_executable(sketchfold main.cpp)
+target_link_libraries(sketchfold PRIVATE sketchfold_gui)
+vtk_module_autoinit(TARGETS sketchfold_gui MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,392 @@
+#include "app/gui/main_window.h"
+
+#include "app/gui/model_view.h"
+#include "app/gui/pattern_view.h"
+#include "app/gui/stroke_commands.h"
+#include "io/pattern_sheet.h"
+#include "io/write_outputs.h"
+#include "io/write_report.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QSettings>
+#include <QSlider>
+#include <QSplitter>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTimer>
+#include <QToolBar>
+
+namespace sf::gui {
+namespace {
+
+// A background change as an undoable edit of one view.
+class SetBackgroundCommand : public QUndoCommand {
+ public:
+  SetBackgroundCommand(Document* doc, View view, std::optional<Background> after)
+      : QUndoCommand("Set background"), doc_(doc), view_(view), before_(doc->sketch().view(view).background), after_(std::move(after)) {}
+  void redo() override { set(after_); }
+  void undo() override { set(before_); }
+
+ private:
+  void set(const std::optional<Background>& b) {
+    doc_->editableSketch().view(view_).background = b;
+    doc_->notify();
+  }
+  Document* doc_;
+  View view_;
+  std::optional<Background> before_, after_;
+};
+
+constexpr int kAutosaveMs = 30000;
+
+}  // namespace
+
+MainWindow::MainWindow() {
+  for (View v : kAllViews) {
+    auto* c = new SketchCanvas(&doc_, v);
+    canvases_[static_cast<size_t>(v)] = c;
+    connect(c, &SketchCanvas::cursorMoved, this, [this](View view, QPointF mm) {
+      cursor_->setText(QString("%1: %2, %3 mm").arg(viewName(view)).arg(mm.x(), 0, 'f', 1).arg(mm.y(), 0, 'f', 1));
+    });
+    connect(c, &SketchCanvas::backgroundDropped, this, [this](View view, QString path) {
+      QString error;
+      if (!setBackground(view, path, error)) QMessageBox::warning(this, "Background", error);
+    });
+  }
+  model_view_ = new ModelView;
+  pattern_view_ = new PatternView;
+  report_ = new QPlainTextEdit;
+  report_->setReadOnly(true);
+  report_->setObjectName("report");
+  results_ = new QTabWidget;
+  results_->addTab(model_view_, "3D model");
+  results_->addTab(pattern_view_, "Patterns");
+  results_->addTab(report_, "Report");
+
+  auto* top = new QSplitter(Qt::Horizontal);
+  top->addWidget(canvas(View::Top));
+  top->addWidget(results_);
+  auto* bottom = new QSplitter(Qt::Horizontal);
+  bottom->addWidget(canvas(View::Front));
+  bottom->addWidget(canvas(View::Side));
+  auto* grid = new QSplitter(Qt::Vertical);
+  grid->addWidget(top);
+  grid->addWidget(bottom);
+  // Equal quarters to begin with.
+  for (QSplitter* s : {top, bottom}) s->setSizes({750, 750});
+  grid->setSizes({450, 450});
+  // Keep the columns aligned like an orthographic drawing.
+  connect(top, &QSplitter::splitterMoved, bottom, [top, bottom] { bottom->setSizes(top->sizes()); });
+  connect(bottom, &QSplitter::splitterMoved, top, [top, bottom] { top->setSizes(bottom->sizes()); });
+  setCentralWidget(grid);
+
+  progress_ = new QProgressBar;
+  progress_->setMaximumWidth(260);
+  progress_->setVisible(false);
+  cursor_ = new QLabel;
+  statusBar()->addPermanentWidget(cursor_);
+  statusBar()->addPermanentWidget(progress_);
+  buildMenus();
+
+  connect(&doc_, &Document::changed, this, &MainWindow::updateTitle);
+  connect(&runner_, &PipelineRunner::progress, this, [this](QString line) {
+    statusBar()->showMessage(line);
+    if (line.startsWith("iteration")) progress_->setValue(std::min(progress_->maximum(), progress_->value() + 1));
+    else if (line.startsWith("initialize") || line.startsWith("unfold")) progress_->setValue(progress_->value() + 1);
+  });
+  connect(&runner_, &PipelineRunner::finished, this, &MainWindow::onFinished);
+  auto* timer = new QTimer(this);
+  connect(timer, &QTimer::timeout, this, &MainWindow::autosave);
+  timer->start(kAutosaveMs);
+  resize(1500, 950);
+  updateTitle();
+}
+
+MainWindow::~MainWindow() { runner_.cancel(); }
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu("&File");
+  file->addAction("&New", QKeySequence::New, this, [this] {
+    if (confirmDiscard()) doc_.reset();
+  });
+  file->addAction("&Open…", QKeySequence::Open, this, &MainWindow::open);
+  recent_ = file->addMenu("Open &recent");
+  file->addAction("&Save", QKeySequence::Save, this, &MainWindow::save);
+  file->addAction("Save &as…", QKeySequence::SaveAs, this, &MainWindow::saveAs);
+  file->addAction("&Export outputs…", this, &MainWindow::exportOutputs);
+  QMenu* backgrounds = file->addMenu("&Background image");
+  for (View v : kAllViews) backgrounds->addAction(QString("%1 view…").arg(viewName(v)), this, [this, v] { loadBackgroundFor(v); });
+  file->addSeparator();
+  file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+  addRecent({});
+
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  QAction* undo = doc_.undoStack()->createUndoAction(this);
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = doc_.undoStack()->createRedoAction(this);
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  QToolBar* pens = addToolBar("Pens");
+  pens->setObjectName("pens");
+  tools_ = new QActionGroup(this);
+  const std::pair<Tool, const char*> tools[] = {{Tool::Silhouette, "Silhouette"}, {Tool::Border, "Border"}, {Tool::Seam, "Seam"},
+                                                {Tool::Fold, "Fold"},             {Tool::Eraser, "Eraser"}, {Tool::Select, "Select"}};
+  for (const auto& [tool, name] : tools) {
+    QAction* a = pens->addAction(name);
+    a->setCheckable(true);
+    a->setData(static_cast<int>(tool));
+    a->setObjectName(QString("tool-") + name);
+    tools_->addAction(a);
+    connect(a, &QAction::triggered, this, [this, tool = tool] { selectTool(tool); });
+  }
+  tools_->actions().front()->setChecked(true);
+  pens->addSeparator();
+  pens->addAction(undo);
+  pens->addAction(redo);
+  pens->addSeparator();
+  auto* opacity = new QSlider(Qt::Horizontal);
+  opacity->setRange(0, 100);
+  opacity->setValue(50);
+  opacity->setMaximumWidth(120);
+  opacity->setToolTip("Opacity of the concept art in every view");
+  connect(opacity, &QSlider::sliderReleased, this, [this, opacity] {
+    doc_.undoStack()->beginMacro("Background opacity");
+    for (View v : kAllViews)
+      if (auto bg = doc_.sketch().view(v).background) {
+        bg->opacity = opacity->value() / 100.0;
+        doc_.undoStack()->push(new SetBackgroundCommand(&doc_, v, bg));
+      }
+    doc_.undoStack()->endMacro();
+  });
+  pens->addWidget(new QLabel(" art "));
+  pens->addWidget(opacity);
+
+  QMenu* run = menuBar()->addMenu("&Run");
+  run_ = run->addAction("&Run model", QKeySequence(Qt::CTRL | Qt::Key_R), this, &MainWindow::runModel);
+  cancel_ = run->addAction("&Cancel", QKeySequence(Qt::Key_Escape), this, [this] { runner_.cancel(); });
+  cancel_->setEnabled(false);
+  QToolBar* running = addToolBar("Run");
+  running->addAction(run_);
+  running->addAction(cancel_);
+
+  QMenu* view = menuBar()->addMenu("&View");
+  QAction* edges = view->addAction("Selected silhouette edges");
+  edges->setCheckable(true);
+  edges->setChecked(true);
+  connect(edges, &QAction::toggled, model_view_, &ModelView::setShowSilhouetteEdges);
+  QAction* features = view->addAction("Feature curves");
+  features->setCheckable(true);
+  features->setChecked(true);
+  connect(features, &QAction::toggled, model_view_, &ModelView::setShowFeatures);
+  view->addAction("Fit canvases", QKeySequence(Qt::Key_F5), this, [this] {
+    for (auto* c : canvases_) c->fitToDrawing();
+  });
+}
+
+void MainWindow::selectTool(Tool tool) {
+  for (auto* c : canvases_) c->setTool(tool);
+  for (QAction* a : tools_->actions())
+    if (a->data().toInt() == static_cast<int>(tool)) a->setChecked(true);
+}
+
+bool MainWindow::openProject(const QString& path, QString& error) {
+  if (!doc_.load(path, error)) return false;
+  result_.reset();
+  model_view_->showResult(nullptr, doc_.sketch());
+  pattern_view_->setSheet(std::nullopt);
+  report_->clear();
+  for (auto* c : canvases_) c->fitToDrawing();
+  addRecent(path);
+  return true;
+}
+
+bool MainWindow::saveProject(const QString& path, QString& error) {
+  if (!doc_.save(path, error)) return false;
+  QFile::remove(autosavePath());
+  addRecent(path);
+  return true;
+}
+
+bool MainWindow::setBackground(View view, const QString& image_path, QString& error) {
+  const QImage image(image_path);
+  if (image.isNull()) {
+    error = "Cannot read the image " + image_path;
+    return false;
+  }
+  Background bg;
+  const QDir folder(doc_.folder().isEmpty() ? QFileInfo(image_path).absolutePath() : doc_.folder());
+  bg.image = folder.relativeFilePath(QFileInfo(image_path).absoluteFilePath()).toStdString();
+  // Centred on the origin, 300 mm wide: the user moves and scales it afterwards if needed.
+  bg.mm_per_px = 300.0 / image.width();
+  bg.origin_mm = {-150.0, -0.1 * image.height() * bg.mm_per_px};
+  doc_.undoStack()->push(new SetBackgroundCommand(&doc_, view, bg));
+  return true;
+}
+
+void MainWindow::runModel() {
+  if (runner_.isRunning()) return;
+  progress_->setRange(0, 6 + doc_.sketch().settings.max_iterations);
+  progress_->setValue(0);
+  progress_->setVisible(true);
+  run_->setEnabled(false);
+  cancel_->setEnabled(true);
+  runner_.start(doc_.sketch());
+}
+
+void MainWindow::onFinished(std::shared_ptr<const PipelineResult> result) {
+  runner_.wait();
+  result_ = std::move(result);
+  progress_->setVisible(false);
+  run_->setEnabled(true);
+  cancel_->setEnabled(false);
+  const Sketch& sketch = doc_.sketch();
+  model_view_->showResult(result_.get(), sketch);
+  if (result_->ok)
+    pattern_view_->setSheet(io::buildPatternSheet(result_->unfolding, result_->developability.defect_deg_per_m2,
+                                                  sketch.settings.developable_threshold_deg_per_m2));
+  else
+    pattern_view_->setSheet(std::nullopt);
+  report_->setPlainText(QString::fromStdString(
+      io::reportJson(result_->diag, result_.get(), sketch.settings.developable_threshold_deg_per_m2).dump(2)));
+  QString message = result_->ok ? QString("Model: %1 % developable, %2 pattern(s)")
+                                      .arg(result_->developability.percent_developable, 0, 'f', 1)
+                                      .arg(result_->unfolding.patterns.size())
+                                : QString("The run stopped");
+  if (!result_->diag.errors.empty()) {
+    const Diagnostic& d = result_->diag.errors.front();
+    message += ": " + QString::fromStdString(d.message) + (d.stroke.empty() ? "" : " [" + QString::fromStdString(d.stroke) + "]");
+  }
+  statusBar()->showMessage(message);
+  emit runFinished();
+}
+
+bool MainWindow::confirmDiscard() {
+  if (!doc_.isModified()) return true;
+  const auto answer = QMessageBox::question(this, "Unsaved changes", "Save the changes to the sketch first?",
+                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Save) return save();
+  return answer == QMessageBox::Discard;
+}
+
+void MainWindow::open() {
+  if (!confirmDiscard()) return;
+  const QString path = QFileDialog::getOpenFileName(this, "Open sketch", doc_.folder(), "sketchfold projects (*.sfold)");
+  if (path.isEmpty()) return;
+  QString error;
+  const QString autosaved = path + ".autosave";
+  QString chosen = path;
+  if (QFileInfo::exists(autosaved) && QFileInfo(autosaved).lastModified() > QFileInfo(path).lastModified() &&
+      QMessageBox::question(this, "Recover", "An autosave newer than this file exists (the last session did not end "
+                                             "normally). Recover it?") == QMessageBox::Yes)
+    chosen = autosaved;
+  if (!openProject(chosen, error)) {
+    QMessageBox::warning(this, "Open", error);
+    return;
+  }
+  if (chosen != path) doc_.save(path, error), doc_.undoStack()->resetClean();
+}
+
+bool MainWindow::save() {
+  if (doc_.path().isEmpty() || doc_.path().endsWith(".autosave")) return saveAs();
+  QString error;
+  if (saveProject(doc_.path(), error)) return true;
+  QMessageBox::warning(this, "Save", error);
+  return false;
+}
+
+bool MainWindow::saveAs() {
+  const QString path = QFileDialog::getSaveFileName(this, "Save sketch", doc_.folder(), "sketchfold projects (*.sfold)");
+  if (path.isEmpty()) return false;
+  QString error;
+  if (saveProject(path, error)) return true;
+  QMessageBox::warning(this, "Save", error);
+  return false;
+}
+
+void MainWindow::exportOutputs() {
+  if (!result_ || !result_->ok) {
+    QMessageBox::information(this, "Export", "Run the model first.");
+    return;
+  }
+  const QString folder = QFileDialog::getExistingDirectory(this, "Export into");
+  if (folder.isEmpty()) return;
+  io::RunOutputs out;
+  out.model = &result_->model;
+  out.sketch = &doc_.sketch();
+  out.defect = &result_->developability.defect_deg_per_m2;
+  out.unfolding = &result_->unfolding;
+  out.threshold = doc_.sketch().settings.developable_threshold_deg_per_m2;
+  Diagnostics diag = result_->diag;
+  std::string error;
+  const bool ok = io::writeRunOutputs(out, folder.toStdString(), diag) &&
+                  io::writeReport(io::reportJson(diag, result_.get(), out.threshold), (folder + "/report.json").toStdString(), error);
+  statusBar()->showMessage(ok ? "Exported to " + folder : "Export failed: " + QString::fromStdString(error));
+}
+
+void MainWindow::loadBackgroundFor(View view) {
+  const QString path = QFileDialog::getOpenFileName(this, "Concept art", doc_.folder(), "Images (*.png *.jpg *.jpeg)");
+  if (path.isEmpty()) return;
+  QString error;
+  if (!setBackground(view, path, error)) QMessageBox::warning(this, "Background", error);
+}
+
+QString MainWindow::autosavePath() const {
+  if (!doc_.path().isEmpty()) return doc_.path() + ".autosave";
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  QDir().mkpath(dir);
+  return dir + "/untitled.sfold.autosave";
+}
+
+void MainWindow::autosave() {
+  if (!doc_.isModified()) return;
+  QString error;
+  if (!doc_.writeCopy(autosavePath(), error)) statusBar()->showMessage("Autosave failed: " + error);
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QSettings settings("sketchfold", "sketchfold");
+  QStringList files = settings.value("recent").toStringList();
+  if (!path.isEmpty()) {
+    files.removeAll(path);
+    files.prepend(path);
+    while (files.size() > 8) files.removeLast();
+    settings.setValue("recent", files);
+  }
+  recent_->clear();
+  for (const QString& f : files)
+    recent_->addAction(f, this, [this, f] {
+      QString error;
+      if (confirmDiscard() && !openProject(f, error)) QMessageBox::warning(this, "Open", error);
+    });
+}
+
+void MainWindow::updateTitle() {
+  const QString name = doc_.path().isEmpty() ? "untitled" : QFileInfo(doc_.path()).fileName();
+  setWindowTitle(name + (doc_.isModified() ? " *" : "") + " — sketchfold");
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!confirmDiscard()) {
+    e->ignore();
+    return;
+  }
+  runner_.cancel();
+  runner_.wait();
+  QFile::remove(autosavePath());
+  e->accept();
+}
+
+}  // namespace sf::gui

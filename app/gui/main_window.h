@@ -1,0 +1,79 @@
+// The sketching window: the top, front and side canvases laid out as an orthographic drawing
+// (top above front, side beside front), the 3D, pattern and report views, the pen toolbar,
+// the document commands (undo/redo, files, autosave) and runs of the pipeline.
+#pragma once
+
+#include "app/gui/document.h"
+#include "app/gui/pipeline_runner.h"
+#include "app/gui/sketch_canvas.h"
+
+#include <QMainWindow>
+#include <array>
+#include <memory>
+
+class QLabel;
+class QPlainTextEdit;
+class QProgressBar;
+class QTabWidget;
+class QActionGroup;
+
+namespace sf::gui {
+
+class ModelView;
+class PatternView;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  MainWindow();
+  ~MainWindow() override;
+
+  Document* document() { return &doc_; }
+  SketchCanvas* canvas(View v) { return canvases_[static_cast<size_t>(v)]; }
+  PipelineRunner* runner() { return &runner_; }
+  const PipelineResult* lastResult() const { return result_.get(); }
+  // Without dialogs (scripts, tests): open, save, set a background, pick a tool.
+  bool openProject(const QString& path, QString& error);
+  bool saveProject(const QString& path, QString& error);
+  bool setBackground(View view, const QString& image_path, QString& error);
+  void selectTool(Tool tool);
+  void runModel();
+  // Where the autosave of the open document goes.
+  QString autosavePath() const;
+
+ signals:
+  void runFinished();
+
+ protected:
+  void closeEvent(QCloseEvent*) override;
+
+ private:
+  void buildMenus();
+  bool confirmDiscard();
+  void open();
+  bool save();
+  bool saveAs();
+  void exportOutputs();
+  void loadBackgroundFor(View view);
+  void autosave();
+  void addRecent(const QString& path);
+  void updateTitle();
+  void onFinished(std::shared_ptr<const PipelineResult> result);
+
+  Document doc_;
+  PipelineRunner runner_;
+  std::shared_ptr<const PipelineResult> result_;
+  std::array<SketchCanvas*, 3> canvases_{};
+  ModelView* model_view_ = nullptr;
+  PatternView* pattern_view_ = nullptr;
+  QPlainTextEdit* report_ = nullptr;
+  QTabWidget* results_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QLabel* cursor_ = nullptr;
+  QActionGroup* tools_ = nullptr;
+  QAction* run_ = nullptr;
+  QAction* cancel_ = nullptr;
+  QMenu* recent_ = nullptr;
+};
+
+}  // namespace sf::gui

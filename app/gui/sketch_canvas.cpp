@@ -1,0 +1,308 @@
+#include "app/gui/sketch_canvas.h"
+
+#include "app/gui/stroke_commands.h"
+#include "sketch/freehand.h"
+#include "sketch/outline.h"
+#include "sketch/view_frame.h"
+
+#include <QContextMenuEvent>
+#include <QDir>
+#include <QMenu>
+#include <QMimeData>
+#include <QPainter>
+#include <QPainterPath>
+
+#include <cmath>
+
+namespace sf::gui {
+namespace {
+
+constexpr double kSnapPx = 12;  // endpoints this close to a partner's extent snap onto it
+
+QColor colourOf(StrokeType t) {
+  switch (t) {
+    case StrokeType::Silhouette: return Qt::black;
+    case StrokeType::Border: return QColor(0xe0, 0xb0, 0x00);
+    case StrokeType::Seam: return QColor(0xc8, 0x9c, 0x00);
+    case StrokeType::Fold: return QColor(0xd0, 0x20, 0x20);
+  }
+  return Qt::black;
+}
+
+StrokeType typeOf(Tool t) {
+  switch (t) {
+    case Tool::Border: return StrokeType::Border;
+    case Tool::Seam: return StrokeType::Seam;
+    case Tool::Fold: return StrokeType::Fold;
+    default: return StrokeType::Silhouette;
+  }
+}
+
+bool isPen(Tool t) { return t == Tool::Silhouette || t == Tool::Border || t == Tool::Seam || t == Tool::Fold; }
+
+}  // namespace
+
+SketchCanvas::SketchCanvas(Document* doc, View view, QWidget* parent) : QWidget(parent), doc_(doc), view_(view) {
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+  setAcceptDrops(true);
+  setMinimumSize(200, 150);
+  setObjectName(QString("canvas-") + viewName(view));
+  connect(doc_, &Document::changed, this, qOverload<>(&QWidget::update));
+}
+
+QPointF SketchCanvas::toWidget(const Eigen::Vector2d& mm) const {
+  return {width() / 2.0 + (mm.x() - center_.x()) * scale_, height() / 2.0 - (mm.y() - center_.y()) * scale_};
+}
+
+Eigen::Vector2d SketchCanvas::toMm(const QPointF& px) const {
+  return {center_.x() + (px.x() - width() / 2.0) / scale_, center_.y() - (px.y() - height() / 2.0) / scale_};
+}
+
+void SketchCanvas::fitToDrawing() {
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const Stroke& s : doc_->sketch().view(view_).strokes)
+    for (const auto& p : s.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  if (lo.x() > hi.x()) lo = {-100, -20}, hi = {100, 180};
+  center_ = 0.5 * (lo + hi);
+  const Eigen::Vector2d size = (hi - lo).cwiseMax(Eigen::Vector2d(10, 10)) * 1.25;
+  scale_ = std::min(width() / size.x(), height() / size.y());
+  update();
+}
+
+int SketchCanvas::strokeAt(const QPointF& px, double radius_px) const {
+  const Eigen::Vector2d q = toMm(px);
+  int best = -1;
+  double best_d = radius_px / scale_;
+  const auto& strokes = doc_->sketch().view(view_).strokes;
+  for (size_t i = 0; i < strokes.size(); ++i) {
+    const double d = distanceToPolyline(strokes[i].points, strokes[i].closed, q);
+    if (d < best_d) best_d = d, best = static_cast<int>(i);
+  }
+  return best;
+}
+
+std::vector<SketchCanvas::Extent> SketchCanvas::partnerExtents(StrokeType type) const {
+  std::vector<Extent> out;
+  if (type == StrokeType::Silhouette) return out;
+  const ViewFrame mine = ViewFrame::of(view_);
+  for (View other : kAllViews) {
+    if (other == view_) continue;
+    const ViewFrame theirs = ViewFrame::of(other);
+    for (int a = 0; a < 2; ++a) {
+      const int world = a == 0 ? mine.u_axis : mine.v_axis;
+      const int b = theirs.u_axis == world ? 0 : theirs.v_axis == world ? 1 : -1;
+      if (b < 0) continue;
+      for (const Stroke& s : doc_->sketch().view(other).strokes) {
+        if (s.type != type || !s.pair.empty() || s.points.empty()) continue;
+        Extent e{s.id, a, 1e300, -1e300};
+        for (const auto& p : s.points) e.lo = std::min(e.lo, p[b]), e.hi = std::max(e.hi, p[b]);
+        out.push_back(e);
+      }
+    }
+  }
+  return out;
+}
+
+const QImage* SketchCanvas::backgroundImage() {
+  const auto& bg = doc_->sketch().view(view_).background;
+  if (!bg) return nullptr;
+  const QString path = QDir(doc_->folder()).filePath(QString::fromStdString(bg->image));
+  if (path != image_path_) image_path_ = path, image_ = QImage(path);
+  return image_.isNull() ? nullptr : &image_;
+}
+
+void SketchCanvas::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), Qt::white);
+  p.setRenderHint(QPainter::Antialiasing);
+  if (const QImage* img = backgroundImage()) {
+    const Background& bg = *doc_->sketch().view(view_).background;
+    const Eigen::Vector2d size = Eigen::Vector2d(img->width(), img->height()) * bg.mm_per_px;
+    const QPointF top_left = toWidget(bg.origin_mm + Eigen::Vector2d(0, size.y()));
+    const QPointF bottom_right = toWidget(bg.origin_mm + Eigen::Vector2d(size.x(), 0));
+    p.setOpacity(bg.opacity);
+    p.drawImage(QRectF(top_left, bottom_right), *img);
+    p.setOpacity(1);
+  }
+  // Axes through the origin, and the view's name.
+  p.setPen(QPen(QColor(220, 220, 220), 1));
+  const QPointF o = toWidget(Eigen::Vector2d::Zero());
+  p.drawLine(QPointF(0, o.y()), QPointF(width(), o.y()));
+  p.drawLine(QPointF(o.x(), 0), QPointF(o.x(), height()));
+  p.setPen(Qt::darkGray);
+  p.drawText(8, 18, QString(viewName(view_)));
+  for (const Stroke& s : doc_->sketch().view(view_).strokes) {
+    if (s.points.empty()) continue;
+    QPainterPath path(toWidget(s.points[0]));
+    for (size_t i = 1; i < s.points.size(); ++i) path.lineTo(toWidget(s.points[i]));
+    if (s.closed) path.closeSubpath();
+    QPen pen(colourOf(s.type), s.type == StrokeType::Silhouette ? 2.2 : 2.0);
+    if (s.type == StrokeType::Seam) pen.setStyle(Qt::DashLine);
+    p.setPen(pen);
+    p.setBrush(Qt::NoBrush);
+    p.drawPath(path);
+    if (s.type == StrokeType::Fold && s.points.size() >= 2) {
+      // The drawing direction as an arrow at the middle, with the bulge beside it.
+      const size_t m = s.points.size() / 2;
+      const QPointF a = toWidget(s.points[m - 1]), b = toWidget(s.points[m]);
+      const QPointF d = b - a;
+      const double len = std::hypot(d.x(), d.y());
+      if (len > 0) {
+        const QPointF t = d / len * 9, n(-t.y() * 0.5, t.x() * 0.5);
+        p.drawLine(b, b - t + n);
+        p.drawLine(b, b - t - n);
+        p.drawText(b + QPointF(6, -6), s.bulge == Bulge::Out ? "out" : "in");
+      }
+    }
+    if (!s.pair.empty()) p.drawText(toWidget(s.points.front()) + QPointF(4, 12), QString::fromStdString("↔ " + s.pair));
+  }
+  // While a feature is drawn: the extent of its candidate partners, to end it on.
+  if (isPen(tool_) && !trace_.empty()) {
+    p.setPen(QPen(QColor(80, 140, 255), 1, Qt::DotLine));
+    for (const Extent& e : partnerExtents(typeOf(tool_)))
+      for (double c : {e.lo, e.hi}) {
+        Eigen::Vector2d mm = Eigen::Vector2d::Zero();
+        mm[e.canvas_axis] = c;
+        const QPointF w = toWidget(mm);
+        if (e.canvas_axis == 0) p.drawLine(QPointF(w.x(), 0), QPointF(w.x(), height()));
+        else p.drawLine(QPointF(0, w.y()), QPointF(width(), w.y()));
+      }
+    p.setPen(QPen(Qt::gray, 1.5));
+    for (size_t i = 1; i < trace_.size(); ++i) p.drawLine(toWidget(trace_[i - 1]), toWidget(trace_[i]));
+  }
+}
+
+void SketchCanvas::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::MiddleButton) {
+    pan_from_ = e->position();
+    return;
+  }
+  if (e->button() != Qt::LeftButton) return;
+  const Eigen::Vector2d q = toMm(e->position());
+  if (isPen(tool_)) {
+    trace_ = {q};
+  } else if (tool_ == Tool::Eraser) {
+    if (int i = strokeAt(e->position()); i >= 0) doc_->undoStack()->push(new RemoveStrokeCommand(doc_, view_, i));
+  } else if (tool_ == Tool::Select) {
+    dragging_ = strokeAt(e->position());
+    drag_from_ = q;
+  }
+}
+
+void SketchCanvas::mouseMoveEvent(QMouseEvent* e) {
+  emit cursorMoved(view_, QPointF(toMm(e->position()).x(), toMm(e->position()).y()));
+  if (pan_from_) {
+    const QPointF d = e->position() - *pan_from_;
+    center_ -= Eigen::Vector2d(d.x(), -d.y()) / scale_;
+    pan_from_ = e->position();
+    update();
+  } else if (!trace_.empty()) {
+    trace_.push_back(toMm(e->position()));
+    update();
+  }
+}
+
+void SketchCanvas::mouseReleaseEvent(QMouseEvent* e) {
+  if (e->button() == Qt::MiddleButton) {
+    pan_from_.reset();
+    return;
+  }
+  if (e->button() != Qt::LeftButton) return;
+  if (!trace_.empty()) {
+    trace_.push_back(toMm(e->position()));
+    finishTrace();
+  } else if (dragging_ >= 0) {
+    const Eigen::Vector2d offset = toMm(e->position()) - drag_from_;
+    if (offset.norm() > 0) {
+      Stroke moved = doc_->sketch().view(view_).strokes[static_cast<size_t>(dragging_)];
+      for (auto& p : moved.points) p += offset;
+      doc_->undoStack()->push(new ChangeStrokeCommand(doc_, view_, dragging_, moved, "Move " + QString::fromStdString(moved.id)));
+    }
+    dragging_ = -1;
+  }
+}
+
+void SketchCanvas::finishTrace() {
+  const StrokeType type = typeOf(tool_);
+  Stroke s;
+  s.type = type;
+  s.closed = type == StrokeType::Silhouette;  // silhouettes close on release
+  s.points = smoothFreehand(trace_, s.closed, std::max(1.0, 4.0 / scale_));
+  trace_.clear();
+  update();
+  if (s.points.size() < (s.closed ? 3u : 2u)) return;  // a click, not a stroke
+  // Snap the ends onto a candidate partner's extent; both ends on the same one pairs them.
+  std::string partner;
+  for (const Extent& e : partnerExtents(type)) {
+    int snapped = 0;
+    for (Eigen::Vector2d* end : {&s.points.front(), &s.points.back()})
+      for (double c : {e.lo, e.hi})
+        if (std::abs((*end)[e.canvas_axis] - c) * scale_ < kSnapPx) (*end)[e.canvas_axis] = c, ++snapped;
+    if (snapped == 2 && !s.closed && partner.empty() && (s.points.front()[e.canvas_axis] != s.points.back()[e.canvas_axis])) partner = e.id;
+  }
+  s.id = doc_->newStrokeId(view_, type);
+  doc_->undoStack()->beginMacro("Draw " + QString::fromStdString(s.id));
+  doc_->undoStack()->push(new AddStrokeCommand(doc_, view_, s));
+  if (!partner.empty()) doc_->undoStack()->push(new PairStrokesCommand(doc_, s.id, partner, true));
+  doc_->undoStack()->endMacro();
+}
+
+void SketchCanvas::zoomAt(const QPointF& px, double factor) {
+  const Eigen::Vector2d before = toMm(px);
+  scale_ = std::clamp(scale_ * factor, 0.05, 200.0);
+  center_ += before - toMm(px);
+  update();
+}
+
+void SketchCanvas::wheelEvent(QWheelEvent* e) { zoomAt(e->position(), std::pow(1.0015, e->angleDelta().y())); }
+
+void SketchCanvas::keyPressEvent(QKeyEvent* e) {
+  const QPointF middle(width() / 2.0, height() / 2.0);
+  const double step = 40 / scale_;
+  switch (e->key()) {
+    case Qt::Key_Plus: case Qt::Key_Equal: zoomAt(middle, 1.25); break;
+    case Qt::Key_Minus: zoomAt(middle, 0.8); break;
+    case Qt::Key_Left: center_.x() -= step, update(); break;
+    case Qt::Key_Right: center_.x() += step, update(); break;
+    case Qt::Key_Up: center_.y() += step, update(); break;
+    case Qt::Key_Down: center_.y() -= step, update(); break;
+    case Qt::Key_F: fitToDrawing(); break;
+    default: QWidget::keyPressEvent(e);
+  }
+}
+
+void SketchCanvas::contextMenuEvent(QContextMenuEvent* e) {
+  const int i = strokeAt(e->pos());
+  if (i < 0) return;
+  const Stroke s = doc_->sketch().view(view_).strokes[static_cast<size_t>(i)];
+  QMenu menu(this);
+  if (s.type == StrokeType::Fold)
+    menu.addAction("Flip fold direction", [&] {
+      Stroke flipped = s;
+      flipped.bulge = s.bulge == Bulge::Out ? Bulge::In : Bulge::Out;
+      doc_->undoStack()->push(new ChangeStrokeCommand(doc_, view_, i, flipped, "Flip " + QString::fromStdString(s.id)));
+    });
+  if (!s.pair.empty())
+    menu.addAction("Unpair from " + QString::fromStdString(s.pair),
+                   [&] { doc_->undoStack()->push(new PairStrokesCommand(doc_, s.id, s.pair, false)); });
+  else if (s.type != StrokeType::Silhouette) {
+    QMenu* pair = menu.addMenu("Pair with");
+    for (const Extent& x : partnerExtents(s.type))
+      pair->addAction(QString::fromStdString(x.id), [&, id = x.id] { doc_->undoStack()->push(new PairStrokesCommand(doc_, s.id, id, true)); });
+    pair->setEnabled(!pair->isEmpty());
+  }
+  menu.addAction("Delete", [&] { doc_->undoStack()->push(new RemoveStrokeCommand(doc_, view_, i)); });
+  menu.exec(e->globalPos());
+}
+
+void SketchCanvas::dragEnterEvent(QDragEnterEvent* e) {
+  if (e->mimeData()->hasUrls()) e->acceptProposedAction();
+}
+
+void SketchCanvas::dropEvent(QDropEvent* e) {
+  const auto urls = e->mimeData()->urls();
+  if (!urls.isEmpty() && urls.front().isLocalFile()) emit backgroundDropped(view_, urls.front().toLocalFile());
+}
+
+}  // namespace sf::gui

@@ -1,0 +1,72 @@
+// One orthographic canvas (front, side or top): draws the view's background art and strokes in
+// canvas millimetres (u right, v up; see modeling/sketch/view_frame.h) and turns pen input into
+// undoable edits of the Document. Zoom with the wheel or +/-, pan with the middle button or the
+// arrow keys, F fits the drawing.
+#pragma once
+
+#include "app/gui/document.h"
+
+#include <QImage>
+#include <QWidget>
+
+#include <Eigen/Core>
+#include <optional>
+
+namespace sf::gui {
+
+enum class Tool { Silhouette, Border, Seam, Fold, Eraser, Select };
+
+class SketchCanvas : public QWidget {
+  Q_OBJECT
+ public:
+  SketchCanvas(Document* doc, View view, QWidget* parent = nullptr);
+
+  View view() const { return view_; }
+  void setTool(Tool tool) { tool_ = tool; }
+  void fitToDrawing();
+  // Widget pixels <-> canvas millimetres.
+  QPointF toWidget(const Eigen::Vector2d& mm) const;
+  Eigen::Vector2d toMm(const QPointF& px) const;
+  // Stroke nearest to a widget point within `radius_px`, or -1.
+  int strokeAt(const QPointF& px, double radius_px = 10) const;
+
+ signals:
+  void cursorMoved(View view, QPointF mm);
+  void backgroundDropped(View view, QString path);
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+  void mousePressEvent(QMouseEvent*) override;
+  void mouseMoveEvent(QMouseEvent*) override;
+  void mouseReleaseEvent(QMouseEvent*) override;
+  void wheelEvent(QWheelEvent*) override;
+  void keyPressEvent(QKeyEvent*) override;
+  void contextMenuEvent(QContextMenuEvent*) override;
+  void dragEnterEvent(QDragEnterEvent*) override;
+  void dropEvent(QDropEvent*) override;
+
+ private:
+  struct Extent {  // a candidate partner's extent along the axis this view shares with it
+    std::string id;
+    int canvas_axis;  // 0: u, 1: v of this canvas
+    double lo, hi;
+  };
+  std::vector<Extent> partnerExtents(StrokeType type) const;
+  void finishTrace();
+  void zoomAt(const QPointF& px, double factor);
+  const QImage* backgroundImage();
+
+  Document* doc_;
+  View view_;
+  Tool tool_ = Tool::Silhouette;
+  double scale_ = 2.0;                          // pixels per mm
+  Eigen::Vector2d center_ = Eigen::Vector2d(0, 60);  // canvas mm at the widget's centre
+  std::vector<Eigen::Vector2d> trace_;          // the pen trace being drawn (mm)
+  int dragging_ = -1;                           // stroke being moved (select tool)
+  Eigen::Vector2d drag_from_;
+  std::optional<QPointF> pan_from_;
+  QString image_path_;
+  QImage image_;
+};
+
+}  // namespace sf::gui

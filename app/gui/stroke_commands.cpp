@@ -1,0 +1,82 @@
+#include "app/gui/stroke_commands.h"
+
+namespace sf::gui {
+namespace {
+
+Stroke* strokeById(Sketch& sketch, const std::string& id) {
+  const auto ref = findStroke(sketch, id);
+  return ref ? &sketch.view(ref->view).strokes[static_cast<size_t>(ref->stroke)] : nullptr;
+}
+
+}  // namespace
+
+AddStrokeCommand::AddStrokeCommand(Document* doc, View view, Stroke stroke)
+    : QUndoCommand(QString("Draw %1").arg(QString::fromStdString(stroke.id))), doc_(doc), view_(view), stroke_(std::move(stroke)) {}
+
+void AddStrokeCommand::redo() {
+  doc_->editableSketch().view(view_).strokes.push_back(stroke_);
+  doc_->notify();
+}
+
+void AddStrokeCommand::undo() {
+  doc_->editableSketch().view(view_).strokes.pop_back();
+  doc_->notify();
+}
+
+RemoveStrokeCommand::RemoveStrokeCommand(Document* doc, View view, int index)
+    : doc_(doc), view_(view), index_(index), stroke_(doc->sketch().view(view).strokes[static_cast<size_t>(index)]) {
+  setText(QString("Erase %1").arg(QString::fromStdString(stroke_.id)));
+}
+
+void RemoveStrokeCommand::redo() {
+  Sketch& s = doc_->editableSketch();
+  auto& strokes = s.view(view_).strokes;
+  strokes.erase(strokes.begin() + index_);
+  partner_.clear();
+  if (!stroke_.pair.empty())
+    if (Stroke* p = strokeById(s, stroke_.pair); p && p->pair == stroke_.id) partner_ = p->id, p->pair.clear();
+  doc_->notify();
+}
+
+void RemoveStrokeCommand::undo() {
+  Sketch& s = doc_->editableSketch();
+  auto& strokes = s.view(view_).strokes;
+  strokes.insert(strokes.begin() + index_, stroke_);
+  if (!partner_.empty())
+    if (Stroke* p = strokeById(s, partner_)) p->pair = stroke_.id;
+  doc_->notify();
+}
+
+ChangeStrokeCommand::ChangeStrokeCommand(Document* doc, View view, int index, Stroke after, const QString& text)
+    : QUndoCommand(text), doc_(doc), view_(view), index_(index),
+      before_(doc->sketch().view(view).strokes[static_cast<size_t>(index)]), after_(std::move(after)) {}
+
+void ChangeStrokeCommand::redo() {
+  doc_->editableSketch().view(view_).strokes[static_cast<size_t>(index_)] = after_;
+  doc_->notify();
+}
+
+void ChangeStrokeCommand::undo() {
+  doc_->editableSketch().view(view_).strokes[static_cast<size_t>(index_)] = before_;
+  doc_->notify();
+}
+
+PairStrokesCommand::PairStrokesCommand(Document* doc, const std::string& a, const std::string& b, bool pair)
+    : QUndoCommand(QString(pair ? "Pair %1 with %2" : "Unpair %1 and %2").arg(QString::fromStdString(a), QString::fromStdString(b))),
+      doc_(doc), a_(a), b_(b), pair_(pair) {
+  Sketch& s = doc->editableSketch();
+  if (Stroke* p = strokeById(s, a)) old_a_ = p->pair;
+  if (Stroke* p = strokeById(s, b)) old_b_ = p->pair;
+}
+
+void PairStrokesCommand::set(const std::string& pair_of_a, const std::string& pair_of_b) {
+  Sketch& s = doc_->editableSketch();
+  if (Stroke* p = strokeById(s, a_)) p->pair = pair_of_a;
+  if (Stroke* p = strokeById(s, b_)) p->pair = pair_of_b;
+  doc_->notify();
+}
+
+void PairStrokesCommand::redo() { pair_ ? set(b_, a_) : set({}, {}); }
+void PairStrokesCommand::undo() { set(old_a_, old_b_); }
+
+}  // namespace sf::gui

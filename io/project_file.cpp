@@ -312,7 +312,7 @@ Json pointsJson(const std::vector<Eigen::Vector2d>& pts) {
 
 }  // namespace
 
-LoadResult parseProject(const std::string& text) {
+LoadResult parseProject(const std::string& text, SketchCheck check) {
   LoadResult result;
   Diagnostics& diag = result.diag;
   Json root;
@@ -379,12 +379,19 @@ LoadResult parseProject(const std::string& text) {
   r.keepUnknown(p.unknown.root);
   checkUniqueIds(p.sketch, diag);
   if (!diag.ok()) return result;
-  if (!validateSketch(p.sketch, diag)) return result;
+  if (check == SketchCheck::Reject) {
+    if (!validateSketch(p.sketch, diag)) return result;
+  } else {
+    Diagnostics geometry;
+    validateSketch(p.sketch, geometry);
+    diag.warnings.insert(diag.warnings.end(), geometry.errors.begin(), geometry.errors.end());
+    diag.warnings.insert(diag.warnings.end(), geometry.warnings.begin(), geometry.warnings.end());
+  }
   result.project = std::move(p);
   return result;
 }
 
-LoadResult readProject(const std::string& path) {
+LoadResult readProject(const std::string& path, SketchCheck check) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     LoadResult r;
@@ -393,7 +400,7 @@ LoadResult readProject(const std::string& path) {
   }
   std::ostringstream ss;
   ss << in.rdbuf();
-  return parseProject(ss.str());
+  return parseProject(ss.str(), check);
 }
 
 void checkBackgroundImages(const Project& project, const std::string& project_path, Diagnostics& diag) {

@@ -37,9 +37,13 @@ struct LoadResult {
   Diagnostics diag;
 };
 
+// What a loader does with a sketch whose geometry validateSketch rejects: the CLI rejects it;
+// the application opens it (a sketch in progress) and lists the problems as warnings.
+enum class SketchCheck { Reject, Warn };
+
 // Parses and validates (format, then sketch geometry via validateSketch). Never throws.
-LoadResult parseProject(const std::string& text);
-LoadResult readProject(const std::string& path);
+LoadResult parseProject(const std::string& text, SketchCheck check = SketchCheck::Reject);
+LoadResult readProject(const std::string& path, SketchCheck check = SketchCheck::Reject);
 
 // Warns (missing-background) about background images that do not exist next to `project_path`.
 void checkBackgroundImages(const Project& project, const std::string& project_path, Diagnostics& diag);

@@ -5,4 +5,5 @@ cd "$(dirname "$0")/.."
 ./scripts/setup-debian.sh
 ./scripts/build.sh
 cd build
-xvfb-run -a ctest --output-on-failure --no-tests=error --timeout 600 -j 2
+# A 24-bit screen large enough for the application window (VTK needs true colour).
+xvfb-run -a -s "-screen 0 1920x1200x24" ctest --output-on-failure --no-tests=error --timeout 600 -j 2

@@ -41,3 +41,8 @@ add_test(NAME bench_initialization COMMAND bench_initialization)
 sketchfold_benchmark(bench_optimization benchmarks/bench_optimization.cpp)
 sketchfold_benchmark(bench_unfolding benchmarks/bench_unfolding.cpp)
 add_test(NAME bench_unfolding COMMAND bench_unfolding)
+
+# GUI tests: the application driven through Qt input events (under xvfb-run, see .ci/run).
+sketchfold_test(test_replay gui/test_replay.cpp gui/replay_player.cpp)
+target_link_libraries(test_replay PRIVATE sketchfold_gui)
+add_dependencies(test_replay sketchfold-cli)

@@ -1,5 +1,6 @@
 #include "app/gui/document.h"
 
+#include <QDir>
 #include <QFileInfo>
 
 namespace sf::gui {
@@ -21,7 +22,7 @@ void Document::reset() {
 }
 
 bool Document::load(const QString& path, QString& error) {
-  io::LoadResult r = io::readProject(path.toStdString());
+  io::LoadResult r = io::readProject(path.toStdString(), io::SketchCheck::Warn);
   if (!r.project) {
     const Diagnostic& d = r.diag.errors.front();
     error = QString::fromStdString(d.message) + (d.stroke.empty() ? QString() : " (stroke " + QString::fromStdString(d.stroke) + ")");
@@ -36,6 +37,14 @@ bool Document::load(const QString& path, QString& error) {
 }
 
 bool Document::save(const QString& path, QString& error) {
+  // Background images are stored relative to the project file: follow the file to its folder.
+  const QDir from(folder()), to(QFileInfo(path).absolutePath());
+  for (View v : kAllViews)
+    if (auto& bg = project_.sketch.view(v).background) {
+      const QString image = QString::fromStdString(bg->image);
+      const QString absolute = QFileInfo(image).isAbsolute() ? image : from.absoluteFilePath(image);
+      bg->image = to.relativeFilePath(absolute).toStdString();
+    }
   if (!writeCopy(path, error)) return false;
   path_ = path;
   undo_.setClean();

@@ -227,8 +227,9 @@ bool MainWindow::setBackground(View view, const QString& image_path, QString& er
     return false;
   }
   Background bg;
-  const QDir folder(doc_.folder().isEmpty() ? QFileInfo(image_path).absolutePath() : doc_.folder());
-  bg.image = folder.relativeFilePath(QFileInfo(image_path).absoluteFilePath()).toStdString();
+  // Relative to the project file once it has one (Document::save keeps it so); absolute before.
+  const QString absolute = QFileInfo(image_path).absoluteFilePath();
+  bg.image = (doc_.folder().isEmpty() ? absolute : QDir(doc_.folder()).relativeFilePath(absolute)).toStdString();
   // Centred on the origin, 300 mm wide: the user moves and scales it afterwards if needed.
   bg.mm_per_px = 300.0 / image.width();
   bg.origin_mm = {-150.0, -0.1 * image.height() * bg.mm_per_px};

@@ -17,7 +17,8 @@
 namespace sf::gui {
 namespace {
 
-constexpr double kSnapPx = 12;  // endpoints this close to a partner's extent snap onto it
+constexpr double kSnapPx = 12;        // endpoints this close to a partner's extent snap onto it
+constexpr double kOutlineSnapPx = 4;  // seam and border ends this close to an outline end on it
 
 QColor colourOf(StrokeType t) {
   switch (t) {
@@ -76,7 +77,9 @@ int SketchCanvas::strokeAt(const QPointF& px, double radius_px) const {
   double best_d = radius_px / scale_;
   const auto& strokes = doc_->sketch().view(view_).strokes;
   for (size_t i = 0; i < strokes.size(); ++i) {
-    const double d = distanceToPolyline(strokes[i].points, strokes[i].closed, q);
+    // A feature drawn along a silhouette (a border on its top edge) wins where both are as near.
+    const double d = distanceToPolyline(strokes[i].points, strokes[i].closed, q) +
+                     (strokes[i].type == StrokeType::Silhouette ? 2.0 / scale_ : 0.0);
     if (d < best_d) best_d = d, best = static_cast<int>(i);
   }
   return best;
@@ -232,20 +235,26 @@ void SketchCanvas::finishTrace() {
   trace_.clear();
   update();
   if (s.points.size() < (s.closed ? 3u : 2u)) return;  // a click, not a stroke
-  // Snap the ends onto a candidate partner's extent; both ends on the same one pairs them.
-  std::string partner;
-  for (const Extent& e : partnerExtents(type)) {
-    int snapped = 0;
+  // Snap the ends onto a candidate partner's extent, so that a pairing (context menu) matches.
+  for (const Extent& e : partnerExtents(type))
     for (Eigen::Vector2d* end : {&s.points.front(), &s.points.back()})
       for (double c : {e.lo, e.hi})
-        if (std::abs((*end)[e.canvas_axis] - c) * scale_ < kSnapPx) (*end)[e.canvas_axis] = c, ++snapped;
-    if (snapped == 2 && !s.closed && partner.empty() && (s.points.front()[e.canvas_axis] != s.points.back()[e.canvas_axis])) partner = e.id;
-  }
+        if (std::abs((*end)[e.canvas_axis] - c) * scale_ < kSnapPx) (*end)[e.canvas_axis] = c;
+  // Seam and border ends snap onto this view's silhouettes and borders when they end a few pixels
+  // from one: a seam that stops just short of the outline would leave a slit instead of a cut.
+  if (type == StrokeType::Seam || type == StrokeType::Border)
+    for (Eigen::Vector2d* end : {&s.points.front(), &s.points.back()}) {
+      double best = kOutlineSnapPx / scale_;
+      Eigen::Vector2d onto = *end;
+      for (const Stroke& other : doc_->sketch().view(view_).strokes) {
+        if (other.type != StrokeType::Silhouette && other.type != StrokeType::Border) continue;
+        const Eigen::Vector2d c = closestPointOnPolyline(other.points, other.closed, *end);
+        if ((c - *end).norm() < best) best = (c - *end).norm(), onto = c;
+      }
+      *end = onto;
+    }
   s.id = doc_->newStrokeId(view_, type);
-  doc_->undoStack()->beginMacro("Draw " + QString::fromStdString(s.id));
   doc_->undoStack()->push(new AddStrokeCommand(doc_, view_, s));
-  if (!partner.empty()) doc_->undoStack()->push(new PairStrokesCommand(doc_, s.id, partner, true));
-  doc_->undoStack()->endMacro();
 }
 
 void SketchCanvas::zoomAt(const QPointF& px, double factor) {

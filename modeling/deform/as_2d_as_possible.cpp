@@ -1,6 +1,8 @@
 #include "deform/as_2d_as_possible.h"
 
 #include <Eigen/CholmodSupport>
+
+#include <algorithm>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/Sparse>
@@ -37,6 +39,15 @@ struct TriangleSystem {
   bool valid = false;
 };
 
+}  // namespace
+
+bool usableTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const double longest2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  return (b - a).cross(c - a).norm() > 1e-9 * longest2;
+}
+
+namespace {
+
 TriangleSystem triangleSystem(const TriMesh& mesh, TriMesh::FaceHandle f) {
   TriangleSystem ts;
   std::array<Eigen::Vector3d, 3> p;
@@ -48,7 +59,7 @@ TriangleSystem triangleSystem(const TriMesh& mesh, TriMesh::FaceHandle f) {
   }
   const Eigen::Vector3d cross = (p[1] - p[0]).cross(p[2] - p[0]);
   const double area2 = cross.norm();
-  if (!(area2 > 0)) return ts;
+  if (!usableTriangle(p[0], p[1], p[2])) return ts;
   const Eigen::Vector3d p4 = p[0] + cross / area2 * std::sqrt(area2);
   Eigen::Matrix3d P;
   P << p4 - p[0], p4 - p[1], p4 - p[2];
@@ -115,6 +126,14 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
           else rhs[ia] -= ts.normal(a, b) * out[static_cast<size_t>(vb)][k];  // fixed: move to the right side
         }
       }
+    }
+    // A free coordinate of a vertex in no usable triangle stays where it is (a unit row), so the
+    // system keeps its pattern and stays definite.
+    std::vector<char> touched(static_cast<size_t>(c.free_count), 0);
+    for (const auto& e : entries) touched[static_cast<size_t>(e.row())] = 1;
+    for (int v = 0; v < n; ++v) {
+      const int i = c.free_index[static_cast<size_t>(v)];
+      if (i >= 0 && !touched[static_cast<size_t>(i)]) entries.emplace_back(i, i, 1.0), rhs[i] = out[static_cast<size_t>(v)][k];
     }
     SparseMatrix N(c.free_count, c.free_count);
     N.setFromTriplets(entries.begin(), entries.end());

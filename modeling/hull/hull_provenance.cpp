@@ -43,6 +43,21 @@ std::vector<HullSource> tagHullSources(const ExactMesh& mesh, const std::array<V
       }
     }
   }
+  // Slivers whose rounded corners are collinear (or whose normal is noise) match no wall: they
+  // lie on the wall of a neighbour, so they take a neighbour's source.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (auto f : mesh.faces()) {
+      if (sources[f.idx()].count > 0) continue;
+      for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+        const auto g = mesh.face(mesh.opposite(h));
+        if (g == ExactMesh::null_face() || sources[g.idx()].count == 0) continue;
+        sources[f.idx()] = sources[g.idx()];
+        changed = true;
+        break;
+      }
+    }
+  }
   return sources;
 }
 

@@ -43,6 +43,14 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       return result;
     }
     const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<Eigen::Vector3d> before = positions(M.mesh);
+    // A system that cannot be factored ends the loop, not the run: the model stays the best
+    // iteration so far (or the draft), and the report says so.
+    auto stopHere = [&](const char* system) {
+      diag.warning(Code::LoopStopped, std::string("The ") + system + " system could not be solved at iteration " + std::to_string(it + 1) +
+                                          "; the model is the best before it.");
+      setPositions(M.mesh, before);
+    };
     // (a) Developability: every triangle toward its fitted cone, features held.
     FixedCoordinates fixed = featureCoordinates(tess.constraints);
     fixGauge(fixed, M.mesh);
@@ -54,8 +62,8 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
     }
     auto developed = solver.solve(M.mesh, targets, fixed);
     if (!developed) {
-      diag.error(Code::Internal, "The developability system could not be solved (iteration " + std::to_string(it + 1) + ").");
-      return result;
+      stopHere("developability");
+      break;
     }
     setPositions(M.mesh, *developed);
     flattenLocally(M, tess.constraints, options.threshold_deg_per_m2);
@@ -63,8 +71,8 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
     auto selection = selectSilhouetteEdges(sketch, H, positions(M.mesh));
     auto matched = matchSilhouettes(solver, M.mesh, H, selection, tess.constraints);
     if (!matched) {
-      diag.error(Code::Internal, "The silhouette matching system could not be solved (iteration " + std::to_string(it + 1) + ").");
-      return result;
+      stopHere("silhouette matching");
+      break;
     }
     setPositions(M.mesh, *matched);
     const double percent = measureDevelopability(M, options.threshold_deg_per_m2).percent_developable;

@@ -1,5 +1,8 @@
 #include "silhouette/silhouette_matching.h"
 
+#include <map>
+#include <numeric>
+
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 
@@ -21,10 +24,32 @@ FixedCoordinates featureCoordinates(const std::vector<VertexConstraint>& constra
 }
 
 void fixGauge(FixedCoordinates& fixed, const TriMesh& current) {
-  for (int k = 0; k < 3; ++k) {
-    bool any = false;
-    for (const auto& f : fixed.fixed) any = any || f[static_cast<size_t>(k)];
-    if (!any && current.n_vertices() > 0) fixed.fix(0, k, current.point(TriMesh::VertexHandle(0))[k]);
+  // Per piece of the system (vertices joined by the triangles the solver uses): a piece with no
+  // held coordinate, e.g. an island of the hull or one hanging on slivers, would be singular.
+  std::vector<int> parent(current.n_vertices());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int v) {
+    while (parent[static_cast<size_t>(v)] != v) v = parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
+    return v;
+  };
+  for (auto f : current.faces()) {
+    std::array<int, 3> v{};
+    std::array<Eigen::Vector3d, 3> p;
+    int k = 0;
+    for (auto w : current.fv_range(f)) v[static_cast<size_t>(k)] = w.idx(), p[static_cast<size_t>(k++)] = toEigen(current.point(w));
+    if (!usableTriangle(p[0], p[1], p[2])) continue;
+    parent[static_cast<size_t>(find(v[0]))] = find(v[1]);
+    parent[static_cast<size_t>(find(v[1]))] = find(v[2]);
+  }
+  std::map<int, std::array<bool, 3>> held;  // per piece: is each coordinate held somewhere
+  for (auto v : current.vertices()) {
+    auto& h = held[find(v.idx())];
+    for (int k = 0; k < 3; ++k) h[static_cast<size_t>(k)] = h[static_cast<size_t>(k)] || fixed.fixed[static_cast<size_t>(v.idx())][static_cast<size_t>(k)];
+  }
+  for (auto v : current.vertices()) {
+    auto& h = held[find(v.idx())];
+    for (int k = 0; k < 3; ++k)
+      if (!h[static_cast<size_t>(k)]) fixed.fix(v.idx(), k, current.point(v)[k]), h[static_cast<size_t>(k)] = true;
   }
 }
 

@@ -3,6 +3,27 @@
 #include <cmath>
 
 namespace sf {
+namespace {
+
+// Douglas-Peucker: the fewest points that stay within `tolerance` of the polyline.
+void simplify(const std::vector<Eigen::Vector2d>& p, size_t a, size_t b, double tolerance, std::vector<char>& keep) {
+  if (b <= a + 1) return;
+  const Eigen::Vector2d d = p[b] - p[a];
+  const double len = d.norm();
+  size_t worst = a;
+  double worst_d = 0;
+  for (size_t i = a + 1; i < b; ++i) {
+    const Eigen::Vector2d q = p[i] - p[a];
+    const double dist = len > 0 ? std::abs(d.x() * q.y() - d.y() * q.x()) / len : q.norm();
+    if (dist > worst_d) worst_d = dist, worst = i;
+  }
+  if (worst_d <= tolerance) return;
+  keep[worst] = 1;
+  simplify(p, a, worst, tolerance, keep);
+  simplify(p, worst, b, tolerance, keep);
+}
+
+}  // namespace
 
 std::vector<Eigen::Vector2d> smoothFreehand(const std::vector<Eigen::Vector2d>& trace, bool closed, double spacing_mm) {
   std::vector<Eigen::Vector2d> p;
@@ -36,7 +57,14 @@ std::vector<Eigen::Vector2d> smoothFreehand(const std::vector<Eigen::Vector2d>& 
     if ((out.back() - p.back()).norm() < 0.5 * spacing_mm && out.size() > 1) out.back() = p.back();
     else out.push_back(p.back());
   }
-  return out;
+  // Straight runs need no points in between: they only crowd the tessellation's constraints.
+  std::vector<char> keep(out.size(), 0);
+  keep.front() = keep.back() = 1;
+  simplify(out, 0, out.size() - 1, 0.02 * spacing_mm, keep);
+  std::vector<Eigen::Vector2d> kept;
+  for (size_t i = 0; i < out.size(); ++i)
+    if (keep[i]) kept.push_back(out[i]);
+  return kept.size() >= (closed ? 3u : 2u) ? kept : out;
 }
 
 }  // namespace sf

@@ -1,0 +1,202 @@
+// GUI tests under xvfb-run: the boot and the doctor bag drawn from scratch through real input
+// events, and the single editing actions (undo/redo, snapping and pairing, eraser,
+// background art, cancel).
+#include "gui/replay_player.h"
+#include "sketch/outline.h"
+#include "support/examples.h"
+
+#include <QApplication>
+#include <QProcess>
+#include <QSurfaceFormat>
+#include <QtTest/QtTest>
+
+#include <fstream>
+#include <set>
+
+using namespace sf;
+
+namespace {
+
+// The larger of the two one-sided distances between polylines (mm), sampled at their points.
+double hausdorff(const Stroke& a, const Stroke& b) {
+  double d = 0;
+  for (const auto& p : a.points) d = std::max(d, distanceToPolyline(b.points, b.closed, p));
+  for (const auto& p : b.points) d = std::max(d, distanceToPolyline(a.points, a.closed, p));
+  return d;
+}
+
+nlohmann::json cliReport(const QString& project, const QString& out) {
+  QProcess p;
+  p.start(SKETCHFOLD_CLI, {"run", project, "-o", out, "--quiet"});
+  p.waitForFinished(300000);
+  std::ifstream in((out + "/report.json").toStdString());
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+class TestReplay : public QObject {
+  Q_OBJECT
+ private slots:
+  void init() {
+    window_ = std::make_unique<gui::MainWindow>();
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    // Xvfb has no window manager to activate the window; shortcuts need an active window.
+    QApplication::setActiveWindow(window_.get());
+    QVERIFY(dir_.isValid());
+  }
+  void cleanup() {
+    window_->document()->undoStack()->setClean();  // no prompt
+    window_.reset();
+  }
+
+  void replayExamples_data() {
+    QTest::addColumn<QString>("name");
+    QTest::newRow("boot") << "boot";
+    QTest::newRow("doctor-bag") << "doctor-bag";
+  }
+  void replayExamples() {
+    QFETCH(QString, name);
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    QString error;
+    QVERIFY2(player.play(QString(SKETCHFOLD_TEST_DATA) + "/replay/" + name + ".json", error), qPrintable(error));
+    const QString saved = dir_.filePath(name + "-replayed.sfold");
+    const io::LoadResult replayed = io::readProject(saved.toStdString());
+    QVERIFY2(replayed.project, replayed.diag.errors.empty() ? "" : replayed.diag.errors[0].message.c_str());
+    const Sketch example = test::loadExample(name.toStdString());
+    const Sketch& drawn = replayed.project->sketch;
+    std::map<std::string, std::string> id;  // example id -> drawn id
+    for (View v : kAllViews) {
+      // Silhouettes were drawn first, then the features: compare in that order.
+      std::vector<const Stroke*> want, got;
+      for (bool sil : {true, false}) {
+        for (const Stroke& s : example.view(v).strokes)
+          if ((s.type == StrokeType::Silhouette) == sil) want.push_back(&s);
+        for (const Stroke& s : drawn.view(v).strokes)
+          if ((s.type == StrokeType::Silhouette) == sil) got.push_back(&s);
+      }
+      QCOMPARE(got.size(), want.size());
+      for (size_t i = 0; i < want.size(); ++i) {
+        QCOMPARE(got[i]->type, want[i]->type);
+        QCOMPARE(got[i]->closed, want[i]->closed);
+        QCOMPARE(got[i]->bulge, want[i]->bulge);
+        // The smoothing tolerance: the trace is sampled every 2 px and smoothed, and corners are
+        // rounded by a few pixels (about 0.5 mm per pixel at the replay's zoom).
+        const double d = hausdorff(*got[i], *want[i]);
+        QVERIFY2(d < 2.5, qPrintable(QString("%1: %2 mm from %3").arg(got[i]->id.c_str()).arg(d).arg(want[i]->id.c_str())));
+        id[want[i]->id] = got[i]->id;
+      }
+    }
+    for (View v : kAllViews)
+      for (const Stroke& s : example.view(v).strokes)
+        if (!s.pair.empty()) QCOMPARE(strokeAt(drawn, *findStroke(drawn, id[s.id])).pair, id[s.pair]);
+    // The art went with the project.
+    for (View v : kAllViews) QCOMPARE(drawn.view(v).background.has_value(), example.view(v).background.has_value());
+
+    // The window's run and the CLI's, on the same file.
+    QVERIFY(player.runAndWait());
+    const PipelineResult* gui = window_->lastResult();
+    QVERIFY(gui);
+    QVERIFY2(gui->ok, gui->diag.errors.empty() ? "" : (gui->diag.errors[0].message + " " + gui->diag.errors[0].stroke).c_str());
+    const auto cli = cliReport(saved, dir_.filePath("cli"));
+    QCOMPARE(cli["status"].get<std::string>(), std::string(gui->diag.ok() ? "ok" : "error"));
+    std::set<int> panels;
+    for (auto f : gui->model.mesh.faces()) panels.insert(gui->model.panel(f));
+    QCOMPARE(cli["mesh"]["panels"].get<size_t>(), panels.size());
+    QCOMPARE(cli["patterns"].size(), gui->unfolding.patterns.size());
+    // CGAL's mesher orders equal-quality triangles by address, so two processes mesh alike but
+    // not vertex for vertex: coverage agrees within 0.01, the vertex counts within 2 %.
+    QVERIFY(std::abs(cli["constraints"]["silhouette_coverage"].get<double>() - gui->constraints.silhouette_coverage) < 0.01);
+    const double vertices = cli["mesh"]["vertices"].get<double>();
+    QVERIFY(std::abs(vertices / gui->model.mesh.n_vertices() - 1) < 0.02);
+  }
+
+  void undoRedo() {
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    player.clickTool(gui::Tool::Silhouette);
+    player.drawStroke(View::Front, test::rectangle(-40, 0, 40, 80));
+    QCOMPARE(window_->document()->sketch().view(View::Front).strokes.size(), size_t(1));
+    player.keys(QKeySequence::Undo);
+    QCOMPARE(window_->document()->sketch().view(View::Front).strokes.size(), size_t(0));
+    player.keys(QKeySequence::Redo);
+    QCOMPARE(window_->document()->sketch().view(View::Front).strokes.size(), size_t(1));
+    QVERIFY(window_->document()->sketch().view(View::Front).strokes[0].closed);
+  }
+
+  void snappingAndPairing() {
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    player.clickTool(gui::Tool::Border);
+    player.drawStroke(View::Front, {{-40, 100}, {40, 100}});
+    // In the side view, a border drawn close to z = 100 (within the snap distance) snaps onto it.
+    player.drawStroke(View::Side, {{-30, 101.5}, {30, 99.2}});
+    // (The front border itself is at 100 mm up to the pixel grid.)
+    const double z = window_->document()->sketch().view(View::Front).strokes.at(0).points.front().y();
+    QVERIFY(std::abs(z - 100) < 0.5);
+    const Stroke side = window_->document()->sketch().view(View::Side).strokes.at(0);
+    QCOMPARE(side.points.front().y(), z);
+    QCOMPARE(side.points.back().y(), z);
+    QVERIFY(player.chooseFromContextMenu(View::Side, {0, 100}, "f-border-1", "Pair with"));
+    const Sketch& s = window_->document()->sketch();
+    QCOMPARE(s.view(View::Side).strokes[0].pair, std::string("f-border-1"));
+    QCOMPARE(s.view(View::Front).strokes[0].pair, std::string("s-border-1"));
+    player.keys(QKeySequence::Undo);  // unpairs both
+    QVERIFY(window_->document()->sketch().view(View::Front).strokes[0].pair.empty());
+  }
+
+  void eraser() {
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    player.clickTool(gui::Tool::Seam);
+    player.drawStroke(View::Front, {{0, 10}, {0, 90}});
+    player.clickTool(gui::Tool::Eraser);
+    player.drawStroke(View::Front, {{0.4, 50}});
+    QVERIFY(window_->document()->sketch().view(View::Front).strokes.empty());
+    player.keys(QKeySequence::Undo);
+    QCOMPARE(window_->document()->sketch().view(View::Front).strokes.size(), size_t(1));
+  }
+
+  void backgroundArt() {
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    player.dropImage(View::Front, QString(SKETCHFOLD_EXAMPLES) + "/boot/art/boot-front.png");
+    QVERIFY(window_->document()->sketch().view(View::Front).background.has_value());
+    QString error;
+    QVERIFY(window_->saveProject(dir_.filePath("art.sfold"), error));
+    const io::LoadResult r = io::readProject(dir_.filePath("art.sfold").toStdString(), io::SketchCheck::Warn);
+    QVERIFY(r.project);
+    const QString image = QString::fromStdString(r.project->sketch.view(View::Front).background->image);
+    QVERIFY2(QFileInfo(QDir(dir_.path()).filePath(image)).exists(), qPrintable(image));  // relative to the file
+    player.keys(QKeySequence::Undo);
+    QVERIFY(!window_->document()->sketch().view(View::Front).background.has_value());
+  }
+
+  void cancelStopsTheRun() {
+    QString error;
+    QVERIFY(window_->openProject(QString::fromStdString(test::examplePath("doctor-bag")), error));
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    QSignalSpy finished(window_.get(), &gui::MainWindow::runFinished);
+    player.keys(QKeySequence(Qt::CTRL | Qt::Key_R));
+    player.keys(QKeySequence(Qt::Key_Escape));
+    QVERIFY(finished.wait(60000));
+    const PipelineResult* r = window_->lastResult();
+    QVERIFY(r && !r->ok);
+    QCOMPARE(r->diag.errors.back().code, Code::Cancelled);
+  }
+
+ private:
+  std::unique_ptr<gui::MainWindow> window_;
+  QTemporaryDir dir_;
+};
+
+int main(int argc, char** argv) {
+  QSurfaceFormat format;  // as the application's main(): VTK needs OpenGL 3.2 core
+  format.setVersion(3, 2);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setStencilBufferSize(8);
+  format.setAlphaBufferSize(8);
+  QSurfaceFormat::setDefaultFormat(format);
+  QApplication app(argc, argv);
+  TestReplay t;
+  return QTest::qExec(&t, argc, argv);
+}
+#include "test_replay.moc"

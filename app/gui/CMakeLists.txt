@@ -2,7 +2,7 @@
 set(CMAKE_AUTOMOC ON)
 add_library(sketchfold_gui STATIC
   document.cpp
-  stroke_commands.cpp
+  sketch_commands.cpp
   sketch_canvas.cpp
   model_view.cpp
   pattern_view.cpp

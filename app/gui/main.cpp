@@ -2,23 +2,15 @@
 //   sketchfold [PROJECT.sfold]
 //   sketchfold --screenshot FILE.png PROJECT.sfold   opens, runs, saves the window as an image, exits
 #include "app/gui/main_window.h"
+#include "app/gui/opengl_format.h"
 
 #include <QApplication>
-#include <QSurfaceFormat>
 #include <QTimer>
 
 #include <cstdio>
 
 int main(int argc, char** argv) {
-  // VTK needs OpenGL 3.2 core (shared/notes/dependencies.md); set before the application exists.
-  QSurfaceFormat format;
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setStencilBufferSize(8);
-  format.setAlphaBufferSize(8);
-  format.setSamples(0);
-  QSurfaceFormat::setDefaultFormat(format);
+  sf::gui::useVtkSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationName("sketchfold");
 

@@ -2,7 +2,7 @@
 
 #include "app/gui/model_view.h"
 #include "app/gui/pattern_view.h"
-#include "app/gui/stroke_commands.h"
+#include "app/gui/sketch_commands.h"
 #include "io/pattern_sheet.h"
 #include "io/write_outputs.h"
 #include "io/write_report.h"
@@ -30,24 +30,6 @@
 namespace sf::gui {
 namespace {
 
-// A background change as an undoable edit of one view.
-class SetBackgroundCommand : public QUndoCommand {
- public:
-  SetBackgroundCommand(Document* doc, View view, std::optional<Background> after)
-      : QUndoCommand("Set background"), doc_(doc), view_(view), before_(doc->sketch().view(view).background), after_(std::move(after)) {}
-  void redo() override { set(after_); }
-  void undo() override { set(before_); }
-
- private:
-  void set(const std::optional<Background>& b) {
-    doc_->editableSketch().view(view_).background = b;
-    doc_->notify();
-  }
-  Document* doc_;
-  View view_;
-  std::optional<Background> before_, after_;
-};
-
 constexpr int kAutosaveMs = 30000;
 
 }  // namespace
@@ -59,6 +41,7 @@ MainWindow::MainWindow() {
     connect(c, &SketchCanvas::cursorMoved, this, [this](View view, QPointF mm) {
       cursor_->setText(QString("%1: %2, %3 mm").arg(viewName(view)).arg(mm.x(), 0, 'f', 1).arg(mm.y(), 0, 'f', 1));
     });
+    connect(c, &SketchCanvas::maximiseToggled, this, [this](View view) { toggleMaximised(canvas(view)); });
     connect(c, &SketchCanvas::backgroundDropped, this, [this](View view, QString path) {
       QString error;
       if (!setBackground(view, path, error)) QMessageBox::warning(this, "Background", error);
@@ -74,10 +57,10 @@ MainWindow::MainWindow() {
   results_->addTab(pattern_view_, "Patterns");
   results_->addTab(report_, "Report");
 
-  auto* top = new QSplitter(Qt::Horizontal);
+  auto* top = top_row_ = new QSplitter(Qt::Horizontal);
   top->addWidget(canvas(View::Top));
   top->addWidget(results_);
-  auto* bottom = new QSplitter(Qt::Horizontal);
+  auto* bottom = bottom_row_ = new QSplitter(Qt::Horizontal);
   bottom->addWidget(canvas(View::Front));
   bottom->addWidget(canvas(View::Side));
   auto* grid = new QSplitter(Qt::Vertical);
@@ -163,7 +146,7 @@ void MainWindow::buildMenus() {
   opacity->setMaximumWidth(120);
   opacity->setToolTip("Opacity of the concept art in every view");
   connect(opacity, &QSlider::sliderReleased, this, [this, opacity] {
-    doc_.undoStack()->beginMacro("Background opacity");
+    doc_.undoStack()->beginMacro("Background opacity");  // one undo step for every view
     for (View v : kAllViews)
       if (auto bg = doc_.sketch().view(v).background) {
         bg->opacity = opacity->value() / 100.0;
@@ -191,9 +174,23 @@ void MainWindow::buildMenus() {
   features->setCheckable(true);
   features->setChecked(true);
   connect(features, &QAction::toggled, model_view_, &ModelView::setShowFeatures);
+  view->addAction("Maximise the results", QKeySequence(Qt::Key_F11), this, [this] { toggleMaximised(results_); });
   view->addAction("Fit canvases", QKeySequence(Qt::Key_F5), this, [this] {
     for (auto* c : canvases_) c->fitToDrawing();
   });
+}
+
+void MainWindow::toggleMaximised(QWidget* quarter) {
+  // The other quarters (and the rows or columns left empty) hide; the same call shows them again.
+  const bool maximise = !maximised_;
+  maximised_ = maximise;
+  for (QWidget* w : std::initializer_list<QWidget*>{canvas(View::Top), canvas(View::Front), canvas(View::Side), results_})
+    w->setVisible(!maximise || w == quarter);
+  for (QSplitter* row : {top_row_, bottom_row_}) {
+    bool any = false;
+    for (int i = 0; i < row->count(); ++i) any = any || !row->widget(i)->isHidden();
+    row->setVisible(any);
+  }
 }
 
 void MainWindow::selectTool(Tool tool) {

@@ -16,6 +16,7 @@ class QPlainTextEdit;
 class QProgressBar;
 class QTabWidget;
 class QActionGroup;
+class QSplitter;
 
 namespace sf::gui {
 
@@ -58,6 +59,7 @@ class MainWindow : public QMainWindow {
   void autosave();
   void addRecent(const QString& path);
   void updateTitle();
+  void toggleMaximised(QWidget* quarter);
   void onFinished(std::shared_ptr<const PipelineResult> result);
 
   Document doc_;
@@ -74,6 +76,9 @@ class MainWindow : public QMainWindow {
   QAction* run_ = nullptr;
   QAction* cancel_ = nullptr;
   QMenu* recent_ = nullptr;
+  QSplitter* top_row_ = nullptr;
+  QSplitter* bottom_row_ = nullptr;
+  bool maximised_ = false;
 };
 
 }  // namespace sf::gui

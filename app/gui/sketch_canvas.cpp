@@ -1,6 +1,6 @@
 #include "app/gui/sketch_canvas.h"
 
-#include "app/gui/stroke_commands.h"
+#include "app/gui/sketch_commands.h"
 #include "sketch/freehand.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
@@ -189,6 +189,7 @@ void SketchCanvas::mousePressEvent(QMouseEvent* e) {
     if (int i = strokeAt(e->position()); i >= 0) doc_->undoStack()->push(new RemoveStrokeCommand(doc_, view_, i));
   } else if (tool_ == Tool::Select) {
     dragging_ = strokeAt(e->position());
+    dragging_art_ = dragging_ < 0 && doc_->sketch().view(view_).background.has_value();
     drag_from_ = q;
   }
 }
@@ -215,6 +216,11 @@ void SketchCanvas::mouseReleaseEvent(QMouseEvent* e) {
   if (!trace_.empty()) {
     trace_.push_back(toMm(e->position()));
     finishTrace();
+  } else if (dragging_art_) {
+    dragging_art_ = false;
+    Background bg = *doc_->sketch().view(view_).background;
+    bg.origin_mm += toMm(e->position()) - drag_from_;
+    doc_->undoStack()->push(new SetBackgroundCommand(doc_, view_, bg, "Move background"));
   } else if (dragging_ >= 0) {
     const Eigen::Vector2d offset = toMm(e->position()) - drag_from_;
     if (offset.norm() > 0) {
@@ -264,7 +270,24 @@ void SketchCanvas::zoomAt(const QPointF& px, double factor) {
   update();
 }
 
-void SketchCanvas::wheelEvent(QWheelEvent* e) { zoomAt(e->position(), std::pow(1.0015, e->angleDelta().y())); }
+void SketchCanvas::wheelEvent(QWheelEvent* e) {
+  const double factor = std::pow(1.0015, e->angleDelta().y());
+  const auto& art = doc_->sketch().view(view_).background;
+  if (tool_ == Tool::Select && (e->modifiers() & Qt::ControlModifier) && art) {
+    // Scale the art about the point under the cursor.
+    Background bg = *art;
+    const Eigen::Vector2d at = toMm(e->position());
+    bg.mm_per_px *= factor;
+    bg.origin_mm = at + (bg.origin_mm - at) * factor;
+    doc_->undoStack()->push(new SetBackgroundCommand(doc_, view_, bg, "Scale background"));
+    return;
+  }
+  zoomAt(e->position(), factor);
+}
+
+void SketchCanvas::mouseDoubleClickEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton) emit maximiseToggled(view_);
+}
 
 void SketchCanvas::keyPressEvent(QKeyEvent* e) {
   const QPointF middle(width() / 2.0, height() / 2.0);

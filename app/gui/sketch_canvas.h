@@ -1,7 +1,8 @@
 // One orthographic canvas (front, side or top): draws the view's background art and strokes in
 // canvas millimetres (u right, v up; see modeling/sketch/view_frame.h) and turns pen input into
 // undoable edits of the Document. Zoom with the wheel or +/-, pan with the middle button or the
-// arrow keys, F fits the drawing.
+// arrow keys, F fits the drawing, a double click maximises the canvas. With the select tool, a
+// drag off the strokes moves the background art and Ctrl+wheel scales it about the cursor.
 #pragma once
 
 #include "app/gui/document.h"
@@ -33,12 +34,14 @@ class SketchCanvas : public QWidget {
  signals:
   void cursorMoved(View view, QPointF mm);
   void backgroundDropped(View view, QString path);
+  void maximiseToggled(View view);
 
  protected:
   void paintEvent(QPaintEvent*) override;
   void mousePressEvent(QMouseEvent*) override;
   void mouseMoveEvent(QMouseEvent*) override;
   void mouseReleaseEvent(QMouseEvent*) override;
+  void mouseDoubleClickEvent(QMouseEvent*) override;
   void wheelEvent(QWheelEvent*) override;
   void keyPressEvent(QKeyEvent*) override;
   void contextMenuEvent(QContextMenuEvent*) override;
@@ -63,6 +66,7 @@ class SketchCanvas : public QWidget {
   Eigen::Vector2d center_ = Eigen::Vector2d(0, 60);  // canvas mm at the widget's centre
   std::vector<Eigen::Vector2d> trace_;          // the pen trace being drawn (mm)
   int dragging_ = -1;                           // stroke being moved (select tool)
+  bool dragging_art_ = false;                   // background art being moved (select tool)
   Eigen::Vector2d drag_from_;
   std::optional<QPointF> pan_from_;
   QString image_path_;

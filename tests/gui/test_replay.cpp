@@ -1,13 +1,13 @@
 // GUI tests under xvfb-run: the boot and the doctor bag drawn from scratch through real input
 // events, and the single editing actions (undo/redo, snapping and pairing, eraser,
 // background art, cancel).
+#include "app/gui/opengl_format.h"
 #include "gui/replay_player.h"
 #include "sketch/outline.h"
 #include "support/examples.h"
 
 #include <QApplication>
 #include <QProcess>
-#include <QSurfaceFormat>
 #include <QtTest/QtTest>
 
 #include <fstream>
@@ -165,8 +165,28 @@ class TestReplay : public QObject {
     QVERIFY(r.project);
     const QString image = QString::fromStdString(r.project->sketch.view(View::Front).background->image);
     QVERIFY2(QFileInfo(QDir(dir_.path()).filePath(image)).exists(), qPrintable(image));  // relative to the file
-    player.keys(QKeySequence::Undo);
+    // Select tool: a drag off the strokes moves the art, Ctrl+wheel scales it about the cursor.
+    const Background before = *window_->document()->sketch().view(View::Front).background;
+    player.clickTool(gui::Tool::Select);
+    player.drawStroke(View::Front, {{0, 50}, {20, 40}});
+    const Background moved = *window_->document()->sketch().view(View::Front).background;
+    QVERIFY(((moved.origin_mm - before.origin_mm) - Eigen::Vector2d(20, -10)).norm() < 1.5);  // up to the pixel grid
+    gui::SketchCanvas* canvas = window_->canvas(View::Front);
+    const QPointF at = canvas->toWidget({0, 50});
+    QWheelEvent wheel(at, canvas->mapToGlobal(at), {}, {0, 120}, Qt::NoButton, Qt::ControlModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(canvas, &wheel);
+    const Background scaled = *window_->document()->sketch().view(View::Front).background;
+    QVERIFY(scaled.mm_per_px > moved.mm_per_px * 1.1);
+    for (int k = 0; k < 3; ++k) player.keys(QKeySequence::Undo);
     QVERIFY(!window_->document()->sketch().view(View::Front).background.has_value());
+  }
+
+  void maximiseACanvas() {
+    QTest::mouseDClick(window_->canvas(View::Front), Qt::LeftButton);
+    QVERIFY(window_->canvas(View::Top)->isHidden());
+    QVERIFY(!window_->canvas(View::Front)->isHidden());
+    QTest::mouseDClick(window_->canvas(View::Front), Qt::LeftButton);
+    QVERIFY(!window_->canvas(View::Top)->isHidden());
   }
 
   void cancelStopsTheRun() {
@@ -188,13 +208,7 @@ class TestReplay : public QObject {
 };
 
 int main(int argc, char** argv) {
-  QSurfaceFormat format;  // as the application's main(): VTK needs OpenGL 3.2 core
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setStencilBufferSize(8);
-  format.setAlphaBufferSize(8);
-  QSurfaceFormat::setDefaultFormat(format);
+  gui::useVtkSurfaceFormat();
   QApplication app(argc, argv);
   TestReplay t;
   return QTest::qExec(&t, argc, argv);

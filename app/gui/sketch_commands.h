@@ -1,4 +1,5 @@
-// The undoable edits of a sketch. Each keeps what it needs to undo itself exactly.
+// The undoable edits of a sketch (strokes, pairs, background art). Each keeps what it needs to
+// undo itself exactly.
 #pragma once
 
 #include "app/gui/document.h"
@@ -62,6 +63,20 @@ class PairStrokesCommand : public QUndoCommand {
   std::string a_, b_;
   bool pair_;
   std::string old_a_, old_b_;
+};
+
+// Sets, moves or removes a view's background art.
+class SetBackgroundCommand : public QUndoCommand {
+ public:
+  SetBackgroundCommand(Document* doc, View view, std::optional<Background> after, const QString& text = "Set background");
+  void redo() override;
+  void undo() override;
+
+ private:
+  void set(const std::optional<Background>& b);
+  Document* doc_;
+  View view_;
+  std::optional<Background> before_, after_;
 };
 
 }  // namespace sf::gui

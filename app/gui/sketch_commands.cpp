@@ -1,4 +1,4 @@
-#include "app/gui/stroke_commands.h"
+#include "app/gui/sketch_commands.h"
 
 namespace sf::gui {
 namespace {
@@ -78,5 +78,16 @@ void PairStrokesCommand::set(const std::string& pair_of_a, const std::string& pa
 
 void PairStrokesCommand::redo() { pair_ ? set(b_, a_) : set({}, {}); }
 void PairStrokesCommand::undo() { set(old_a_, old_b_); }
+
+SetBackgroundCommand::SetBackgroundCommand(Document* doc, View view, std::optional<Background> after, const QString& text)
+    : QUndoCommand(text), doc_(doc), view_(view), before_(doc->sketch().view(view).background), after_(std::move(after)) {}
+
+void SetBackgroundCommand::redo() { set(after_); }
+void SetBackgroundCommand::undo() { set(before_); }
+
+void SetBackgroundCommand::set(const std::optional<Background>& b) {
+  doc_->editableSketch().view(view_).background = b;
+  doc_->notify();
+}
 
 }  // namespace sf::gui

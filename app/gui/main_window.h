@@ -39,8 +39,9 @@ class MainWindow : public QMainWindow {
   bool setBackground(View view, const QString& image_path, QString& error);
   void selectTool(Tool tool);
   void runModel();
-  // Where the autosave of the open document goes.
+  // Where the autosave of the open document goes, and writing it (every 30 s when modified).
   QString autosavePath() const;
+  void autosave();
 
  signals:
   void runFinished();
@@ -56,7 +57,6 @@ class MainWindow : public QMainWindow {
   bool saveAs();
   void exportOutputs();
   void loadBackgroundFor(View view);
-  void autosave();
   void addRecent(const QString& path);
   void updateTitle();
   void toggleMaximised(QWidget* quarter);

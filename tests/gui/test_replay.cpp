@@ -181,6 +181,22 @@ class TestReplay : public QObject {
     QVERIFY(!window_->document()->sketch().view(View::Front).background.has_value());
   }
 
+  void autosaveKeepsTheStrokes() {
+    QString error;
+    QVERIFY(window_->saveProject(dir_.filePath("work.sfold"), error));
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    player.clickTool(gui::Tool::Silhouette);
+    player.drawStroke(View::Front, test::rectangle(-30, 0, 30, 60));
+    window_->autosave();
+    const io::LoadResult r = io::readProject(window_->autosavePath().toStdString(), io::SketchCheck::Warn);
+    QVERIFY(r.project);
+    QCOMPARE(r.project->sketch.view(View::Front).strokes.size(), size_t(1));
+    QVERIFY(window_->autosavePath().startsWith(dir_.path()));  // next to the project
+    // The project file itself is untouched until saved.
+    const io::LoadResult saved = io::readProject(dir_.filePath("work.sfold").toStdString(), io::SketchCheck::Warn);
+    QVERIFY(saved.project && saved.project->sketch.view(View::Front).strokes.empty());
+  }
+
   void maximiseACanvas() {
     QTest::mouseDClick(window_->canvas(View::Front), Qt::LeftButton);
     QVERIFY(window_->canvas(View::Top)->isHidden());

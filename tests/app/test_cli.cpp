@@ -156,6 +156,35 @@ class TestCli : public QObject {
     QVERIFY(QFile::exists(out.filePath("report.json")));
   }
 
+  void badInputCatalogue_data() {
+    // tests/data/bad-input/catalogue.json (written by make_catalogue.py): each file, the code
+    // and the stroke the report must name.
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("code");
+    QTest::addColumn<QString>("stroke");
+    std::ifstream in(std::string(SKETCHFOLD_TEST_DATA) + "/bad-input/catalogue.json");
+    for (const auto& c : Json::parse(in))
+      QTest::newRow(c["file"].get<std::string>().c_str()) << QString::fromStdString(c["file"].get<std::string>())
+                                                         << QString::fromStdString(c["code"].get<std::string>())
+                                                         << QString::fromStdString(c["stroke"].get<std::string>());
+  }
+  void badInputCatalogue() {
+    QFETCH(QString, file);
+    QFETCH(QString, code);
+    QFETCH(QString, stroke);
+    QTemporaryDir out;
+    QString err;
+    QCOMPARE(runCli({"run", QString(SKETCHFOLD_TEST_DATA) + "/bad-input/" + file, "-o", out.path(), "--quiet"}, &err), 2);
+    const Json r = readJson(out.filePath("report.json"));
+    QCOMPARE(r["status"].get<std::string>(), std::string("error"));
+    QVERIFY(!r["errors"].empty());
+    const Json& e = r["errors"][0];
+    QCOMPARE(QString::fromStdString(e["code"].get<std::string>()), code);
+    QCOMPARE(QString::fromStdString(e.value("stroke", std::string())), stroke);
+    QVERIFY(!e["message"].get<std::string>().empty());
+    QVERIFY2(err.contains(code), qPrintable(err));  // stderr repeats it
+  }
+
   void validateAcceptsTheExamples() {
     for (const auto& n : exampleNames()) QCOMPARE(runCli({"validate", QString::fromStdString(examplePath(n))}), 0);
   }

@@ -12,7 +12,8 @@ namespace {
 
 const char* kUsage =
     "usage:\n"
-    "  sketchfold-cli run PROJECT.sfold -o OUTDIR [--target-vertices N] [--max-iterations K] [--threads T] [--quiet]\n"
+    "  sketchfold-cli run PROJECT.sfold -o OUTDIR [--target-vertices N] [--max-iterations K] [--threads T]\n"
+    "                    [--time-limit SECONDS] [--quiet]\n"
     "  sketchfold-cli validate PROJECT.sfold\n"
     "  sketchfold-cli --help | --version\n";
 
@@ -65,6 +66,9 @@ int main(int argc, char** argv) {
     } else if (a == "--threads") {
       const std::string* v = value();
       if (!v || !parseCount(*v, 1, run.threads)) return usageError("--threads needs a whole number >= 1");
+    } else if (a == "--time-limit") {
+      const std::string* v = value();
+      if (!v || !parseCount(*v, 1, run.time_limit_s)) return usageError("--time-limit needs a whole number of seconds >= 1");
     } else if (a == "--quiet") {
       run.quiet = true;
     } else if (!a.empty() && a[0] == '-') {

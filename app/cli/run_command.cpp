@@ -50,6 +50,7 @@ int runCommand(const RunArgs& args) {
   options.target_vertices = args.target_vertices;
   options.max_iterations = args.max_iterations;
   options.threads = args.threads;
+  options.time_budget_s = args.time_limit_s;
   if (!args.quiet) options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   PipelineResult result = runPipeline(load.project->sketch, options);
   Diagnostics diag = load.diag;

@@ -12,6 +12,7 @@ struct RunArgs {
   int max_iterations = -1;
   int threads = 2;
   bool quiet = false;
+  int time_limit_s = 600;  // the run stops with time-budget-exceeded after this long
 };
 
 // Exit status: 0 success, 2 input rejected, 1 internal failure. report.json is always written.

@@ -41,6 +41,7 @@ const char* codeName(Code code) {
     case Code::UnfoldFailed: return "unfold-failed";
     case Code::ErrorMapNotRendered: return "errormap-not-rendered";
     case Code::Cancelled: return "cancelled";
+    case Code::TimeBudgetExceeded: return "time-budget-exceeded";
     case Code::LoopStopped: return "loop-stopped";
     case Code::Io: return "io-error";
     case Code::Internal: return "internal-error";

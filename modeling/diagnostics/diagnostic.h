@@ -48,6 +48,7 @@ enum class Code {
   UnfoldFailed,
   ErrorMapNotRendered,  // warning
   Cancelled,
+  TimeBudgetExceeded,
   LoopStopped,  // warning
   Io,
   Internal,

@@ -38,10 +38,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
   std::vector<Eigen::Vector3d> best;
   double best_percent = -1;
   for (int it = 0; it < options.max_iterations; ++it) {
-    if (options.cancelled && options.cancelled()) {
-      diag.error(Code::Cancelled, "The run was cancelled.");
-      return result;
-    }
+    if (options.cancelled && options.cancelled()) return result;  // ok stays false; the caller says why
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<Eigen::Vector3d> before = positions(M.mesh);
     // A system that cannot be factored ends the loop, not the run: the model stays the best

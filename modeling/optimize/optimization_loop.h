@@ -21,7 +21,7 @@ struct LoopOptions {
   int max_iterations = 10;
   double threshold_deg_per_m2 = 5;
   std::function<void(const std::string&)> progress;
-  std::function<bool()> cancelled;  // polled before each iteration; may be empty
+  std::function<bool()> cancelled;  // polled before each iteration; true ends the loop with ok = false and no diagnostic
 };
 
 struct LoopResult {

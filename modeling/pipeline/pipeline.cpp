@@ -54,10 +54,17 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
   auto say = [&](const std::string& line) {
     if (options.progress) options.progress(line);
   };
-  // Between stages: a cancelled run ends with an error and no result.
+  // Between stages and iterations: a cancelled run, or one over its time budget, ends with an
+  // error and no result (the same mechanism).
+  auto over_budget = [&] { return options.time_budget_s > 0 && secondsSince(t0) > options.time_budget_s; };
+  auto halted = [&] { return over_budget() || (options.cancelled && options.cancelled()); };
   auto stopped = [&] {
-    if (!options.cancelled || !options.cancelled()) return false;
-    result.diag.error(Code::Cancelled, "The run was cancelled.");
+    if (!halted()) return false;
+    if (over_budget())
+      result.diag.error(Code::TimeBudgetExceeded, "The run took longer than its budget of " + std::to_string(options.time_budget_s) +
+                                                      " s and was stopped; raise --time-limit or target_edge_mm.");
+    else
+      result.diag.error(Code::Cancelled, "The run was cancelled.");
     return true;
   };
   if (!validateSketch(sketch, result.diag)) return result;
@@ -107,9 +114,13 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     loop.max_iterations = options.max_iterations >= 0 ? options.max_iterations : sketch.settings.max_iterations;
     loop.threshold_deg_per_m2 = threshold;
     loop.progress = options.progress;
-    loop.cancelled = options.cancelled;
+    loop.cancelled = halted;
     result.loop = runOptimizationLoop(sketch, result.tessellation, result.folds, result.model, loop, result.diag);
-    if (!result.loop.ok || stopped()) return result;
+    if (!result.loop.ok) {
+      stopped();  // cancelled or over its budget: says which (other failures have their own error)
+      return result;
+    }
+    if (stopped()) return result;
     result.times.per_iteration_s = result.loop.seconds;
     result.loop_percent_developable = measureDevelopability(result.model, threshold).percent_developable;
 

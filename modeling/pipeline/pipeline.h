@@ -27,6 +27,7 @@ struct PipelineOptions {
   bool initialize_only = false;  // stop after the draft model (benchmarks of the initialization)
   std::function<void(const std::string&)> progress;  // one line per stage; may be empty
   std::function<bool()> cancelled;  // polled between stages and iterations; true stops the run (Code::Cancelled)
+  double time_budget_s = 0;         // > 0: a run still going after this long stops (Code::TimeBudgetExceeded)
 };
 
 struct StageTimes {

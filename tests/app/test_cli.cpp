@@ -185,6 +185,16 @@ class TestCli : public QObject {
     QVERIFY2(err.contains(code), qPrintable(err));  // stderr repeats it
   }
 
+  void timeBudgetStopsTheRun() {
+    // A budget the boot cannot meet (1 s at a fine mesh): exit 2 with the reason, no hang.
+    QTemporaryDir out;
+    QCOMPARE(runCli({"run", QString::fromStdString(examplePath("boot")), "-o", out.path(), "--quiet", "--time-limit", "1",
+                     "--target-vertices", "60000"}),
+             2);
+    const Json r = readJson(out.filePath("report.json"));
+    QCOMPARE(r["errors"][0]["code"].get<std::string>(), std::string("time-budget-exceeded"));
+  }
+
   void validateAcceptsTheExamples() {
     for (const auto& n : exampleNames()) QCOMPARE(runCli({"validate", QString::fromStdString(examplePath(n))}), 0);
   }

@@ -39,12 +39,9 @@ void addPattern(const Pattern& p, const std::vector<double>& defect, double thre
     if (l.kind == PatternLine::Kind::Cut) continue;  // drawn by the outline
     sheet.lines.push_back({{at(l.a), at(l.b)}, l.kind == PatternLine::Kind::Sew ? SheetPolyline::Style::Sew : SheetPolyline::Style::Fold, false, p.name});
   }
-  // Grainline: vertical (the front view's up) through the middle, 60 % of the pattern's height.
-  const Eigen::Vector2d lo = p.uv.colwise().minCoeff().transpose() + shift, hi = p.uv.colwise().maxCoeff().transpose() + shift;
-  const Eigen::Vector2d mid = 0.5 * (lo + hi);
-  const double half = 0.3 * (hi.y() - lo.y());
-  sheet.lines.push_back({{{mid.x(), mid.y() - half}, {mid.x(), mid.y() + half}}, SheetPolyline::Style::Grain, false, p.name});
-  sheet.texts.push_back({{lo.x(), hi.y() + 4}, 5, p.name});
+  const auto grain = grainline(p);
+  sheet.lines.push_back({{grain[0] + shift, grain[1] + shift}, SheetPolyline::Style::Grain, false, p.name});
+  sheet.texts.push_back({labelPosition(p) + shift, 5, p.name});
 }
 
 void addScaleBarAndLegend(double threshold, PatternSheet& sheet) {
@@ -72,6 +69,17 @@ void addScaleBarAndLegend(double threshold, PatternSheet& sheet) {
 }
 
 }  // namespace
+
+std::array<Eigen::Vector2d, 2> grainline(const Pattern& p) {
+  const Eigen::Vector2d lo = p.uv.colwise().minCoeff().transpose(), hi = p.uv.colwise().maxCoeff().transpose();
+  const Eigen::Vector2d mid = 0.5 * (lo + hi);
+  const double half = 0.3 * (hi.y() - lo.y());
+  return {Eigen::Vector2d(mid.x(), mid.y() - half), Eigen::Vector2d(mid.x(), mid.y() + half)};
+}
+
+Eigen::Vector2d labelPosition(const Pattern& p) {
+  return {p.uv.col(0).minCoeff(), p.uv.col(1).maxCoeff() + 4};
+}
 
 Rgb errorColour(double defect, double threshold) {
   static const Rgb green{120, 200, 120}, yellow{250, 225, 90}, red{215, 50, 40};

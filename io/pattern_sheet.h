@@ -42,6 +42,12 @@ struct PatternSheet {
 
 inline constexpr double kScaleBarMm = 100;
 
+// A pattern's grainline on the sheet (mm, as its uv): vertical, the front view's up, through the
+// middle of its extent and 60 % of its height long.
+std::array<Eigen::Vector2d, 2> grainline(const Pattern& pattern);
+// Where its name is written: just above its extent's top left corner.
+Eigen::Vector2d labelPosition(const Pattern& pattern);
+
 // The error-map colour of D(V) (deg/m^2) against the developability threshold: green at or
 // below it, through yellow to red at 10^5 times it (log scale).
 Rgb errorColour(double defect_deg_per_m2, double threshold);

@@ -88,13 +88,11 @@ bool writePatternsDxf(const UnfoldResult& u, const std::string& path, std::strin
       if (l.kind == PatternLine::Kind::Sew) d.line(kSewLayer, at(l.a), at(l.b));
       else if (l.kind == PatternLine::Kind::Fold) d.line(kFoldLayer, at(l.a), at(l.b));
     }
-    const Eigen::Vector2d lo = p.uv.colwise().minCoeff().transpose(), hi = p.uv.colwise().maxCoeff().transpose();
-    const Eigen::Vector2d mid = 0.5 * (lo + hi);
-    const double half = 0.3 * (hi.y() - lo.y());
-    d.line(kGrainLayer, {mid.x(), mid.y() - half}, {mid.x(), mid.y() + half});
+    const auto grain = grainline(p);
+    d.line(kGrainLayer, grain[0], grain[1]);
     d.pair(0, "TEXT");
     d.pair(8, std::to_string(kBoundaryLayer));
-    d.point(10, {lo.x(), hi.y() + 4});
+    d.point(10, labelPosition(p));
     d.pair(40, 5.0);
     d.pair(1, "Piece Name: " + p.name);
     d.pair(0, "ENDBLK");

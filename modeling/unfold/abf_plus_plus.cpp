@@ -1,5 +1,7 @@
 #include "unfold/abf_plus_plus.h"
 
+#include "unfold/panel_cut.h"
+
 #include <Eigen/CholmodSupport>
 #include <Eigen/Geometry>
 #include <Eigen/Sparse>
@@ -26,22 +28,16 @@ struct Wheel {
 };
 
 Wheel interiorVertices(const Eigen::MatrixX3i& F, int n) {
-  // Interior: every triangle of the fan (v, a, b) has a successor (v, b, c).
-  std::vector<std::vector<std::pair<int, int>>> out(static_cast<size_t>(n));
+  // Interior: in a triangle and on no boundary loop.
+  std::vector<char> boundary(static_cast<size_t>(n), 0), used(static_cast<size_t>(n), 0);
+  for (const auto& loop : boundaryLoops(F, n))
+    for (int v : loop) boundary[static_cast<size_t>(v)] = 1;
   for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) out[static_cast<size_t>(F(f, k))].push_back({F(f, (k + 1) % 3), F(f, (k + 2) % 3)});
+    for (int k = 0; k < 3; ++k) used[static_cast<size_t>(F(f, k))] = 1;
   Wheel w;
   w.row_of.assign(static_cast<size_t>(n), -1);
   for (int v = 0; v < n; ++v) {
-    const auto& fan = out[static_cast<size_t>(v)];
-    if (fan.empty()) continue;
-    bool closed = true;
-    for (const auto& [a, b] : fan) {
-      bool found = false;
-      for (const auto& [c, d] : fan) found = found || c == b;
-      closed = closed && found;
-    }
-    if (!closed) continue;
+    if (!used[static_cast<size_t>(v)] || boundary[static_cast<size_t>(v)]) continue;
     w.row_of[static_cast<size_t>(v)] = static_cast<int>(w.interior.size());
     w.interior.push_back(v);
   }

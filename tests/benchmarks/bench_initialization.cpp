@@ -9,11 +9,8 @@
 using namespace sf;
 
 int main() {
-  const io::LoadResult load = io::readProject(test::examplePath("boot"));
-  if (!load.project) {
-    std::fprintf(stderr, "cannot load the boot example\n");
-    return 1;
-  }
+  const std::optional<Sketch> boot = test::readExample("boot");
+  if (!boot) return 1;
   std::printf("boot initialization (median of 3 runs per size)\n");
   std::printf("%8s %9s %9s %8s %9s %11s %9s %10s %7s\n", "asked", "vertices", "faces", "edge_mm", "hull_ms", "tessell_ms",
               "smooth_ms", "total_ms", "rounds");
@@ -22,8 +19,8 @@ int main() {
     PipelineOptions find;
     find.initialize_only = true;
     find.target_vertices = asked;
-    const PipelineResult found = runPipeline(load.project->sketch, find);
-    Sketch sketch = load.project->sketch;
+    const PipelineResult found = runPipeline(*boot, find);
+    Sketch sketch = *boot;
     sketch.settings.target_edge_mm = found.target_edge_mm;
     std::vector<PipelineResult> runs;
     for (int k = 0; k < 3; ++k) {

@@ -11,18 +11,15 @@
 using namespace sf;
 
 int main() {
-  const io::LoadResult load = io::readProject(test::examplePath("boot"));
-  if (!load.project) {
-    std::fprintf(stderr, "cannot load the boot example\n");
-    return 1;
-  }
+  const std::optional<Sketch> boot = test::readExample("boot");
+  if (!boot) return 1;
   std::printf("boot optimization loop\n");
   std::printf("%8s %9s %6s %12s %9s %9s %9s %10s\n", "asked", "vertices", "iters", "ms_per_iter", "draft_%", "loop_%",
               "polish_%", "polish_ms");
   for (int asked : {2000, 8000, 32000}) {
     PipelineOptions options;
     options.target_vertices = asked;
-    const PipelineResult r = runPipeline(load.project->sketch, options);
+    const PipelineResult r = runPipeline(*boot, options);
     if (!r.ok) {
       std::fprintf(stderr, "the pipeline failed at %d vertices\n", asked);
       return 1;

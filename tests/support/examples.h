@@ -6,7 +6,9 @@
 
 #include <QtTest/QtTest>
 
+#include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,17 @@ inline const PipelineResult& exampleResult(const std::string& name, bool initial
     it = cache.emplace(std::make_pair(name, initialize_only), runPipeline(loadExample(name), options)).first;
   }
   return it->second;
+}
+
+// For the benchmarks (no test is running to fail): an example's sketch, or nullopt after a
+// message on stderr.
+inline std::optional<Sketch> readExample(const std::string& name) {
+  io::LoadResult r = io::readProject(examplePath(name));
+  if (!r.project) {
+    std::fprintf(stderr, "cannot load the %s example\n", name.c_str());
+    return std::nullopt;
+  }
+  return std::move(r.project->sketch);
 }
 
 inline Stroke makeStroke(const std::string& id, StrokeType type, std::vector<Eigen::Vector2d> points, bool closed) {

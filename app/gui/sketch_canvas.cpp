@@ -189,6 +189,14 @@ void SketchCanvas::mousePressEvent(QMouseEvent* e) {
     if (int i = strokeAt(e->position()); i >= 0) doc_->undoStack()->push(new RemoveStrokeCommand(doc_, view_, i));
   } else if (tool_ == Tool::Select) {
     dragging_ = strokeAt(e->position());
+    dragging_point_ = -1;
+    if (dragging_ >= 0) {
+      // A press within a few pixels of one of the stroke's points takes that point.
+      const auto& points = doc_->sketch().view(view_).strokes[static_cast<size_t>(dragging_)].points;
+      double best = kOutlineSnapPx * 2 / scale_;
+      for (size_t i = 0; i < points.size(); ++i)
+        if ((points[i] - q).norm() < best) best = (points[i] - q).norm(), dragging_point_ = static_cast<int>(i);
+    }
     dragging_art_ = dragging_ < 0 && doc_->sketch().view(view_).background.has_value();
     drag_from_ = q;
   }
@@ -225,8 +233,11 @@ void SketchCanvas::mouseReleaseEvent(QMouseEvent* e) {
     const Eigen::Vector2d offset = toMm(e->position()) - drag_from_;
     if (offset.norm() > 0) {
       Stroke moved = doc_->sketch().view(view_).strokes[static_cast<size_t>(dragging_)];
-      for (auto& p : moved.points) p += offset;
-      doc_->undoStack()->push(new ChangeStrokeCommand(doc_, view_, dragging_, moved, "Move " + QString::fromStdString(moved.id)));
+      if (dragging_point_ >= 0) moved.points[static_cast<size_t>(dragging_point_)] += offset;
+      else
+        for (auto& p : moved.points) p += offset;
+      doc_->undoStack()->push(new ChangeStrokeCommand(doc_, view_, dragging_, moved,
+                                                      (dragging_point_ >= 0 ? "Move a point of " : "Move ") + QString::fromStdString(moved.id)));
     }
     dragging_ = -1;
   }

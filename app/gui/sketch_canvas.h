@@ -2,7 +2,8 @@
 // canvas millimetres (u right, v up; see modeling/sketch/view_frame.h) and turns pen input into
 // undoable edits of the Document. Zoom with the wheel or +/-, pan with the middle button or the
 // arrow keys, F fits the drawing, a double click maximises the canvas. With the select tool, a
-// drag off the strokes moves the background art and Ctrl+wheel scales it about the cursor.
+// drag from a stroke's point moves that point, from elsewhere on a stroke the whole stroke, off
+// the strokes the background art; Ctrl+wheel scales the art about the cursor.
 #pragma once
 
 #include "app/gui/document.h"
@@ -66,6 +67,7 @@ class SketchCanvas : public QWidget {
   Eigen::Vector2d center_ = Eigen::Vector2d(0, 60);  // canvas mm at the widget's centre
   std::vector<Eigen::Vector2d> trace_;          // the pen trace being drawn (mm)
   int dragging_ = -1;                           // stroke being moved (select tool)
+  int dragging_point_ = -1;                     // its point being moved, or -1 for the whole stroke
   bool dragging_art_ = false;                   // background art being moved (select tool)
   Eigen::Vector2d drag_from_;
   std::optional<QPointF> pan_from_;

@@ -144,6 +144,28 @@ class TestReplay : public QObject {
     QVERIFY(window_->document()->sketch().view(View::Front).strokes[0].pair.empty());
   }
 
+  void selectMovesAPointOrTheStroke() {
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    player.clickTool(gui::Tool::Seam);
+    player.drawStroke(View::Front, {{0, 10}, {0, 90}});
+    const Stroke drawn = window_->document()->sketch().view(View::Front).strokes.at(0);
+    player.clickTool(gui::Tool::Select);
+    // From its last point: only that point moves.
+    player.drawStroke(View::Front, {drawn.points.back(), drawn.points.back() + Eigen::Vector2d(20, 0)});
+    Stroke s = window_->document()->sketch().view(View::Front).strokes.at(0);
+    QVERIFY((s.points.back() - (drawn.points.back() + Eigen::Vector2d(20, 0))).norm() < 1.5);  // the pixel grid
+    QCOMPARE(s.points.front(), drawn.points.front());
+    // From the middle of the stroke: every point moves by the drag.
+    const Eigen::Vector2d middle = 0.5 * (s.points.front() + s.points.back());
+    player.drawStroke(View::Front, {middle, middle + Eigen::Vector2d(0, 10)});
+    const Stroke t = window_->document()->sketch().view(View::Front).strokes.at(0);
+    QVERIFY(((t.points.front() - s.points.front()) - Eigen::Vector2d(0, 10)).norm() < 1.5);
+    QVERIFY(((t.points.back() - s.points.back()) - Eigen::Vector2d(0, 10)).norm() < 1.5);
+    player.keys(QKeySequence::Undo);
+    player.keys(QKeySequence::Undo);
+    QCOMPARE(window_->document()->sketch().view(View::Front).strokes.at(0).points, drawn.points);
+  }
+
   void eraser() {
     test::ReplayPlayer player(window_.get(), dir_.path());
     player.clickTool(gui::Tool::Seam);

@@ -70,6 +70,7 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                {"area_mm2", result->hull.hull_area_mm2},
                {"volume_mm3", result->hull.hull_volume_mm3},
                {"trimmed_faces", result->hull.removed_faces},
+               {"pass_through_vertices_removed", result->hull.removed_vertices},
                {"boundary_loops", boundaryLoopCount(m)}};
   const TessellationStats& ts = result->tessellation.stats;
   r["tessellation"] = {{"target_edge_mm", result->target_edge_mm},
@@ -100,7 +101,9 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                  {"iterations", result->polish.iterations},
                  {"initial_cost", result->polish.initial_cost},
                  {"final_cost", result->polish.final_cost},
-                 {"kept", result->developability.percent_developable > result->loop_percent_developable}};
+                 {"rounds", result->polish.rounds},
+                 {"activated_vertices", result->polish.activated},
+                 {"kept", result->polish.kept}};
   const ConstraintFigures& c = result->constraints;
   r["constraints"] = {{"silhouette_max_dev_mm", c.silhouette_max_dev_mm},
                       {"silhouette_coverage", c.silhouette_coverage},

@@ -12,6 +12,7 @@ add_library(sketchfold_modeling STATIC
   hull/hull_provenance.cpp
   hull/border_trim.cpp
   hull/exact_to_model.cpp
+  hull/pass_through_vertices.cpp
   hull/visual_hull.cpp
   silhouette/projection.cpp
   tessellate/curve_reconstruction.cpp
@@ -27,6 +28,7 @@ add_library(sketchfold_modeling STATIC
   develop/cone_fitting.cpp
   develop/local_flattening.cpp
   develop/developability_polish.cpp
+  develop/polish_constraints.cpp
   silhouette/zippering.cpp
   silhouette/silhouette_matching.cpp
   silhouette/constraint_figures.cpp

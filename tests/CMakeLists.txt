@@ -23,6 +23,7 @@ sketchfold_test(test_curve_reconstruction modeling/tessellate/test_curve_reconst
 sketchfold_test(test_tessellation modeling/tessellate/test_tessellation.cpp)
 sketchfold_test(test_as_2d_as_possible modeling/deform/test_as_2d_as_possible.cpp)
 sketchfold_test(test_optimization_loop modeling/optimize/test_optimization_loop.cpp)
+sketchfold_test(test_developability_polish modeling/develop/test_developability_polish.cpp)
 sketchfold_test(test_unfolding modeling/unfold/test_unfolding.cpp)
 sketchfold_test(test_cli app/test_cli.cpp)
 add_dependencies(test_cli sketchfold-cli)

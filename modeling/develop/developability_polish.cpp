@@ -1,106 +1,283 @@
 #include "develop/developability_polish.h"
 
 #include "develop/angle_defect.h"
+#include "develop/polish_constraints.h"
 #include "sketch/view_frame.h"
 
 #include <ceres/ceres.h>
 
-#include <set>
+#include <chrono>
 
 namespace sf {
 namespace {
 
-// Weights: residual units per radian of defect, and per mm of displacement from the loop's mesh.
-constexpr double kDefectWeight = 1e3;  // residual per radian of defect
-constexpr double kShapeWeight = 1e-3;  // residual per mm of displacement
-constexpr double kTimeBudget_s = 2.0;   // the polish is a refinement: bounded, whatever the mesh size
+// The regularizer: residual per mm of displacement from the loop's mesh. Small enough that the
+// defects it leaves (about its square times the displacement) are far below the report's
+// threshold, large enough to pick the nearest of the many developable meshes.
+constexpr double kShapeWeight = 1e-6;
+// Defects are fitted with a Cauchy loss of this scale (radians): a defect far above it costs
+// about its logarithm, so a vertex that cannot be made developable (a fold's crease, a corner the
+// constraints pin) keeps its defect instead of spreading it, in least-squares fashion, as small
+// defects over every vertex around it. The share of developable vertices is what is reported,
+// and the report's threshold is about 5e-6 rad for a 1-ring of 60 mm^2.
+constexpr double kDefectScale_rad = 1e-5;
+// Bounded by iterations and by the time budget (PolishOptions), whichever comes first.
+constexpr int kMaxRounds = 6;
+constexpr int kIterationsPerRound = 100;
+constexpr int kMaxIterations = 300;
+// The penalty for reaching outside a silhouette: residual per mm, against defects in radians. A
+// protrusion of 0.01 mm weighs as much as a defect of 1e-3 rad, a hundred times the defects left.
+constexpr double kOutsideWeight = 0.1;
+constexpr double kOutlineBand_mm = 1.0;
+constexpr double kKeepAreaWeight = 1.0;
+constexpr double kFoldWeight = 0.01;  // a fold normal 1 degree off weighs as a defect of 2e-4 rad  // vertices this close to an outline get the penalty
 
-// 2 pi minus the corner angles at the centre vertex (block 0) of its fan (blocks 1..n, in order;
-// `closed` is always true for an interior vertex).
-struct DefectResidual {
-  int ring = 0;
-  template <typename T>
-  bool operator()(T const* const* p, T* residual) const {
-    T sum = T(0);
-    for (int i = 0; i < ring; ++i) {
-      const T* a = p[1 + i];
-      const T* b = p[1 + (i + 1) % ring];
-      T u[3], w[3];
-      for (int k = 0; k < 3; ++k) u[k] = a[k] - p[0][k], w[k] = b[k] - p[0][k];
-      const T cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2], cz = u[0] * w[1] - u[1] * w[0];
-      sum += ceres::atan2(ceres::sqrt(cx * cx + cy * cy + cz * cz), u[0] * w[0] + u[1] * w[1] + u[2] * w[2]);
+// 2 pi minus the corner angles at the centre vertex (block 0) of its fan. Each corner is a pair
+// of blocks (its two other vertices, in the face's order). Analytic derivatives: the angle at c
+// between u = a - c and w = b - c changes by -1/|u| per mm that a moves toward w, perpendicular
+// to u in the face's plane (likewise for b), and c takes minus their sum.
+class DefectCost final : public ceres::CostFunction {
+ public:
+  DefectCost(int blocks, std::vector<std::array<int, 2>> corners) : corners_(std::move(corners)) {
+    set_num_residuals(1);
+    for (int i = 0; i < blocks; ++i) mutable_parameter_block_sizes()->push_back(3);
+  }
+
+  bool Evaluate(double const* const* p, double* residual, double** jacobians) const override {
+    using Point = Eigen::Map<const Eigen::Vector3d>;
+    const Point c(p[0]);
+    const int blocks = static_cast<int>(parameter_block_sizes().size());
+    if (jacobians)
+      for (int i = 0; i < blocks; ++i)
+        if (jacobians[i]) Eigen::Map<Eigen::Vector3d>(jacobians[i]).setZero();
+    double sum = 0;
+    for (const auto& [ia, ib] : corners_) {
+      const Eigen::Vector3d u = Point(p[ia]) - c, w = Point(p[ib]) - c, n = u.cross(w);
+      const double nn = n.norm(), uu = u.squaredNorm(), ww = w.squaredNorm();
+      if (!(nn > 1e-12 * std::sqrt(uu * ww))) return false;  // a degenerate corner has no derivative
+      sum += std::atan2(nn, u.dot(w));
+      if (!jacobians) continue;
+      const Eigen::Vector3d ga = -n.cross(u) / (nn * uu), gb = -w.cross(n) / (nn * ww);  // d angle / d a, d b
+      if (jacobians[ia]) Eigen::Map<Eigen::Vector3d>(jacobians[ia]) -= ga;
+      if (jacobians[ib]) Eigen::Map<Eigen::Vector3d>(jacobians[ib]) -= gb;
+      if (jacobians[0]) Eigen::Map<Eigen::Vector3d>(jacobians[0]) += ga + gb;
     }
-    residual[0] = T(kDefectWeight) * (T(2 * M_PI) - sum);
+    residual[0] = 2 * M_PI - sum;
     return true;
   }
+
+ private:
+  std::vector<std::array<int, 2>> corners_;
 };
 
 struct StayResidual {
-  double x0, y0, z0;
+  Eigen::Vector3d x0;
   template <typename T>
   bool operator()(const T* p, T* r) const {
-    r[0] = T(kShapeWeight) * (p[0] - T(x0));
-    r[1] = T(kShapeWeight) * (p[1] - T(y0));
-    r[2] = T(kShapeWeight) * (p[2] - T(z0));
+    for (int k = 0; k < 3; ++k) r[k] = T(kShapeWeight) * (p[k] - T(x0[k]));
     return true;
   }
 };
 
-}  // namespace
-
-PolishResult polishDevelopability(ModelMesh& model, const std::vector<VertexConstraint>& constraints,
-                                  const std::vector<StrokeSelection>& selection, int threads) {
-  TriMesh& m = model.mesh;
-  const size_t n = m.n_vertices();
-  std::vector<std::array<double, 3>> x(n);
-  for (auto v : m.vertices()) x[v.idx()] = {m.point(v)[0], m.point(v)[1], m.point(v)[2]};
-  // Held coordinates per vertex.
-  std::vector<std::set<int>> held(n);
-  for (size_t v = 0; v < n; ++v) {
-    const VertexConstraint& c = constraints[v];
-    if (c.kind == VertexConstraint::Kind::Fixed) held[v] = {0, 1, 2};
-    else if (c.kind == VertexConstraint::Kind::SlideAlongDepth) held[v] = {ViewFrame::of(c.view).u_axis, ViewFrame::of(c.view).v_axis};
+// Penalty for crossing an outline side: residual per mm beyond it (zero inside).
+struct OutsideResidual {
+  Eigen::Vector2d normal;
+  double offset;
+  int u_axis, v_axis;
+  template <typename T>
+  bool operator()(const T* p, T* r) const {
+    const T s = T(normal.x()) * p[u_axis] + T(normal.y()) * p[v_axis] - T(offset);
+    r[0] = s > T(0) ? T(kOutsideWeight) * s : T(0);
+    return true;
   }
-  for (const StrokeSelection& s : selection) {
-    const ViewFrame f = ViewFrame::of(s.stroke.view);
-    for (const SilhouetteEdge& e : s.edges)
-      for (int v : {e.a, e.b}) held[static_cast<size_t>(v)].insert({f.u_axis, f.v_axis});
+};
+
+// Keeps a triangle from collapsing or turning over (which defects alone do not see): residual
+// per unit of its area lost below half, measured along its original normal.
+struct KeepAreaResidual {
+  Eigen::Vector3d normal;  // the original unit normal
+  double area2 = 0;        // twice the original area
+  template <typename T>
+  bool operator()(const T* a, const T* b, const T* c, T* r) const {
+    T u[3], w[3];
+    for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], w[k] = c[k] - a[k];
+    const T along = (u[1] * w[2] - u[2] * w[1]) * normal.x() + (u[2] * w[0] - u[0] * w[2]) * normal.y() + (u[0] * w[1] - u[1] * w[0]) * normal.z();
+    const T lost = T(0.5) - along / T(area2);
+    r[0] = lost > T(0) ? T(kKeepAreaWeight) * lost : T(0);
+    return true;
+  }
+};
+
+// A triangle whose height is this small a share of its longest edge has no reliable normal: it
+// may turn over without harm and is left out of the area checks.
+bool sliver(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+  return (b - a).cross(c - a).norm() <= 1e-3 * longest * longest;
+}
+
+// x = x0 + B delta: the affine subspace a vertex's constraint planes leave free.
+class AffineSubspace final : public ceres::Manifold {
+ public:
+  explicit AffineSubspace(const std::vector<Eigen::Vector3d>& basis) : basis_(3, static_cast<Eigen::Index>(basis.size())) {
+    for (size_t k = 0; k < basis.size(); ++k) basis_.col(static_cast<Eigen::Index>(k)) = basis[k];
+  }
+  int AmbientSize() const override { return 3; }
+  int TangentSize() const override { return static_cast<int>(basis_.cols()); }
+  bool Plus(const double* x, const double* delta, double* x_plus_delta) const override {
+    Eigen::Map<Eigen::Vector3d> out(x_plus_delta);
+    out = Eigen::Map<const Eigen::Vector3d>(x) + basis_ * Eigen::Map<const Eigen::VectorXd>(delta, basis_.cols());
+    return true;
+  }
+  bool PlusJacobian(const double*, double* jacobian) const override {
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobian, 3, basis_.cols()) = basis_;
+    return true;
+  }
+  bool Minus(const double* y, const double* x, double* y_minus_x) const override {
+    Eigen::Map<Eigen::VectorXd> out(y_minus_x, basis_.cols());
+    out = basis_.transpose() * (Eigen::Map<const Eigen::Vector3d>(y) - Eigen::Map<const Eigen::Vector3d>(x));
+    return true;
+  }
+  bool MinusJacobian(const double*, double* jacobian) const override {
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobian, basis_.cols(), 3) = basis_.transpose();
+    return true;
   }
 
+ private:
+  Eigen::Matrix<double, 3, Eigen::Dynamic> basis_;
+};
+
+std::vector<Eigen::Vector3d> positions(const TriMesh& m) {
+  std::vector<Eigen::Vector3d> p;
+  for (auto v : m.vertices()) p.push_back(toEigen(m.point(v)));
+  return p;
+}
+
+// True when some triangle turned over or collapsed compared with `before`.
+bool folded(const TriMesh& m, const std::vector<Eigen::Vector3d>& before) {
+  for (auto f : m.faces()) {
+    Eigen::Vector3d p[3], q[3];
+    int k = 0;
+    for (auto v : m.fv_range(f)) p[k] = before[static_cast<size_t>(v.idx())], q[k++] = toEigen(m.point(v));
+    const Eigen::Vector3d n0 = (p[1] - p[0]).cross(p[2] - p[0]), n1 = (q[1] - q[0]).cross(q[2] - q[0]);
+    if (!sliver(p[0], p[1], p[2]) && n1.dot(n0) <= 0.1 * n0.squaredNorm()) return true;
+  }
+  return false;
+}
+
+struct Solve {
+  int iterations = 0;
+  double initial_cost = 0, final_cost = 0;
+};
+
+Solve solveOnce(const Sketch& sketch, const ModelMesh& model, TriMesh& m, const PolishConstraints& c, double leeway_mm, int threads,
+                double seconds) {
+  std::vector<Eigen::Vector3d> x = positions(m);
   ceres::Problem problem;
-  PolishResult result;
-  int residuals = 0;
+  auto besideSliver = [&](TriMesh::VertexHandle v) {
+    for (auto f : m.vf_range(v)) {
+      auto it = m.cfv_iter(f);
+      const Eigen::Vector3d a = toEigen(m.point(*it)), b = toEigen(m.point(*++it)), c = toEigen(m.point(*++it));
+      if (sliver(a, b, c)) return true;
+    }
+    return false;
+  };
   for (auto v : m.vertices()) {
-    if (!isPanelInterior(model, v)) continue;
-    std::vector<double*> blocks{x[v.idx()].data()};
-    for (auto w : m.vv_range(v)) blocks.push_back(x[w.idx()].data());
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<DefectResidual, 8>(new DefectResidual{static_cast<int>(blocks.size()) - 1});
-    for (size_t i = 0; i < blocks.size(); ++i) cost->AddParameterBlock(3);
-    cost->SetNumResiduals(1);
-    problem.AddResidualBlock(cost, nullptr, blocks);
-    ++residuals;
+    // A vertex beside a sliver has a corner of about 0 or 180 degrees, where the angle has no
+    // usable derivative: its defect is left out (it still counts in the report).
+    if (!isPanelInterior(model, v) || besideSliver(v)) continue;
+    std::vector<double*> blocks{x[static_cast<size_t>(v.idx())].data()};
+    std::vector<int> index_of(1, v.idx());
+    auto block = [&](TriMesh::VertexHandle u) {
+      for (size_t i = 0; i < index_of.size(); ++i)
+        if (index_of[i] == u.idx()) return static_cast<int>(i);
+      index_of.push_back(u.idx());
+      blocks.push_back(x[static_cast<size_t>(u.idx())].data());
+      return static_cast<int>(blocks.size()) - 1;
+    };
+    std::vector<std::array<int, 2>> corners;
+    for (auto h : m.voh_range(v)) {
+      const int a = block(m.to_vertex_handle(h)), b = block(m.to_vertex_handle(m.next_halfedge_handle(h)));
+      corners.push_back({a, b});
+    }
+    problem.AddResidualBlock(new DefectCost(static_cast<int>(blocks.size()), std::move(corners)), new ceres::CauchyLoss(kDefectScale_rad), blocks);
   }
-  if (residuals == 0) return result;
-  for (size_t v = 0; v < n; ++v) {
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StayResidual, 3, 3>(new StayResidual{x[v][0], x[v][1], x[v][2]}),
-                             nullptr, x[v].data());
-    if (held[v].size() == 3) problem.SetParameterBlockConstant(x[v].data());
-    else if (!held[v].empty()) problem.SetManifold(x[v].data(), new ceres::SubsetManifold(3, std::vector<int>(held[v].begin(), held[v].end())));
+  for (auto v : m.vertices()) {
+    double* p = x[static_cast<size_t>(v.idx())].data();
+    const auto free = c.freeDirections(v.idx());
+    if (free.empty()) {
+      if (problem.HasParameterBlock(p)) problem.SetParameterBlockConstant(p);
+      continue;
+    }
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StayResidual, 3, 3>(new StayResidual{x[static_cast<size_t>(v.idx())]}), nullptr, p);
+    if (free.size() < 3) problem.SetManifold(p, new AffineSubspace(free));
+  }
+  for (auto f : m.faces()) {
+    std::array<double*, 3> p;
+    std::array<Eigen::Vector3d, 3> q;
+    int k = 0;
+    for (auto v : m.fv_range(f)) p[static_cast<size_t>(k)] = x[static_cast<size_t>(v.idx())].data(), q[static_cast<size_t>(k++)] = x[static_cast<size_t>(v.idx())];
+    if (sliver(q[0], q[1], q[2]) || !problem.HasParameterBlock(p[0]) || !problem.HasParameterBlock(p[1]) || !problem.HasParameterBlock(p[2])) continue;
+    const Eigen::Vector3d n = (q[1] - q[0]).cross(q[2] - q[0]);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<KeepAreaResidual, 1, 3, 3, 3>(new KeepAreaResidual{n.normalized(), n.norm()}), nullptr, p[0], p[1], p[2]);
+  }
+  for (const OutlineSide& side : outlineSides(sketch, m, kOutlineBand_mm, leeway_mm)) {
+    double* p = x[static_cast<size_t>(side.vertex)].data();
+    if (!problem.HasParameterBlock(p) || problem.IsParameterBlockConstant(p)) continue;
+    const ViewFrame f = ViewFrame::of(side.view);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<OutsideResidual, 1, 3>(new OutsideResidual{side.normal, side.offset, f.u_axis, f.v_axis}),
+                             nullptr, p);
   }
   ceres::Solver::Options options;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  options.max_num_iterations = 30;
-  options.max_solver_time_in_seconds = kTimeBudget_s;
-  options.function_tolerance = 1e-12;
+  // Identity damping (Levenberg, not Marquardt): a vertex whose defect barely depends on its
+  // free directions must not get a large step from a rescaled diagonal.
+  options.jacobi_scaling = false;
+  options.min_lm_diagonal = options.max_lm_diagonal = 1.0;
+  options.max_num_iterations = kIterationsPerRound;
+  options.function_tolerance = 1e-16;
+  options.gradient_tolerance = 1e-20;
+  options.parameter_tolerance = 1e-14;
+  options.max_solver_time_in_seconds = std::max(0.1, seconds);
   options.num_threads = std::max(1, threads);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
-  result.ran = true;
-  result.iterations = static_cast<int>(summary.iterations.size());
-  result.initial_cost = summary.initial_cost;
-  result.final_cost = summary.final_cost;
-  for (auto v : m.vertices()) m.set_point(v, {x[v.idx()][0], x[v.idx()][1], x[v.idx()][2]});
+  for (auto v : m.vertices()) {
+    const Eigen::Vector3d& p = x[static_cast<size_t>(v.idx())];
+    m.set_point(v, {p.x(), p.y(), p.z()});
+  }
   m.update_normals();
+  return {static_cast<int>(summary.iterations.size()), summary.initial_cost, summary.final_cost};
+}
+
+}  // namespace
+
+PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const std::vector<VertexConstraint>& constraints,
+                                  const std::vector<StrokeSelection>& selection, const PolishOptions& options) {
+  TriMesh& m = model.mesh;
+  PolishResult result;
+  if (measureDevelopability(model, 0).interior_vertices == 0) return result;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<Eigen::Vector3d> before = positions(m);
+  PolishConstraints c = polishConstraints(sketch, m, constraints, selection);
+  result.ran = true;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    const double left = options.time_budget_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (left <= 0) break;
+    const Solve s = solveOnce(sketch, model, m, c, options.protrusion_leeway_mm, options.threads, left);
+    if (round == 0) result.initial_cost = s.initial_cost;
+    result.final_cost = s.final_cost;
+    result.iterations += s.iterations;
+    result.rounds = round + 1;
+    const int moved = activateConstraints(sketch, m, c, options.protrusion_tolerance_mm);
+    result.activated += moved;
+    if (moved == 0 || result.iterations >= kMaxIterations) break;
+  }
+  if (folded(m, before)) {
+    result.folded = true;
+    for (auto v : m.vertices()) m.set_point(v, {before[v.idx()].x(), before[v.idx()].y(), before[v.idx()].z()});
+    m.update_normals();
+  }
   return result;
 }
 

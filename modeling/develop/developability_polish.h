@@ -1,27 +1,48 @@
 // Beyond the paper: a nonlinear polish of developability with Ceres after the loop.
 //
 // Minimizes, over the vertex positions, the angle defects (2 pi - corner angle sum, radians) of
-// the panel-interior vertices plus a small regularizer keeping each vertex near where the loop
-// left it. Hard constraints hold exactly through Ceres manifolds: a fixed vertex is constant, a
-// one-view feature vertex keeps its view's two canvas coordinates (only its depth is free), an
-// s-edge vertex keeps its view's two coordinates. World mm.
+// the panel-interior vertices under a Cauchy loss (a vertex that cannot be made developable keeps
+// its defect rather than smearing it over its neighbours), plus a weak regularizer keeping each
+// vertex near where the loop left it, a penalty on triangles losing more than half their area
+// (defects alone do not see a triangle turn over) and one on vertices reaching beyond a
+// silhouette. Every hard constraint holds exactly through a Ceres manifold per vertex: the affine
+// subspace left free by its constraint planes (polish_constraints.h): a fixed vertex is constant,
+// a one-view feature vertex moves along its depth only, an s-edge end slides along its stroke
+// segment. The problem is underdetermined (one defect per vertex, up to three unknowns), so
+// Levenberg-Marquardt runs with identity damping: its steps are damped minimum-norm Gauss-Newton
+// steps, which move the mesh as little as a step needs. After each solve the active set adds what
+// planes cannot say (segment ends, outlines) and the solve is repeated. World mm.
 #pragma once
 
 #include "mesh/model_mesh.h"
 #include "silhouette/zippering.h"
+#include "sketch/sketch.h"
 #include "tessellate/tessellation.h"
 
 #include <vector>
 
 namespace sf {
 
-struct PolishResult {
-  bool ran = false;
-  int iterations = 0;          // Levenberg-Marquardt iterations
-  double initial_cost = 0, final_cost = 0;
+struct PolishOptions {
+  int threads = 2;
+  double time_budget_s = 20;  // for all rounds together
+  // How far the projection may reach beyond a silhouette: the penalty starts at the leeway, the
+  // active set pulls back past the tolerance; both under the report's 0.05 mm.
+  double protrusion_leeway_mm = 0.04;
+  double protrusion_tolerance_mm = 0.045;
 };
 
-PolishResult polishDevelopability(ModelMesh& model, const std::vector<VertexConstraint>& constraints,
-                                  const std::vector<StrokeSelection>& selection, int threads);
+struct PolishResult {
+  bool ran = false;
+  int iterations = 0;  // Levenberg-Marquardt iterations, all rounds
+  int rounds = 0;      // solves (the active set grew between them)
+  int activated = 0;   // vertices the active set brought back
+  double initial_cost = 0, final_cost = 0;  // 1/2 sum of squared residuals (radians; regularizer included)
+  bool folded = false;  // a triangle turned over: the polish was discarded
+  bool kept = false;    // set by the pipeline: the polished mesh became the model
+};
+
+PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const std::vector<VertexConstraint>& constraints,
+                                  const std::vector<StrokeSelection>& selection, const PolishOptions& options);
 
 }  // namespace sf

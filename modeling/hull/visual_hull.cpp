@@ -4,6 +4,7 @@
 #include "hull/exact_mesh.h"
 #include "hull/exact_to_model.h"
 #include "hull/hull_provenance.h"
+#include "hull/pass_through_vertices.h"
 #include "sketch/validate_sketch.h"
 
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -17,6 +18,10 @@ namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 using hull::ExactMesh;
+
+// How far off its line a vertex removed as a pass-through may lie: well above the rounding of
+// exact coordinates to double, well below the 1e-6 mm the constraints are held to.
+constexpr double kPassThroughTolerance_mm = 1e-8;
 
 // Extent of the model along each world axis, from the silhouettes of the views showing it,
 // widened so that prism caps lie strictly outside the other views' prisms.
@@ -130,6 +135,7 @@ HullResult buildVisualHull(const Sketch& sketch, const HullOptions& options, Dia
   }
   closedHullFigures(*hull, result.stats);
   result.mesh = hull::toModelMesh(*hull, sources, keep);
+  result.stats.removed_vertices = hull::removePassThroughVertices(result.mesh, kPassThroughTolerance_mm);
   result.ok = true;
   return result;
 }

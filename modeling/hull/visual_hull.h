@@ -34,6 +34,7 @@ struct HullStats {
   int hull_vertices = 0, hull_faces = 0;  // closed hull, before trimming
   double hull_area_mm2 = 0, hull_volume_mm3 = 0;
   int removed_faces = 0;                  // by trimming
+  int removed_vertices = 0;               // T-vertices of the corefinement that carried no shape
 };
 
 struct HullResult {

@@ -76,7 +76,8 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     if (!hull.ok || stopped()) return result;
     result.hull = hull.stats;
     say("initialize: hull " + std::to_string(hull.stats.hull_faces) + " faces, " +
-        std::to_string(hull.stats.removed_faces) + " trimmed by borders");
+        std::to_string(hull.stats.removed_faces) + " trimmed by borders, " +
+        std::to_string(hull.stats.removed_vertices) + " pass-through vertices removed");
 
     const auto tt = std::chrono::steady_clock::now();
     auto tess = tessellate(sketch, hull.mesh, options, result);
@@ -124,12 +125,20 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     result.times.per_iteration_s = result.loop.seconds;
     result.loop_percent_developable = measureDevelopability(result.model, threshold).percent_developable;
 
-    // The Ceres polish; kept only if it raises the share of developable vertices.
+    // The Ceres polish; kept only if it raises the share of developable vertices and leaves the
+    // silhouettes as matched as the loop did.
     const auto tp = std::chrono::steady_clock::now();
     ModelMesh polished = result.model;
-    result.polish = polishDevelopability(polished, result.tessellation.constraints, result.loop.selection, options.threads);
-    if (result.polish.ran && measureDevelopability(polished, threshold).percent_developable > result.loop_percent_developable)
+    PolishOptions polish;
+    polish.threads = options.threads;
+    result.polish = polishDevelopability(sketch, polished, result.tessellation.constraints, result.loop.selection, polish);
+    if (result.polish.ran && !result.polish.folded &&
+        measureDevelopability(polished, threshold).percent_developable > result.loop_percent_developable &&
+        !worseConstraints(measureConstraints(sketch, polished, result.loop.selection),
+                          measureConstraints(sketch, result.model, result.loop.selection))) {
       result.model = std::move(polished);
+      result.polish.kept = true;
+    }
     result.times.polish_s = secondsSince(tp);
     // The report's figures, measured on the final mesh.
     result.developability = measureDevelopability(result.model, threshold);

@@ -129,4 +129,12 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
   return fig;
 }
 
+bool worseConstraints(const ConstraintFigures& a, const ConstraintFigures& b) {
+  constexpr double kExact_mm = 1e-6, kProtrusion_mm = 0.05;
+  auto worse = [&](double x, double y) { return x > std::max(y, kExact_mm); };
+  return worse(a.silhouette_max_dev_mm, b.silhouette_max_dev_mm) || worse(a.feature_max_dev_mm, b.feature_max_dev_mm) ||
+         a.silhouette_coverage < b.silhouette_coverage ||
+         a.silhouette_max_protrusion_mm > std::max(b.silhouette_max_protrusion_mm, kProtrusion_mm);
+}
+
 }  // namespace sf

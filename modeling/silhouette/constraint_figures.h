@@ -19,6 +19,10 @@ struct ConstraintFigures {
   double feature_max_dev_mm = 0;           // border/seam/fold vertices to their strokes
 };
 
+// True when `a` breaks a constraint `b` keeps: deviations past 1e-6 mm where b is within it, less
+// coverage, or a protrusion past both b's and the report's 0.05 mm.
+bool worseConstraints(const ConstraintFigures& a, const ConstraintFigures& b);
+
 ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& model, const std::vector<StrokeSelection>& selection);
 
 }  // namespace sf

@@ -99,9 +99,11 @@ class Builder {
       for (size_t k = 0; k + 1 < ids.size(); ++k) {
         const auto &a = fc.points[k], &b = fc.points[k + 1];
         const int n = pieces((b.position - a.position).norm(), h_);
+        const int along = hullEdgeAlong(a, b);
         for (int j = 1; j <= n; ++j) {
           const double t = static_cast<double>(j) / n;
-          const int id = j == n ? ids[k + 1] : table_.add(a.position + t * (b.position - a.position));
+          const Eigen::Vector3d p = a.position + t * (b.position - a.position);
+          const int id = j == n ? ids[k + 1] : along >= 0 ? edgePoint(along, edgeParameter(along, p), p) : table_.add(p);
           if (j < n) noteFeature(id, static_cast<int>(c), a.target + t * (b.target - a.target));
           chain.ids.push_back(id);
           chain.face.push_back(fc.segment_face[k]);
@@ -147,6 +149,29 @@ class Builder {
           feature_splits_[{q.curve, q.k}].push_back({u, id});
         }
     if (!feature_splits_.empty()) refineFeatureChains();
+  }
+
+  // The hull edge a feature segment runs along (both its ends on it), or -1. Points put on such a
+  // segment are points of that edge, shared with the edge's boundary chain when it has one (a
+  // seam drawn along a touch line), so the mesher never sees two points at one place.
+  int hullEdgeAlong(const FeaturePoint& a, const FeaturePoint& b) const {
+    auto edgesOf = [&](const FeaturePoint& p) {
+      std::vector<int> edges;
+      if (p.hull_edge >= 0) edges.push_back(p.hull_edge);
+      if (p.hull_vertex >= 0)
+        for (auto e : m_.ve_range(TriMesh::VertexHandle(p.hull_vertex))) edges.push_back(e.idx());
+      return edges;
+    };
+    const auto ea = edgesOf(a), eb = edgesOf(b);
+    for (int e : ea)
+      if (std::find(eb.begin(), eb.end(), e) != eb.end()) return e;
+    return -1;
+  }
+
+  double edgeParameter(int edge, const Eigen::Vector3d& p) const {
+    const auto h = m_.halfedge_handle(TriMesh::EdgeHandle(edge), 0);
+    const Eigen::Vector3d p0 = toEigen(m_.point(m_.from_vertex_handle(h))), p1 = toEigen(m_.point(m_.to_vertex_handle(h)));
+    return (p - p0).dot(p1 - p0) / (p1 - p0).squaredNorm();
   }
 
   int edgePoint(int edge, double t, const Eigen::Vector3d& p) {

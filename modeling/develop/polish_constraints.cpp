@@ -52,6 +52,18 @@ bool inRegion(const std::vector<Outline>& outlines, const Eigen::Vector2d& p) {
   return inside % 2 == 1;
 }
 
+// Calls visit(view, outlines, vertex, its canvas point) for every vertex in every view that has
+// silhouettes.
+template <typename Visit>
+void forEachVertexInViews(const Sketch& sketch, const TriMesh& M, Visit visit) {
+  for (View view : kAllViews) {
+    const auto outlines = silhouettes(sketch, view);
+    if (outlines.empty()) continue;
+    const ViewFrame f = ViewFrame::of(view);
+    for (auto v : M.vertices()) visit(view, outlines, v, f.toCanvas(toEigen(M.point(v))));
+  }
+}
+
 // Moves the vertex by a world displacement if its free directions allow it exactly.
 bool moveWithin(TriMesh& M, const PolishConstraints& c, int v, const Eigen::Vector3d& delta) {
   Eigen::Vector3d reachable = Eigen::Vector3d::Zero();
@@ -119,24 +131,17 @@ PolishConstraints polishConstraints(const Sketch& sketch, const TriMesh& M, cons
 
 std::vector<OutlineSide> outlineSides(const Sketch& sketch, const TriMesh& M, double band_mm, double leeway_mm) {
   std::vector<OutlineSide> sides;
-  for (View view : kAllViews) {
-    const auto outlines = silhouettes(sketch, view);
-    if (outlines.empty()) continue;
-    const ViewFrame f = ViewFrame::of(view);
-    for (auto v : M.vertices()) {
-      const Eigen::Vector2d q = f.toCanvas(toEigen(M.point(v)));
-      const OnOutline on = closestOnOutlines(outlines, q);
-      const bool in = inRegion(outlines, q);
-      if (in && on.distance > band_mm) continue;
-      // Outward: away from the region. The point's own side says which way that is, unless it
-      // sits on the segment's line, where the region's orientation does.
-      Eigen::Vector2d n = Eigen::Vector2d((on.b - on.a).y(), -(on.b - on.a).x()).normalized();
-      const double s = n.dot(q - on.a);
-      if (std::abs(s) > 1e-9 ? (s > 0) == in : inRegion(outlines, on.point + 1e-6 * n))
-        n = -n;
-      sides.push_back({v.idx(), view, n, n.dot(on.a) + leeway_mm});
-    }
-  }
+  forEachVertexInViews(sketch, M, [&](View view, const std::vector<Outline>& outlines, TriMesh::VertexHandle v, const Eigen::Vector2d& q) {
+    const OnOutline on = closestOnOutlines(outlines, q);
+    const bool in = inRegion(outlines, q);
+    if (in && on.distance > band_mm) return;
+    // Outward: away from the region. The point's own side says which way that is, unless it
+    // sits on the segment's line, where the region's orientation does.
+    Eigen::Vector2d n = Eigen::Vector2d((on.b - on.a).y(), -(on.b - on.a).x()).normalized();
+    const double s = n.dot(q - on.a);
+    if (std::abs(s) > 1e-9 ? (s > 0) == in : inRegion(outlines, on.point + 1e-6 * n)) n = -n;
+    sides.push_back({v.idx(), view, n, n.dot(on.a) + leeway_mm});
+  });
   return sides;
 }
 
@@ -158,19 +163,13 @@ int activateConstraints(const Sketch& sketch, TriMesh& M, PolishConstraints& c, 
   }
   c.slides = std::move(kept);
   // Vertices outside a view's silhouettes: onto the nearest outline point, sliding along it.
-  for (View view : kAllViews) {
-    const auto outlines = silhouettes(sketch, view);
-    if (outlines.empty()) continue;
-    const ViewFrame f = ViewFrame::of(view);
-    for (auto v : M.vertices()) {
-      const Eigen::Vector2d q = f.toCanvas(toEigen(M.point(v)));
-      if (inRegion(outlines, q)) continue;
-      const OnOutline on = closestOnOutlines(outlines, q);
-      if (on.distance <= tolerance_mm || !moveWithin(M, c, v.idx(), canvasDirection(view, on.point - q))) continue;
-      c.slideOn(v.idx(), view, on.point, on.a, on.b);
-      ++moved;
-    }
-  }
+  forEachVertexInViews(sketch, M, [&](View view, const std::vector<Outline>& outlines, TriMesh::VertexHandle v, const Eigen::Vector2d& q) {
+    if (inRegion(outlines, q)) return;
+    const OnOutline on = closestOnOutlines(outlines, q);
+    if (on.distance <= tolerance_mm || !moveWithin(M, c, v.idx(), canvasDirection(view, on.point - q))) return;
+    c.slideOn(v.idx(), view, on.point, on.a, on.b);
+    ++moved;
+  });
   M.update_normals();
   return moved;
 }

@@ -1,5 +1,7 @@
 #include "tessellate/sheet_mesher.h"
 
+#include <Eigen/Geometry>
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
@@ -34,11 +36,26 @@ using SplittingMesher = CGAL::Delaunay_mesher_2<CDT, Criteria>;
 // is set for a mean edge of target_edge_mm.
 constexpr double kMeanToLongestEdge = 0.6;
 
+// Refines until the criteria hold, or gives up (false) past `max_vertices`: where input points or
+// lines lie closer together than the mesher can separate, Ruppert refinement need not end.
 template <class Mesher>
-void refine(CDT& cdt, double h) {
+bool refine(CDT& cdt, double h, size_t max_vertices) {
   Mesher mesher(cdt, Criteria(0.125, h / kMeanToLongestEdge));
   mesher.init(true);
-  mesher.refine_mesh();
+  while (!mesher.is_refinement_done()) {
+    if (cdt.number_of_vertices() > max_vertices) return false;
+    mesher.step_by_step_refine_mesh();
+  }
+  return true;
+}
+
+// Many times the vertices a mesh of the input's bounding box at edge h would have.
+size_t vertexLimit(const SheetMeshInput& in) {
+  Eigen::AlignedBox2d box;
+  for (const auto& p : in.points) box.extend(p);
+  const double h = std::max(1e-6, in.target_edge_mm);
+  const double cells = box.isEmpty() ? 0 : box.volume() / (0.43 * h * h);
+  return static_cast<size_t>(std::min(1e8, 25 * cells)) + 4 * in.points.size() + 1000;
 }
 
 std::pair<int, int> key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
@@ -135,10 +152,11 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
     feature_of[key(vh[e[0]]->info().value, vh[e[1]]->info().value)] = in.feature_tag[k];
   }
   markDomain(cdt, boundary);
-  if (in.split_constraints) refine<SplittingMesher>(cdt, in.target_edge_mm);
-  else refine<FixedEdgeMesher>(cdt, in.target_edge_mm);
-
+  const bool refined = in.split_constraints ? refine<SplittingMesher>(cdt, in.target_edge_mm, vertexLimit(in))
+                                             : refine<FixedEdgeMesher>(cdt, in.target_edge_mm, vertexLimit(in));
   SheetMeshOutput out;
+  out.refinement_stopped = !refined;
+  if (!refined) return out;
   out.dropped_feature_tags = std::move(out_dropped);
   out.points = in.points;
   for (auto v : cdt.finite_vertex_handles()) {

@@ -36,6 +36,7 @@ struct SheetMeshOutput {
   };
   std::vector<Split> splits;  // points the mesher put on constrained segments (split_constraints only)
   std::vector<int> dropped_feature_tags;  // feature segments left out: they cross a constraint where no point was given
+  bool refinement_stopped = false;  // the mesher would not finish (input too fine to separate): no triangles
 };
 
 SheetMeshOutput meshSheet(const SheetMeshInput& in);

@@ -346,6 +346,12 @@ class Builder {
     }
     in.split_constraints = split;
     const SheetMeshOutput out = meshSheet(in);
+    if (out.refinement_stopped) {
+      diag_.error(Code::TessellationFailed, std::string("A piece of the hull on the ") + viewName(sheet.view) +
+                                                " silhouette could not be tessellated: the mesher kept refining between lines "
+                                                "or points closer together than it can separate.");
+      return false;
+    }
     for (int tag : out.dropped_feature_tags) {
       const FeatureCurve& fc = features_[static_cast<size_t>(feature_pieces[static_cast<size_t>(tag)].first)];
       const std::string& id = strokeAt(sketch_, fc.stroke).id;

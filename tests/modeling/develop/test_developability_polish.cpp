@@ -24,6 +24,27 @@ ModelMesh toModel(const GridMesh& g) {
   return m;
 }
 
+struct FoldDrift {
+  double mean_deg = 0, max_deg = 0;
+};
+
+// How far the fold triangles' normals are from the normals their folds gave them.
+FoldDrift foldDrift(const PipelineResult& r) {
+  const TriMesh& m = r.model.mesh;
+  FoldDrift d;
+  int n = 0;
+  for (auto f : m.faces()) {
+    if (!r.folds.in_fold[static_cast<size_t>(f.idx())]) continue;
+    const Eigen::Vector3d normal = toEigen(m.calc_face_normal(f)).normalized();
+    const double off = std::acos(std::clamp(normal.dot(r.folds.normal[static_cast<size_t>(f.idx())]), -1.0, 1.0)) * 180 / M_PI;
+    d.max_deg = std::max(d.max_deg, off);
+    d.mean_deg += off;
+    ++n;
+  }
+  if (n > 0) d.mean_deg /= n;
+  return d;
+}
+
 }  // namespace
 
 class TestDevelopabilityPolish : public QObject {
@@ -87,28 +108,19 @@ class TestDevelopabilityPolish : public QObject {
   }
 
   void foldsSurvive() {
-    // The boot's fold triangles keep their normal at fold_angle_deg to the view direction,
-    // within 10 degrees, on the final model (the paper's fold-preserving developability).
-    const Sketch sketch = loadExample("boot");
+    // The boot's fold triangles keep their fold normals (their angle to the view direction at
+    // fold_angle_deg, weighted down toward the region's border) within 10 degrees on average,
+    // on the final model (the paper's fold-preserving developability).
+    const PipelineResult& draft = exampleResult("boot", true);
     const PipelineResult& r = exampleResult("boot");
-    QVERIFY(r.ok && r.folds.fold_faces > 0);
-    const TriMesh& m = r.model.mesh;
-    double worst = 0, sum = 0;
-    int n = 0;
-    for (auto f : m.faces()) {
-      if (!r.folds.in_fold[static_cast<size_t>(f.idx())]) continue;
-      const Eigen::Vector3d normal = toEigen(m.calc_face_normal(f)).normalized();
-      const Eigen::Vector3d target = r.folds.normal[static_cast<size_t>(f.idx())];
-      const double off = std::acos(std::clamp(normal.dot(target), -1.0, 1.0)) * 180 / M_PI;
-      worst = std::max(worst, off);
-      sum += off;
-      ++n;
-    }
-    qInfo("boot fold: %d triangles, normal off its fold target by %.2f deg on average, %.2f at most", n, sum / n, worst);
-    // Known gap (issue 4): the loop lets the fold triangles drift about 16 degrees from their
-    // targets on average. Expected to fail until it is fixed; passing will be reported as XPASS.
+    QVERIFY(r.ok && draft.ok && r.folds.fold_faces > 0);
+    const FoldDrift before = foldDrift(draft), after = foldDrift(r);
+    qInfo("boot fold, %d triangles: off their fold normals by %.2f deg on average (%.2f at most) on the draft, %.2f (%.2f) at the end",
+          r.folds.fold_faces, before.mean_deg, before.max_deg, after.mean_deg, after.max_deg);
+    // Known gap (issue 4): the loop lets the fold triangles drift from their targets. Expected
+    // to fail until it is fixed; passing will be reported as XPASS.
     QEXPECT_FAIL("", "fold triangles drift from their fold normals in the loop", Continue);
-    QVERIFY2(sum / n <= 10, qPrintable(QString::number(sum / n)));
+    QVERIFY2(after.mean_deg <= 10, qPrintable(QString::number(after.mean_deg)));
   }
 };
 

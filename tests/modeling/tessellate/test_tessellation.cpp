@@ -4,9 +4,12 @@
 #include "sketch/view_frame.h"
 #include "support/examples.h"
 #include "tessellate/panels.h"
+#include "tessellate/sheet_mesher.h"
 #include "unfold/panel_cut.h"
 
 #include <QtTest/QtTest>
+
+#include <QElapsedTimer>
 
 #include <map>
 
@@ -231,6 +234,30 @@ class TestTessellation : public QObject {
     // Triangles below 20 degrees only where a constraint prevents refinement (CGAL's bound is 20.7).
     QVERIFY(s.unforced_small_angles <= s.small_angle_triangles / 2);
     if (s.small_angle_triangles == 0) QVERIFY(s.min_angle_deg >= 20.0);
+  }
+
+  void meshingLinesTooCloseStopsInsteadOfHanging() {
+    // Two feature lines 1e-7 mm apart in a 100 mm square: quality triangles between them would
+    // need billions of points. The mesher gives up past its vertex limit and says so.
+    SheetMeshInput in;
+    in.points = {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {10, 50}, {90, 50}, {10, 50 + 1e-7}, {90, 50 + 1e-7}};
+    in.boundary = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+    in.boundary_tag = {0, 1, 2, 3};
+    in.boundary_inside = {0, 0, 0, 0};
+    in.features = {{4, 5}, {6, 7}};
+    in.feature_tag = {0, 1};
+    in.target_edge_mm = 5;
+    in.split_constraints = true;
+    QElapsedTimer clock;
+    clock.start();
+    const SheetMeshOutput out = meshSheet(in);
+    qInfo("stopped after %.2f s", clock.elapsed() / 1e3);
+    QVERIFY(out.refinement_stopped);
+    QVERIFY(out.triangles.empty());
+    // The same square with the lines 10 mm apart meshes.
+    in.points[6].y() = in.points[7].y() = 60;
+    const SheetMeshOutput fine = meshSheet(in);
+    QVERIFY(!fine.refinement_stopped && !fine.triangles.empty());
   }
 
   void targetVerticesLandsNearTheCount() {

@@ -21,10 +21,12 @@ constexpr double kShapeWeight = 1e-6;
 // defects over every vertex around it. The share of developable vertices is what is reported,
 // and the report's threshold is about 5e-6 rad for a 1-ring of 60 mm^2.
 constexpr double kDefectScale_rad = 1e-5;
-// Bounded by iterations and by the time budget (PolishOptions), whichever comes first.
+// Bounded by iterations, so that a result does not depend on the machine's load (the window and
+// the CLI give the same model): at most 300 in all, fewer on large meshes (an iteration costs
+// about V^1.3), at least 30. The time budget (PolishOptions) is only a safety net.
 constexpr int kMaxRounds = 6;
 constexpr int kIterationsPerRound = 100;
-constexpr int kMaxIterations = 300;
+int iterationBudget(int interior_vertices) { return std::clamp(300000 / std::max(1, interior_vertices), 30, 300); }
 // The penalty for reaching outside a silhouette: residual per mm, against defects in radians. A
 // protrusion of 0.01 mm weighs as much as a defect of 1e-3 rad, a hundred times the defects left.
 constexpr double kOutsideWeight = 0.1;
@@ -169,10 +171,17 @@ struct Solve {
   double initial_cost = 0, final_cost = 0;
 };
 
-Solve solveOnce(const Sketch& sketch, const ModelMesh& model, TriMesh& m, const PolishConstraints& c, double leeway_mm, int threads,
-                double seconds) {
+Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<char>& in_fold, TriMesh& m, const PolishConstraints& c, double leeway_mm,
+                int iterations, int threads, double seconds) {
   std::vector<Eigen::Vector3d> x = positions(m);
   ceres::Problem problem;
+  // A fold's crease is meant to keep its defect (as in the local flattening).
+  auto onFold = [&](TriMesh::VertexHandle v) {
+    if (in_fold.empty()) return false;
+    for (auto f : m.vf_range(v))
+      if (in_fold[static_cast<size_t>(f.idx())]) return true;
+    return false;
+  };
   auto besideSliver = [&](TriMesh::VertexHandle v) {
     for (auto f : m.vf_range(v)) {
       auto it = m.cfv_iter(f);
@@ -184,7 +193,7 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, TriMesh& m, const 
   for (auto v : m.vertices()) {
     // A vertex beside a sliver has a corner of about 0 or 180 degrees, where the angle has no
     // usable derivative: its defect is left out (it still counts in the report).
-    if (!isPanelInterior(model, v) || besideSliver(v)) continue;
+    if (!isPanelInterior(model, v) || besideSliver(v) || onFold(v)) continue;
     std::vector<double*> blocks{x[static_cast<size_t>(v.idx())].data()};
     std::vector<int> index_of(1, v.idx());
     auto block = [&](TriMesh::VertexHandle u) {
@@ -234,7 +243,9 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, TriMesh& m, const 
   // free directions must not get a large step from a rescaled diagonal.
   options.jacobi_scaling = false;
   options.min_lm_diagonal = options.max_lm_diagonal = 1.0;
-  options.max_num_iterations = kIterationsPerRound;
+  // The damping never falls below 1e-8: JᵀJ alone is singular (fewer defects than unknowns).
+  options.max_trust_region_radius = 1e8;
+  options.max_num_iterations = iterations;
   options.function_tolerance = 1e-16;
   options.gradient_tolerance = 1e-20;
   options.parameter_tolerance = 1e-14;
@@ -253,10 +264,13 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, TriMesh& m, const 
 }  // namespace
 
 PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const std::vector<VertexConstraint>& constraints,
-                                  const std::vector<StrokeSelection>& selection, const PolishOptions& options) {
+                                  const std::vector<StrokeSelection>& selection, const std::vector<char>& in_fold,
+                                  const PolishOptions& options) {
   TriMesh& m = model.mesh;
   PolishResult result;
-  if (measureDevelopability(model, 0).interior_vertices == 0) return result;
+  const int interior = measureDevelopability(model, 0).interior_vertices;
+  if (interior == 0) return result;
+  const int budget = iterationBudget(interior);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Eigen::Vector3d> before = positions(m);
   PolishConstraints c = polishConstraints(sketch, m, constraints, selection);
@@ -264,14 +278,15 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
   for (int round = 0; round < kMaxRounds; ++round) {
     const double left = options.time_budget_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (left <= 0) break;
-    const Solve s = solveOnce(sketch, model, m, c, options.protrusion_leeway_mm, options.threads, left);
+    const Solve s = solveOnce(sketch, model, in_fold, m, c, options.protrusion_leeway_mm,
+                              std::min(kIterationsPerRound, budget - result.iterations), options.threads, left);
     if (round == 0) result.initial_cost = s.initial_cost;
     result.final_cost = s.final_cost;
     result.iterations += s.iterations;
     result.rounds = round + 1;
     const int moved = activateConstraints(sketch, m, c, options.protrusion_tolerance_mm);
     result.activated += moved;
-    if (moved == 0 || result.iterations >= kMaxIterations) break;
+    if (moved == 0 || result.iterations >= budget) break;
   }
   if (folded(m, before)) {
     result.folded = true;

@@ -25,7 +25,7 @@ namespace sf {
 
 struct PolishOptions {
   int threads = 2;
-  double time_budget_s = 20;  // for all rounds together
+  double time_budget_s = 120;  // a safety net: the iterations are bounded (see the .cpp)
   // How far the projection may reach beyond a silhouette: the penalty starts at the leeway, the
   // active set pulls back past the tolerance; both under the report's 0.05 mm.
   double protrusion_leeway_mm = 0.04;
@@ -42,7 +42,9 @@ struct PolishResult {
   bool kept = false;    // set by the pipeline: the polished mesh became the model
 };
 
+// `in_fold` (per face, empty for none): the fold triangles; their vertices keep their defects.
 PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const std::vector<VertexConstraint>& constraints,
-                                  const std::vector<StrokeSelection>& selection, const PolishOptions& options);
+                                  const std::vector<StrokeSelection>& selection, const std::vector<char>& in_fold,
+                                  const PolishOptions& options);
 
 }  // namespace sf

@@ -13,7 +13,9 @@ namespace sf {
 // (angle defect per 1-ring area, develop/angle_defect.h) exceeds the threshold: each moves by delta along its normal minimizing
 // (2 pi - sum of its corner angles)^2, |delta| within a quarter of its mean edge length, by a few
 // secant steps. A one-view feature vertex moves along its view's depth instead; a fixed vertex
-// does not move. Returns the number of vertices moved.
-int flattenLocally(ModelMesh& model, const std::vector<VertexConstraint>& constraints, double threshold_deg_per_m2);
+// does not move, nor does a vertex of a fold triangle (`in_fold`, per face; empty for none): a
+// fold's crease is meant to keep its defect. Returns the number of vertices moved.
+int flattenLocally(ModelMesh& model, const std::vector<VertexConstraint>& constraints, const std::vector<char>& in_fold,
+                   double threshold_deg_per_m2);
 
 }  // namespace sf

@@ -63,7 +63,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       break;
     }
     setPositions(M.mesh, *developed);
-    flattenLocally(M, tess.constraints, options.threshold_deg_per_m2);
+    flattenLocally(M, tess.constraints, folds.in_fold, options.threshold_deg_per_m2);
     // (b) Silhouettes: select s-edges on H against M, pull them back.
     auto selection = selectSilhouetteEdges(sketch, H, positions(M.mesh));
     auto matched = matchSilhouettes(solver, M.mesh, H, selection, tess.constraints);

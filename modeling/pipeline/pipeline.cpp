@@ -131,7 +131,7 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
     ModelMesh polished = result.model;
     PolishOptions polish;
     polish.threads = options.threads;
-    result.polish = polishDevelopability(sketch, polished, result.tessellation.constraints, result.loop.selection, polish);
+    result.polish = polishDevelopability(sketch, polished, result.tessellation.constraints, result.loop.selection, result.folds.in_fold, polish);
     if (result.polish.ran && !result.polish.folded &&
         measureDevelopability(polished, threshold).percent_developable > result.loop_percent_developable &&
         !worseConstraints(measureConstraints(sketch, polished, result.loop.selection),

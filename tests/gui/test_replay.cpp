@@ -107,7 +107,12 @@ class TestReplay : public QObject {
     QCOMPARE(cli["patterns"].size(), gui->unfolding.patterns.size());
     // CGAL's mesher orders equal-quality triangles by address, so two processes mesh alike but
     // not vertex for vertex: coverage agrees within 0.01, the vertex counts within 2 %.
-    QVERIFY(std::abs(cli["constraints"]["silhouette_coverage"].get<double>() - gui->constraints.silhouette_coverage) < 0.01);
+    QVERIFY2(std::abs(cli["constraints"]["silhouette_coverage"].get<double>() - gui->constraints.silhouette_coverage) < 0.01,
+             qPrintable(QString("coverage: CLI %1 (polish kept %2), window %3 (polish kept %4)")
+                            .arg(cli["constraints"]["silhouette_coverage"].get<double>())
+                            .arg(cli["polish"]["kept"].get<bool>())
+                            .arg(gui->constraints.silhouette_coverage)
+                            .arg(gui->polish.kept)));
     const double vertices = cli["mesh"]["vertices"].get<double>();
     QVERIFY(std::abs(vertices / gui->model.mesh.n_vertices() - 1) < 0.02);
   }

@@ -67,7 +67,7 @@ class TestDevelopabilityPolish : public QObject {
     const TriMesh before = model.mesh;
     QVERIFY(measureDevelopability(model, 5).percent_developable < 50);
 
-    const PolishResult r = polishDevelopability(Sketch{}, model, constraints, {}, PolishOptions{});
+    const PolishResult r = polishDevelopability(Sketch{}, model, constraints, {}, {}, PolishOptions{});
     QVERIFY(r.ran && !r.folded);
     const DevelopabilityFigures d = measureDevelopability(model, 5);
     qInfo("bumped plane: %d iterations, %.1f %% developable, max defect %.2e deg", r.iterations, d.percent_developable, d.max_defect_deg);

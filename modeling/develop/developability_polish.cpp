@@ -169,6 +169,7 @@ bool folded(const TriMesh& m, const std::vector<Eigen::Vector3d>& before) {
 struct Solve {
   int iterations = 0;
   double initial_cost = 0, final_cost = 0;
+  bool converged = false;  // rather than stopped by its iteration or time limit
 };
 
 Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<char>& in_fold, TriMesh& m, const PolishConstraints& c, double leeway_mm,
@@ -258,7 +259,8 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<
     m.set_point(v, {p.x(), p.y(), p.z()});
   }
   m.update_normals();
-  return {static_cast<int>(summary.iterations.size()), summary.initial_cost, summary.final_cost};
+  return {static_cast<int>(summary.iterations.size()), summary.initial_cost, summary.final_cost,
+          summary.termination_type == ceres::CONVERGENCE};
 }
 
 }  // namespace
@@ -286,7 +288,8 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
     result.rounds = round + 1;
     const int moved = activateConstraints(sketch, m, c, options.protrusion_tolerance_mm);
     result.activated += moved;
-    if (moved == 0 || result.iterations >= budget) break;
+    // Another round when the active set changed, or when the solve ran out of iterations.
+    if ((moved == 0 && s.converged) || result.iterations >= budget) break;
   }
   if (folded(m, before)) {
     result.folded = true;

@@ -11,10 +11,19 @@
 namespace sf::cli {
 
 bool HeadlessDisplay::ensure(std::string& why) {
+  // A private server first: a shared one (a desktop's, or xvfb-run's under a parallel test run)
+  // can refuse a connection between our check and VTK's own, and VTK then aborts the process.
+  std::string private_why;
+  if (startPrivateXvfb(private_why)) return true;
   if (io::displayAvailable()) return true;
+  why = "no X display, and " + private_why;
+  return false;
+}
+
+bool HeadlessDisplay::startPrivateXvfb(std::string& why) {
   int fds[2];
   if (pipe(fds) != 0) {
-    why = "no X display, and no pipe to start Xvfb";
+    why = "no pipe to start Xvfb";
     return false;
   }
   xvfb_ = fork();
@@ -29,7 +38,7 @@ bool HeadlessDisplay::ensure(std::string& why) {
   close(fds[1]);
   if (xvfb_ < 0) {
     close(fds[0]);
-    why = "no X display, and Xvfb could not be started";
+    why = "Xvfb could not be started";
     return false;
   }
   // Xvfb writes its display number when it is ready; give it 10 s.
@@ -38,22 +47,26 @@ bool HeadlessDisplay::ensure(std::string& why) {
   char c = 0;
   while (poll(&p, 1, 10000) > 0 && read(fds[0], &c, 1) == 1 && c != '\n') number += c;
   close(fds[0]);
-  if (number.empty()) {
-    why = "no X display, and Xvfb (from the xvfb package) did not start";
-    return false;
+  const char* previous = std::getenv("DISPLAY");
+  const std::string restore = previous ? previous : "";
+  if (!number.empty()) {
+    setenv("DISPLAY", (":" + number).c_str(), 1);
+    if (io::displayAvailable()) return true;
   }
-  setenv("DISPLAY", (":" + number).c_str(), 1);
-  if (!io::displayAvailable()) {
-    why = "the private Xvfb on :" + number + " does not answer";
-    return false;
-  }
-  return true;
+  why = number.empty() ? "Xvfb (from the xvfb package) did not start" : "the private Xvfb on :" + number + " does not answer";
+  if (previous) setenv("DISPLAY", restore.c_str(), 1);
+  else unsetenv("DISPLAY");
+  stopPrivateXvfb();
+  return false;
 }
 
-HeadlessDisplay::~HeadlessDisplay() {
+void HeadlessDisplay::stopPrivateXvfb() {
   if (xvfb_ <= 0) return;
   kill(xvfb_, SIGTERM);
   waitpid(xvfb_, nullptr, 0);
+  xvfb_ = -1;
 }
+
+HeadlessDisplay::~HeadlessDisplay() { stopPrivateXvfb(); }
 
 }  // namespace sf::cli

@@ -1,7 +1,8 @@
-// An X display for VTK's offscreen rendering on machines without one (CI, servers): Debian's
-// VTK renders through X only and aborts the process when it cannot connect. If no display
-// answers, this starts a private Xvfb (picking a free display number itself, -displayfd) and
-// points DISPLAY at it for the life of the object.
+// An X display for VTK's offscreen rendering: Debian's VTK renders through X only and aborts the
+// process when it cannot connect. This starts a private Xvfb (picking a free display number
+// itself, -displayfd) and points DISPLAY at it for the life of the object; only if that fails
+// does it use the display the process was given (a shared server may refuse a connection
+// between our check and VTK's, which would abort the run).
 #pragma once
 
 #include <string>
@@ -20,6 +21,8 @@ class HeadlessDisplay {
   bool ensure(std::string& why);
 
  private:
+  bool startPrivateXvfb(std::string& why);
+  void stopPrivateXvfb();
   pid_t xvfb_ = -1;
 };
 

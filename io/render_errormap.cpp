@@ -11,6 +11,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <filesystem>
+#include <memory>
 
 namespace sf::io {
 
@@ -23,7 +24,10 @@ bool displayAvailable() {
 
 bool renderErrorMap(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect, double threshold,
                     const std::string& path, std::string& error) {
-  if (!displayAvailable()) {
+  // Held open while VTK renders: an X server resets when its last client leaves and refuses
+  // connections meanwhile, and VTK aborts the process on a refused one.
+  const std::unique_ptr<Display, int (*)(Display*)> held(XOpenDisplay(nullptr), XCloseDisplay);
+  if (!held) {
     error = "errormap.png not written: no X display can be opened for VTK";
     return false;
   }

@@ -32,7 +32,10 @@ bool HeadlessDisplay::startPrivateXvfb(std::string& why) {
     const std::string fd = std::to_string(fds[1]);
     // Xvfb's own messages would only confuse the CLI's stderr.
     if (freopen("/dev/null", "w", stderr)) {}
-    execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1600x1200x24", "-nolisten", "tcp", static_cast<char*>(nullptr));
+    // -noreset: Xvfb would otherwise reset, refusing connections, each time its last client
+    // (our check) leaves.
+    execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1600x1200x24", "-nolisten", "tcp", "-noreset",
+           static_cast<char*>(nullptr));
     _exit(127);
   }
   close(fds[1]);

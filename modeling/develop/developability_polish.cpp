@@ -30,9 +30,8 @@ int iterationBudget(int interior_vertices) { return std::clamp(300000 / std::max
 // The penalty for reaching outside a silhouette: residual per mm, against defects in radians. A
 // protrusion of 0.01 mm weighs as much as a defect of 1e-3 rad, a hundred times the defects left.
 constexpr double kOutsideWeight = 0.1;
-constexpr double kOutlineBand_mm = 1.0;
+constexpr double kOutlineBand_mm = 1.0;  // vertices this close to an outline get the penalty
 constexpr double kKeepAreaWeight = 1.0;
-constexpr double kFoldWeight = 0.01;  // a fold normal 1 degree off weighs as a defect of 2e-4 rad  // vertices this close to an outline get the penalty
 
 // 2 pi minus the corner angles at the centre vertex (block 0) of its fan. Each corner is a pair
 // of blocks (its two other vertices, in the face's order). Analytic derivatives: the angle at c

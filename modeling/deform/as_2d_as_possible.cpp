@@ -42,8 +42,7 @@ struct TriangleSystem {
 }  // namespace
 
 bool usableTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const double longest2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-  return (b - a).cross(c - a).norm() > 1e-9 * longest2;
+  return triangleAspect(a, b, c) > 1e-9;
 }
 
 namespace {

@@ -111,10 +111,7 @@ struct KeepAreaResidual {
 
 // A triangle whose height is this small a share of its longest edge has no reliable normal: it
 // may turn over without harm and is left out of the area checks.
-bool sliver(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-  return (b - a).cross(c - a).norm() <= 1e-3 * longest * longest;
-}
+bool sliver(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) { return triangleAspect(a, b, c) <= 1e-3; }
 
 // x = x0 + B delta: the affine subspace a vertex's constraint planes leave free.
 class AffineSubspace final : public ceres::Manifold {
@@ -175,25 +172,18 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<
                 int iterations, int threads, double seconds) {
   std::vector<Eigen::Vector3d> x = positions(m);
   ceres::Problem problem;
-  // A fold's crease is meant to keep its defect (as in the local flattening).
-  auto onFold = [&](TriMesh::VertexHandle v) {
-    if (in_fold.empty()) return false;
-    for (auto f : m.vf_range(v))
-      if (in_fold[static_cast<size_t>(f.idx())]) return true;
-    return false;
-  };
   auto besideSliver = [&](TriMesh::VertexHandle v) {
     for (auto f : m.vf_range(v)) {
-      auto it = m.cfv_iter(f);
-      const Eigen::Vector3d a = toEigen(m.point(*it)), b = toEigen(m.point(*++it)), c = toEigen(m.point(*++it));
-      if (sliver(a, b, c)) return true;
+      const auto c = faceCorners(m, f);
+      if (sliver(c[0], c[1], c[2])) return true;
     }
     return false;
   };
   for (auto v : m.vertices()) {
     // A vertex beside a sliver has a corner of about 0 or 180 degrees, where the angle has no
-    // usable derivative: its defect is left out (it still counts in the report).
-    if (!isPanelInterior(model, v) || besideSliver(v) || onFold(v)) continue;
+    // usable derivative: its defect is left out (it still counts in the report). A fold's
+    // crease is meant to keep its defect (as in the local flattening).
+    if (!isPanelInterior(model, v) || besideSliver(v) || touchesMarkedFace(m, v, in_fold)) continue;
     std::vector<double*> blocks{x[static_cast<size_t>(v.idx())].data()};
     std::vector<int> index_of(1, v.idx());
     auto block = [&](TriMesh::VertexHandle u) {
@@ -269,7 +259,8 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
                                   const PolishOptions& options) {
   TriMesh& m = model.mesh;
   PolishResult result;
-  const int interior = measureDevelopability(model, 0).interior_vertices;
+  int interior = 0;
+  for (auto v : m.vertices()) interior += isPanelInterior(model, v) ? 1 : 0;
   if (interior == 0) return result;
   const int budget = iterationBudget(interior);
   const auto start = std::chrono::steady_clock::now();

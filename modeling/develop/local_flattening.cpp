@@ -26,15 +26,9 @@ int flattenLocally(ModelMesh& model, const std::vector<VertexConstraint>& constr
                    double threshold_deg_per_m2) {
   TriMesh& m = model.mesh;
   int moved = 0;
-  auto onFold = [&](TriMesh::VertexHandle v) {
-    if (in_fold.empty()) return false;
-    for (auto f : m.vf_range(v))
-      if (in_fold[static_cast<size_t>(f.idx())]) return true;
-    return false;
-  };
   for (auto v : m.vertices()) {
     const VertexConstraint& c = constraints[v.idx()];
-    if (c.kind == VertexConstraint::Kind::Fixed || !isPanelInterior(model, v) || onFold(v)) continue;
+    if (c.kind == VertexConstraint::Kind::Fixed || !isPanelInterior(model, v) || touchesMarkedFace(m, v, in_fold)) continue;
     const OpenMesh::Vec3d p0 = m.point(v);
     const double f0 = defectAt(m, v, p0);
     double ring_area_m2 = 0;

@@ -15,9 +15,8 @@ bool sameSource(const HullSource& a, const HullSource& b) {
 }
 
 Eigen::Vector3d faceNormal(const TriMesh& m, TriMesh::FaceHandle f) {
-  auto it = m.cfv_iter(f);
-  const Eigen::Vector3d a = toEigen(m.point(*it)), b = toEigen(m.point(*++it)), c = toEigen(m.point(*++it));
-  return (b - a).cross(c - a);
+  const auto c = faceCorners(m, f);
+  return (c[1] - c[0]).cross(c[2] - c[0]);
 }
 
 // Distance of p from the line through a and b, and whether it lies strictly between them.
@@ -106,8 +105,7 @@ class Simplifier {
       }
       if (has_w) continue;  // the two faces on v-w disappear
       const Eigen::Vector3d before = faceNormal(m_, f), after = (c[1] - c[0]).cross(c[2] - c[0]);
-      const double longest = std::max({(c[1] - c[0]).norm(), (c[2] - c[1]).norm(), (c[0] - c[2]).norm()});
-      if (after.norm() <= 1e-6 * longest * longest || after.dot(before) <= 0) return false;
+      if (triangleAspect(c[0], c[1], c[2]) <= 1e-6 || after.dot(before) <= 0) return false;
     }
     return true;
   }

@@ -1,5 +1,9 @@
 #include "mesh/model_mesh.h"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
+
 namespace sf {
 
 namespace {
@@ -29,6 +33,24 @@ void ModelMesh::findProperties() {
   if (!mesh.get_property_handle(hull_source_, kHullSource) || !mesh.get_property_handle(panel_, kPanel) ||
       !mesh.get_property_handle(edge_feature_, kEdgeFeature))
     addProperties();
+}
+
+std::array<Eigen::Vector3d, 3> faceCorners(const TriMesh& mesh, TriMesh::FaceHandle f) {
+  auto it = mesh.cfv_iter(f);
+  const Eigen::Vector3d a = toEigen(mesh.point(*it)), b = toEigen(mesh.point(*++it)), c = toEigen(mesh.point(*++it));
+  return {a, b, c};
+}
+
+double triangleAspect(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const double longest2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  return longest2 > 0 ? (b - a).cross(c - a).norm() / longest2 : 0.0;
+}
+
+bool touchesMarkedFace(const TriMesh& mesh, TriMesh::VertexHandle v, const std::vector<char>& marked) {
+  if (marked.empty()) return false;
+  for (auto f : mesh.vf_range(v))
+    if (marked[static_cast<size_t>(f.idx())]) return true;
+  return false;
 }
 
 double surfaceArea(const TriMesh& mesh) {

@@ -8,6 +8,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <array>
+#include <vector>
 
 namespace sf {
 
@@ -71,6 +72,14 @@ class ModelMesh {
   OpenMesh::FPropHandleT<int> panel_;
   OpenMesh::EPropHandleT<FeatureTag> edge_feature_;
 };
+
+// The corners of a face, in the face's order (world mm).
+std::array<Eigen::Vector3d, 3> faceCorners(const TriMesh& mesh, TriMesh::FaceHandle f);
+// Twice a triangle's area over its longest edge squared: about its smallest height as a share of
+// its longest edge (at most sqrt(3)/2); 0 for a triangle with no extent. Slivers score near 0.
+double triangleAspect(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+// True when a face around v is marked in `marked` (per face; an empty mask marks none).
+bool touchesMarkedFace(const TriMesh& mesh, TriMesh::VertexHandle v, const std::vector<char>& marked);
 
 // Mesh figures for the report and the tests.
 double surfaceArea(const TriMesh& mesh);                 // mm^2

@@ -19,37 +19,15 @@ Eigen::Vector3d canvasDirection(View view, const Eigen::Vector2d& d) {
   return w;
 }
 
+// The point of the outlines closest to q, with the ends of the segment holding it.
 struct OnOutline {
   Eigen::Vector2d point, a, b;
-  double distance = 1e300;
+  double distance;
 };
-
-// The closest point of a set of closed outlines to q, with the segment holding it.
 OnOutline closestOnOutlines(const std::vector<Outline>& outlines, const Eigen::Vector2d& q) {
-  OnOutline best;
-  for (const Outline& o : outlines)
-    for (int k = 0; k < o.size(); ++k) {
-      const Eigen::Vector2d a = o.point(k), b = o.next(k), d = b - a;
-      const double t = std::clamp((q - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
-      const Eigen::Vector2d c = a + t * d;
-      if ((c - q).norm() < best.distance) best = {c, a, b, (c - q).norm()};
-    }
-  return best;
-}
-
-std::vector<Outline> silhouettes(const Sketch& sketch, View view) {
-  std::vector<Outline> out;
-  for (const Stroke& s : sketch.view(view).strokes)
-    if (s.type == StrokeType::Silhouette && s.points.size() >= 3) out.push_back(Outline::fromStroke(s));
-  return out;
-}
-
-// Inside the region of a view's outlines (an odd number of them contains p: holes are outlines
-// inside outlines), or on an outline.
-bool inRegion(const std::vector<Outline>& outlines, const Eigen::Vector2d& p) {
-  int inside = 0;
-  for (const Outline& o : outlines) inside += locate(o.points, p) != Side::Outside ? 1 : 0;
-  return inside % 2 == 1;
+  const OutlinePoint p = nearestOnOutlines(outlines, q);
+  const Outline& o = outlines[static_cast<size_t>(p.outline)];
+  return {p.at.point, o.point(p.at.segment), o.next(p.at.segment), p.at.distance};
 }
 
 // Calls visit(view, outlines, vertex, its canvas point) for every vertex in every view that has
@@ -57,7 +35,7 @@ bool inRegion(const std::vector<Outline>& outlines, const Eigen::Vector2d& p) {
 template <typename Visit>
 void forEachVertexInViews(const Sketch& sketch, const TriMesh& M, Visit visit) {
   for (View view : kAllViews) {
-    const auto outlines = silhouettes(sketch, view);
+    const auto outlines = silhouetteOutlines(sketch, view);
     if (outlines.empty()) continue;
     const ViewFrame f = ViewFrame::of(view);
     for (auto v : M.vertices()) visit(view, outlines, v, f.toCanvas(toEigen(M.point(v))));
@@ -133,13 +111,13 @@ std::vector<OutlineSide> outlineSides(const Sketch& sketch, const TriMesh& M, do
   std::vector<OutlineSide> sides;
   forEachVertexInViews(sketch, M, [&](View view, const std::vector<Outline>& outlines, TriMesh::VertexHandle v, const Eigen::Vector2d& q) {
     const OnOutline on = closestOnOutlines(outlines, q);
-    const bool in = inRegion(outlines, q);
+    const bool in = insideOutlines(outlines, q);
     if (in && on.distance > band_mm) return;
     // Outward: away from the region. The point's own side says which way that is, unless it
     // sits on the segment's line, where the region's orientation does.
     Eigen::Vector2d n = Eigen::Vector2d((on.b - on.a).y(), -(on.b - on.a).x()).normalized();
     const double s = n.dot(q - on.a);
-    if (std::abs(s) > 1e-9 ? (s > 0) == in : inRegion(outlines, on.point + 1e-6 * n)) n = -n;
+    if (std::abs(s) > 1e-9 ? (s > 0) == in : insideOutlines(outlines, on.point + 1e-6 * n)) n = -n;
     sides.push_back({v.idx(), view, n, n.dot(on.a) + leeway_mm});
   });
   return sides;
@@ -164,7 +142,7 @@ int activateConstraints(const Sketch& sketch, TriMesh& M, PolishConstraints& c, 
   c.slides = std::move(kept);
   // Vertices outside a view's silhouettes: onto the nearest outline point, sliding along it.
   forEachVertexInViews(sketch, M, [&](View view, const std::vector<Outline>& outlines, TriMesh::VertexHandle v, const Eigen::Vector2d& q) {
-    if (inRegion(outlines, q)) return;
+    if (insideOutlines(outlines, q)) return;
     const OnOutline on = closestOnOutlines(outlines, q);
     if (on.distance <= tolerance_mm || !moveWithin(M, c, v.idx(), canvasDirection(view, on.point - q))) return;
     c.slideOn(v.idx(), view, on.point, on.a, on.b);

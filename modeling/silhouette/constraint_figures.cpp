@@ -106,13 +106,8 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
     }
     for (auto vh : m.vertices()) {
       const Eigen::Vector2d q = f.toCanvas(toEigen(m.point(vh)));
-      int inside = 0;
-      double d = 1e300;
-      for (const Outline& o : outlines) {
-        inside += locate(o.points, q) != Side::Outside ? 1 : 0;
-        d = std::min(d, distanceToPolyline(o.points, true, q));
-      }
-      if (inside % 2 == 0) fig.silhouette_max_protrusion_mm = std::max(fig.silhouette_max_protrusion_mm, d);
+      if (!insideOutlines(outlines, q))
+        fig.silhouette_max_protrusion_mm = std::max(fig.silhouette_max_protrusion_mm, nearestOnOutlines(outlines, q).at.distance);
     }
   }
   for (auto e : m.edges()) {

@@ -107,23 +107,16 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
     FixedCoordinates round = held;
     std::vector<int> pulled;
     for (View view : kAllViews) {
-      std::vector<Outline> outlines;
-      for (const Stroke& s : sketch.view(view).strokes)
-        if (s.type == StrokeType::Silhouette) outlines.push_back(Outline::fromStroke(s));
+      const std::vector<Outline> outlines = silhouetteOutlines(sketch, view);
       if (outlines.empty()) continue;
       const ViewFrame f = ViewFrame::of(view);
       for (auto v : M.vertices()) {
         if (released[static_cast<size_t>(v.idx())]) continue;
         const Eigen::Vector2d q = f.toCanvas(toEigen(M.point(v)));
-        int inside = 0;
-        Eigen::Vector2d nearest = q;
-        double d = 1e300;
-        for (const Outline& o : outlines) {
-          inside += locate(o.points, q) != Side::Outside ? 1 : 0;
-          const Eigen::Vector2d c = closestPointOnPolyline(o.points, true, q);
-          if ((c - q).norm() < d) d = (c - q).norm(), nearest = c;
-        }
-        if (inside % 2 == 1 || d <= tolerance_mm) continue;
+        if (insideOutlines(outlines, q)) continue;
+        const PolylinePoint on = nearestOnOutlines(outlines, q).at;
+        if (on.distance <= tolerance_mm) continue;
+        Eigen::Vector2d nearest = on.point;
         outside_any = true;
         const auto& h = round.fixed[static_cast<size_t>(v.idx())];
         const bool hu = h[static_cast<size_t>(f.u_axis)], hv = h[static_cast<size_t>(f.v_axis)];

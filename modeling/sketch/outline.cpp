@@ -105,24 +105,49 @@ StrokePosition locateOnStroke(const Stroke& s, const Eigen::Vector2d& q) {
   return best;
 }
 
-Eigen::Vector2d closestPointOnPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q) {
+PolylinePoint nearestOnPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q) {
   const size_t n = polyline.size();
-  if (n == 1) return polyline[0];
-  Eigen::Vector2d best = polyline[0];
-  double best_d = std::numeric_limits<double>::infinity();
+  if (n == 0) return {};
+  if (n == 1) return {polyline[0], 0, (polyline[0] - q).norm()};
+  PolylinePoint best{polyline[0], 0, std::numeric_limits<double>::infinity()};
   const size_t ns = closed ? n : n - 1;
   for (size_t i = 0; i < ns; ++i) {
     const Eigen::Vector2d a = polyline[i], b = polyline[(i + 1) % n];
     const double len2 = (b - a).squaredNorm();
     const Eigen::Vector2d c = len2 > 0 ? Eigen::Vector2d(a + std::clamp((q - a).dot(b - a) / len2, 0.0, 1.0) * (b - a)) : a;
-    if ((c - q).norm() < best_d) best_d = (c - q).norm(), best = c;
+    if ((c - q).norm() < best.distance) best = {c, static_cast<int>(i), (c - q).norm()};
   }
   return best;
 }
 
+Eigen::Vector2d closestPointOnPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q) {
+  return nearestOnPolyline(polyline, closed, q).point;
+}
+
 double distanceToPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q) {
-  if (polyline.empty()) return std::numeric_limits<double>::infinity();
-  return (closestPointOnPolyline(polyline, closed, q) - q).norm();
+  return nearestOnPolyline(polyline, closed, q).distance;
+}
+
+std::vector<Outline> silhouetteOutlines(const Sketch& sketch, View view) {
+  std::vector<Outline> out;
+  for (const Stroke& s : sketch.view(view).strokes)
+    if (s.type == StrokeType::Silhouette) out.push_back(Outline::fromStroke(s));
+  return out;
+}
+
+bool insideOutlines(const std::vector<Outline>& outlines, const Eigen::Vector2d& q) {
+  int inside = 0;
+  for (const Outline& o : outlines) inside += locate(o.points, q) != Side::Outside ? 1 : 0;
+  return inside % 2 == 1;
+}
+
+OutlinePoint nearestOnOutlines(const std::vector<Outline>& outlines, const Eigen::Vector2d& q) {
+  OutlinePoint best;
+  for (size_t i = 0; i < outlines.size(); ++i) {
+    const PolylinePoint p = nearestOnPolyline(outlines[i].points, true, q);
+    if (p.distance < best.at.distance) best = {static_cast<int>(i), p};
+  }
+  return best;
 }
 
 }  // namespace sf

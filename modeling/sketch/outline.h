@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <vector>
 
 namespace sf {
@@ -42,10 +43,31 @@ struct StrokePosition {
 };
 StrokePosition locateOnStroke(const Stroke& stroke, const Eigen::Vector2d& q);
 
+// The closest point of a polyline to q (canvas mm), the segment holding it (segment i runs from
+// point i to point i + 1, the last one back to point 0 when closed) and its distance to q.
+struct PolylinePoint {
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  int segment = 0;
+  double distance = std::numeric_limits<double>::infinity();  // also for an empty polyline
+};
+PolylinePoint nearestOnPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q);
+
 // The closest point of a polyline to q (canvas mm).
 Eigen::Vector2d closestPointOnPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q);
 
 // Distance in mm from q to the closest point of a polyline.
 double distanceToPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q);
+
+// The outlines of a view's silhouette strokes, in stroke order.
+std::vector<Outline> silhouetteOutlines(const Sketch& sketch, View view);
+// Inside the region a view's outlines bound, or on one of them: an odd number of them contains
+// q (an outline inside another is a hole).
+bool insideOutlines(const std::vector<Outline>& outlines, const Eigen::Vector2d& q);
+// The point of a set of outlines closest to q: which outline, and there as nearestOnPolyline.
+struct OutlinePoint {
+  int outline = -1;
+  PolylinePoint at;
+};
+OutlinePoint nearestOnOutlines(const std::vector<Outline>& outlines, const Eigen::Vector2d& q);
 
 }  // namespace sf

@@ -12,6 +12,8 @@
 #include <QToolButton>
 #include <QtTest/QtTest>
 
+#include <optional>
+
 namespace sf::test {
 namespace {
 
@@ -42,9 +44,22 @@ const char* toolText(gui::Tool t) {
   return "";
 }
 
-std::vector<Eigen::Vector2d> pointsOf(const QJsonValue& v) {
+// A point [u, v] in canvas mm, or nothing when the value is not two numbers.
+std::optional<Eigen::Vector2d> pointOf(const QJsonValue& v) {
+  const QJsonArray a = v.toArray();
+  if (a.size() != 2 || !a[0].isDouble() || !a[1].isDouble()) return std::nullopt;
+  return Eigen::Vector2d(a[0].toDouble(), a[1].toDouble());
+}
+
+// A non-empty list of points, or nothing when it is empty or one of them is not a point.
+std::optional<std::vector<Eigen::Vector2d>> pointsOf(const QJsonValue& v) {
   std::vector<Eigen::Vector2d> out;
-  for (const QJsonValue& p : v.toArray()) out.push_back({p.toArray()[0].toDouble(), p.toArray()[1].toDouble()});
+  for (const QJsonValue& p : v.toArray()) {
+    const auto q = pointOf(p);
+    if (!q) return std::nullopt;
+    out.push_back(*q);
+  }
+  if (out.empty()) return std::nullopt;
   return out;
 }
 
@@ -126,7 +141,12 @@ bool ReplayPlayer::play(const QString& file, QString& error) {
     error = "cannot read " + file;
     return false;
   }
-  const QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
+  QJsonParseError parse;
+  const QJsonObject root = QJsonDocument::fromJson(f.readAll(), &parse).object();
+  if (parse.error != QJsonParseError::NoError) {
+    error = file + ": " + parse.errorString() + " at offset " + QString::number(parse.offset);
+    return false;
+  }
   const QDir folder = QFileInfo(file).absoluteDir();
   int index = 0;
   for (const QJsonValue& value : root["actions"].toArray()) {
@@ -143,10 +163,13 @@ bool ReplayPlayer::play(const QString& file, QString& error) {
       clickTool(*tool);
     } else if (what == "stroke") {
       if (!view) return fail("unknown view");
-      drawStroke(*view, pointsOf(a["points"]));
+      const auto points = pointsOf(a["points"]);
+      if (!points) return fail("points must be one or more [u, v] pairs of numbers");
+      drawStroke(*view, *points);
     } else if (what == "flip-fold") {
-      if (!view || !chooseFromContextMenu(*view, pointsOf(QJsonArray{a["at"]}).front(), "Flip fold direction"))
-        return fail("no fold there");
+      const auto at = pointOf(a["at"]);
+      if (!at) return fail("at must be a [u, v] pair of numbers");
+      if (!view || !chooseFromContextMenu(*view, *at, "Flip fold direction")) return fail("no fold there");
     } else if (what == "pair") {
       const auto ref = findStroke(window_->document()->sketch(), a["a"].toString().toStdString());
       if (!ref) return fail("no stroke " + a["a"].toString());

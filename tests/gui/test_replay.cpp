@@ -175,6 +175,21 @@ class TestReplay : public QObject {
     QCOMPARE(window_->document()->sketch().view(View::Front).strokes.at(0).points, drawn.points);
   }
 
+  void malformedReplayNamesTheAction() {
+    // A point that is not two numbers stops the replay at its action; nothing is drawn.
+    const QString file = dir_.filePath("bad.json");
+    std::ofstream(file.toStdString()) << R"({"actions": [{"do": "tool", "tool": "silhouette"},
+      {"do": "stroke", "view": "front", "points": [[0, 0], [10, "a"]]}]})";
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    QString error;
+    QVERIFY(!player.play(file, error));
+    QVERIFY2(error.startsWith("action 1 (stroke)"), qPrintable(error));
+    QVERIFY(window_->document()->sketch().view(View::Front).strokes.empty());
+    std::ofstream(file.toStdString()) << "{ not json";
+    QVERIFY(!player.play(file, error));
+    QVERIFY2(error.contains("bad.json"), qPrintable(error));
+  }
+
   void eraser() {
     test::ReplayPlayer player(window_.get(), dir_.path());
     player.clickTool(gui::Tool::Seam);

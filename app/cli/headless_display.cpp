@@ -3,6 +3,7 @@
 #include "io/render_errormap.h"
 
 #include <csignal>
+#include <optional>
 #include <cstdlib>
 #include <poll.h>
 #include <sys/wait.h>
@@ -50,14 +51,15 @@ bool HeadlessDisplay::startPrivateXvfb(std::string& why) {
   char c = 0;
   while (poll(&p, 1, 10000) > 0 && read(fds[0], &c, 1) == 1 && c != '\n') number += c;
   close(fds[0]);
-  const char* previous = std::getenv("DISPLAY");
-  const std::string restore = previous ? previous : "";
+  // Copied: setenv may free the string getenv pointed at.
+  const char* given = std::getenv("DISPLAY");
+  const std::optional<std::string> previous = given ? std::optional<std::string>(given) : std::nullopt;
   if (!number.empty()) {
     setenv("DISPLAY", (":" + number).c_str(), 1);
     if (io::displayAvailable()) return true;
   }
   why = number.empty() ? "Xvfb (from the xvfb package) did not start" : "the private Xvfb on :" + number + " does not answer";
-  if (previous) setenv("DISPLAY", restore.c_str(), 1);
+  if (previous) setenv("DISPLAY", previous->c_str(), 1);
   else unsetenv("DISPLAY");
   stopPrivateXvfb();
   return false;

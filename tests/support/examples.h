@@ -23,15 +23,34 @@ inline std::string examplePath(const std::string& name) {
   return std::string(SKETCHFOLD_EXAMPLES) + "/" + name + "/" + name + ".sfold";
 }
 
-// Loads an example or fails the current test with the loader's first error.
-inline Sketch loadExample(const std::string& name) {
+// An example's sketch, or nullopt with why it could not be loaded (the loader's first error).
+inline std::optional<Sketch> readExample(const std::string& name, std::string& why) {
   io::LoadResult r = io::readProject(examplePath(name));
   if (!r.project) {
-    QTest::qFail(("cannot load example " + name + ": " + (r.diag.errors.empty() ? "" : r.diag.errors[0].message)).c_str(),
-                 __FILE__, __LINE__);
+    why = "cannot load example " + name + ": " + (r.diag.errors.empty() ? "" : r.diag.errors[0].message);
+    return std::nullopt;
+  }
+  return std::move(r.project->sketch);
+}
+
+// For the benchmarks (no test is running to fail): an example's sketch, or nullopt after a
+// message on stderr.
+inline std::optional<Sketch> readExample(const std::string& name) {
+  std::string why;
+  auto sketch = readExample(name, why);
+  if (!sketch) std::fprintf(stderr, "%s\n", why.c_str());
+  return sketch;
+}
+
+// Loads an example or fails the current test with the loader's first error.
+inline Sketch loadExample(const std::string& name) {
+  std::string why;
+  auto sketch = readExample(name, why);
+  if (!sketch) {
+    QTest::qFail(why.c_str(), __FILE__, __LINE__);
     return {};
   }
-  return r.project->sketch;
+  return std::move(*sketch);
 }
 
 // The pipeline's result for an example, computed once per test process (default options, or
@@ -45,17 +64,6 @@ inline const PipelineResult& exampleResult(const std::string& name, bool initial
     it = cache.emplace(std::make_pair(name, initialize_only), runPipeline(loadExample(name), options)).first;
   }
   return it->second;
-}
-
-// For the benchmarks (no test is running to fail): an example's sketch, or nullopt after a
-// message on stderr.
-inline std::optional<Sketch> readExample(const std::string& name) {
-  io::LoadResult r = io::readProject(examplePath(name));
-  if (!r.project) {
-    std::fprintf(stderr, "cannot load the %s example\n", name.c_str());
-    return std::nullopt;
-  }
-  return std::move(r.project->sketch);
 }
 
 inline Stroke makeStroke(const std::string& id, StrokeType type, std::vector<Eigen::Vector2d> points, bool closed) {

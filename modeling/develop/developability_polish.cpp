@@ -6,7 +6,10 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <limits>
 
 namespace sf {
 namespace {
@@ -15,17 +18,20 @@ namespace {
 // defects it leaves (about its square times the displacement) are far below the report's
 // threshold, large enough to pick the nearest of the many developable meshes.
 constexpr double kShapeWeight = 1e-6;
-// Defects are fitted with a Cauchy loss of this scale (radians): a defect far above it costs
-// about its logarithm, so a vertex that cannot be made developable (a fold's crease, a corner the
-// constraints pin) keeps its defect instead of spreading it, in least-squares fashion, as small
-// defects over every vertex around it. The share of developable vertices is what is reported,
-// and the report's threshold is about 5e-6 rad for a 1-ring of 60 mm^2.
-constexpr double kDefectScale_rad = 1e-5;
+// Defects are fitted with a Cauchy loss: a defect far above its scale costs about its logarithm,
+// so a vertex that cannot be made developable (a fold's crease, a corner the constraints pin)
+// keeps its defect instead of spreading it, in least-squares fashion, as small defects over every
+// vertex around it. The report's threshold is about 5e-6 rad for a 1-ring of 60 mm^2, so the last
+// scale is 1e-5 rad; starting there leaves every defect of the loop's mesh (1e-3 rad and more) in
+// the flat part of the loss, where its weight is about (scale / defect)^2 and it barely moves.
+// The scale is lowered over the first rounds instead (graduated non-convexity).
+constexpr std::array<double, 3> kDefectScales_rad = {1e-3, 1e-4, 1e-5};
 // Bounded by iterations, so that a result does not depend on the machine's load (the window and
 // the CLI give the same model): at most 300 in all, fewer on large meshes (an iteration costs
-// about V^1.3), at least 30. The time budget (PolishOptions) is only a safety net.
-constexpr int kMaxRounds = 6;
-constexpr int kIterationsPerRound = 100;
+// about V^1.3), at least 30, in rounds of a quarter of it: one per scale, then as many at the
+// last scale as the active set needs and the budget allows. The time budget (PolishOptions) is
+// only a safety net.
+constexpr int kMaxRounds = 8;
 int iterationBudget(int interior_vertices) { return std::clamp(300000 / std::max(1, interior_vertices), 30, 300); }
 // The penalty for reaching outside a silhouette: residual per mm, against defects in radians. A
 // protrusion of 0.01 mm weighs as much as a defect of 1e-3 rad, a hundred times the defects left.
@@ -113,11 +119,14 @@ struct KeepAreaResidual {
 // may turn over without harm and is left out of the area checks.
 bool sliver(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) { return triangleAspect(a, b, c) <= 1e-3; }
 
-// x = x0 + B delta: the affine subspace a vertex's constraint planes leave free.
+// x = x0 + h B delta: the affine subspace a vertex's constraint planes leave free (B: orthonormal
+// directions), in units of h mm. Levenberg's damping is the identity on delta, so h sets how far
+// a vertex moves for a given decrease: a vertex of a small triangle moves in proportion to it.
 class AffineSubspace final : public ceres::Manifold {
  public:
-  explicit AffineSubspace(const std::vector<Eigen::Vector3d>& basis) : basis_(3, static_cast<Eigen::Index>(basis.size())) {
-    for (size_t k = 0; k < basis.size(); ++k) basis_.col(static_cast<Eigen::Index>(k)) = basis[k];
+  AffineSubspace(const std::vector<Eigen::Vector3d>& basis, double h) : basis_(3, static_cast<Eigen::Index>(basis.size())) {
+    for (size_t k = 0; k < basis.size(); ++k) basis_.col(static_cast<Eigen::Index>(k)) = h * basis[k];
+    pinv_ = basis_.transpose() / (h * h);
   }
   int AmbientSize() const override { return 3; }
   int TangentSize() const override { return static_cast<int>(basis_.cols()); }
@@ -132,17 +141,31 @@ class AffineSubspace final : public ceres::Manifold {
   }
   bool Minus(const double* y, const double* x, double* y_minus_x) const override {
     Eigen::Map<Eigen::VectorXd> out(y_minus_x, basis_.cols());
-    out = basis_.transpose() * (Eigen::Map<const Eigen::Vector3d>(y) - Eigen::Map<const Eigen::Vector3d>(x));
+    out = pinv_ * (Eigen::Map<const Eigen::Vector3d>(y) - Eigen::Map<const Eigen::Vector3d>(x));
     return true;
   }
   bool MinusJacobian(const double*, double* jacobian) const override {
-    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobian, basis_.cols(), 3) = basis_.transpose();
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobian, basis_.cols(), 3) = pinv_;
     return true;
   }
 
  private:
   Eigen::Matrix<double, 3, Eigen::Dynamic> basis_;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> pinv_;  // (h B)^+ = B^T / h^2
 };
+
+// The smallest altitude of the vertex's triangles (slivers aside), mm: the motion at which one of
+// them would collapse. The unit of its steps (AffineSubspace).
+double stepUnit_mm(const TriMesh& m, TriMesh::VertexHandle v) {
+  double h = std::numeric_limits<double>::max();
+  for (auto f : m.vf_range(v)) {
+    const auto q = faceCorners(m, f);
+    if (sliver(q[0], q[1], q[2])) continue;
+    const double longest = std::max({(q[1] - q[0]).norm(), (q[2] - q[1]).norm(), (q[0] - q[2]).norm()});
+    h = std::min(h, (q[1] - q[0]).cross(q[2] - q[0]).norm() / longest);
+  }
+  return h < std::numeric_limits<double>::max() ? h : 1.0;
+}
 
 std::vector<Eigen::Vector3d> positions(const TriMesh& m) {
   std::vector<Eigen::Vector3d> p;
@@ -169,7 +192,7 @@ struct Solve {
 };
 
 Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<char>& in_fold, TriMesh& m, const PolishConstraints& c, double leeway_mm,
-                int iterations, int threads, double seconds) {
+                double defect_scale_rad, int iterations, int threads, double seconds) {
   std::vector<Eigen::Vector3d> x = positions(m);
   ceres::Problem problem;
   auto besideSliver = [&](TriMesh::VertexHandle v) {
@@ -198,17 +221,18 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<
       const int a = block(m.to_vertex_handle(h)), b = block(m.to_vertex_handle(m.next_halfedge_handle(h)));
       corners.push_back({a, b});
     }
-    problem.AddResidualBlock(new DefectCost(static_cast<int>(blocks.size()), std::move(corners)), new ceres::CauchyLoss(kDefectScale_rad), blocks);
+    problem.AddResidualBlock(new DefectCost(static_cast<int>(blocks.size()), std::move(corners)), new ceres::CauchyLoss(defect_scale_rad), blocks);
   }
   for (auto v : m.vertices()) {
     double* p = x[static_cast<size_t>(v.idx())].data();
     const auto free = c.freeDirections(v.idx());
-    if (free.empty()) {
+    // A fold triangle keeps the normal the fold gave it: its vertices stay where the loop left them.
+    if (free.empty() || touchesMarkedFace(m, v, in_fold)) {
       if (problem.HasParameterBlock(p)) problem.SetParameterBlockConstant(p);
       continue;
     }
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StayResidual, 3, 3>(new StayResidual{x[static_cast<size_t>(v.idx())]}), nullptr, p);
-    if (free.size() < 3) problem.SetManifold(p, new AffineSubspace(free));
+    problem.SetManifold(p, new AffineSubspace(free, stepUnit_mm(m, v)));
   }
   for (auto f : m.faces()) {
     std::array<double*, 3> p;
@@ -235,6 +259,10 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<
   options.min_lm_diagonal = options.max_lm_diagonal = 1.0;
   // The damping never falls below 1e-8: JᵀJ alone is singular (fewer defects than unknowns).
   options.max_trust_region_radius = 1e8;
+  // The penalties are zero until crossed, so a step the linear model judged good may cross one:
+  // accepting steps that raise the cost a little, as long as the best cost of recent iterations
+  // falls, saves many of the trust region's rejections.
+  options.use_nonmonotonic_steps = true;
   options.max_num_iterations = iterations;
   options.function_tolerance = 1e-16;
   options.gradient_tolerance = 1e-20;
@@ -267,19 +295,23 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
   const std::vector<Eigen::Vector3d> before = positions(m);
   PolishConstraints c = polishConstraints(sketch, m, constraints, selection);
   result.ran = true;
+  const int scales = static_cast<int>(kDefectScales_rad.size());
   for (int round = 0; round < kMaxRounds; ++round) {
     const double left = options.time_budget_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (left <= 0) break;
-    const Solve s = solveOnce(sketch, model, in_fold, m, c, options.protrusion_leeway_mm,
-                              std::min(kIterationsPerRound, budget - result.iterations), options.threads, left);
+    const bool last_scale = round >= scales - 1;
+    const int iterations = std::min(budget - result.iterations, std::max(10, budget / (scales + 1)));
+    const Solve s = solveOnce(sketch, model, in_fold, m, c, options.protrusion_leeway_mm, kDefectScales_rad[static_cast<size_t>(std::min(round, scales - 1))],
+                              iterations, options.threads, left);
     if (round == 0) result.initial_cost = s.initial_cost;
     result.final_cost = s.final_cost;
     result.iterations += s.iterations;
     result.rounds = round + 1;
     const int moved = activateConstraints(sketch, m, c, options.protrusion_tolerance_mm);
     result.activated += moved;
-    // Another round when the active set changed, or when the solve ran out of iterations.
-    if ((moved == 0 && s.converged) || result.iterations >= budget) break;
+    // At the last scale, another round when the active set changed or the solve ran out of
+    // iterations, while the budget lasts.
+    if ((last_scale && moved == 0 && s.converged) || result.iterations >= budget) break;
   }
   if (folded(m, before)) {
     result.folded = true;

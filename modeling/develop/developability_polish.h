@@ -1,16 +1,19 @@
 // Beyond the paper: a nonlinear polish of developability with Ceres after the loop.
 //
 // Minimizes, over the vertex positions, the angle defects (2 pi - corner angle sum, radians) of
-// the panel-interior vertices under a Cauchy loss (a vertex that cannot be made developable keeps
-// its defect rather than smearing it over its neighbours), plus a weak regularizer keeping each
+// the panel-interior vertices under a Cauchy loss whose scale falls over the first rounds (a
+// vertex that cannot be made developable keeps its defect rather than smearing it over its
+// neighbours), plus a weak regularizer keeping each
 // vertex near where the loop left it, a penalty on triangles losing more than half their area
 // (defects alone do not see a triangle turn over) and one on vertices reaching beyond a
 // silhouette. Every hard constraint holds exactly through a Ceres manifold per vertex: the affine
 // subspace left free by its constraint planes (polish_constraints.h): a fixed vertex is constant,
 // a one-view feature vertex moves along its depth only, an s-edge end slides along its stroke
 // segment. The problem is underdetermined (one defect per vertex, up to three unknowns), so
-// Levenberg-Marquardt runs with identity damping: its steps are damped minimum-norm Gauss-Newton
-// steps, which move the mesh as little as a step needs. After each solve the active set adds what
+// Levenberg-Marquardt runs with identity damping, each vertex's motion measured in units of its
+// smallest triangle altitude: its steps are damped minimum-norm Gauss-Newton steps, which move
+// the mesh as little as a step needs and small triangles in proportion. Fold triangles keep
+// their vertices where the loop left them. After each solve the active set adds what
 // planes cannot say (segment ends, outlines) and the solve is repeated. World mm.
 #pragma once
 

@@ -85,13 +85,13 @@ class TestDevelopabilityPolish : public QObject {
 
   void examplesImproveWithinTheirConstraints_data() {
     QTest::addColumn<QString>("name");
-    // percent_developable measured when this was written, less a margin: cylinder 94.8; boot
-    // 28 to 56 over runs, from 11 to 12 % after the loop (CGAL's mesher orders equal candidates by
-    // address, so the mesh varies a little between processes, and the polish stops at its
-    // iteration budget before it converges)
+    // percent_developable measured when this was written, less a margin: cylinder 96.3; boot
+    // 80.9 to 83.3 over runs, from 11 to 12 % after the loop (CGAL's mesher orders equal
+    // candidates by address, so the mesh varies a little between processes, and the polish stops
+    // at its iteration budget before it converges)
     QTest::addColumn<double>("at_least");
-    QTest::newRow("cylinder") << "cylinder" << 90.0;
-    QTest::newRow("boot") << "boot" << 20.0;
+    QTest::newRow("cylinder") << "cylinder" << 95.0;
+    QTest::newRow("boot") << "boot" << 75.0;
   }
   void examplesImproveWithinTheirConstraints() {
     QFETCH(QString, name);
@@ -119,9 +119,9 @@ class TestDevelopabilityPolish : public QObject {
     const FoldDrift before = foldDrift(draft), after = foldDrift(r);
     qInfo("boot fold, %d triangles: off their fold normals by %.2f deg on average (%.2f at most) on the draft, %.2f (%.2f) at the end",
           r.folds.fold_faces, before.mean_deg, before.max_deg, after.mean_deg, after.max_deg);
-    // Issue 4 asks for 10 degrees; runs measure 10.0 to 11.8 (the mesh varies between processes,
-    // see above), so 10 is not reliably met. This bound catches a regression.
-    QVERIFY2(after.mean_deg <= 13, qPrintable(QString::number(after.mean_deg)));
+    // Issue 4 asks for 10 degrees; runs measure 10.6 to 11.6 (the polish holds fold triangles; the drift
+    // is the loop's), so 10 is not met. This bound catches a regression.
+    QVERIFY2(after.mean_deg <= 12.5, qPrintable(QString::number(after.mean_deg)));
   }
 };
 

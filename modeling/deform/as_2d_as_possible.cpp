@@ -16,7 +16,7 @@ struct As2DAsPossibleSolver::Coordinate {
   std::vector<char> fixed_mask;
   std::vector<int> free_index;  // per vertex: row in the reduced system, or -1
   int free_count = 0;
-  Eigen::CholmodSupernodalLLT<SparseMatrix> llt;
+  Eigen::CholmodSimplicialLLT<SparseMatrix> llt;
   bool analysed = false;
 };
 

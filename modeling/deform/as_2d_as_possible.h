@@ -10,7 +10,9 @@
 // per world coordinate over the V vertices and T fourth vertices; the fourth vertices appear in
 // their own triangle only and are eliminated by a diagonal Schur complement, leaving a V x V
 // system per coordinate. Fixed coordinates are removed from the unknowns of that coordinate's
-// system and keep their values bit for bit. Systems are solved by sparse Cholesky (CHOLMOD); the
+// system and keep their values bit for bit. Systems are solved by sparse Cholesky (CHOLMOD,
+// simplicial: at these sizes it is twice as fast as the supernodal one, whose BLAS calls on
+// small fronts cost more in thread hand-offs than they save); the
 // symbolic factorization is kept while a coordinate's set of fixed vertices does not change.
 //
 // All positions are world millimetres.

@@ -28,6 +28,19 @@ void setPositions(TriMesh& m, const std::vector<Eigen::Vector3d>& p) {
 constexpr double kProtrusionTolerance_mm = 0.02;
 constexpr int kProtrusionRounds = 6;
 
+// Adds the seconds since the last call to `into`.
+class StageClock {
+ public:
+  void lap(double& into) {
+    const auto now = std::chrono::steady_clock::now();
+    into += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
 }  // namespace
 
 LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, const FoldTargets& folds, ModelMesh& M,
@@ -48,6 +61,8 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
                                           "; the model is the best before it.");
       setPositions(M.mesh, before);
     };
+    StageClock clock;
+    LoopStageTimes& st = result.stages;
     // (a) Developability: every triangle toward its fitted cone, features held.
     FixedCoordinates fixed = featureCoordinates(tess.constraints);
     fixGauge(fixed, M.mesh);
@@ -57,22 +72,28 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       const auto n = M.mesh.calc_face_normal(f);
       targets[f.idx()] = rotationBetween(Eigen::Vector3d(n[0], n[1], n[2]).normalized(), folds.normal[f.idx()]);
     }
+    clock.lap(st.cone_fitting);
     auto developed = solver.solve(M.mesh, targets, fixed);
+    clock.lap(st.developability);
     if (!developed) {
       stopHere("developability");
       break;
     }
     setPositions(M.mesh, *developed);
     flattenLocally(M, tess.constraints, folds.in_fold, options.threshold_deg_per_m2);
+    clock.lap(st.local_flattening);
     // (b) Silhouettes: select s-edges on H against M, pull them back.
     auto selection = selectSilhouetteEdges(sketch, H, positions(M.mesh));
+    clock.lap(st.zippering);
     auto matched = matchSilhouettes(solver, M.mesh, H, selection, tess.constraints);
+    clock.lap(st.matching);
     if (!matched) {
       stopHere("silhouette matching");
       break;
     }
     setPositions(M.mesh, *matched);
     const double percent = measureDevelopability(M, options.threshold_deg_per_m2).percent_developable;
+    clock.lap(st.measuring);
     result.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     result.history.push_back(percent);
     result.iterations = it + 1;

@@ -24,11 +24,22 @@ struct LoopOptions {
   std::function<bool()> cancelled;  // polled before each iteration; true ends the loop with ok = false and no diagnostic
 };
 
+// Where an iteration's time goes, summed over the iterations (seconds).
+struct LoopStageTimes {
+  double cone_fitting = 0;     // per-triangle cone fits and fold targets
+  double developability = 0;   // the As-2D solve toward them
+  double local_flattening = 0; // Wang & Tang's pass
+  double zippering = 0;        // s-edge selection
+  double matching = 0;         // silhouette matching solve
+  double measuring = 0;        // percent_developable of the iteration
+};
+
 struct LoopResult {
   bool ok = false;
   int iterations = 0;                     // iterations run
   std::vector<double> history;            // percent_developable after each iteration
   std::vector<double> seconds;            // time of each iteration
+  LoopStageTimes stages;
   std::vector<StrokeSelection> selection; // the s-edges of the kept iteration
   int protrusion_rounds = 0;              // pull-back rounds after the loop
 };

@@ -14,6 +14,7 @@ add_library(sketchfold_io STATIC
   render_errormap.cpp
   pattern_painter.cpp
   write_outputs.cpp
+  read_mesh_file.cpp
 )
 target_include_directories(sketchfold_io PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sketchfold_io PUBLIC sketchfold_modeling nlohmann_json::nlohmann_json PRIVATE ${VTK_LIBRARIES} Qt6::Gui X11::X11)

@@ -20,6 +20,19 @@ Json diagnosticsJson(const std::vector<Diagnostic>& list) {
   return a;
 }
 
+Json meshJson(const ModelMesh& model) {
+  std::set<int> panels;
+  for (auto f : model.mesh.faces()) panels.insert(model.panel(f));
+  return {{"vertices", model.mesh.n_vertices()}, {"faces", model.mesh.n_faces()}, {"panels", panels.size()}};
+}
+
+Json developabilityJson(const DevelopabilityFigures& d, double threshold) {
+  return {{"percent_developable", d.percent_developable},
+          {"threshold_deg_per_m2", threshold},
+          {"mean_defect_deg", d.mean_defect_deg},
+          {"max_defect_deg", d.max_defect_deg}};
+}
+
 }  // namespace
 
 void addUnfoldingJson(const UnfoldResult& u, Json& r) {
@@ -62,9 +75,7 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
   r["warnings"] = diagnosticsJson(diag.warnings);
   if (!result || !result->ok) return r;
   const TriMesh& m = result->model.mesh;
-  std::set<int> panels;
-  for (auto f : m.faces()) panels.insert(result->model.panel(f));
-  r["mesh"] = {{"vertices", m.n_vertices()}, {"faces", m.n_faces()}, {"panels", panels.size()}};
+  r["mesh"] = meshJson(result->model);
   r["hull"] = {{"vertices", result->hull.hull_vertices},
                {"faces", result->hull.hull_faces},
                {"area_mm2", result->hull.hull_area_mm2},
@@ -89,14 +100,10 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                    {"polish", result->times.polish_s},
                    {"unfold", result->times.unfold_s},
                    {"total", result->times.total_s}};
-  const DevelopabilityFigures& d = result->developability;
-  r["developability"] = {{"percent_developable", d.percent_developable},
-                         {"threshold_deg_per_m2", threshold},
-                         {"mean_defect_deg", d.mean_defect_deg},
-                         {"max_defect_deg", d.max_defect_deg},
-                         {"draft_percent_developable", result->draft_percent_developable},
-                         {"before_polish_percent_developable", result->loop_percent_developable},
-                         {"history", result->loop.history}};
+  r["developability"] = developabilityJson(result->developability, threshold);
+  r["developability"]["draft_percent_developable"] = result->draft_percent_developable;
+  r["developability"]["before_polish_percent_developable"] = result->loop_percent_developable;
+  r["developability"]["history"] = result->loop.history;
   r["polish"] = {{"ran", result->polish.ran},
                  {"iterations", result->polish.iterations},
                  {"initial_cost", result->polish.initial_cost},
@@ -110,6 +117,37 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                       {"least_covered_silhouette", c.least_covered_stroke},
                       {"silhouette_max_protrusion_mm", c.silhouette_max_protrusion_mm},
                       {"feature_max_dev_mm", c.feature_max_dev_mm}};
+  addUnfoldingJson(result->unfolding, r);
+  return r;
+}
+
+Json flattenReportJson(const Diagnostics& diag, const ImportedModel* imported, const FlattenResult* result, double threshold) {
+  Json r = Json::object();
+  const bool ok = diag.ok() && result && result->ok;
+  r["status"] = ok ? "ok" : "error";
+  r["errors"] = diagnosticsJson(diag.errors);
+  r["warnings"] = diagnosticsJson(diag.warnings);
+  if (!imported || !result || !result->ok) return r;
+  r["mesh"] = meshJson(result->model);
+  const ImportRepairs& rep = imported->repairs;
+  r["import"] = {{"panel_names", imported->panel_names},
+                 {"welded_vertices", rep.welded_vertices},
+                 {"triangulated_polygons", rep.triangulated_polygons},
+                 {"degenerate_faces_removed", rep.degenerate_faces_removed},
+                 {"duplicate_faces_removed", rep.duplicate_faces_removed},
+                 {"flipped_faces", rep.flipped_faces},
+                 {"split_vertices", rep.split_vertices},
+                 {"split_panels", rep.split_panels},
+                 {"cut_edges", rep.cut_edges},
+                 {"refused_panels", rep.refused_panels}};
+  r["iterations"] = result->loop.iterations;
+  r["timing_s"] = {{"optimize", result->optimize_s}, {"unfold", result->unfold_s}, {"total", result->total_s}};
+  r["developability"] = developabilityJson(result->developability, threshold);
+  r["developability"]["imported_percent_developable"] = result->imported_percent_developable;
+  r["developability"]["optimized"] = result->optimized;
+  if (result->loop.iterations > 0) r["developability"]["history"] = result->loop.history;
+  if (result->polish.ran)
+    r["polish"] = {{"ran", true}, {"iterations", result->polish.iterations}, {"rounds", result->polish.rounds}, {"kept", result->polish.kept}};
   addUnfoldingJson(result->unfolding, r);
   return r;
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "diagnostics/diagnostic.h"
+#include "pipeline/flatten_model.h"
 #include "pipeline/pipeline.h"
 
 #include <nlohmann/json.hpp>
@@ -13,6 +14,10 @@ namespace sf::io {
 // The report of a run; `result` is null when the input was rejected before modeling.
 // `threshold` is the project's developable_threshold_deg_per_m2.
 nlohmann::ordered_json reportJson(const Diagnostics& diag, const PipelineResult* result, double threshold);
+// The report of `sketchfold-cli flatten`: the same fields as a run's where they apply, plus
+// "import" (the file's panels and what was repaired). Null pointers: rejected before flattening.
+nlohmann::ordered_json flattenReportJson(const Diagnostics& diag, const ImportedModel* imported, const FlattenResult* result,
+                                         double threshold);
 // The pattern fields (stretch, angle_error_deg, patterns, seams, sheet_mm), added to `report`.
 void addUnfoldingJson(const UnfoldResult& unfolding, nlohmann::ordered_json& report);
 bool writeReport(const nlohmann::ordered_json& report, const std::string& path, std::string& error);

@@ -43,6 +43,8 @@ add_library(sketchfold_modeling STATIC
   unfold/seam_suggestion.cpp
   unfold/unfolding.cpp
   pipeline/pipeline.cpp
+  import/mesh_repair.cpp
+  pipeline/flatten_model.cpp
 )
 target_include_directories(sketchfold_modeling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sketchfold_modeling

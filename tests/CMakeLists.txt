@@ -27,6 +27,8 @@ sketchfold_test(test_developability_polish modeling/develop/test_developability_
 sketchfold_test(test_unfolding modeling/unfold/test_unfolding.cpp)
 sketchfold_test(test_cli app/test_cli.cpp)
 add_dependencies(test_cli sketchfold-cli)
+sketchfold_test(test_flatten app/test_flatten.cpp)
+add_dependencies(test_flatten sketchfold-cli)
 target_link_libraries(test_cli PRIVATE Qt6::Gui)
 
 # Benchmarks print their figures (build/bin/bench_*). ctest runs the quick one so it keeps working;

@@ -43,6 +43,10 @@ const char* codeName(Code code) {
     case Code::Cancelled: return "cancelled";
     case Code::TimeBudgetExceeded: return "time-budget-exceeded";
     case Code::LoopStopped: return "loop-stopped";
+    case Code::ModelUnreadable: return "model-unreadable";
+    case Code::ModelRepaired: return "model-repaired";
+    case Code::NonManifoldEdge: return "non-manifold-edge";
+    case Code::PanelNotOrientable: return "panel-not-orientable";
     case Code::Io: return "io-error";
     case Code::Internal: return "internal-error";
   }

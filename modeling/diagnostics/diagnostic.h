@@ -50,6 +50,11 @@ enum class Code {
   Cancelled,
   TimeBudgetExceeded,
   LoopStopped,  // warning
+  // an imported 3D model (sketchfold-cli flatten)
+  ModelUnreadable,      // not a mesh file we read, or a broken one (the line is named)
+  ModelRepaired,        // warning: what the import repaired (welds, degenerate faces, orientation, splits)
+  NonManifoldEdge,      // a panel with an edge of three or more faces is refused
+  PanelNotOrientable,   // a panel whose faces cannot be oriented consistently is refused
   Io,
   Internal,
 };

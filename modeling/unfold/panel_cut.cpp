@@ -1,5 +1,6 @@
 #include "unfold/panel_cut.h"
 
+#include "mesh/union_find.h"
 #include "tessellate/panels.h"
 
 #include <map>
@@ -8,16 +9,6 @@
 namespace sf {
 namespace {
 
-// Union-find over face corners (3 per face): corners joined across uncut edges become one vertex.
-struct Corners {
-  std::vector<int> parent;
-  explicit Corners(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int c) {
-    while (parent[static_cast<size_t>(c)] != c) c = parent[static_cast<size_t>(c)] = parent[static_cast<size_t>(parent[static_cast<size_t>(c)])];
-    return c;
-  }
-  void join(int a, int b) { parent[static_cast<size_t>(find(a))] = find(b); }
-};
 
 int cornerOf(const TriMesh& m, TriMesh::FaceHandle f, TriMesh::VertexHandle v, int face_slot) {
   int k = 0;
@@ -38,7 +29,7 @@ PanelMesh cutOne(const ModelMesh& model, int panel) {
       slot[f.idx()] = static_cast<int>(out.model_face.size());
       out.model_face.push_back(f.idx());
     }
-  Corners corners(3 * out.model_face.size());
+  UnionFind corners(3 * out.model_face.size());  // face corners joined across uncut edges become one vertex
   int edges = 0;
   for (auto e : m.edges()) {
     const auto h0 = m.halfedge_handle(e, 0), h1 = m.halfedge_handle(e, 1);

@@ -78,7 +78,8 @@ bool flatten(Pattern& pattern, Diagnostics& diag) {
 
 }  // namespace
 
-UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defect, const Sketch* sketch) {
+UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defect, const Sketch* sketch,
+                         const std::vector<std::string>* panel_names) {
   const auto t0 = std::chrono::steady_clock::now();
   const TriMesh& m = model.mesh;
   UnfoldResult result;
@@ -86,7 +87,8 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
   std::vector<std::map<int, int>> slot_of_face;  // per pattern: model face -> panel face
   for (PanelMesh& panel : cutPanels(model)) {
     Pattern pattern;
-    pattern.name = "panel " + std::to_string(panel.panel);
+    const bool named = panel_names && static_cast<size_t>(panel.panel) < panel_names->size();
+    pattern.name = named ? (*panel_names)[static_cast<size_t>(panel.panel)] : "panel " + std::to_string(panel.panel);
     if (!panel.isDisk()) {
       result.diag.error(Code::PanelNotDisk, describeNonDiskPanel(panel, defect, pattern.name));
       pattern_of_panel.push_back(-1);

@@ -50,7 +50,9 @@ struct UnfoldResult {
 };
 
 // model: the final mesh with panel labels; defect: per model vertex D(V) (deg/m^2), used to route
-// the seam suggested for a panel that is not a disk; sketch: for stroke ids (may be null).
-UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defect, const Sketch* sketch);
+// the seam suggested for a panel that is not a disk; sketch: for stroke ids (may be null);
+// panel_names: per panel label, the patterns' names (null: "panel 0", "panel 1", ...).
+UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defect, const Sketch* sketch,
+                         const std::vector<std::string>* panel_names = nullptr);
 
 }  // namespace sf

@@ -1,0 +1,236 @@
+#include "io/read_mesh_file.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace sf::io {
+namespace {
+
+// Reports the first problem of a file, naming it and the line.
+class Reader {
+ public:
+  Reader(const std::string& path, Diagnostics& diag) : name_(std::filesystem::path(path).filename().string()), diag_(diag) {}
+  std::nullopt_t fail(const std::string& what, int line = 0) {
+    diag_.error(Code::ModelUnreadable, name_ + (line > 0 ? ", line " + std::to_string(line) : std::string()) + ": " + what);
+    return std::nullopt;
+  }
+  std::nullopt_t nonFinite(int line) {
+    diag_.error(Code::NonFiniteCoordinate, name_ + ", line " + std::to_string(line) + ": a vertex coordinate is not a finite number");
+    return std::nullopt;
+  }
+
+ private:
+  std::string name_;
+  Diagnostics& diag_;
+};
+
+// Parses a whole token as a number (strtod accepts "nan" and "inf": the caller checks).
+bool number(const std::string& token, double& out) {
+  char* end = nullptr;
+  out = std::strtod(token.c_str(), &end);
+  return !token.empty() && *end == '\0';
+}
+
+bool wholeNumber(const std::string& token, long& out) {
+  char* end = nullptr;
+  out = std::strtol(token.c_str(), &end, 10);
+  return !token.empty() && *end == '\0';
+}
+
+// Panel index of a name, adding it on first sight.
+int panelIndex(MeshSoup& soup, std::map<std::string, int>& index, const std::string& name) {
+  auto [it, fresh] = index.emplace(name, static_cast<int>(soup.panel_names.size()));
+  if (fresh) soup.panel_names.push_back(name);
+  return it->second;
+}
+
+std::optional<MeshSoup> readObj(std::istream& in, Reader& r) {
+  MeshSoup soup;
+  std::map<std::string, int> panels;
+  int group = -1;  // faces before any g/o line belong to no group
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "v") {
+      std::string t[3];
+      Eigen::Vector3d p;
+      for (int k = 0; k < 3; ++k)
+        if (!(words >> t[k]) || !number(t[k], p[k])) return r.fail("a vertex needs three numbers", n);
+      if (!p.allFinite()) return r.nonFinite(n);
+      soup.vertices.push_back(p);
+    } else if (key == "f") {
+      std::vector<int> face;
+      for (std::string t; words >> t;) {
+        long i = 0;
+        if (!wholeNumber(t.substr(0, t.find('/')), i) || i == 0) return r.fail("'" + t + "' is not a vertex index", n);
+        const long count = static_cast<long>(soup.vertices.size());
+        const long index = i > 0 ? i - 1 : count + i;  // negative: relative to the vertices so far
+        if (index < 0 || index >= count)
+          return r.fail("face refers to vertex " + std::to_string(i) + ", but only " + std::to_string(count) + " are defined before it", n);
+        face.push_back(static_cast<int>(index));
+      }
+      if (group < 0) group = panelIndex(soup, panels, "(no group)");
+      soup.faces.push_back(std::move(face));
+      soup.face_panel.push_back(group);
+    } else if (key == "g" || key == "o") {
+      std::string name;
+      std::getline(words >> std::ws, name);
+      while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.pop_back();
+      group = panelIndex(soup, panels, name.empty() ? "(no group)" : name);
+    }
+  }
+  // A file without groups is one panel.
+  if (soup.panel_names.size() == 1 && soup.panel_names[0] == "(no group)") soup.panel_names[0] = "panel 0";
+  return soup;
+}
+
+// ASCII PLY: a vertex element with x, y, z and a face element with a vertex index list and an
+// optional integer property `panel`; other elements and properties are skipped.
+struct PlyElement {
+  std::string name;
+  long count = 0;
+  std::vector<std::string> properties;  // names; a list property is called by its name too
+  int list = -1;                        // which property is the face's index list
+};
+
+std::optional<MeshSoup> readAsciiPly(std::istream& in, Reader& r) {
+  std::vector<PlyElement> elements;
+  std::string line;
+  int n = 0;
+  bool ended = false;
+  while (std::getline(in, line)) {
+    ++n;
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "element") {
+      PlyElement e;
+      std::string count;
+      if (!(words >> e.name >> count) || !wholeNumber(count, e.count) || e.count < 0) return r.fail("bad element line", n);
+      elements.push_back(e);
+    } else if (key == "property") {
+      if (elements.empty()) return r.fail("a property before any element", n);
+      std::string type, name;
+      words >> type;
+      if (type == "list") {
+        std::string count_type, item_type;
+        words >> count_type >> item_type;
+        elements.back().list = static_cast<int>(elements.back().properties.size());
+      }
+      words >> name;
+      elements.back().properties.push_back(name);
+    } else if (key == "end_header") {
+      ended = true;
+      break;
+    }
+  }
+  if (!ended) return r.fail("the PLY header has no end_header");
+  MeshSoup soup;
+  std::map<std::string, int> panels;
+  for (const PlyElement& e : elements) {
+    auto column = [&](const std::string& name) {
+      const auto it = std::find(e.properties.begin(), e.properties.end(), name);
+      return it == e.properties.end() ? -1 : static_cast<int>(it - e.properties.begin());
+    };
+    const int x = column("x"), y = column("y"), z = column("z"), panel = column("panel");
+    if (e.name == "vertex" && (x < 0 || y < 0 || z < 0)) return r.fail("the vertex element has no x, y and z");
+    if (e.name == "face" && e.list < 0) return r.fail("the face element has no vertex index list");
+    for (long i = 0; i < e.count; ++i) {
+      if (!std::getline(in, line)) return r.fail("the file ends after " + std::to_string(i) + " of its " + std::to_string(e.count) + " '" + e.name + "' elements");
+      ++n;
+      std::istringstream words(line);
+      std::vector<std::string> tokens;
+      for (std::string t; words >> t;) tokens.push_back(t);
+      size_t at = 0;
+      std::vector<double> scalar(e.properties.size(), 0.0);
+      std::vector<int> face;
+      for (size_t k = 0; k < e.properties.size(); ++k) {
+        if (static_cast<int>(k) == e.list) {
+          long count = 0;
+          if (at >= tokens.size() || !wholeNumber(tokens[at++], count) || count < 0) return r.fail("bad index list", n);
+          for (long j = 0; j < count; ++j) {
+            long index = 0;
+            if (at >= tokens.size() || !wholeNumber(tokens[at++], index)) return r.fail("the index list is short", n);
+            face.push_back(static_cast<int>(index));
+          }
+        } else if (at >= tokens.size() || !number(tokens[at++], scalar[k])) {
+          return r.fail("'" + e.properties[k] + "' is missing or not a number", n);
+        }
+      }
+      if (e.name == "vertex") {
+        const Eigen::Vector3d p(scalar[static_cast<size_t>(x)], scalar[static_cast<size_t>(y)], scalar[static_cast<size_t>(z)]);
+        if (!p.allFinite()) return r.nonFinite(n);
+        soup.vertices.push_back(p);
+      } else if (e.name == "face") {
+        for (int v : face)
+          if (v < 0 || v >= static_cast<int>(soup.vertices.size()))
+            return r.fail("face refers to vertex " + std::to_string(v) + " of " + std::to_string(soup.vertices.size()), n);
+        const std::string name = panel >= 0 ? "panel " + std::to_string(std::lround(scalar[static_cast<size_t>(panel)])) : "panel 0";
+        soup.faces.push_back(std::move(face));
+        soup.face_panel.push_back(panelIndex(soup, panels, name));
+      }
+    }
+  }
+  return soup;
+}
+
+// OFF, STL and binary PLY (whose panels are not read: one panel) through OpenMesh. Its importer
+// gives a face that would make the mesh non-manifold vertices of its own; the repair welds them
+// back and finds the edge.
+std::optional<MeshSoup> readWithOpenMesh(const std::string& path, bool indexed, Reader& r) {
+  OpenMesh::PolyMesh_ArrayKernelT<> mesh;
+  OpenMesh::IO::Options options;
+  if (!OpenMesh::IO::read_mesh(mesh, path, options)) return r.fail("not a mesh OpenMesh can read (broken or truncated?)");
+  MeshSoup soup;
+  for (auto v : mesh.vertices()) {
+    const auto p = mesh.point(v);
+    soup.vertices.emplace_back(p[0], p[1], p[2]);
+    if (!soup.vertices.back().allFinite()) return r.nonFinite(0);
+  }
+  for (auto f : mesh.faces()) {
+    std::vector<int> face;
+    for (auto v : mesh.fv_range(f)) face.push_back(v.idx());
+    soup.faces.push_back(std::move(face));
+    soup.face_panel.push_back(0);
+  }
+  soup.panel_names = {"panel 0"};
+  soup.indexed = indexed;
+  return soup;
+}
+
+}  // namespace
+
+std::optional<MeshSoup> readMeshFile(const std::string& path, Diagnostics& diag) {
+  Reader r(path, diag);
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".obj" && ext != ".ply" && ext != ".off" && ext != ".stl") return r.fail("unknown model format '" + ext + "' (OBJ, PLY, OFF or STL)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return r.fail("cannot open the file");
+  std::optional<MeshSoup> soup;
+  if (ext == ".obj") {
+    soup = readObj(in, r);
+  } else if (ext == ".ply") {
+    std::string magic, format_line;
+    std::getline(in, magic);
+    std::getline(in, format_line);
+    if (magic.rfind("ply", 0) != 0) return r.fail("not a PLY file (no 'ply' on its first line)", 1);
+    if (format_line.find("ascii") != std::string::npos) soup = readAsciiPly(in, r);
+    else soup = readWithOpenMesh(path, true, r);
+  } else {
+    soup = readWithOpenMesh(path, ext == ".off", r);
+  }
+  if (soup && soup->faces.empty()) return r.fail("the file has no faces (is it empty, truncated or broken?)");
+  return soup;
+}
+
+}  // namespace sf::io

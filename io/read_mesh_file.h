@@ -1,0 +1,19 @@
+// Reading a 3D model for `sketchfold-cli flatten` and File > Import model: OBJ (with its `g`/`o`
+// groups as panels) and ASCII PLY (with a face property `panel`) by our own readers, since
+// OpenMesh's do not keep groups or custom face properties of that kind; OFF, STL and binary PLY
+// through OpenMesh's readers. Nothing is repaired here (see import/mesh_repair.h).
+#pragma once
+
+#include "diagnostics/diagnostic.h"
+#include "import/mesh_soup.h"
+
+#include <optional>
+#include <string>
+
+namespace sf::io {
+
+// nullopt with a Code::ModelUnreadable (or NonFiniteCoordinate) error naming the line at fault
+// when the file cannot be read, is empty or refers to a vertex it does not have.
+std::optional<MeshSoup> readMeshFile(const std::string& path, Diagnostics& diag);
+
+}  // namespace sf::io

@@ -1,0 +1,44 @@
+// Flattening a 3D model the designer already has (sketchfold-cli flatten, File > Import model):
+// the imported panels, optionally made more developable, unfolded into the same patterns,
+// error map and figures as a sketched model. No silhouettes: the optimization runs the paper's
+// developability step (cone fitting, As-2D deformation, local flattening) and the Ceres polish
+// with every vertex on a panel boundary or seam held where the file put it, so the seams keep
+// their 3D curves and lengths. World mm.
+#pragma once
+
+#include "develop/angle_defect.h"
+#include "develop/developability_polish.h"
+#include "diagnostics/diagnostic.h"
+#include "import/mesh_repair.h"
+#include "optimize/optimization_loop.h"
+#include "unfold/unfolding.h"
+
+#include <functional>
+#include <string>
+
+namespace sf {
+
+struct FlattenOptions {
+  bool optimize = false;
+  double threshold_deg_per_m2 = 5;
+  int max_iterations = 10;
+  int threads = 2;
+  std::function<void(const std::string&)> progress;  // one line per stage; may be empty
+};
+
+struct FlattenResult {
+  bool ok = false;     // a model and its patterns (some panels may still be errors in diag)
+  Diagnostics diag;
+  ModelMesh model;     // the imported model, or the optimized one when that was kept
+  DevelopabilityFigures developability;  // of `model`
+  double imported_percent_developable = 0;
+  bool optimized = false;                // --optimize ran and its model was kept
+  LoopResult loop;
+  PolishResult polish;
+  UnfoldResult unfolding;
+  double optimize_s = 0, unfold_s = 0, total_s = 0;
+};
+
+FlattenResult flattenModel(const ImportedModel& imported, const FlattenOptions& options);
+
+}  // namespace sf

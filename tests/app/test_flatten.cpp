@@ -1,0 +1,266 @@
+// Flattening an existing 3D model: `sketchfold-cli flatten` and the library under it, on model
+// files the test writes (a cylinder of radius 40 mm and height 100 mm as a 48-gon prism, 20 rings).
+#include "import/mesh_repair.h"
+#include "io/read_mesh_file.h"
+#include "pipeline/flatten_model.h"
+
+#include <QtTest/QtTest>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+using namespace sf;
+using Json = nlohmann::json;
+
+namespace {
+
+constexpr int kSides = 48, kRings = 20;
+constexpr double kRadius = 40, kHeight = 100;
+// The unrolled prism: its perimeter by its height.
+const double kWidth = 2 * kSides * kRadius * std::sin(M_PI / kSides);
+
+// Grid vertex (i around, j up); `columns` is kSides + 1 for a cylinder cut at angle 0 (the
+// last column repeats the first), kSides for a closed one. `bump` pushes the wall out (mm).
+struct Cylinder {
+  int columns = kSides + 1;
+  double bump = 0;
+  Eigen::Vector3d vertex(int i, int j) const {
+    const double t = 2 * M_PI * (i % (kSides + 1)) / kSides, z = kHeight * j / kRings;
+    const double r = kRadius + bump * std::sin(M_PI * j / kRings) * std::sin(M_PI * i / kSides);
+    return {r * std::cos(t), r * std::sin(t), z};
+  }
+  int index(int i, int j) const { return j * columns + (i % columns); }
+  // Triangles (0-based) of quad (i, j), and which half of the cylinder it is in.
+  void forEachTriangle(const std::function<void(int, int, int, int)>& visit) const {
+    for (int j = 0; j < kRings; ++j)
+      for (int i = 0; i < kSides; ++i) {
+        const int a = index(i, j), b = index(i + 1, j), c = index(i, j + 1), d = index(i + 1, j + 1), half = i < kSides / 2 ? 0 : 1;
+        visit(a, b, d, half);
+        visit(a, d, c, half);
+      }
+  }
+};
+
+QString writeFile(const QTemporaryDir& dir, const QString& name, const std::string& text) {
+  const QString path = dir.filePath(name);
+  std::ofstream(path.toStdString()) << text;
+  return path;
+}
+
+std::string obj(const Cylinder& c, bool groups) {
+  std::ostringstream s;
+  s.precision(17);
+  for (int j = 0; j <= kRings; ++j)
+    for (int i = 0; i < c.columns; ++i) s << "v " << c.vertex(i, j).transpose() << "\n";
+  std::ostringstream halves[2];
+  c.forEachTriangle([&](int a, int b, int d, int half) { halves[groups ? half : 0] << "f " << a + 1 << " " << b + 1 << " " << d + 1 << "\n"; });
+  s << (groups ? "g front\n" : "o upper\n") << halves[0].str();
+  if (groups) s << "g back\n" << halves[1].str();
+  return s.str();
+}
+
+std::string ply(const Cylinder& c) {
+  std::ostringstream body;
+  body.precision(17);
+  int faces = 0;
+  for (int j = 0; j <= kRings; ++j)
+    for (int i = 0; i < c.columns; ++i) body << c.vertex(i, j).transpose() << "\n";
+  c.forEachTriangle([&](int a, int b, int d, int) { body << "3 " << a << " " << b << " " << d << " 7\n", ++faces; });
+  std::ostringstream s;
+  s << "ply\nformat ascii 1.0\nelement vertex " << (kRings + 1) * c.columns << "\nproperty double x\nproperty double y\nproperty double z\n"
+    << "element face " << faces << "\nproperty list uchar int vertex_indices\nproperty int panel\nend_header\n"
+    << body.str();
+  return s.str();
+}
+
+// The file through the library, as the CLI runs it.
+FlattenResult flattenFile(const QString& path, bool optimize = false, ImportedModel* imported_out = nullptr) {
+  Diagnostics diag;
+  const auto soup = io::readMeshFile(path.toStdString(), diag);
+  if (!soup) return {};
+  const auto imported = repairMesh(*soup, diag);
+  if (!imported) return {};
+  if (imported_out) *imported_out = *imported;
+  FlattenOptions options;
+  options.optimize = optimize;
+  return flattenModel(*imported, options);
+}
+
+// A rectangle's sides from its area and its diagonal (the farthest two pattern points).
+std::pair<double, double> rectangleSides(const Pattern& p) {
+  double diagonal = 0;
+  for (Eigen::Index a = 0; a < p.uv.rows(); ++a)
+    for (Eigen::Index b = a + 1; b < p.uv.rows(); ++b) diagonal = std::max(diagonal, (p.uv.row(a) - p.uv.row(b)).norm());
+  const double area = p.figures.area_2d_mm2, s = std::sqrt(diagonal * diagonal + 2 * area), d = std::sqrt(std::max(0.0, diagonal * diagonal - 2 * area));
+  return {(s + d) / 2, (s - d) / 2};  // w + h = s, w - h = d
+}
+
+int runCli(const QStringList& args) {
+  QProcess p;
+  p.start(SKETCHFOLD_CLI, args);
+  if (!p.waitForFinished(120000) || p.exitStatus() != QProcess::NormalExit) return -1;
+  return p.exitCode();
+}
+
+Json readJson(const QString& path) {
+  std::ifstream in(path.toStdString());
+  return Json::parse(in);
+}
+
+}  // namespace
+
+class TestFlatten : public QObject {
+  Q_OBJECT
+ private slots:
+  void cutCylinderFlattensToItsRectangle() {
+    QTemporaryDir dir;
+    const FlattenResult r = flattenFile(writeFile(dir, "cylinder.obj", obj(Cylinder{}, false)));
+    QVERIFY(r.ok && r.diag.ok());
+    QCOMPARE(r.unfolding.patterns.size(), size_t(1));
+    const Pattern& p = r.unfolding.patterns[0];
+    QCOMPARE(p.name, std::string("upper"));
+    const auto [w, h] = rectangleSides(p);
+    qInfo("cut cylinder: pattern %.4f x %.4f mm (expected %.4f x %.4f), L2 %.6f", w, h, kWidth, kHeight, p.figures.l2_stretch);
+    QVERIFY(std::abs(w - kWidth) <= 1e-3 * kWidth);
+    QVERIFY(std::abs(h - kHeight) <= 1e-3 * kHeight);
+    QVERIFY(std::abs(p.figures.area_2d_mm2 - kWidth * kHeight) <= 1e-3 * kWidth * kHeight);
+    QCOMPARE(p.figures.flipped_triangles, 0);
+    // The cut is a seam of the panel with itself: both sides as long as the wall is high.
+    QCOMPARE(r.unfolding.seams.size(), size_t(1));
+    QVERIFY(std::abs(r.unfolding.seams[0].length_a_mm - kHeight) <= 1e-3 * kHeight);
+    QVERIFY(std::abs(r.unfolding.seams[0].length_b_mm - kHeight) <= 1e-3 * kHeight);
+    QCOMPARE(r.developability.percent_developable, 100.0);
+  }
+
+  void plyWithPanelPropertyGivesTheSameResult() {
+    QTemporaryDir dir;
+    const FlattenResult a = flattenFile(writeFile(dir, "cylinder.obj", obj(Cylinder{}, false)));
+    const FlattenResult b = flattenFile(writeFile(dir, "cylinder.ply", ply(Cylinder{})));
+    QVERIFY(a.ok && b.ok && b.diag.ok());
+    QCOMPARE(b.unfolding.patterns.size(), size_t(1));
+    QCOMPARE(b.unfolding.patterns[0].name, std::string("panel 7"));  // the PLY's panel value
+    QVERIFY(std::abs(a.unfolding.patterns[0].figures.area_2d_mm2 - b.unfolding.patterns[0].figures.area_2d_mm2) <= 1e-9 * kWidth * kHeight);
+    const auto [wa, ha] = rectangleSides(a.unfolding.patterns[0]);
+    const auto [wb, hb] = rectangleSides(b.unfolding.patterns[0]);
+    QVERIFY(std::abs(wa - wb) <= 1e-9 * kWidth && std::abs(ha - hb) <= 1e-9 * kHeight);
+  }
+
+  void twoGroupsGiveTwoPatternsAndTheirSeams() {
+    QTemporaryDir dir;
+    Cylinder closed;
+    closed.columns = kSides;
+    const FlattenResult r = flattenFile(writeFile(dir, "halves.obj", obj(closed, true)));
+    QVERIFY(r.ok && r.diag.ok());
+    QCOMPARE(r.unfolding.patterns.size(), size_t(2));
+    // Each half unrolls to half the perimeter by the height; the two vertical edges are seams.
+    QCOMPARE(r.unfolding.seams.size(), size_t(2));
+    for (const SeamFigures& s : r.unfolding.seams) {
+      QCOMPARE(s.id.rfind("front | back", 0), size_t(0));
+      QVERIFY(s.panel_a != s.panel_b);
+      QVERIFY(std::abs(s.length_3d_mm - kHeight) <= 1e-9);
+      QVERIFY(std::abs(s.length_a_mm - kHeight) <= 1e-3 * kHeight && std::abs(s.length_b_mm - kHeight) <= 1e-3 * kHeight);
+    }
+    for (const Pattern& p : r.unfolding.patterns) QVERIFY(std::abs(p.figures.area_2d_mm2 - kWidth * kHeight / 2) <= 1e-3 * kWidth * kHeight / 2);
+  }
+
+  void repairsAreCountedAndReported() {
+    // The cut cylinder with: one face listed clockwise, one quad instead of its two triangles, a
+    // face listed twice, a degenerate face, and a second piece (a far triangle) in the same group.
+    QTemporaryDir dir;
+    std::string text = obj(Cylinder{}, false);
+    const size_t first = text.find("\nf ") + 1, end = text.find('\n', first);
+    std::istringstream face(text.substr(first + 2, end - first - 2));
+    int a, b, c;
+    face >> a >> b >> c;
+    text.replace(first, end - first, "f " + std::to_string(a) + " " + std::to_string(c) + " " + std::to_string(b));
+    text += "f " + std::to_string(a) + " " + std::to_string(c) + " " + std::to_string(b) + "\n";  // repeated
+    text += "f 1 1 2\n";                                                                          // degenerate
+    text += "v 500 0 0\nv 510 0 0\nv 510 10 0\nv 500 10 0\nf -4 -3 -2 -1\n";                     // a second piece, a quad
+    const QString path = writeFile(dir, "repaired.obj", text);
+    ImportedModel imported;
+    const FlattenResult r = flattenFile(path, false, &imported);
+    QVERIFY(r.ok);
+    const ImportRepairs& rep = imported.repairs;
+    QCOMPARE(rep.flipped_faces, 1);
+    QCOMPARE(rep.duplicate_faces_removed, 1);
+    QCOMPARE(rep.degenerate_faces_removed, 1);
+    QCOMPARE(rep.triangulated_polygons, 1);
+    QCOMPARE(rep.split_panels, 1);
+    QCOMPARE(rep.welded_vertices, kRings + 1);
+    QCOMPARE(r.unfolding.patterns.size(), size_t(2));
+    QCOMPARE(r.unfolding.patterns[1].name, std::string("upper (2)"));
+    QVERIFY(std::abs(r.unfolding.patterns[1].figures.area_2d_mm2 - 100) <= 1e-9);
+    QCOMPARE(r.unfolding.patterns[0].figures.flipped_triangles, 0);
+    // The CLI says so in the report, and succeeds.
+    QTemporaryDir out;
+    QCOMPARE(runCli({"flatten", path, "-o", out.path(), "--quiet"}), 0);
+    const Json report = readJson(out.filePath("report.json"));
+    QCOMPARE(report["import"]["flipped_faces"].get<int>(), 1);
+    QCOMPARE(report["warnings"][0]["code"].get<std::string>(), std::string("model-repaired"));
+    for (const char* file : {"patterns.svg", "patterns.pdf", "patterns.dxf", "model.vtp", "model.obj", "model.ply"}) QVERIFY2(QFile::exists(out.filePath(file)), file);
+  }
+
+  void optimizeRaisesDevelopabilityAndKeepsTheSeams() {
+    QTemporaryDir dir;
+    Cylinder bumped;
+    bumped.bump = 4;
+    ImportedModel imported;
+    const FlattenResult r = flattenFile(writeFile(dir, "bumped.obj", obj(bumped, false)), true, &imported);
+    QVERIFY(r.ok);
+    qInfo("bumped cylinder: %.1f %% developable as imported, %.1f %% optimized (%d loop iterations, polish %d iterations, kept %d)",
+          r.imported_percent_developable, r.developability.percent_developable, r.loop.iterations, r.polish.iterations, r.polish.kept);
+    QVERIFY(r.optimized);
+    QVERIFY(r.developability.percent_developable > r.imported_percent_developable + 20);
+    // Panel boundaries and seams are held: every such vertex is where the file put it.
+    for (auto v : r.model.mesh.vertices())
+      if (!isPanelInterior(r.model, v)) QCOMPARE(r.model.mesh.point(v), imported.model.mesh.point(v));
+  }
+
+  void brokenFilesAreRejectedWithTheirReason_data() {
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<QString>("code");
+    QTest::addColumn<QString>("says");
+    const std::string cut = obj(Cylinder{}, false);
+    size_t line_50 = 0;  // the file cut inside the first number of its line 50, a vertex
+    for (int n = 0; n < 49; ++n) line_50 = cut.find('\n', line_50) + 1;
+    QTest::newRow("truncated obj") << "t.obj" << QString::fromStdString(cut.substr(0, line_50 + 4)) << "model-unreadable" << "line 50";
+    QTest::newRow("nan coordinate") << "n.obj" << "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n" << "non-finite-coordinate" << "line 2";
+    QTest::newRow("index out of range") << "i.obj" << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n" << "model-unreadable" << "vertex 4";
+    QTest::newRow("non-manifold edge") << "m.obj" << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n"
+                                       << "non-manifold-edge" << "3 faces";
+    QTest::newRow("empty file") << "e.obj" << "" << "model-unreadable" << "no faces";
+    QTest::newRow("truncated ply") << "t.ply"
+                                   << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+                                      "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n"
+                                   << "model-unreadable" << "2 of its 3";
+    QTest::newRow("truncated off") << "t.off" << "OFF\n3 1 0\n0 0 0\n1 0 0\n" << "model-unreadable" << "no faces";
+    QTest::newRow("not an stl") << "g.stl" << "garbage\n" << "model-unreadable" << "g.stl";
+    QTest::newRow("unknown format") << "m.xyz" << "1 2 3\n" << "model-unreadable" << "unknown model format";
+    Cylinder closed;
+    closed.columns = kSides;
+    QTest::newRow("closed tube, not a disk") << "tube.obj" << QString::fromStdString(obj(closed, false)) << "panel-not-disk" << "upper";
+  }
+  void brokenFilesAreRejectedWithTheirReason() {
+    QFETCH(QString, name);
+    QFETCH(QString, text);
+    QFETCH(QString, code);
+    QFETCH(QString, says);
+    QTemporaryDir dir, out;
+    const QString path = writeFile(dir, name, text.toStdString());
+    QCOMPARE(runCli({"flatten", path, "-o", out.path(), "--quiet"}), 2);  // rejected input, not a crash (-1) or 1
+    const Json r = readJson(out.filePath("report.json"));
+    QCOMPARE(r["status"].get<std::string>(), std::string("error"));
+    bool found = false;
+    for (const Json& e : r["errors"])
+      found = found || (e["code"].get<std::string>() == code.toStdString() && QString::fromStdString(e["message"].get<std::string>()).contains(says));
+    QVERIFY2(found, qPrintable(QString::fromStdString(r["errors"].dump())));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestFlatten)
+#include "test_flatten.moc"

@@ -44,6 +44,8 @@ add_test(NAME bench_initialization COMMAND bench_initialization)
 sketchfold_benchmark(bench_optimization benchmarks/bench_optimization.cpp)
 sketchfold_benchmark(bench_unfolding benchmarks/bench_unfolding.cpp)
 add_test(NAME bench_unfolding COMMAND bench_unfolding)
+sketchfold_benchmark(bench_flatten benchmarks/bench_flatten.cpp)
+add_test(NAME bench_flatten COMMAND bench_flatten)
 
 # GUI tests: the application driven through Qt input events (under xvfb-run, see .ci/run).
 sketchfold_test(test_replay gui/test_replay.cpp gui/replay_player.cpp)

@@ -1,10 +1,12 @@
 // sketchfold: the sketching application.
 //   sketchfold [PROJECT.sfold]
 //   sketchfold --screenshot FILE.png PROJECT.sfold   opens, runs, saves the window as an image, exits
+//   sketchfold [--screenshot FILE.png] MODEL.obj     imports a 3D model (also .ply, .off, .stl)
 #include "app/gui/main_window.h"
 #include "app/gui/opengl_format.h"
 
 #include <QApplication>
+#include <QRegularExpression>
 #include <QTimer>
 
 #include <cstdio>
@@ -19,7 +21,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i < args.size(); ++i) {
     if (args[i] == "--screenshot" && i + 1 < args.size()) screenshot = args[++i];
     else if (args[i] == "--help") {
-      std::printf("usage: sketchfold [PROJECT.sfold]\n       sketchfold --screenshot FILE.png PROJECT.sfold\n");
+      std::printf("usage: sketchfold [PROJECT.sfold | MODEL.(obj|ply|off|stl)]\n       sketchfold --screenshot FILE.png PROJECT.sfold|MODEL\n");
       return 0;
     } else project = args[i];
   }
@@ -29,24 +31,27 @@ int main(int argc, char** argv) {
   }
   sf::gui::MainWindow window;
   window.show();
+  const bool model = QRegularExpression(R"(\.(obj|ply|off|stl)$)", QRegularExpression::CaseInsensitiveOption).match(project).hasMatch();
   if (!project.isEmpty()) {
     QString error;
-    if (!window.openProject(project, error)) {
+    if (!(model ? window.importModel(project, error) : window.openProject(project, error))) {
       std::fprintf(stderr, "error: %s\n", qPrintable(error));
       if (!screenshot.isEmpty()) return 2;
     }
   }
   if (!screenshot.isEmpty()) {
-    QObject::connect(&window, &sf::gui::MainWindow::runFinished, &window, [&] {
-      // Let the views repaint with the result before grabbing the window.
+    // Let the views repaint with the result before grabbing the window.
+    auto grab = [&] {
       QTimer::singleShot(500, &window, [&] {
         const bool saved = window.grab().save(screenshot);
         if (!saved) std::fprintf(stderr, "error: cannot write %s\n", qPrintable(screenshot));
         window.document()->undoStack()->setClean();
         QApplication::exit(saved ? 0 : 1);
       });
-    });
+    };
+    QObject::connect(&window, &sf::gui::MainWindow::runFinished, &window, grab);
     QTimer::singleShot(300, &window, [&] {
+      if (model) return grab();  // imported: nothing to run
       for (sf::View v : sf::kAllViews) window.canvas(v)->fitToDrawing();
       window.runModel();
     });

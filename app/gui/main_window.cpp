@@ -4,6 +4,7 @@
 #include "app/gui/pattern_view.h"
 #include "app/gui/sketch_commands.h"
 #include "io/pattern_sheet.h"
+#include "io/read_mesh_file.h"
 #include "io/write_outputs.h"
 #include "io/write_report.h"
 
@@ -107,6 +108,11 @@ void MainWindow::buildMenus() {
   recent_ = file->addMenu("Open &recent");
   file->addAction("&Save", QKeySequence::Save, this, &MainWindow::save);
   file->addAction("Save &as…", QKeySequence::SaveAs, this, &MainWindow::saveAs);
+  file->addAction("&Import model…", this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Import a 3D model", doc_.folder(), "3D models (*.obj *.ply *.off *.stl)");
+    QString error;
+    if (!path.isEmpty() && !importModel(path, error)) QMessageBox::warning(this, "Import model", error);
+  });
   file->addAction("&Export outputs…", this, &MainWindow::exportOutputs);
   QMenu* backgrounds = file->addMenu("&Background image");
   for (View v : kAllViews) backgrounds->addAction(QString("%1 view…").arg(viewName(v)), this, [this, v] { loadBackgroundFor(v); });
@@ -202,9 +208,9 @@ void MainWindow::selectTool(Tool tool) {
 bool MainWindow::openProject(const QString& path, QString& error) {
   if (!doc_.load(path, error)) return false;
   result_.reset();
-  model_view_->showResult(nullptr, doc_.sketch());
-  pattern_view_->setSheet(std::nullopt);
-  report_->clear();
+  imported_.reset();
+  flattened_.reset();
+  showOutputs(nullptr, doc_.sketch(), {}, 0, {}, nullptr, nlohmann::ordered_json());
   for (auto* c : canvases_) c->fitToDrawing();
   addRecent(path);
   return true;
@@ -250,15 +256,12 @@ void MainWindow::onFinished(std::shared_ptr<const PipelineResult> result) {
   progress_->setVisible(false);
   run_->setEnabled(true);
   cancel_->setEnabled(false);
+  imported_.reset();
+  flattened_.reset();
   const Sketch& sketch = doc_.sketch();
-  model_view_->showResult(result_.get(), sketch);
-  if (result_->ok)
-    pattern_view_->setSheet(io::buildPatternSheet(result_->unfolding, result_->developability.defect_deg_per_m2,
-                                                  sketch.settings.developable_threshold_deg_per_m2));
-  else
-    pattern_view_->setSheet(std::nullopt);
-  report_->setPlainText(QString::fromStdString(
-      io::reportJson(result_->diag, result_.get(), sketch.settings.developable_threshold_deg_per_m2).dump(2)));
+  const double threshold = sketch.settings.developable_threshold_deg_per_m2;
+  showOutputs(result_->ok ? &result_->model : nullptr, sketch, result_->developability.defect_deg_per_m2, threshold, result_->loop.selection,
+              result_->ok ? &result_->unfolding : nullptr, io::reportJson(result_->diag, result_.get(), threshold));
   QString message = result_->ok ? QString("Model: %1 % developable, %2 pattern(s)")
                                       .arg(result_->developability.percent_developable, 0, 'f', 1)
                                       .arg(result_->unfolding.patterns.size())
@@ -269,6 +272,48 @@ void MainWindow::onFinished(std::shared_ptr<const PipelineResult> result) {
   }
   statusBar()->showMessage(message);
   emit runFinished();
+}
+
+void MainWindow::showOutputs(const ModelMesh* model, const Sketch& sketch, const std::vector<double>& defect, double threshold,
+                             const std::vector<StrokeSelection>& selection, const UnfoldResult* unfolding, const nlohmann::ordered_json& report) {
+  model_view_->showModel(model, sketch, defect, threshold, selection);
+  if (unfolding) pattern_view_->setSheet(io::buildPatternSheet(*unfolding, defect, threshold));
+  else pattern_view_->setSheet(std::nullopt);
+  if (report.is_null()) report_->clear();
+  else report_->setPlainText(QString::fromStdString(report.dump(2)));
+}
+
+bool MainWindow::importModel(const QString& path, QString& error) {
+  constexpr double kThreshold = 5;  // deg/m^2, a project's default
+  Diagnostics diag;
+  std::optional<ImportedModel> imported;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  if (const auto soup = io::readMeshFile(path.toStdString(), diag)) imported = repairMesh(*soup, diag);
+  std::shared_ptr<FlattenResult> flattened;
+  if (imported) flattened = std::make_shared<FlattenResult>(flattenModel(*imported, FlattenOptions{}));
+  QApplication::restoreOverrideCursor();
+  if (!imported || !flattened->ok) {
+    if (flattened) diag.append(flattened->diag);
+    error = "The model could not be imported:";
+    for (const Diagnostic& d : diag.errors) error += "\n" + QString::fromStdString(d.message);
+    return false;
+  }
+  diag.append(flattened->diag);
+  flattened->diag = diag;  // the report lists the import's repairs and refusals too
+  result_.reset();
+  imported_ = std::make_shared<const ImportedModel>(std::move(*imported));
+  flattened_ = std::move(flattened);
+  showOutputs(&flattened_->model, imported_->sketch, flattened_->developability.defect_deg_per_m2, kThreshold, {}, &flattened_->unfolding,
+              io::flattenReportJson(diag, imported_.get(), flattened_.get(), kThreshold));
+  results_->setCurrentWidget(model_view_);
+  QString message = QString("Imported %1: %2 % developable, %3 pattern(s)")
+                        .arg(QFileInfo(path).fileName())
+                        .arg(flattened_->developability.percent_developable, 0, 'f', 1)
+                        .arg(flattened_->unfolding.patterns.size());
+  if (!diag.errors.empty()) message += ": " + QString::fromStdString(diag.errors.front().message);
+  else if (!diag.warnings.empty()) message += ": " + QString::fromStdString(diag.warnings.front().message);
+  statusBar()->showMessage(message);
+  return true;
 }
 
 bool MainWindow::confirmDiscard() {
@@ -315,22 +360,24 @@ bool MainWindow::saveAs() {
 }
 
 void MainWindow::exportOutputs() {
-  if (!result_ || !result_->ok) {
-    QMessageBox::information(this, "Export", "Run the model first.");
+  const bool imported = flattened_ != nullptr;
+  if (!imported && (!result_ || !result_->ok)) {
+    QMessageBox::information(this, "Export", "Run the model (or import one) first.");
     return;
   }
   const QString folder = QFileDialog::getExistingDirectory(this, "Export into");
   if (folder.isEmpty()) return;
   io::RunOutputs out;
-  out.model = &result_->model;
-  out.sketch = &doc_.sketch();
-  out.defect = &result_->developability.defect_deg_per_m2;
-  out.unfolding = &result_->unfolding;
-  out.threshold = doc_.sketch().settings.developable_threshold_deg_per_m2;
-  Diagnostics diag = result_->diag;
+  out.model = imported ? &flattened_->model : &result_->model;
+  out.sketch = imported ? &imported_->sketch : &doc_.sketch();
+  out.defect = imported ? &flattened_->developability.defect_deg_per_m2 : &result_->developability.defect_deg_per_m2;
+  out.unfolding = imported ? &flattened_->unfolding : &result_->unfolding;
+  out.threshold = imported ? 5.0 : doc_.sketch().settings.developable_threshold_deg_per_m2;
+  Diagnostics diag = imported ? flattened_->diag : result_->diag;
   std::string error;
-  const bool ok = io::writeRunOutputs(out, folder.toStdString(), diag) &&
-                  io::writeReport(io::reportJson(diag, result_.get(), out.threshold), (folder + "/report.json").toStdString(), error);
+  const bool written = io::writeRunOutputs(out, folder.toStdString(), diag);
+  const auto report = imported ? io::flattenReportJson(diag, imported_.get(), flattened_.get(), out.threshold) : io::reportJson(diag, result_.get(), out.threshold);
+  const bool ok = written && io::writeReport(report, (folder + "/report.json").toStdString(), error);
   statusBar()->showMessage(ok ? "Exported to " + folder : "Export failed: " + QString::fromStdString(error));
 }
 

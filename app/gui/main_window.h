@@ -6,6 +6,9 @@
 #include "app/gui/document.h"
 #include "app/gui/pipeline_runner.h"
 #include "app/gui/sketch_canvas.h"
+#include "pipeline/flatten_model.h"
+
+#include <nlohmann/json.hpp>
 
 #include <QMainWindow>
 #include <array>
@@ -33,10 +36,15 @@ class MainWindow : public QMainWindow {
   SketchCanvas* canvas(View v) { return canvases_[static_cast<size_t>(v)]; }
   PipelineRunner* runner() { return &runner_; }
   const PipelineResult* lastResult() const { return result_.get(); }
+  // The imported model's flattening on show (File > Import model), or null.
+  const FlattenResult* lastFlattening() const { return flattened_.get(); }
   // Without dialogs (scripts, tests): open, save, set a background, pick a tool.
   bool openProject(const QString& path, QString& error);
   bool saveProject(const QString& path, QString& error);
   bool setBackground(View view, const QString& image_path, QString& error);
+  // Reads, repairs and flattens a 3D model (OBJ, PLY, OFF, STL) and shows it in the 3D, pattern
+  // and report views; false with the reasons when the file gives no model.
+  bool importModel(const QString& path, QString& error);
   void selectTool(Tool tool);
   void runModel();
   // Where the autosave of the open document goes, and writing it (every 30 s when modified).
@@ -61,10 +69,15 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void toggleMaximised(QWidget* quarter);
   void onFinished(std::shared_ptr<const PipelineResult> result);
+  // The result views: a model (null clears them), its patterns (null: none) and its report.
+  void showOutputs(const ModelMesh* model, const Sketch& sketch, const std::vector<double>& defect, double threshold,
+                   const std::vector<StrokeSelection>& selection, const UnfoldResult* unfolding, const nlohmann::ordered_json& report);
 
   Document doc_;
   PipelineRunner runner_;
   std::shared_ptr<const PipelineResult> result_;
+  std::shared_ptr<const ImportedModel> imported_;  // with flattened_: the imported model on show
+  std::shared_ptr<const FlattenResult> flattened_;
   std::array<SketchCanvas*, 3> canvases_{};
   ModelView* model_view_ = nullptr;
   PatternView* pattern_view_ = nullptr;

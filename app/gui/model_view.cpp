@@ -81,19 +81,19 @@ ModelView::~ModelView() {
   doneCurrent();
 }
 
-void ModelView::showResult(const PipelineResult* result, const Sketch& sketch) {
+void ModelView::showModel(const ModelMesh* model, const Sketch& sketch, const std::vector<double>& defect, double threshold,
+                          const std::vector<StrokeSelection>& selection) {
   renderer_->RemoveAllViewProps();
   silhouette_edges_ = features_ = nullptr;
-  if (result && result->ok) {
-    io::addErrorMapScene(renderer_, io::modelPolyData(result->model, sketch, result->developability.defect_deg_per_m2),
-                         sketch.settings.developable_threshold_deg_per_m2);
-    const TriMesh& m = result->model.mesh;
+  if (model) {
+    io::addErrorMapScene(renderer_, io::modelPolyData(*model, sketch, defect), threshold);
+    const TriMesh& m = model->mesh;
     std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> s_edges, feature_edges;
-    for (const StrokeSelection& s : result->loop.selection)
+    for (const StrokeSelection& s : selection)
       for (const SilhouetteEdge& e : s.edges)
         s_edges.push_back({toEigen(m.point(TriMesh::VertexHandle(e.a))), toEigen(m.point(TriMesh::VertexHandle(e.b)))});
     for (auto e : m.edges())
-      if (result->model.feature(e).valid())
+      if (model->feature(e).valid())
         feature_edges.push_back({toEigen(m.point(m.from_vertex_handle(m.halfedge_handle(e, 0)))),
                                  toEigen(m.point(m.to_vertex_handle(m.halfedge_handle(e, 0))))});
     silhouette_edges_ = linesActor(s_edges, 0.1, 0.3, 0.9);

@@ -21,8 +21,10 @@ class ModelView : public QOpenGLWidget {
   explicit ModelView(QWidget* parent = nullptr);
   ~ModelView() override;
 
-  // Shows a run's model (nullptr clears the view). The view keeps no reference to `result`.
-  void showResult(const PipelineResult* result, const Sketch& sketch);
+  // Shows a model coloured by D(V) (deg/m^2, per vertex), with its feature curves (named by
+  // `sketch`) and the selected silhouette edges; nullptr clears the view. Keeps no reference.
+  void showModel(const ModelMesh* model, const Sketch& sketch, const std::vector<double>& defect, double threshold,
+                 const std::vector<StrokeSelection>& selection);
   void setShowSilhouetteEdges(bool on);
   void setShowFeatures(bool on);
 

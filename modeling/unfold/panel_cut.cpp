@@ -4,7 +4,6 @@
 #include "tessellate/panels.h"
 
 #include <map>
-#include <numeric>
 
 namespace sf {
 namespace {

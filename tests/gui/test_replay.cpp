@@ -10,6 +10,7 @@
 #include <QProcess>
 #include <QtTest/QtTest>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 
@@ -119,6 +120,33 @@ class TestReplay : public QObject {
                             .arg(gui->polish.kept)));
     const double vertices = cli["mesh"]["vertices"].get<double>();
     QVERIFY(std::abs(vertices / gui->model.mesh.n_vertices() - 1) < 0.02);
+  }
+
+  void importModelShowsItsPatterns() {
+    // File > Import model: a cylinder cut along one seam (radius 40 mm, height 100 mm, 24-gon).
+    std::ofstream obj(dir_.filePath("tube.obj").toStdString());
+    for (int j = 0; j <= 4; ++j)
+      for (int i = 0; i <= 24; ++i) obj << "v " << 40 * std::cos(M_PI * i / 12) << " " << 40 * std::sin(M_PI * i / 12) << " " << 25 * j << "\n";
+    obj << "g tube\n";
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 24; ++i) {
+        const int a = 25 * j + i + 1, b = a + 1, c = a + 25, d = c + 1;
+        obj << "f " << a << " " << b << " " << d << "\nf " << a << " " << d << " " << c << "\n";
+      }
+    obj.close();
+    QString error;
+    QVERIFY2(window_->importModel(dir_.filePath("tube.obj"), error), qPrintable(error));
+    const FlattenResult* r = window_->lastFlattening();
+    QVERIFY(r && r->ok && !window_->lastResult());
+    QCOMPARE(r->unfolding.patterns.size(), size_t(1));
+    QCOMPARE(r->unfolding.patterns[0].name, std::string("tube"));
+    const double width = 2 * 24 * 40 * std::sin(M_PI / 24);
+    QVERIFY(std::abs(r->unfolding.patterns[0].figures.area_2d_mm2 - width * 100) <= 1e-3 * width * 100);
+    // A broken file is refused with the line at fault, and the shown model stays.
+    std::ofstream(dir_.filePath("broken.obj").toStdString()) << "v 0 0 0\nf 1 2 3\n";
+    QVERIFY(!window_->importModel(dir_.filePath("broken.obj"), error));
+    QVERIFY2(error.contains("line 2"), qPrintable(error));
+    QCOMPARE(window_->lastFlattening(), r);
   }
 
   void undoRedo() {

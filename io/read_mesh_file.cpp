@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -30,6 +32,28 @@ class Reader {
   std::string name_;
   Diagnostics& diag_;
 };
+
+// A token of the file for a message: printable ASCII only, at most 24 characters.
+std::string shown(const std::string& token) {
+  std::string out = "'";
+  for (char c : token.substr(0, 24)) out += (c >= 32 && c < 127) ? c : '?';
+  return out + (token.size() > 24 ? "...'" : "'");
+}
+
+// A group name as the patterns, seams and report will show it: valid UTF-8 is kept, any other
+// byte (and control characters) becomes '?'.
+std::string cleanName(const std::string& name) {
+  std::string out;
+  for (size_t i = 0; i < name.size();) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    const size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    bool ok = len > 0 && i + len <= name.size() && !(len == 1 && c < 32);
+    for (size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(name[i + k]) >> 6) == 0x2;
+    out += ok ? name.substr(i, len) : "?";
+    i += ok ? len : 1;
+  }
+  return out;
+}
 
 // Parses a whole token as a number (strtod accepts "nan" and "inf": the caller checks).
 bool number(const std::string& token, double& out) {
@@ -71,7 +95,7 @@ std::optional<MeshSoup> readObj(std::istream& in, Reader& r) {
       std::vector<int> face;
       for (std::string t; words >> t;) {
         long i = 0;
-        if (!wholeNumber(t.substr(0, t.find('/')), i) || i == 0) return r.fail("'" + t + "' is not a vertex index", n);
+        if (!wholeNumber(t.substr(0, t.find('/')), i) || i == 0) return r.fail(shown(t) + " is not a vertex index", n);
         const long count = static_cast<long>(soup.vertices.size());
         const long index = i > 0 ? i - 1 : count + i;  // negative: relative to the vertices so far
         if (index < 0 || index >= count)
@@ -85,7 +109,7 @@ std::optional<MeshSoup> readObj(std::istream& in, Reader& r) {
       std::string name;
       std::getline(words >> std::ws, name);
       while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.pop_back();
-      group = panelIndex(soup, panels, name.empty() ? "(no group)" : name);
+      group = panelIndex(soup, panels, name.empty() ? "(no group)" : cleanName(name));
     }
   }
   // A file without groups is one panel.
@@ -100,13 +124,22 @@ struct PlyElement {
   long count = 0;
   std::vector<std::string> properties;  // names; a list property is called by its name too
   int list = -1;                        // which property is the face's index list
+  long min_bytes = 0;                   // an element's smallest size in a binary file
 };
 
-std::optional<MeshSoup> readAsciiPly(std::istream& in, Reader& r) {
+// Bytes of a PLY scalar type (0 when unknown).
+int plyTypeSize(const std::string& type) {
+  for (const auto& [names, size] : std::vector<std::pair<std::vector<std::string>, int>>{
+           {{"char", "uchar", "int8", "uint8"}, 1}, {{"short", "ushort", "int16", "uint16"}, 2},
+           {{"int", "uint", "float", "int32", "uint32", "float32"}, 4}, {{"double", "float64"}, 8}})
+    if (std::find(names.begin(), names.end(), type) != names.end()) return size;
+  return 0;
+}
+
+// The header after its first two lines ("ply", "format ..."); `n` counts the lines read.
+std::optional<std::vector<PlyElement>> readPlyHeader(std::istream& in, Reader& r, int& n) {
   std::vector<PlyElement> elements;
   std::string line;
-  int n = 0;
-  bool ended = false;
   while (std::getline(in, line)) {
     ++n;
     std::istringstream words(line);
@@ -125,15 +158,21 @@ std::optional<MeshSoup> readAsciiPly(std::istream& in, Reader& r) {
         std::string count_type, item_type;
         words >> count_type >> item_type;
         elements.back().list = static_cast<int>(elements.back().properties.size());
+        type = count_type;
       }
+      if (plyTypeSize(type) == 0) return r.fail("unknown property type " + shown(type), n);
+      elements.back().min_bytes += plyTypeSize(type);
       words >> name;
       elements.back().properties.push_back(name);
     } else if (key == "end_header") {
-      ended = true;
-      break;
+      return elements;
     }
   }
-  if (!ended) return r.fail("the PLY header has no end_header");
+  return r.fail("the PLY header has no end_header");
+}
+
+std::optional<MeshSoup> readAsciiPly(std::istream& in, Reader& r, const std::vector<PlyElement>& elements, int n) {
+  std::string line;
   MeshSoup soup;
   std::map<std::string, int> panels;
   for (const PlyElement& e : elements) {
@@ -163,7 +202,7 @@ std::optional<MeshSoup> readAsciiPly(std::istream& in, Reader& r) {
             face.push_back(static_cast<int>(index));
           }
         } else if (at >= tokens.size() || !number(tokens[at++], scalar[k])) {
-          return r.fail("'" + e.properties[k] + "' is missing or not a number", n);
+          return r.fail(shown(e.properties[k]) + " is missing or not a number", n);
         }
       }
       if (e.name == "vertex") {
@@ -183,13 +222,86 @@ std::optional<MeshSoup> readAsciiPly(std::istream& in, Reader& r) {
   return soup;
 }
 
-// OFF, STL and binary PLY (whose panels are not read: one panel) through OpenMesh. Its importer
+// ASCII OFF: "OFF" (or COFF, NOFF, ...), the counts, vertex lines (x y z first), face lines
+// (n, then n indices; colours after them are ignored). Comments start with '#'.
+std::optional<MeshSoup> readAsciiOff(std::istream& in, Reader& r) {
+  std::string line;
+  int n = 0;
+  auto next = [&](std::istringstream& words) {
+    while (std::getline(in, line)) {
+      ++n;
+      line = line.substr(0, line.find('#'));
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      words = std::istringstream(line);
+      return true;
+    }
+    return false;
+  };
+  std::istringstream words;
+  std::string key;
+  if (!next(words) || !(words >> key) || key.size() < 3 || key.compare(key.size() - 3, 3, "OFF") != 0) return r.fail("not an OFF file (no 'OFF' first)", n);
+  if (line.find("BINARY") != std::string::npos) return r.fail("binary OFF is not read; save the model as ASCII OFF, OBJ or PLY", n);
+  long vertices = 0, faces = 0;
+  std::string tv, tf;
+  if (!(words >> tv >> tf) && (!next(words) || !(words >> tv >> tf))) return r.fail("the counts of vertices and faces are missing", n);
+  if (!wholeNumber(tv, vertices) || !wholeNumber(tf, faces) || vertices < 0 || faces < 0) return r.fail("the counts of vertices and faces are not whole numbers", n);
+  MeshSoup soup;
+  for (long i = 0; i < vertices; ++i) {
+    if (!next(words)) return r.fail("the file ends after " + std::to_string(i) + " of its " + std::to_string(vertices) + " vertices");
+    std::string t[3];
+    Eigen::Vector3d p;
+    for (int k = 0; k < 3; ++k)
+      if (!(words >> t[k]) || !number(t[k], p[k])) return r.fail("a vertex needs three numbers", n);
+    if (!p.allFinite()) return r.nonFinite(n);
+    soup.vertices.push_back(p);
+  }
+  for (long i = 0; i < faces; ++i) {
+    if (!next(words)) return r.fail("the file ends after " + std::to_string(i) + " of its " + std::to_string(faces) + " faces");
+    std::string tc;
+    long count = 0;
+    if (!(words >> tc) || !wholeNumber(tc, count) || count < 0) return r.fail("a face starts with its corner count", n);
+    std::vector<int> face;
+    for (long k = 0; k < count; ++k) {
+      std::string ti;
+      long index = 0;
+      if (!(words >> ti) || !wholeNumber(ti, index)) return r.fail("the face has fewer indices than its count", n);
+      if (index < 0 || index >= vertices) return r.fail("face refers to vertex " + std::to_string(index) + " of " + std::to_string(vertices), n);
+      face.push_back(static_cast<int>(index));
+    }
+    soup.faces.push_back(std::move(face));
+    soup.face_panel.push_back(0);
+  }
+  soup.panel_names = {"panel 0"};
+  return soup;
+}
+
+// A binary STL (80-byte header, a triangle count, 50 bytes per triangle) must be as long as its
+// count says; OpenMesh would read past the end. An ASCII STL starts with "solid".
+bool stlSizeConsistent(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[84] = {};
+  in.read(head, sizeof head);
+  if (std::string(head, std::min<std::streamsize>(5, in.gcount())) == "solid") return true;
+  if (in.gcount() < 84) return false;
+  std::uint32_t count = 0;
+  std::memcpy(&count, head + 80, 4);
+  return 84 + 50.0 * count <= static_cast<double>(std::filesystem::file_size(path));
+}
+
+// STL and binary PLY (whose panels are not read: one panel) through OpenMesh. Its importer
 // gives a face that would make the mesh non-manifold vertices of its own; the repair welds them
 // back and finds the edge.
 std::optional<MeshSoup> readWithOpenMesh(const std::string& path, bool indexed, Reader& r) {
+  if (!indexed && !stlSizeConsistent(path)) return r.fail("a binary STL shorter than its triangle count says (truncated?)");
   OpenMesh::PolyMesh_ArrayKernelT<> mesh;
   OpenMesh::IO::Options options;
-  if (!OpenMesh::IO::read_mesh(mesh, path, options)) return r.fail("not a mesh OpenMesh can read (broken or truncated?)");
+  bool read = false;
+  try {  // a broken header can make the reader reserve absurd sizes (std::bad_alloc)
+    read = OpenMesh::IO::read_mesh(mesh, path, options);
+  } catch (const std::exception&) {
+    read = false;
+  }
+  if (!read) return r.fail("not a mesh OpenMesh can read (broken or truncated?)");
   MeshSoup soup;
   for (auto v : mesh.vertices()) {
     const auto p = mesh.point(v);
@@ -213,7 +325,7 @@ std::optional<MeshSoup> readMeshFile(const std::string& path, Diagnostics& diag)
   Reader r(path, diag);
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext != ".obj" && ext != ".ply" && ext != ".off" && ext != ".stl") return r.fail("unknown model format '" + ext + "' (OBJ, PLY, OFF or STL)");
+  if (ext != ".obj" && ext != ".ply" && ext != ".off" && ext != ".stl") return r.fail("unknown model format " + shown(ext) + " (OBJ, PLY, OFF or STL)");
   std::ifstream in(path, std::ios::binary);
   if (!in) return r.fail("cannot open the file");
   std::optional<MeshSoup> soup;
@@ -224,10 +336,22 @@ std::optional<MeshSoup> readMeshFile(const std::string& path, Diagnostics& diag)
     std::getline(in, magic);
     std::getline(in, format_line);
     if (magic.rfind("ply", 0) != 0) return r.fail("not a PLY file (no 'ply' on its first line)", 1);
-    if (format_line.find("ascii") != std::string::npos) soup = readAsciiPly(in, r);
-    else soup = readWithOpenMesh(path, true, r);
+    int n = 2;
+    const auto elements = readPlyHeader(in, r, n);
+    if (!elements) return std::nullopt;
+    if (format_line.find("ascii") != std::string::npos) {
+      soup = readAsciiPly(in, r, *elements, n);
+    } else {
+      // OpenMesh trusts the header's counts: check them against the file's size first.
+      double least = 0;
+      for (const PlyElement& e : *elements) least += static_cast<double>(e.count) * static_cast<double>(e.min_bytes);
+      if (least > static_cast<double>(std::filesystem::file_size(path))) return r.fail("the file is shorter than its header says (truncated?)");
+      soup = readWithOpenMesh(path, true, r);
+    }
+  } else if (ext == ".off") {
+    soup = readAsciiOff(in, r);
   } else {
-    soup = readWithOpenMesh(path, ext == ".off", r);
+    soup = readWithOpenMesh(path, false, r);
   }
   if (soup && soup->faces.empty()) return r.fail("the file has no faces (is it empty, truncated or broken?)");
   return soup;

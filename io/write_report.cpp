@@ -152,8 +152,13 @@ Json flattenReportJson(const Diagnostics& diag, const ImportedModel* imported, c
   return r;
 }
 
+std::string reportText(const Json& report) {
+  // Messages may quote bytes of a broken input file: invalid UTF-8 is replaced, not thrown on.
+  return report.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
 bool writeReport(const Json& report, const std::string& path, std::string& error) {
-  return writeFileAtomically(path, report.dump(2) + "\n", error);
+  return writeFileAtomically(path, reportText(report), error);
 }
 
 }  // namespace sf::io

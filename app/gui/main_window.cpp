@@ -280,7 +280,7 @@ void MainWindow::showOutputs(const ModelMesh* model, const Sketch& sketch, const
   if (unfolding) pattern_view_->setSheet(io::buildPatternSheet(*unfolding, defect, threshold));
   else pattern_view_->setSheet(std::nullopt);
   if (report.is_null()) report_->clear();
-  else report_->setPlainText(QString::fromStdString(report.dump(2)));
+  else report_->setPlainText(QString::fromStdString(io::reportText(report)));
 }
 
 bool MainWindow::importModel(const QString& path, QString& error) {

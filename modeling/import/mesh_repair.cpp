@@ -175,12 +175,15 @@ std::set<int> orient(std::vector<Triangle>& tris, const std::vector<Eigen::Vecto
   return refused;
 }
 
-// Gives each extra fan of faces around a vertex its own copy of the vertex.
+// Gives each extra fan of faces around a vertex its own copy of the vertex. The fans are found
+// on the mesh as it was; the copies are put in afterwards.
 void splitFans(std::vector<Triangle>& tris, std::vector<Eigen::Vector3d>& points, ImportRepairs& rep) {
   const auto edges = edgeFaces(tris);
   std::vector<std::vector<int>> around(points.size());
   for (size_t t = 0; t < tris.size(); ++t)
     for (int v : tris[t].v) around[static_cast<size_t>(v)].push_back(static_cast<int>(t));
+  std::vector<std::array<int, 3>> split(tris.size());
+  for (size_t t = 0; t < tris.size(); ++t) split[t] = tris[t].v;
   const size_t original = points.size();
   for (size_t v = 0; v < original; ++v) {
     const std::vector<int>& faces = around[v];
@@ -194,20 +197,20 @@ void splitFans(std::vector<Triangle>& tris, std::vector<Eigen::Vector3d>& points
         for (size_t j = 0; j < faces.size(); ++j)
           if (faces[j] != faces[i] && (faces[j] == it->second[0] || faces[j] == it->second[1])) fans.join(static_cast<int>(i), static_cast<int>(j));
       }
-    std::map<int, int> copy_of_fan;
+    std::map<int, int> copy_of_fan{{fans.find(0), static_cast<int>(v)}};
     for (size_t i = 0; i < faces.size(); ++i) {
-      const int fan = fans.find(static_cast<int>(i));
-      if (copy_of_fan.empty()) copy_of_fan[fan] = static_cast<int>(v);
-      auto [it, fresh] = copy_of_fan.emplace(fan, static_cast<int>(points.size()));
+      auto [it, fresh] = copy_of_fan.emplace(fans.find(static_cast<int>(i)), static_cast<int>(points.size()));
       if (fresh) {
         points.push_back(points[v]);
         ++rep.split_vertices;
       }
-      for (int& w : tris[static_cast<size_t>(faces[i])].v)
-        if (w == static_cast<int>(v)) w = it->second;
+      for (size_t k = 0; k < 3; ++k)
+        if (tris[static_cast<size_t>(faces[i])].v[k] == static_cast<int>(v)) split[static_cast<size_t>(faces[i])][k] = it->second;
     }
   }
+  for (size_t t = 0; t < tris.size(); ++t) tris[t].v = split[t];
 }
+
 
 // One warning listing what was repaired, if anything was.
 void reportRepairs(const ImportRepairs& r, Diagnostics& diag) {

@@ -63,6 +63,36 @@ std::string obj(const Cylinder& c, bool groups) {
   return s.str();
 }
 
+std::string off(const Cylinder& c) {
+  std::ostringstream s, faces;
+  s.precision(17);
+  int count = 0;
+  c.forEachTriangle([&](int a, int b, int d, int) { faces << "3 " << a << " " << b << " " << d << "\n", ++count; });
+  s << "OFF\n" << (kRings + 1) * c.columns << " " << count << " 0\n";
+  for (int j = 0; j <= kRings; ++j)
+    for (int i = 0; i < c.columns; ++i) s << c.vertex(i, j).transpose() << "\n";
+  return s.str() + faces.str();
+}
+
+// ASCII STL of the triangles in the front half only (an STL has no shared vertices: a closed
+// tube would weld shut, half of one is a disk).
+std::string stlHalf(const Cylinder& c) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "solid half\n";
+  std::vector<Eigen::Vector3d> p;
+  for (int j = 0; j <= kRings; ++j)
+    for (int i = 0; i < c.columns; ++i) p.push_back(c.vertex(i, j));
+  c.forEachTriangle([&](int a, int b, int d, int half) {
+    if (half != 0) return;
+    s << "facet normal 0 0 0\nouter loop\n";
+    for (int v : {a, b, d}) s << "vertex " << p[static_cast<size_t>(v)].transpose() << "\n";
+    s << "endloop\nendfacet\n";
+  });
+  s << "endsolid half\n";
+  return s.str();
+}
+
 std::string ply(const Cylinder& c) {
   std::ostringstream body;
   body.precision(17);
@@ -149,6 +179,21 @@ class TestFlatten : public QObject {
     QVERIFY(std::abs(wa - wb) <= 1e-9 * kWidth && std::abs(ha - hb) <= 1e-9 * kHeight);
   }
 
+  void offAndStlReadThroughOpenMesh() {
+    QTemporaryDir dir;
+    const FlattenResult o = flattenFile(writeFile(dir, "cylinder.off", off(Cylinder{})));
+    QVERIFY(o.ok && o.diag.ok());
+    const auto [w, h] = rectangleSides(o.unfolding.patterns.at(0));
+    QVERIFY(std::abs(w - kWidth) <= 1e-3 * kWidth && std::abs(h - kHeight) <= 1e-3 * kHeight);
+    ImportedModel imported;
+    const FlattenResult s = flattenFile(writeFile(dir, "half.stl", stlHalf(Cylinder{})), false, &imported);
+    QVERIFY(s.ok && s.diag.ok());
+    QCOMPARE(imported.repairs.cut_edges, 0);  // an STL has no cuts to keep
+    QCOMPARE(s.unfolding.patterns.size(), size_t(1));
+    const auto [ws, hs] = rectangleSides(s.unfolding.patterns[0]);
+    QVERIFY(std::abs(ws - kWidth / 2) <= 1e-3 * kWidth && std::abs(hs - kHeight) <= 1e-3 * kHeight);
+  }
+
   void twoGroupsGiveTwoPatternsAndTheirSeams() {
     QTemporaryDir dir;
     Cylinder closed;
@@ -220,6 +265,23 @@ class TestFlatten : public QObject {
       if (!isPanelInterior(r.model, v)) QCOMPARE(r.model.mesh.point(v), imported.model.mesh.point(v));
   }
 
+  void foundCrashesStayFixed() {
+    // Inputs that once crashed or hung flatten or broke the repair (tests/data/regression-models/,
+    // from fuzzing): each ends with a report and exit status 0 or 2.
+    const QDir dir(QString(SKETCHFOLD_TEST_DATA) + "/regression-models");
+    const QStringList files = dir.entryList(QDir::Files);
+    QVERIFY(!files.isEmpty());
+    for (const QString& f : files) {
+      QTemporaryDir out;
+      const int status = runCli({"flatten", dir.filePath(f), "-o", out.path(), "--quiet"});
+      QVERIFY2(status == 0 || status == 2, qPrintable(f + ": exit " + QString::number(status)));
+      QVERIFY2(QFile::exists(out.filePath("report.json")), qPrintable(f));
+      Diagnostics diag;  // and what the repair makes of them is a manifold mesh
+      if (const auto soup = io::readMeshFile(dir.filePath(f).toStdString(), diag))
+        if (const auto model = repairMesh(*soup, diag)) QVERIFY2(isEdgeManifold(model->model.mesh), qPrintable(f));
+    }
+  }
+
   void brokenFilesAreRejectedWithTheirReason_data() {
     QTest::addColumn<QString>("name");
     QTest::addColumn<QString>("text");
@@ -238,7 +300,9 @@ class TestFlatten : public QObject {
                                    << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
                                       "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n"
                                    << "model-unreadable" << "2 of its 3";
-    QTest::newRow("truncated off") << "t.off" << "OFF\n3 1 0\n0 0 0\n1 0 0\n" << "model-unreadable" << "no faces";
+    QTest::newRow("truncated off") << "t.off" << "OFF\n3 1 0\n0 0 0\n1 0 0\n" << "model-unreadable" << "2 of its 3 vertices";
+    QTest::newRow("off without counts") << "c.off" << "OFF\n" << "model-unreadable" << "counts";
+    QTest::newRow("binary stl cut short") << "b.stl" << QString(84, QChar(1)) << "model-unreadable" << "truncated";
     QTest::newRow("not an stl") << "g.stl" << "garbage\n" << "model-unreadable" << "g.stl";
     QTest::newRow("unknown format") << "m.xyz" << "1 2 3\n" << "model-unreadable" << "unknown model format";
     Cylinder closed;

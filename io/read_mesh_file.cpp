@@ -68,6 +68,17 @@ bool wholeNumber(const std::string& token, long& out) {
   return !token.empty() && *end == '\0';
 }
 
+// Three numbers from `words` as the next vertex; false after reporting what is wrong.
+bool readPoint(std::istringstream& words, MeshSoup& soup, Reader& r, int line) {
+  std::string t[3];
+  Eigen::Vector3d p;
+  for (int k = 0; k < 3; ++k)
+    if (!(words >> t[k]) || !number(t[k], p[k])) return r.fail("a vertex needs three numbers", line), false;
+  if (!p.allFinite()) return r.nonFinite(line), false;
+  soup.vertices.push_back(p);
+  return true;
+}
+
 // Panel index of a name, adding it on first sight.
 int panelIndex(MeshSoup& soup, std::map<std::string, int>& index, const std::string& name) {
   auto [it, fresh] = index.emplace(name, static_cast<int>(soup.panel_names.size()));
@@ -85,12 +96,7 @@ std::optional<MeshSoup> readObj(std::istream& in, Reader& r) {
     std::string key;
     words >> key;
     if (key == "v") {
-      std::string t[3];
-      Eigen::Vector3d p;
-      for (int k = 0; k < 3; ++k)
-        if (!(words >> t[k]) || !number(t[k], p[k])) return r.fail("a vertex needs three numbers", n);
-      if (!p.allFinite()) return r.nonFinite(n);
-      soup.vertices.push_back(p);
+      if (!readPoint(words, soup, r, n)) return std::nullopt;
     } else if (key == "f") {
       std::vector<int> face;
       for (std::string t; words >> t;) {
@@ -248,12 +254,7 @@ std::optional<MeshSoup> readAsciiOff(std::istream& in, Reader& r) {
   MeshSoup soup;
   for (long i = 0; i < vertices; ++i) {
     if (!next(words)) return r.fail("the file ends after " + std::to_string(i) + " of its " + std::to_string(vertices) + " vertices");
-    std::string t[3];
-    Eigen::Vector3d p;
-    for (int k = 0; k < 3; ++k)
-      if (!(words >> t[k]) || !number(t[k], p[k])) return r.fail("a vertex needs three numbers", n);
-    if (!p.allFinite()) return r.nonFinite(n);
-    soup.vertices.push_back(p);
+    if (!readPoint(words, soup, r, n)) return std::nullopt;
   }
   for (long i = 0; i < faces; ++i) {
     if (!next(words)) return r.fail("the file ends after " + std::to_string(i) + " of its " + std::to_string(faces) + " faces");

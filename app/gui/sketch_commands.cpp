@@ -67,6 +67,9 @@ PairStrokesCommand::PairStrokesCommand(Document* doc, const std::string& a, cons
   Sketch& s = doc->editableSketch();
   if (Stroke* p = strokeById(s, a)) old_a_ = p->pair;
   if (Stroke* p = strokeById(s, b)) old_b_ = p->pair;
+  for (const auto& [former, of] : {std::pair{old_a_, a}, std::pair{old_b_, b}})
+    if (pair && !former.empty() && former != a && former != b)
+      if (const Stroke* p = strokeById(s, former); p && p->pair == of) former_.push_back({former, of});
 }
 
 void PairStrokesCommand::set(const std::string& pair_of_a, const std::string& pair_of_b) {
@@ -76,8 +79,17 @@ void PairStrokesCommand::set(const std::string& pair_of_a, const std::string& pa
   doc_->notify();
 }
 
-void PairStrokesCommand::redo() { pair_ ? set(b_, a_) : set({}, {}); }
-void PairStrokesCommand::undo() { set(old_a_, old_b_); }
+void PairStrokesCommand::redo() {
+  for (const auto& f : former_)
+    if (Stroke* p = strokeById(doc_->editableSketch(), f.first)) p->pair.clear();
+  pair_ ? set(b_, a_) : set({}, {});
+}
+
+void PairStrokesCommand::undo() {
+  for (const auto& [former, of] : former_)
+    if (Stroke* p = strokeById(doc_->editableSketch(), former)) p->pair = of;
+  set(old_a_, old_b_);
+}
 
 SetBackgroundCommand::SetBackgroundCommand(Document* doc, View view, std::optional<Background> after, const QString& text)
     : QUndoCommand(text), doc_(doc), view_(view), before_(doc->sketch().view(view).background), after_(std::move(after)) {}

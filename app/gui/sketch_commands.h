@@ -50,7 +50,8 @@ class ChangeStrokeCommand : public QUndoCommand {
   Stroke before_, after_;
 };
 
-// Sets or clears the pairing of two strokes in different views (both ends of the link).
+// Sets or clears the pairing of two strokes in different views (both ends of the link). Pairing
+// a stroke that was paired elsewhere unpairs its former partner too, so no pair points one way.
 class PairStrokesCommand : public QUndoCommand {
  public:
   PairStrokesCommand(Document* doc, const std::string& a, const std::string& b, bool pair);
@@ -63,6 +64,7 @@ class PairStrokesCommand : public QUndoCommand {
   std::string a_, b_;
   bool pair_;
   std::string old_a_, old_b_;
+  std::vector<std::pair<std::string, std::string>> former_;  // (former partner, the stroke it pointed at)
 };
 
 // Sets, moves or removes a view's background art.

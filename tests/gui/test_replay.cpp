@@ -2,6 +2,7 @@
 // events, and the single editing actions (undo/redo, snapping and pairing, eraser,
 // background art, cancel).
 #include "app/gui/opengl_format.h"
+#include "app/gui/sketch_commands.h"
 #include "gui/replay_player.h"
 #include "sketch/outline.h"
 #include "support/examples.h"
@@ -179,6 +180,25 @@ class TestReplay : public QObject {
     QCOMPARE(s.view(View::Front).strokes[0].pair, std::string("s-border-1"));
     player.keys(QKeySequence::Undo);  // unpairs both
     QVERIFY(window_->document()->sketch().view(View::Front).strokes[0].pair.empty());
+  }
+
+  void pairingAgainUnpairsTheFormerPartner() {
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    player.clickTool(gui::Tool::Border);
+    player.drawStroke(View::Front, {{-40, 100}, {40, 100}});
+    player.drawStroke(View::Side, {{-30, 100}, {30, 100}});
+    player.drawStroke(View::Top, {{-30, 50}, {30, 50}});
+    gui::Document* doc = window_->document();
+    auto pairOf = [&](View v) { return doc->sketch().view(v).strokes.at(0).pair; };
+    doc->undoStack()->push(new gui::PairStrokesCommand(doc, "f-border-1", "s-border-1", true));
+    doc->undoStack()->push(new gui::PairStrokesCommand(doc, "t-border-1", "f-border-1", true));
+    QCOMPARE(pairOf(View::Front), std::string("t-border-1"));
+    QCOMPARE(pairOf(View::Top), std::string("f-border-1"));
+    QVERIFY(pairOf(View::Side).empty());  // no longer points at a stroke paired elsewhere
+    doc->undoStack()->undo();
+    QCOMPARE(pairOf(View::Front), std::string("s-border-1"));
+    QCOMPARE(pairOf(View::Side), std::string("f-border-1"));
+    QVERIFY(pairOf(View::Top).empty());
   }
 
   void selectMovesAPointOrTheStroke() {

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     QObject::connect(&window, &sf::gui::MainWindow::runFinished, &window, grab);
     QTimer::singleShot(300, &window, [&] {
       if (model) return grab();  // imported: nothing to run
-      for (sf::View v : sf::kAllViews) window.canvas(v)->fitToDrawing();
+      window.fitCanvases();
       window.runModel();
     });
   }

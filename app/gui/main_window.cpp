@@ -43,6 +43,10 @@ MainWindow::MainWindow() {
       cursor_->setText(QString("%1: %2, %3 mm").arg(viewName(view)).arg(mm.x(), 0, 'f', 1).arg(mm.y(), 0, 'f', 1));
     });
     connect(c, &SketchCanvas::maximiseToggled, this, [this](View view) { toggleMaximised(canvas(view)); });
+    connect(c, &SketchCanvas::viewMoved, this, [this](View from, double scale, double u, double v) {
+      for (auto* other : canvases_)
+        if (other->view() != from) other->follow(from, scale, u, v);
+    });
     connect(c, &SketchCanvas::backgroundDropped, this, [this](View view, QString path) {
       QString error;
       if (!setBackground(view, path, error)) QMessageBox::warning(this, "Background", error);
@@ -181,9 +185,20 @@ void MainWindow::buildMenus() {
   features->setChecked(true);
   connect(features, &QAction::toggled, model_view_, &ModelView::setShowFeatures);
   view->addAction("Maximise the results", QKeySequence(Qt::Key_F11), this, [this] { toggleMaximised(results_); });
-  view->addAction("Fit canvases", QKeySequence(Qt::Key_F5), this, [this] {
-    for (auto* c : canvases_) c->fitToDrawing();
-  });
+  view->addAction("Fit canvases", QKeySequence(Qt::Key_F5), this, &MainWindow::fitCanvases);
+}
+
+void MainWindow::fitCanvases() {
+  std::array<SketchCanvas::ViewPlacement, 3> fitted;
+  double scale = 1e300;
+  for (size_t i = 0; i < canvases_.size(); ++i) {
+    fitted[i] = canvases_[i]->fittedPlacement();
+    scale = std::min(scale, fitted[i].scale);
+  }
+  for (size_t i = 0; i < canvases_.size(); ++i) canvases_[i]->place({scale, fitted[i].center});
+  // Aligned with the front view along the axes they share (x with the top, z with the side).
+  const SketchCanvas::ViewPlacement front = canvas(View::Front)->placement();
+  for (View v : {View::Side, View::Top}) canvas(v)->follow(View::Front, scale, front.center.x(), front.center.y());
 }
 
 void MainWindow::toggleMaximised(QWidget* quarter) {
@@ -211,7 +226,7 @@ bool MainWindow::openProject(const QString& path, QString& error) {
   imported_.reset();
   flattened_.reset();
   showOutputs(nullptr, doc_.sketch(), {}, 0, {}, nullptr, nlohmann::ordered_json());
-  for (auto* c : canvases_) c->fitToDrawing();
+  fitCanvases();
   addRecent(path);
   return true;
 }

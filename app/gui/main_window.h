@@ -47,6 +47,9 @@ class MainWindow : public QMainWindow {
   bool importModel(const QString& path, QString& error);
   void selectTool(Tool tool);
   void runModel();
+  // Fits the three canvases to their drawings at one scale (the smallest that fits each), the
+  // side and top views aligned with the front along the axes they share.
+  void fitCanvases();
   // Where the autosave of the open document goes, and writing it (every 30 s when modified).
   QString autosavePath() const;
   void autosave();

@@ -60,15 +60,40 @@ Eigen::Vector2d SketchCanvas::toMm(const QPointF& px) const {
   return {center_.x() + (px.x() - width() / 2.0) / scale_, center_.y() - (px.y() - height() / 2.0) / scale_};
 }
 
-void SketchCanvas::fitToDrawing() {
+SketchCanvas::ViewPlacement SketchCanvas::fittedPlacement() const {
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
   for (const Stroke& s : doc_->sketch().view(view_).strokes)
     for (const auto& p : s.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   if (lo.x() > hi.x()) lo = {-100, -20}, hi = {100, 180};
-  center_ = 0.5 * (lo + hi);
   const Eigen::Vector2d size = (hi - lo).cwiseMax(Eigen::Vector2d(10, 10)) * 1.25;
-  scale_ = std::min(width() / size.x(), height() / size.y());
+  return {std::min(width() / size.x(), height() / size.y()), 0.5 * (lo + hi)};
+}
+
+void SketchCanvas::place(const ViewPlacement& p) {
+  scale_ = p.scale;
+  center_ = p.center;
   update();
+}
+
+void SketchCanvas::fitToDrawing() {
+  place(fittedPlacement());
+  moved();
+}
+
+void SketchCanvas::follow(View from, double scale, double center_u, double center_v) {
+  const ViewFrame a = ViewFrame::of(from), b = ViewFrame::of(view_);
+  scale_ = scale;
+  for (int k = 0; k < 2; ++k) {
+    const int axis = k == 0 ? b.u_axis : b.v_axis;
+    if (axis == a.u_axis) center_[k] = center_u;
+    if (axis == a.v_axis) center_[k] = center_v;
+  }
+  update();
+}
+
+void SketchCanvas::moved() {
+  update();
+  emit viewMoved(view_, scale_, center_.x(), center_.y());
 }
 
 int SketchCanvas::strokeAt(const QPointF& px, double radius_px) const {
@@ -208,7 +233,7 @@ void SketchCanvas::mouseMoveEvent(QMouseEvent* e) {
     const QPointF d = e->position() - *pan_from_;
     center_ -= Eigen::Vector2d(d.x(), -d.y()) / scale_;
     pan_from_ = e->position();
-    update();
+    moved();
   } else if (!trace_.empty()) {
     trace_.push_back(toMm(e->position()));
     update();
@@ -278,7 +303,7 @@ void SketchCanvas::zoomAt(const QPointF& px, double factor) {
   const Eigen::Vector2d before = toMm(px);
   scale_ = std::clamp(scale_ * factor, 0.05, 200.0);
   center_ += before - toMm(px);
-  update();
+  moved();
 }
 
 void SketchCanvas::wheelEvent(QWheelEvent* e) {
@@ -306,10 +331,10 @@ void SketchCanvas::keyPressEvent(QKeyEvent* e) {
   switch (e->key()) {
     case Qt::Key_Plus: case Qt::Key_Equal: zoomAt(middle, 1.25); break;
     case Qt::Key_Minus: zoomAt(middle, 0.8); break;
-    case Qt::Key_Left: center_.x() -= step, update(); break;
-    case Qt::Key_Right: center_.x() += step, update(); break;
-    case Qt::Key_Up: center_.y() += step, update(); break;
-    case Qt::Key_Down: center_.y() -= step, update(); break;
+    case Qt::Key_Left: center_.x() -= step, moved(); break;
+    case Qt::Key_Right: center_.x() += step, moved(); break;
+    case Qt::Key_Up: center_.y() += step, moved(); break;
+    case Qt::Key_Down: center_.y() -= step, moved(); break;
     case Qt::Key_F: fitToDrawing(); break;
     default: QWidget::keyPressEvent(e);
   }

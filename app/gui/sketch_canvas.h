@@ -3,7 +3,9 @@
 // undoable edits of the Document. Zoom with the wheel or +/-, pan with the middle button or the
 // arrow keys, F fits the drawing, a double click maximises the canvas. With the select tool, a
 // drag from a stroke's point moves that point, from elsewhere on a stroke the whole stroke, off
-// the strokes the background art; Ctrl+wheel scales the art about the cursor.
+// the strokes the background art; Ctrl+wheel scales the art about the cursor. The three canvases
+// are one orthographic drawing: when one zooms or pans, the others take its scale and its centre
+// along the world axes they share (MainWindow connects viewMoved to follow).
 #pragma once
 
 #include "app/gui/document.h"
@@ -25,7 +27,17 @@ class SketchCanvas : public QWidget {
 
   View view() const { return view_; }
   void setTool(Tool tool) { tool_ = tool; }
-  void fitToDrawing();
+  // Pixels per mm and the canvas mm at the widget's centre.
+  struct ViewPlacement {
+    double scale;
+    Eigen::Vector2d center;
+  };
+  ViewPlacement placement() const { return {scale_, center_}; }
+  ViewPlacement fittedPlacement() const;  // the placement that fits this view's drawing
+  void place(const ViewPlacement& p);      // without telling the other canvases
+  void fitToDrawing();                     // fits, and the other canvases follow
+  // Takes another canvas's scale, and its centre along the world axes this view shares with it.
+  void follow(View from, double scale, double center_u, double center_v);
   // Widget pixels <-> canvas millimetres.
   QPointF toWidget(const Eigen::Vector2d& mm) const;
   Eigen::Vector2d toMm(const QPointF& px) const;
@@ -36,6 +48,7 @@ class SketchCanvas : public QWidget {
   void cursorMoved(View view, QPointF mm);
   void backgroundDropped(View view, QString path);
   void maximiseToggled(View view);
+  void viewMoved(View view, double scale, double center_u, double center_v);
 
  protected:
   void paintEvent(QPaintEvent*) override;
@@ -58,6 +71,7 @@ class SketchCanvas : public QWidget {
   std::vector<Extent> partnerExtents(StrokeType type) const;
   void finishTrace();
   void zoomAt(const QPointF& px, double factor);
+  void moved();  // repaints and emits viewMoved
   const QImage* backgroundImage();
 
   Document* doc_;

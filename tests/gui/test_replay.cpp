@@ -182,6 +182,28 @@ class TestReplay : public QObject {
     QVERIFY(window_->document()->sketch().view(View::Front).strokes[0].pair.empty());
   }
 
+  void canvasesShareOneScaleAndTheirAxes() {
+    QString error;
+    QVERIFY2(window_->openProject(QString::fromStdString(test::examplePath("boot")), error), qPrintable(error));
+    auto* front = window_->canvas(View::Front);
+    auto* side = window_->canvas(View::Side);
+    auto* top = window_->canvas(View::Top);
+    auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); };
+    QVERIFY(same(front->placement().scale, side->placement().scale) && same(front->placement().scale, top->placement().scale));
+    QVERIFY(same(top->placement().center.x(), front->placement().center.x()));   // x
+    QVERIFY(same(side->placement().center.y(), front->placement().center.y()));  // z
+    // Zooming and panning one canvas moves the others with it.
+    front->setFocus();
+    QTest::keyClick(front, Qt::Key_Plus);
+    QTest::keyClick(front, Qt::Key_Right);
+    QTest::keyClick(side, Qt::Key_Up);
+    QTest::keyClick(side, Qt::Key_Left);
+    QVERIFY(same(front->placement().scale, side->placement().scale) && same(front->placement().scale, top->placement().scale));
+    QVERIFY(same(top->placement().center.x(), front->placement().center.x()));
+    QVERIFY(same(side->placement().center.y(), front->placement().center.y()));
+    QVERIFY(same(top->placement().center.y(), side->placement().center.x()));  // y: the side's u is the top's v
+  }
+
   void pairingAgainUnpairsTheFormerPartner() {
     test::ReplayPlayer player(window_.get(), dir_.path());
     player.clickTool(gui::Tool::Border);

@@ -110,6 +110,7 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                  {"final_cost", result->polish.final_cost},
                  {"rounds", result->polish.rounds},
                  {"activated_vertices", result->polish.activated},
+                 {"held_vertices", result->polish.held},
                  {"kept", result->polish.kept}};
   const ConstraintFigures& c = result->constraints;
   r["constraints"] = {{"silhouette_max_dev_mm", c.silhouette_max_dev_mm},

@@ -32,6 +32,7 @@ constexpr std::array<double, 3> kDefectScales_rad = {1e-3, 1e-4, 1e-5};
 // last scale as the active set needs and the budget allows. The time budget (PolishOptions) is
 // only a safety net.
 constexpr int kMaxRounds = 8;
+constexpr int kMaxFoldRetries = 3;
 int iterationBudget(int interior_vertices) { return std::clamp(300000 / std::max(1, interior_vertices), 30, 300); }
 // The penalty for reaching outside a silhouette: residual per mm, against defects in radians. A
 // protrusion of 0.01 mm weighs as much as a defect of 1e-3 rad, a hundred times the defects left.
@@ -173,16 +174,23 @@ std::vector<Eigen::Vector3d> positions(const TriMesh& m) {
   return p;
 }
 
-// True when some triangle turned over or collapsed compared with `before`.
-bool folded(const TriMesh& m, const std::vector<Eigen::Vector3d>& before) {
+void setPositions(TriMesh& m, const std::vector<Eigen::Vector3d>& p) {
+  for (auto v : m.vertices()) m.set_point(v, {p[v.idx()].x(), p[v.idx()].y(), p[v.idx()].z()});
+  m.update_normals();
+}
+
+// The vertices of the triangles that turned over or collapsed compared with `before`.
+std::vector<int> foldedVertices(const TriMesh& m, const std::vector<Eigen::Vector3d>& before) {
+  std::vector<int> out;
   for (auto f : m.faces()) {
     Eigen::Vector3d p[3], q[3];
     int k = 0;
     for (auto v : m.fv_range(f)) p[k] = before[static_cast<size_t>(v.idx())], q[k++] = toEigen(m.point(v));
     const Eigen::Vector3d n0 = (p[1] - p[0]).cross(p[2] - p[0]), n1 = (q[1] - q[0]).cross(q[2] - q[0]);
-    if (!sliver(p[0], p[1], p[2]) && n1.dot(n0) <= 0.1 * n0.squaredNorm()) return true;
+    if (!sliver(p[0], p[1], p[2]) && n1.dot(n0) <= 0.1 * n0.squaredNorm())
+      for (auto v : m.fv_range(f)) out.push_back(v.idx());
   }
-  return false;
+  return out;
 }
 
 struct Solve {
@@ -191,8 +199,8 @@ struct Solve {
   bool converged = false;  // rather than stopped by its iteration or time limit
 };
 
-Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<char>& in_fold, TriMesh& m, const PolishConstraints& c, double leeway_mm,
-                double defect_scale_rad, int iterations, int threads, double seconds) {
+Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<char>& in_fold, TriMesh& m, const PolishConstraints& c,
+                double leeway_mm, double defect_scale_rad, int iterations, int threads, double seconds) {
   std::vector<Eigen::Vector3d> x = positions(m);
   ceres::Problem problem;
   auto besideSliver = [&](TriMesh::VertexHandle v) {
@@ -296,27 +304,45 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
   PolishConstraints c = polishConstraints(sketch, m, constraints, selection);
   result.ran = true;
   const int scales = static_cast<int>(kDefectScales_rad.size());
+  int retries = 0, used = 0;  // `used`: iterations of the rounds that stood, against the budget
   for (int round = 0; round < kMaxRounds; ++round) {
     const double left = options.time_budget_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (left <= 0) break;
     const bool last_scale = round >= scales - 1;
-    const int iterations = std::min(budget - result.iterations, std::max(10, budget / (scales + 1)));
-    const Solve s = solveOnce(sketch, model, in_fold, m, c, options.protrusion_leeway_mm, kDefectScales_rad[static_cast<size_t>(std::min(round, scales - 1))],
-                              iterations, options.threads, left);
-    if (round == 0) result.initial_cost = s.initial_cost;
-    result.final_cost = s.final_cost;
+    const int iterations = std::min(budget - used, std::max(10, budget / (scales + 1)));
+    const std::vector<Eigen::Vector3d> round_start = positions(m);
+    const Solve s = solveOnce(sketch, model, in_fold, m, c, options.protrusion_leeway_mm,
+                              kDefectScales_rad[static_cast<size_t>(std::min(round, scales - 1))], iterations, options.threads, left);
+    if (round == 0 && retries == 0) result.initial_cost = s.initial_cost;
     result.iterations += s.iterations;
-    result.rounds = round + 1;
+    const PolishConstraints before_activation = c;
     const int moved = activateConstraints(sketch, m, c, options.protrusion_tolerance_mm);
+    // A round (solve and active set) that turned a triangle over is undone and run again with
+    // that triangle's vertices held (a few times at most, outside the budget); the rounds before
+    // it stand.
+    if (const std::vector<int> bad = foldedVertices(m, before); !bad.empty()) {
+      setPositions(m, round_start);
+      c = before_activation;
+      for (int v : bad) {
+        auto& n = c.normals[static_cast<size_t>(v)];
+        if (n.size() < 3) ++result.held;
+        n = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+      }
+      if (++retries > kMaxFoldRetries) break;
+      --round;
+      continue;
+    }
+    used += s.iterations;
+    result.final_cost = s.final_cost;
+    result.rounds = round + 1;
     result.activated += moved;
     // At the last scale, another round when the active set changed or the solve ran out of
     // iterations, while the budget lasts.
-    if ((last_scale && moved == 0 && s.converged) || result.iterations >= budget) break;
+    if ((last_scale && moved == 0 && s.converged) || used >= budget) break;
   }
-  if (folded(m, before)) {
+  if (!foldedVertices(m, before).empty()) {  // a safety net: the rounds undo their own folds
     result.folded = true;
-    for (auto v : m.vertices()) m.set_point(v, {before[v.idx()].x(), before[v.idx()].y(), before[v.idx()].z()});
-    m.update_normals();
+    setPositions(m, before);
   }
   return result;
 }

@@ -40,6 +40,7 @@ struct PolishResult {
   int iterations = 0;  // Levenberg-Marquardt iterations, all rounds
   int rounds = 0;      // solves (the active set grew between them)
   int activated = 0;   // vertices the active set brought back
+  int held = 0;        // vertices held after a round turned their triangles over (it was run again)
   double initial_cost = 0, final_cost = 0;  // 1/2 sum of squared residuals (radians; regularizer included)
   bool folded = false;  // a triangle turned over: the polish was discarded
   bool kept = false;    // set by the pipeline: the polished mesh became the model

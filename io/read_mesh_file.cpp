@@ -19,16 +19,18 @@ namespace {
 class Reader {
  public:
   Reader(const std::string& path, Diagnostics& diag) : name_(std::filesystem::path(path).filename().string()), diag_(diag) {}
+  // `line` 0: the file as a whole.
   std::nullopt_t fail(const std::string& what, int line = 0) {
-    diag_.error(Code::ModelUnreadable, name_ + (line > 0 ? ", line " + std::to_string(line) : std::string()) + ": " + what);
+    diag_.error(Code::ModelUnreadable, where(line) + what);
     return std::nullopt;
   }
-  std::nullopt_t nonFinite(int line) {
-    diag_.error(Code::NonFiniteCoordinate, name_ + ", line " + std::to_string(line) + ": a vertex coordinate is not a finite number");
+  std::nullopt_t nonFinite(int line = 0) {
+    diag_.error(Code::NonFiniteCoordinate, where(line) + "a vertex coordinate is not a finite number");
     return std::nullopt;
   }
 
  private:
+  std::string where(int line) const { return name_ + (line > 0 ? ", line " + std::to_string(line) : std::string()) + ": "; }
   std::string name_;
   Diagnostics& diag_;
 };
@@ -289,11 +291,10 @@ bool stlSizeConsistent(const std::string& path) {
   return 84 + 50.0 * count <= static_cast<double>(std::filesystem::file_size(path));
 }
 
-// STL and binary PLY (whose panels are not read: one panel) through OpenMesh. Its importer
-// gives a face that would make the mesh non-manifold vertices of its own; the repair welds them
-// back and finds the edge.
+// STL and binary PLY (whose panels are not read: one panel) through OpenMesh, once the caller
+// has checked the file is as long as its header says. Its importer gives a face that would make
+// the mesh non-manifold vertices of its own; the repair welds them back and finds the edge.
 std::optional<MeshSoup> readWithOpenMesh(const std::string& path, bool indexed, Reader& r) {
-  if (!indexed && !stlSizeConsistent(path)) return r.fail("a binary STL shorter than its triangle count says (truncated?)");
   OpenMesh::PolyMesh_ArrayKernelT<> mesh;
   OpenMesh::IO::Options options;
   bool read = false;
@@ -307,7 +308,7 @@ std::optional<MeshSoup> readWithOpenMesh(const std::string& path, bool indexed, 
   for (auto v : mesh.vertices()) {
     const auto p = mesh.point(v);
     soup.vertices.emplace_back(p[0], p[1], p[2]);
-    if (!soup.vertices.back().allFinite()) return r.nonFinite(0);
+    if (!soup.vertices.back().allFinite()) return r.nonFinite();
   }
   for (auto f : mesh.faces()) {
     std::vector<int> face;
@@ -352,6 +353,7 @@ std::optional<MeshSoup> readMeshFile(const std::string& path, Diagnostics& diag)
   } else if (ext == ".off") {
     soup = readAsciiOff(in, r);
   } else {
+    if (!stlSizeConsistent(path)) return r.fail("a binary STL shorter than its triangle count says (truncated?)");
     soup = readWithOpenMesh(path, false, r);
   }
   if (soup && soup->faces.empty()) return r.fail("the file has no faces (is it empty, truncated or broken?)");

@@ -26,6 +26,26 @@ Json meshJson(const ModelMesh& model) {
   return {{"vertices", model.mesh.n_vertices()}, {"faces", model.mesh.n_faces()}, {"panels", panels.size()}};
 }
 
+// status, errors and warnings: every report starts so.
+Json reportHead(const Diagnostics& diag, bool produced) {
+  Json r = Json::object();
+  r["status"] = diag.ok() && produced ? "ok" : "error";
+  r["errors"] = diagnosticsJson(diag.errors);
+  r["warnings"] = diagnosticsJson(diag.warnings);
+  return r;
+}
+
+Json polishJson(const PolishResult& p) {
+  return {{"ran", p.ran},
+          {"iterations", p.iterations},
+          {"initial_cost", p.initial_cost},
+          {"final_cost", p.final_cost},
+          {"rounds", p.rounds},
+          {"activated_vertices", p.activated},
+          {"held_vertices", p.held},
+          {"kept", p.kept}};
+}
+
 Json developabilityJson(const DevelopabilityFigures& d, double threshold) {
   return {{"percent_developable", d.percent_developable},
           {"threshold_deg_per_m2", threshold},
@@ -68,11 +88,8 @@ void addUnfoldingJson(const UnfoldResult& u, Json& r) {
 }
 
 Json reportJson(const Diagnostics& diag, const PipelineResult* result, double threshold) {
-  Json r = Json::object();
-  const bool ok = diag.ok() && result && result->ok;  // e.g. a panel that is not a disk: outputs, but "error"
-  r["status"] = ok ? "ok" : "error";
-  r["errors"] = diagnosticsJson(diag.errors);
-  r["warnings"] = diagnosticsJson(diag.warnings);
+  // A panel that is not a disk: outputs, but "error".
+  Json r = reportHead(diag, result && result->ok);
   if (!result || !result->ok) return r;
   const TriMesh& m = result->model.mesh;
   r["mesh"] = meshJson(result->model);
@@ -104,14 +121,7 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
   r["developability"]["draft_percent_developable"] = result->draft_percent_developable;
   r["developability"]["before_polish_percent_developable"] = result->loop_percent_developable;
   r["developability"]["history"] = result->loop.history;
-  r["polish"] = {{"ran", result->polish.ran},
-                 {"iterations", result->polish.iterations},
-                 {"initial_cost", result->polish.initial_cost},
-                 {"final_cost", result->polish.final_cost},
-                 {"rounds", result->polish.rounds},
-                 {"activated_vertices", result->polish.activated},
-                 {"held_vertices", result->polish.held},
-                 {"kept", result->polish.kept}};
+  r["polish"] = polishJson(result->polish);
   const ConstraintFigures& c = result->constraints;
   r["constraints"] = {{"silhouette_max_dev_mm", c.silhouette_max_dev_mm},
                       {"silhouette_coverage", c.silhouette_coverage},
@@ -123,11 +133,7 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
 }
 
 Json flattenReportJson(const Diagnostics& diag, const ImportedModel* imported, const FlattenResult* result, double threshold) {
-  Json r = Json::object();
-  const bool ok = diag.ok() && result && result->ok;
-  r["status"] = ok ? "ok" : "error";
-  r["errors"] = diagnosticsJson(diag.errors);
-  r["warnings"] = diagnosticsJson(diag.warnings);
+  Json r = reportHead(diag, result && result->ok);
   if (!imported || !result || !result->ok) return r;
   r["mesh"] = meshJson(result->model);
   const ImportRepairs& rep = imported->repairs;
@@ -147,8 +153,7 @@ Json flattenReportJson(const Diagnostics& diag, const ImportedModel* imported, c
   r["developability"]["imported_percent_developable"] = result->imported_percent_developable;
   r["developability"]["optimized"] = result->optimized;
   if (result->loop.iterations > 0) r["developability"]["history"] = result->loop.history;
-  if (result->polish.ran)
-    r["polish"] = {{"ran", true}, {"iterations", result->polish.iterations}, {"rounds", result->polish.rounds}, {"kept", result->polish.kept}};
+  if (result->polish.ran) r["polish"] = polishJson(result->polish);
   addUnfoldingJson(result->unfolding, r);
   return r;
 }

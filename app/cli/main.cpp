@@ -5,6 +5,7 @@
 #include <QGuiApplication>
 
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -41,28 +42,74 @@ int withGuiApplication(int argc, char** argv, Command command) {
   return command();
 }
 
-int flatten(int argc, char** argv, const std::vector<std::string>& args) {
-  sf::cli::FlattenArgs flatten;
+// What `run` and `flatten` share: one input file (`what`: "project", "model"), -o OUTDIR and
+// --quiet. `option` takes the command's own options: given the index of one, it reads it (and
+// its value, advancing the index), returns false if it is not one of them, and sets `error`
+// when its value is bad. Returns the usage error, or "" when the arguments are good.
+struct FileCommandArgs {
+  std::string input, out_dir;
+  bool quiet = false;
+};
+using OptionParser = std::function<bool(size_t& i, std::string& error)>;
+std::string parseFileCommand(const std::vector<std::string>& args, const std::string& what, FileCommandArgs& out, const OptionParser& option) {
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
+    std::string error;
     if (a == "-o" || a == "--output") {
-      if (i + 1 >= args.size()) return usageError("-o needs an output folder");
-      flatten.out_dir = args[++i];
-    } else if (a == "--optimize") {
-      flatten.optimize = true;
+      if (i + 1 >= args.size()) return "-o needs an output folder";
+      out.out_dir = args[++i];
     } else if (a == "--quiet") {
-      flatten.quiet = true;
+      out.quiet = true;
+    } else if (option(i, error)) {
+      if (!error.empty()) return error;
     } else if (!a.empty() && a[0] == '-') {
-      return usageError("unknown option '" + a + "'");
-    } else if (flatten.model.empty()) {
-      flatten.model = a;
+      return "unknown option '" + a + "'";
+    } else if (out.input.empty()) {
+      out.input = a;
     } else {
-      return usageError("more than one model file given");
+      return "more than one " + what + " file given";
     }
   }
-  if (flatten.model.empty()) return usageError("flatten needs a model file");
-  if (flatten.out_dir.empty()) return usageError("flatten needs an output folder (-o OUTDIR)");
+  if (out.input.empty()) return args[0] + " needs a " + what + " file";
+  if (out.out_dir.empty()) return args[0] + " needs an output folder (-o OUTDIR)";
+  return "";
+}
+
+int flatten(int argc, char** argv, const std::vector<std::string>& args) {
+  sf::cli::FlattenArgs flatten;
+  FileCommandArgs common;
+  const std::string error = parseFileCommand(args, "model", common, [&](size_t& i, std::string&) {
+    if (args[i] != "--optimize") return false;
+    flatten.optimize = true;
+    return true;
+  });
+  if (!error.empty()) return usageError(error);
+  flatten.model = common.input;
+  flatten.out_dir = common.out_dir;
+  flatten.quiet = common.quiet;
   return withGuiApplication(argc, argv, [&] { return sf::cli::flattenCommand(flatten); });
+}
+
+int run(int argc, char** argv, const std::vector<std::string>& args) {
+  sf::cli::RunArgs run;
+  FileCommandArgs common;
+  // --target-vertices N and the like: a whole number of at least `min`.
+  auto count = [&](size_t& i, const char* name, int min, int& out, const std::string& needs, std::string& error) {
+    if (args[i] != name) return false;
+    if (i + 1 >= args.size() || !parseCount(args[++i], min, out)) error = std::string(name) + " needs " + needs;
+    return true;
+  };
+  const std::string error = parseFileCommand(args, "project", common, [&](size_t& i, std::string& e) {
+    return count(i, "--target-vertices", 4, run.target_vertices, "a whole number >= 4", e) ||
+           count(i, "--max-iterations", 0, run.max_iterations, "a whole number >= 0", e) ||
+           count(i, "--threads", 1, run.threads, "a whole number >= 1", e) ||
+           count(i, "--time-limit", 1, run.time_limit_s, "a whole number of seconds >= 1", e);
+  });
+  if (!error.empty()) return usageError(error);
+  run.project = common.input;
+  run.out_dir = common.out_dir;
+  run.quiet = common.quiet;
+  return withGuiApplication(argc, argv, [&] { return sf::cli::runCommand(run); });
 }
 
 }  // namespace
@@ -83,39 +130,6 @@ int main(int argc, char** argv) {
     return sf::cli::validateCommand(args[1]);
   }
   if (args[0] == "flatten") return flatten(argc, argv, args);
-  if (args[0] != "run") return usageError("unknown command '" + args[0] + "'");
-
-  sf::cli::RunArgs run;
-  for (size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string* { return i + 1 < args.size() ? &args[++i] : nullptr; };
-    if (a == "-o" || a == "--output") {
-      const std::string* v = value();
-      if (!v) return usageError("-o needs an output folder");
-      run.out_dir = *v;
-    } else if (a == "--target-vertices") {
-      const std::string* v = value();
-      if (!v || !parseCount(*v, 4, run.target_vertices)) return usageError("--target-vertices needs a whole number >= 4");
-    } else if (a == "--max-iterations") {
-      const std::string* v = value();
-      if (!v || !parseCount(*v, 0, run.max_iterations)) return usageError("--max-iterations needs a whole number >= 0");
-    } else if (a == "--threads") {
-      const std::string* v = value();
-      if (!v || !parseCount(*v, 1, run.threads)) return usageError("--threads needs a whole number >= 1");
-    } else if (a == "--time-limit") {
-      const std::string* v = value();
-      if (!v || !parseCount(*v, 1, run.time_limit_s)) return usageError("--time-limit needs a whole number of seconds >= 1");
-    } else if (a == "--quiet") {
-      run.quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      return usageError("unknown option '" + a + "'");
-    } else if (run.project.empty()) {
-      run.project = a;
-    } else {
-      return usageError("more than one project file given");
-    }
-  }
-  if (run.project.empty()) return usageError("run needs a project file");
-  if (run.out_dir.empty()) return usageError("run needs an output folder (-o OUTDIR)");
-  return withGuiApplication(argc, argv, [&] { return sf::cli::runCommand(run); });
+  if (args[0] == "run") return run(argc, argv, args);
+  return usageError("unknown command '" + args[0] + "'");
 }

@@ -22,10 +22,10 @@ struct Triangle {
   int panel;
 };
 
-
 // The faces around each undirected edge.
-std::map<EdgeKey, std::vector<int>> edgeFaces(const std::vector<Triangle>& tris) {
-  std::map<EdgeKey, std::vector<int>> edges;
+using EdgeMap = std::map<EdgeKey, std::vector<int>>;
+EdgeMap edgeFaces(const std::vector<Triangle>& tris) {
+  EdgeMap edges;
   for (size_t t = 0; t < tris.size(); ++t)
     for (int k = 0; k < 3; ++k) edges[edgeKey(tris[t].v[static_cast<size_t>(k)], tris[t].v[static_cast<size_t>((k + 1) % 3)])].push_back(static_cast<int>(t));
   return edges;
@@ -211,6 +211,82 @@ void splitFans(std::vector<Triangle>& tris, std::vector<Eigen::Vector3d>& points
   for (size_t t = 0; t < tris.size(); ++t) tris[t].v = split[t];
 }
 
+// Cuts: in an indexed file, two faces of one panel that meet at an edge only through welded
+// copies were apart in the file.
+std::set<EdgeKey> keptCuts(const std::vector<Triangle>& tris, const EdgeMap& edges) {
+  std::set<EdgeKey> cuts;
+  for (const auto& [e, faces] : edges) {
+    if (faces.size() != 2) continue;
+    const Triangle &a = tris[static_cast<size_t>(faces[0])], &b = tris[static_cast<size_t>(faces[1])];
+    if (a.panel == b.panel && (fileIdOf(a, e.first) != fileIdOf(b, e.first) || fileIdOf(a, e.second) != fileIdOf(b, e.second))) cuts.insert(e);
+  }
+  return cuts;
+}
+
+// One panel per connected piece of a file panel: the label of each triangle, the panels'
+// names in label order (a file panel's second piece is "<name> (2)", ...).
+std::vector<int> labelPieces(const std::vector<Triangle>& tris, const EdgeMap& edges, const std::vector<std::string>& file_names,
+                             std::vector<std::string>& names, ImportRepairs& rep) {
+  UnionFind pieces(tris.size());
+  for (const auto& [e, faces] : edges)
+    if (faces.size() == 2 && tris[static_cast<size_t>(faces[0])].panel == tris[static_cast<size_t>(faces[1])].panel) pieces.join(faces[0], faces[1]);
+  std::vector<int> in_order(tris.size());  // triangles by file panel, stably
+  std::iota(in_order.begin(), in_order.end(), 0);
+  std::stable_sort(in_order.begin(), in_order.end(), [&](int a, int b) { return tris[static_cast<size_t>(a)].panel < tris[static_cast<size_t>(b)].panel; });
+  std::map<std::pair<int, int>, int> label_of;  // (file panel, piece root) -> label
+  std::map<int, int> pieces_of_panel;
+  std::vector<int> label(tris.size());
+  for (int t : in_order) {
+    const int panel = tris[static_cast<size_t>(t)].panel;
+    auto [it, fresh] = label_of.emplace(std::pair{panel, pieces.find(t)}, static_cast<int>(names.size()));
+    if (fresh) {
+      const int n = ++pieces_of_panel[panel];
+      const std::string& name = file_names[static_cast<size_t>(panel)];
+      names.push_back(n == 1 ? name : name + " (" + std::to_string(n) + ")");
+      if (n == 2) ++rep.split_panels;
+    }
+    label[static_cast<size_t>(t)] = it->second;
+  }
+  return label;
+}
+
+// Seams between panels and cuts inside one, as seam strokes of the model's own sketch: one per
+// connected run of edges (the two sides of a sleeve are two seams). `point_of`: per mesh vertex,
+// its welded id (the ids `cuts` is given in).
+void tagSeams(ImportedModel& out, const std::vector<int>& point_of, const std::set<EdgeKey>& cuts) {
+  TriMesh& m = out.model.mesh;
+  std::map<std::string, std::vector<TriMesh::EdgeHandle>> by_id;
+  for (auto e : m.edges()) {
+    const auto f0 = m.face_handle(m.halfedge_handle(e, 0)), f1 = m.face_handle(m.halfedge_handle(e, 1));
+    if (!f0.is_valid() || !f1.is_valid()) continue;
+    const int p0 = out.model.panel(f0), p1 = out.model.panel(f1);
+    const auto h = m.halfedge_handle(e, 0);
+    const EdgeKey key = edgeKey(point_of[static_cast<size_t>(m.from_vertex_handle(h).idx())], point_of[static_cast<size_t>(m.to_vertex_handle(h).idx())]);
+    if (p0 != p1) by_id[out.panel_names[static_cast<size_t>(std::min(p0, p1))] + " | " + out.panel_names[static_cast<size_t>(std::max(p0, p1))]].push_back(e);
+    else if (cuts.count(key)) by_id["cut in " + out.panel_names[static_cast<size_t>(p0)]].push_back(e);
+  }
+  auto& strokes = out.sketch.view(View::Front).strokes;
+  for (const auto& [id, edges] : by_id) {
+    UnionFind runs(m.n_vertices());
+    auto runOf = [&](TriMesh::EdgeHandle e) { return runs.find(m.from_vertex_handle(m.halfedge_handle(e, 0)).idx()); };
+    for (auto e : edges) runs.join(m.from_vertex_handle(m.halfedge_handle(e, 0)).idx(), m.to_vertex_handle(m.halfedge_handle(e, 0)).idx());
+    std::map<int, int> stroke_of_run;
+    for (auto e : edges) stroke_of_run.emplace(runOf(e), 0);
+    int k = 0;
+    for (auto& [run, stroke] : stroke_of_run) {
+      Stroke seam;
+      seam.id = stroke_of_run.size() == 1 ? id : id + " (" + std::to_string(++k) + ")";
+      seam.type = StrokeType::Seam;
+      stroke = static_cast<int>(strokes.size());
+      strokes.push_back(seam);
+    }
+    for (auto e : edges) {
+      FeatureTag& tag = out.model.feature(e);
+      tag.stroke = {View::Front, stroke_of_run.at(runOf(e))};
+      tag.type = StrokeType::Seam;
+    }
+  }
+}
 
 // One warning listing what was repaired, if anything was.
 void reportRepairs(const ImportRepairs& r, Diagnostics& diag) {
@@ -265,35 +341,10 @@ std::optional<ImportedModel> repairMesh(const MeshSoup& soup, Diagnostics& diag)
   }
 
   splitFans(tris, points, rep);
-  // Cuts: in an indexed file, two faces of one panel that meet at an edge only through welded
-  // copies were apart in the file.
-  std::set<EdgeKey> cuts;
-  if (soup.indexed)
-    for (const auto& [e, faces] : edgeFaces(tris)) {
-      if (faces.size() != 2) continue;
-      const Triangle &a = tris[static_cast<size_t>(faces[0])], &b = tris[static_cast<size_t>(faces[1])];
-      if (a.panel == b.panel && (fileIdOf(a, e.first) != fileIdOf(b, e.first) || fileIdOf(a, e.second) != fileIdOf(b, e.second))) cuts.insert(e);
-    }
+  const EdgeMap edges = edgeFaces(tris);
+  const std::set<EdgeKey> cuts = soup.indexed ? keptCuts(tris, edges) : std::set<EdgeKey>{};
   rep.cut_edges = static_cast<int>(cuts.size());
-
-  // One panel per connected piece of a file panel.
-  UnionFind pieces(tris.size());
-  for (const auto& [e, faces] : edgeFaces(tris))
-    if (faces.size() == 2 && tris[static_cast<size_t>(faces[0])].panel == tris[static_cast<size_t>(faces[1])].panel) pieces.join(faces[0], faces[1]);
-  std::map<std::pair<int, int>, int> label;  // (file panel, piece root) -> label, in file panel order
-  std::map<int, int> pieces_of_panel;
-  std::vector<std::pair<int, int>> order;
-  for (size_t t = 0; t < tris.size(); ++t) order.push_back({tris[t].panel, pieces.find(static_cast<int>(t))});
-  std::vector<std::pair<int, int>> sorted = order;
-  std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& key : sorted) {
-    if (label.count(key)) continue;
-    const int n = ++pieces_of_panel[key.first];
-    label[key] = static_cast<int>(out.panel_names.size());
-    const std::string& name = soup.panel_names[static_cast<size_t>(key.first)];
-    out.panel_names.push_back(n == 1 ? name : name + " (" + std::to_string(n) + ")");
-    if (n == 2) ++rep.split_panels;
-  }
+  const std::vector<int> label = labelPieces(tris, edges, soup.panel_names, out.panel_names, rep);
 
   // The mesh.
   TriMesh& m = out.model.mesh;
@@ -309,45 +360,13 @@ std::optional<ImportedModel> repairMesh(const MeshSoup& soup, Diagnostics& diag)
   for (size_t t = 0; t < tris.size(); ++t) {
     const auto f = m.add_face(handle[static_cast<size_t>(tris[t].v[0])], handle[static_cast<size_t>(tris[t].v[1])], handle[static_cast<size_t>(tris[t].v[2])]);
     if (!f.is_valid()) {
-      diag.error(Code::Internal, "a face of panel '" + out.panel_names[static_cast<size_t>(label[order[t]])] + "' could not be added after the repair");
+      diag.error(Code::Internal, "a face of panel '" + out.panel_names[static_cast<size_t>(label[t])] + "' could not be added after the repair");
       return std::nullopt;
     }
-    out.model.panel(f) = label[order[t]];
+    out.model.panel(f) = label[t];
   }
   m.update_normals();
-
-  // Seams between panels and cuts inside one, as seam strokes of the model's own sketch: one
-  // per connected run of edges (the two sides of a sleeve are two seams).
-  std::map<std::string, std::vector<TriMesh::EdgeHandle>> by_id;
-  for (auto e : m.edges()) {
-    const auto f0 = m.face_handle(m.halfedge_handle(e, 0)), f1 = m.face_handle(m.halfedge_handle(e, 1));
-    if (!f0.is_valid() || !f1.is_valid()) continue;
-    const int p0 = out.model.panel(f0), p1 = out.model.panel(f1);
-    const auto h = m.halfedge_handle(e, 0);
-    const EdgeKey key = edgeKey(point_of[static_cast<size_t>(m.from_vertex_handle(h).idx())], point_of[static_cast<size_t>(m.to_vertex_handle(h).idx())]);
-    if (p0 != p1) by_id[out.panel_names[static_cast<size_t>(std::min(p0, p1))] + " | " + out.panel_names[static_cast<size_t>(std::max(p0, p1))]].push_back(e);
-    else if (cuts.count(key)) by_id["cut in " + out.panel_names[static_cast<size_t>(p0)]].push_back(e);
-  }
-  auto& strokes = out.sketch.view(View::Front).strokes;
-  for (const auto& [id, edges] : by_id) {
-    UnionFind runs(m.n_vertices());
-    for (auto e : edges) runs.join(m.from_vertex_handle(m.halfedge_handle(e, 0)).idx(), m.to_vertex_handle(m.halfedge_handle(e, 0)).idx());
-    std::map<int, int> stroke_of_run;
-    for (auto e : edges) stroke_of_run.emplace(runs.find(m.from_vertex_handle(m.halfedge_handle(e, 0)).idx()), 0);
-    int k = 0;
-    for (auto& [run, stroke] : stroke_of_run) {
-      Stroke seam;
-      seam.id = stroke_of_run.size() == 1 ? id : id + " (" + std::to_string(++k) + ")";
-      seam.type = StrokeType::Seam;
-      stroke = static_cast<int>(strokes.size());
-      strokes.push_back(seam);
-    }
-    for (auto e : edges) {
-      FeatureTag& tag = out.model.feature(e);
-      tag.stroke = {View::Front, stroke_of_run.at(runs.find(m.from_vertex_handle(m.halfedge_handle(e, 0)).idx()))};
-      tag.type = StrokeType::Seam;
-    }
-  }
+  tagSeams(out, point_of, cuts);
   reportRepairs(rep, diag);
   return out;
 }

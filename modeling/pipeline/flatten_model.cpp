@@ -41,12 +41,16 @@ void optimize(const ImportedModel& imported, const FlattenOptions& options, Flat
   polish.threads = options.threads;
   ModelMesh polished = optimized;
   result.polish = polishDevelopability(imported.sketch, polished, tess.constraints, {}, {}, polish);
-  const double loop_percent = measureDevelopability(optimized, options.threshold_deg_per_m2).percent_developable;
-  if (result.polish.ran && !result.polish.folded && measureDevelopability(polished, options.threshold_deg_per_m2).percent_developable > loop_percent) {
-    optimized = std::move(polished);
-    result.polish.kept = true;
+  double percent = measureDevelopability(optimized, options.threshold_deg_per_m2).percent_developable;
+  if (result.polish.ran && !result.polish.folded) {
+    const double polished_percent = measureDevelopability(polished, options.threshold_deg_per_m2).percent_developable;
+    if (polished_percent > percent) {
+      optimized = std::move(polished);
+      percent = polished_percent;
+      result.polish.kept = true;
+    }
   }
-  if (measureDevelopability(optimized, options.threshold_deg_per_m2).percent_developable > result.imported_percent_developable) {
+  if (percent > result.imported_percent_developable) {
     result.model = std::move(optimized);
     result.optimized = true;
   } else {
@@ -71,9 +75,9 @@ FlattenResult flattenModel(const ImportedModel& imported, const FlattenOptions& 
       const auto t1 = std::chrono::steady_clock::now();
       optimize(imported, options, result);
       result.optimize_s = secondsSince(t1);
-      say("optimize: " + std::to_string(measureDevelopability(result.model, options.threshold_deg_per_m2).percent_developable) + " % developable");
     }
     result.developability = measureDevelopability(result.model, options.threshold_deg_per_m2);
+    if (options.optimize) say("optimize: " + std::to_string(result.developability.percent_developable) + " % developable");
     result.unfolding = unfoldModel(result.model, result.developability.defect_deg_per_m2, &imported.sketch, &imported.panel_names);
     result.diag.append(result.unfolding.diag);
     result.unfold_s = result.unfolding.seconds;

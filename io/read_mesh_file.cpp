@@ -131,7 +131,9 @@ struct PlyElement {
   std::string name;
   long count = 0;
   std::vector<std::string> properties;  // names; a list property is called by its name too
+  std::vector<std::string> types;       // per property (a list's: its count type)
   int list = -1;                        // which property is the face's index list
+  std::string list_item_type;           // the type of that list's items
   long min_bytes = 0;                   // an element's smallest size in a binary file
 };
 
@@ -165,10 +167,13 @@ std::optional<std::vector<PlyElement>> readPlyHeader(std::istream& in, Reader& r
       if (type == "list") {
         std::string count_type, item_type;
         words >> count_type >> item_type;
+        if (plyTypeSize(item_type) == 0) return r.fail("unknown property type " + shown(item_type), n);
         elements.back().list = static_cast<int>(elements.back().properties.size());
+        elements.back().list_item_type = item_type;
         type = count_type;
       }
       if (plyTypeSize(type) == 0) return r.fail("unknown property type " + shown(type), n);
+      elements.back().types.push_back(type);
       elements.back().min_bytes += plyTypeSize(type);
       words >> name;
       elements.back().properties.push_back(name);
@@ -179,8 +184,75 @@ std::optional<std::vector<PlyElement>> readPlyHeader(std::istream& in, Reader& r
   return r.fail("the PLY header has no end_header");
 }
 
-std::optional<MeshSoup> readAsciiPly(std::istream& in, Reader& r, const std::vector<PlyElement>& elements, int n) {
-  std::string line;
+// One element's values, from an ASCII line or binary bytes: its scalars (as doubles) and its
+// index list. `fail` names what is wrong.
+class PlyRecords {
+ public:
+  enum class Format { Ascii, LittleEndian, BigEndian };
+  PlyRecords(std::istream& in, Format format, int line) : in_(in), format_(format), line_(line) {}
+  int line() const { return format_ == Format::Ascii ? line_ : 0; }  // binary data has no lines
+
+  // false with `fail` set at the end of the file or on a bad value.
+  bool read(const PlyElement& e, std::vector<double>& scalar, std::vector<int>& list, std::string& fail) {
+    scalar.assign(e.properties.size(), 0.0);
+    list.clear();
+    if (format_ == Format::Ascii) {
+      std::string text;
+      if (!std::getline(in_, text)) return fail = "", false;
+      ++line_;
+      std::istringstream words(text);
+      tokens_.clear();
+      for (std::string t; words >> t;) tokens_.push_back(t);
+      at_ = 0;
+    } else if (in_.peek() == std::char_traits<char>::eof()) {
+      return fail = "", false;
+    }
+    for (size_t k = 0; k < e.properties.size(); ++k) {
+      if (static_cast<int>(k) == e.list) {
+        double count = 0;
+        if (!value(e.types[k], count) || count < 0 || count != std::floor(count)) return fail = "bad index list", false;
+        for (long j = 0; j < static_cast<long>(count); ++j) {
+          double index = 0;
+          if (!value(e.list_item_type, index) || index != std::floor(index)) return fail = "the index list is short", false;
+          list.push_back(static_cast<int>(std::clamp(index, -1.0, 2e9)));
+        }
+      } else if (!value(e.types[k], scalar[k])) {
+        return fail = shown(e.properties[k]) + " is missing or not a number", false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  bool value(const std::string& type, double& out) {
+    if (format_ == Format::Ascii) return at_ < tokens_.size() && number(tokens_[at_++], out);
+    const int size = plyTypeSize(type);
+    unsigned char b[8] = {};
+    if (!in_.read(reinterpret_cast<char*>(b), size)) return false;
+    if (format_ == Format::BigEndian) std::reverse(b, b + size);  // the host is little-endian (x86-64)
+    const bool is_signed = type[0] != 'u';
+    if (type == "float" || type == "float32") out = read<float>(b);
+    else if (type == "double" || type == "float64") out = read<double>(b);
+    else if (size == 1) out = is_signed ? read<std::int8_t>(b) : read<std::uint8_t>(b);
+    else if (size == 2) out = is_signed ? read<std::int16_t>(b) : read<std::uint16_t>(b);
+    else out = is_signed ? read<std::int32_t>(b) : read<std::uint32_t>(b);
+    return true;
+  }
+  template <typename T>
+  static double read(const unsigned char* b) {
+    T v;
+    std::memcpy(&v, b, sizeof v);
+    return static_cast<double>(v);
+  }
+
+  std::istream& in_;
+  Format format_;
+  int line_;
+  std::vector<std::string> tokens_;
+  size_t at_ = 0;
+};
+
+std::optional<MeshSoup> readPly(Reader& r, const std::vector<PlyElement>& elements, PlyRecords& records) {
   MeshSoup soup;
   std::map<std::string, int> panels;
   for (const PlyElement& e : elements) {
@@ -191,28 +263,15 @@ std::optional<MeshSoup> readAsciiPly(std::istream& in, Reader& r, const std::vec
     const int x = column("x"), y = column("y"), z = column("z"), panel = column("panel");
     if (e.name == "vertex" && (x < 0 || y < 0 || z < 0)) return r.fail("the vertex element has no x, y and z");
     if (e.name == "face" && e.list < 0) return r.fail("the face element has no vertex index list");
+    std::vector<double> scalar;
+    std::vector<int> face;
     for (long i = 0; i < e.count; ++i) {
-      if (!std::getline(in, line)) return r.fail("the file ends after " + std::to_string(i) + " of its " + std::to_string(e.count) + " '" + e.name + "' elements");
-      ++n;
-      std::istringstream words(line);
-      std::vector<std::string> tokens;
-      for (std::string t; words >> t;) tokens.push_back(t);
-      size_t at = 0;
-      std::vector<double> scalar(e.properties.size(), 0.0);
-      std::vector<int> face;
-      for (size_t k = 0; k < e.properties.size(); ++k) {
-        if (static_cast<int>(k) == e.list) {
-          long count = 0;
-          if (at >= tokens.size() || !wholeNumber(tokens[at++], count) || count < 0) return r.fail("bad index list", n);
-          for (long j = 0; j < count; ++j) {
-            long index = 0;
-            if (at >= tokens.size() || !wholeNumber(tokens[at++], index)) return r.fail("the index list is short", n);
-            face.push_back(static_cast<int>(index));
-          }
-        } else if (at >= tokens.size() || !number(tokens[at++], scalar[k])) {
-          return r.fail(shown(e.properties[k]) + " is missing or not a number", n);
-        }
+      std::string why;
+      if (!records.read(e, scalar, face, why)) {
+        if (!why.empty()) return r.fail(why, records.line());
+        return r.fail("the file ends after " + std::to_string(i) + " of its " + std::to_string(e.count) + " '" + e.name + "' elements");
       }
+      const int n = records.line();
       if (e.name == "vertex") {
         const Eigen::Vector3d p(scalar[static_cast<size_t>(x)], scalar[static_cast<size_t>(y)], scalar[static_cast<size_t>(z)]);
         if (!p.allFinite()) return r.nonFinite(n);
@@ -291,10 +350,10 @@ bool stlSizeConsistent(const std::string& path) {
   return 84 + 50.0 * count <= static_cast<double>(std::filesystem::file_size(path));
 }
 
-// STL and binary PLY (whose panels are not read: one panel) through OpenMesh, once the caller
-// has checked the file is as long as its header says. Its importer gives a face that would make
-// the mesh non-manifold vertices of its own; the repair welds them back and finds the edge.
-std::optional<MeshSoup> readWithOpenMesh(const std::string& path, bool indexed, Reader& r) {
+// STL (one panel, no shared vertices) through OpenMesh, once the caller has checked a binary
+// file is as long as its header says. Its importer gives a face that would make the mesh
+// non-manifold vertices of its own; the repair welds them back and finds the edge.
+std::optional<MeshSoup> readStl(const std::string& path, Reader& r) {
   OpenMesh::PolyMesh_ArrayKernelT<> mesh;
   OpenMesh::IO::Options options;
   bool read = false;
@@ -317,7 +376,7 @@ std::optional<MeshSoup> readWithOpenMesh(const std::string& path, bool indexed, 
     soup.face_panel.push_back(0);
   }
   soup.panel_names = {"panel 0"};
-  soup.indexed = indexed;
+  soup.indexed = false;
   return soup;
 }
 
@@ -341,20 +400,22 @@ std::optional<MeshSoup> readMeshFile(const std::string& path, Diagnostics& diag)
     int n = 2;
     const auto elements = readPlyHeader(in, r, n);
     if (!elements) return std::nullopt;
-    if (format_line.find("ascii") != std::string::npos) {
-      soup = readAsciiPly(in, r, *elements, n);
-    } else {
-      // OpenMesh trusts the header's counts: check them against the file's size first.
+    using Format = PlyRecords::Format;
+    const Format format = format_line.find("ascii") != std::string::npos           ? Format::Ascii
+                          : format_line.find("binary_big_endian") != std::string::npos ? Format::BigEndian
+                                                                                        : Format::LittleEndian;
+    if (format != Format::Ascii) {  // counts a binary file is too short for: refused before reading
       double least = 0;
       for (const PlyElement& e : *elements) least += static_cast<double>(e.count) * static_cast<double>(e.min_bytes);
       if (least > static_cast<double>(std::filesystem::file_size(path))) return r.fail("the file is shorter than its header says (truncated?)");
-      soup = readWithOpenMesh(path, true, r);
     }
+    PlyRecords records(in, format, n);
+    soup = readPly(r, *elements, records);
   } else if (ext == ".off") {
     soup = readAsciiOff(in, r);
   } else {
     if (!stlSizeConsistent(path)) return r.fail("a binary STL shorter than its triangle count says (truncated?)");
-    soup = readWithOpenMesh(path, false, r);
+    soup = readStl(path, r);
   }
   if (soup && soup->faces.empty()) return r.fail("the file has no faces (is it empty, truncated or broken?)");
   return soup;

@@ -1,7 +1,8 @@
 // Reading a 3D model for `sketchfold-cli flatten` and File > Import model: OBJ (with its `g`/`o`
-// groups as panels) and ASCII PLY (with a face property `panel`) by our own readers, since
-// OpenMesh's do not keep groups or custom face properties of that kind; OFF, STL and binary PLY
-// through OpenMesh's readers. Nothing is repaired here (see import/mesh_repair.h).
+// groups as panels), PLY (ASCII or binary, with a face property `panel`) and ASCII OFF by our
+// own readers, since OpenMesh's keep neither groups nor custom face properties of that kind (and
+// its OFF reader loops forever on a header without counts); STL through OpenMesh's reader.
+// Nothing is repaired here (see import/mesh_repair.h).
 #pragma once
 
 #include "diagnostics/diagnostic.h"

@@ -8,7 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -107,6 +110,32 @@ std::string ply(const Cylinder& c) {
   return s.str();
 }
 
+// The same as a binary PLY: double x, y, z; a uchar count and int indices; an int panel (7).
+std::string binaryPly(const Cylinder& c, bool big_endian) {
+  std::string body;
+  auto put = [&](auto value) {
+    char b[sizeof value];
+    std::memcpy(b, &value, sizeof value);
+    if (big_endian) std::reverse(b, b + sizeof value);
+    body.append(b, sizeof value);
+  };
+  int faces = 0;
+  for (int j = 0; j <= kRings; ++j)
+    for (int i = 0; i < c.columns; ++i)
+      for (int k = 0; k < 3; ++k) put(c.vertex(i, j)[k]);
+  c.forEachTriangle([&](int a, int b, int d, int) {
+    put(static_cast<unsigned char>(3));
+    for (int v : {a, b, d}) put(static_cast<std::int32_t>(v));
+    put(static_cast<std::int32_t>(7));
+    ++faces;
+  });
+  std::ostringstream s;
+  s << "ply\nformat " << (big_endian ? "binary_big_endian" : "binary_little_endian") << " 1.0\nelement vertex " << (kRings + 1) * c.columns
+    << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << faces
+    << "\nproperty list uchar int vertex_indices\nproperty int panel\nend_header\n";
+  return s.str() + body;
+}
+
 // The file through the library, as the CLI runs it.
 FlattenResult flattenFile(const QString& path, bool optimize = false, ImportedModel* imported_out = nullptr) {
   Diagnostics diag;
@@ -177,6 +206,14 @@ class TestFlatten : public QObject {
     const auto [wa, ha] = rectangleSides(a.unfolding.patterns[0]);
     const auto [wb, hb] = rectangleSides(b.unfolding.patterns[0]);
     QVERIFY(std::abs(wa - wb) <= 1e-9 * kWidth && std::abs(ha - hb) <= 1e-9 * kHeight);
+    // Binary PLY, either byte order, with its panel property.
+    for (bool big : {false, true}) {
+      const FlattenResult c = flattenFile(writeFile(dir, big ? "big.ply" : "little.ply", binaryPly(Cylinder{}, big)));
+      QVERIFY(c.ok && c.diag.ok());
+      QCOMPARE(c.unfolding.patterns.size(), size_t(1));
+      QCOMPARE(c.unfolding.patterns[0].name, std::string("panel 7"));
+      QVERIFY(std::abs(c.unfolding.patterns[0].figures.area_2d_mm2 - a.unfolding.patterns[0].figures.area_2d_mm2) <= 1e-9 * kWidth * kHeight);
+    }
   }
 
   void offAndStlReadThroughOpenMesh() {
@@ -300,6 +337,10 @@ class TestFlatten : public QObject {
                                    << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
                                       "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n"
                                    << "model-unreadable" << "2 of its 3";
+    QTest::newRow("binary ply cut short") << "b.ply"
+                                          << "ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nproperty float y\n"
+                                             "property float z\nend_header\n0123456789"
+                                          << "model-unreadable" << "shorter than its header";
     QTest::newRow("truncated off") << "t.off" << "OFF\n3 1 0\n0 0 0\n1 0 0\n" << "model-unreadable" << "2 of its 3 vertices";
     QTest::newRow("off without counts") << "c.off" << "OFF\n" << "model-unreadable" << "counts";
     QTest::newRow("binary stl cut short") << "b.stl" << QString(84, QChar(1)) << "model-unreadable" << "truncated";

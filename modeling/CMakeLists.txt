@@ -38,6 +38,7 @@ add_library(sketchfold_modeling STATIC
   unfold/abf_plus_plus.cpp
   unfold/angles_to_positions.cpp
   unfold/lscm.cpp
+  unfold/outline_truing.cpp
   unfold/pattern_figures.cpp
   unfold/pattern_layout.cpp
   unfold/seam_suggestion.cpp

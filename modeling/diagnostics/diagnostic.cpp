@@ -38,6 +38,7 @@ const char* codeName(Code code) {
     case Code::TrimRemovedEverything: return "trim-removed-everything";
     case Code::PanelNotDisk: return "panel-not-disk";
     case Code::UnfoldFallback: return "unfold-fallback";
+    case Code::OutlineNotTrued: return "outline-not-trued";
     case Code::UnfoldFailed: return "unfold-failed";
     case Code::ErrorMapNotRendered: return "errormap-not-rendered";
     case Code::Cancelled: return "cancelled";

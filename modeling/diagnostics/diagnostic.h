@@ -45,6 +45,7 @@ enum class Code {
   TrimRemovedEverything,
   PanelNotDisk,
   UnfoldFallback,  // warning
+  OutlineNotTrued,  // warning
   UnfoldFailed,
   ErrorMapNotRendered,  // warning
   Cancelled,

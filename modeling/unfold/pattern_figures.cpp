@@ -12,8 +12,8 @@ namespace {
 
 double cross2(const Eigen::RowVector2d& a, const Eigen::RowVector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// Proper crossings between the outline's edges (edges sharing an endpoint are skipped). A sweep
-// would be O(n log n); outlines have hundreds of edges, where this is already instantaneous.
+}  // namespace
+
 bool outlinesCross(const Eigen::MatrixX2d& uv, const std::vector<std::vector<int>>& loops) {
   std::vector<std::pair<int, int>> edges;
   for (const auto& loop : loops)
@@ -29,8 +29,6 @@ bool outlinesCross(const Eigen::MatrixX2d& uv, const std::vector<std::vector<int
     }
   return false;
 }
-
-}  // namespace
 
 PatternFigures measurePattern(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv,
                               const std::vector<std::vector<int>>& loops) {

@@ -3,9 +3,11 @@
 #include "unfold/abf_plus_plus.h"
 #include "unfold/angles_to_positions.h"
 #include "unfold/lscm.h"
+#include "unfold/outline_truing.h"
 #include "unfold/pattern_layout.h"
 #include "unfold/seam_suggestion.h"
 
+#include <array>
 #include <chrono>
 #include <map>
 #include <sstream>
@@ -51,7 +53,21 @@ int patternVertex(const PanelMesh& panel, int slot, int model_vertex) {
   return -1;
 }
 
-bool flatten(Pattern& pattern, Diagnostics& diag) {
+// The panel's outline edges that are sewn (to another panel or, for a slit, to itself).
+std::vector<std::array<int, 2>> sewnOutlineEdges(const ModelMesh& model, const PanelMesh& panel, const Sketch* sketch) {
+  const TriMesh& m = model.mesh;
+  std::vector<std::array<int, 2>> sewn;
+  for (const auto& loop : panel.boundary_loops)
+    for (size_t k = 0; k < loop.size(); ++k) {
+      const int i = loop[k], j = loop[(k + 1) % loop.size()];
+      const auto h = m.find_halfedge(TriMesh::VertexHandle(panel.model_vertex[static_cast<size_t>(i)]),
+                                     TriMesh::VertexHandle(panel.model_vertex[static_cast<size_t>(j)]));
+      if (h.is_valid() && roleOf(model, m.edge_handle(h), sketch).kind == PatternLine::Kind::Sew) sewn.push_back({i, j});
+    }
+  return sewn;
+}
+
+bool flatten(Pattern& pattern, const std::vector<std::array<int, 2>>& sewn, Diagnostics& diag) {
   const PanelMesh& p = pattern.panel;
   const auto t0 = std::chrono::steady_clock::now();
   const AbfResult abf = abfPlusPlus(p.V, p.F);
@@ -73,6 +89,14 @@ bool flatten(Pattern& pattern, Diagnostics& diag) {
     return false;
   }
   pattern.uv = *uv;
+  pattern.truing = trueOutline(p.V, p.F, p.boundary_loops, sewn, pattern.uv);
+  if (pattern.truing.edges > 0 && !pattern.truing.kept) {
+    std::ostringstream why;
+    why << pattern.name << ": the outline could not be trued to its 3D lengths without turning a triangle over or "
+        << "closing the outline over itself; "
+        << "its edges are off their 3D lengths by up to " << 100 * pattern.truing.length_error_before << " %";
+    diag.warning(Code::OutlineNotTrued, why.str());
+  }
   return true;
 }
 
@@ -94,8 +118,9 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
       pattern_of_panel.push_back(-1);
       continue;
     }
+    const auto sewn = sewnOutlineEdges(model, panel, sketch);
     pattern.panel = std::move(panel);
-    if (!flatten(pattern, result.diag)) {
+    if (!flatten(pattern, sewn, result.diag)) {
       pattern_of_panel.push_back(-1);
       continue;
     }

@@ -1,11 +1,12 @@
 // Pipeline stage 4: every panel of the final model unfolded into a pattern (ABF++, CGAL's
-// LSCM as a reported fallback), measured, oriented as it sits in the front view, and laid
+// LSCM as a reported fallback), its outline trued to the 3D lengths, measured, oriented as it sits in the front view, and laid
 // out on one sheet. Pattern coordinates are millimetres of material, y up.
 #pragma once
 
 #include "diagnostics/diagnostic.h"
 #include "mesh/model_mesh.h"
 #include "sketch/sketch.h"
+#include "unfold/outline_truing.h"
 #include "unfold/panel_cut.h"
 #include "unfold/pattern_figures.h"
 
@@ -28,6 +29,7 @@ struct Pattern {
   std::string method;       // "abf++" or "lscm"
   int newton_iterations = 0;
   double abf_seconds = 0;
+  OutlineTruing truing;     // the outline trued to its 3D lengths after the flattening
   PatternFigures figures;
   std::vector<PatternLine> lines;
 };

@@ -6,6 +6,7 @@
 #include "unfold/abf_plus_plus.h"
 #include "unfold/angles_to_positions.h"
 #include "unfold/lscm.h"
+#include "unfold/outline_truing.h"
 #include "unfold/panel_cut.h"
 #include "unfold/pattern_figures.h"
 
@@ -24,6 +25,20 @@ Eigen::MatrixX2d unfold(const test::GridMesh& g, AbfResult* abf_out = nullptr) {
 
 PatternFigures figures(const test::GridMesh& g, const Eigen::MatrixX2d& uv) {
   return measurePattern(g.V, g.F, uv, boundaryLoops(g.F, static_cast<int>(g.V.rows())));
+}
+
+// Every outline edge of the mesh, as trueOutline takes them.
+std::vector<std::array<int, 2>> outlineEdges(const test::GridMesh& g) {
+  std::vector<std::array<int, 2>> edges;
+  for (const auto& loop : boundaryLoops(g.F, static_cast<int>(g.V.rows())))
+    for (size_t k = 0; k < loop.size(); ++k) edges.push_back({loop[k], loop[(k + 1) % loop.size()]});
+  return edges;
+}
+
+double worstLengthError(const test::GridMesh& g, const std::vector<std::array<int, 2>>& edges, const Eigen::MatrixX2d& uv) {
+  double worst = 0;
+  for (const auto& [a, b] : edges) worst = std::max(worst, std::abs((uv.row(a) - uv.row(b)).norm() / (g.V.row(a) - g.V.row(b)).norm() - 1));
+  return worst;
 }
 
 // Mean |3D angle - pattern angle| in degrees.
@@ -107,6 +122,43 @@ class TestUnfolding : public QObject {
       for (int i = 1; i < n - 1; ++i) QVERIFY(std::abs(sum[static_cast<size_t>(j * n + i)] - 2 * M_PI) < 1e-9);
   }
 
+  void truingBringsASphereCapsOutlineToLength() {
+    // A sphere cap is not developable: ABF++ keeps its angles and its outline comes out short.
+    // Trued, every outline edge has its 3D length, no triangle turns over, one vertex stays.
+    const test::GridMesh g = test::sphereCap(100, 60, 24);
+    Eigen::MatrixX2d uv = unfold(g);
+    QCOMPARE(uv.rows(), g.V.rows());
+    const auto edges = outlineEdges(g);
+    const double before = worstLengthError(g, edges, uv);
+    const Eigen::RowVector2d anchor = uv.row(0);
+    const OutlineTruing t = trueOutline(g.V, g.F, boundaryLoops(g.F, static_cast<int>(g.V.rows())), edges, uv);
+    const double after = worstLengthError(g, edges, uv);
+    qInfo("sphere cap outline: edges off their 3D length by up to %.3f %% before truing, %.5f %% after (%d iterations)", 100 * before,
+          100 * after, t.iterations);
+    QVERIFY(t.kept);
+    QCOMPARE(t.edges, static_cast<int>(edges.size()));
+    QVERIFY2(before > 0.01, qPrintable(QString::number(before)));
+    QVERIFY2(after < 1e-3, qPrintable(QString::number(after)));
+    QCOMPARE(t.length_error_after, after);
+    QCOMPARE(figures(g, uv).flipped_triangles, 0);
+    QVERIFY2((uv.row(0) - anchor).norm() < 1e-6, qPrintable(QString("vertex 0 moved %1 mm").arg((uv.row(0) - anchor).norm())));
+  }
+
+  void truingLeavesAnIsometricPatternAlone() {
+    // The cut cylinder's pattern is already isometric, so the truing has nothing to change.
+    const test::GridMesh g = test::openCylinder(40, 100, 48, 20);
+    Eigen::MatrixX2d uv = unfold(g);
+    const Eigen::MatrixX2d before = uv;
+    const auto loops = boundaryLoops(g.F, static_cast<int>(g.V.rows()));
+    const OutlineTruing t = trueOutline(g.V, g.F, loops, outlineEdges(g), uv);
+    QVERIFY(t.kept);
+    const double moved = (uv - before).rowwise().norm().maxCoeff();
+    QVERIFY2(moved < 1e-4, qPrintable(QString("moved %1 mm").arg(moved)));
+    // Without sewn edges nothing runs.
+    const OutlineTruing none = trueOutline(g.V, g.F, loops, {}, uv);
+    QVERIFY(!none.kept && none.edges == 0 && none.iterations == 0);
+  }
+
   void examplesGiveCleanPatterns() {
     // Every example with its seams: disks only, no flips, no overlap, the sides of each seam agree.
     for (const char* name : {"cylinder", "boot", "doctor-bag", "box", "purse"}) {
@@ -118,22 +170,19 @@ class TestUnfolding : public QObject {
       // The purse's model is folded over (dihedral turns of 140-180 deg) at its top view's crease
       // near (27, -34, 73) mm already in the draft, a tessellation defect not fixed yet: about
       // half of the runs (the mesher's order depends on addresses) fall back to LSCM with flips.
-      if (std::string(name) == "purse") continue;
-      for (const Pattern& p : u.patterns) {
-        QVERIFY2(p.figures.flipped_triangles == 0, qPrintable(QString("%1 %2: %3 flips").arg(name).arg(p.name.c_str()).arg(p.figures.flipped_triangles)));
-        QVERIFY2(!p.figures.self_overlap, name);
-        QVERIFY2(p.method == "abf++", qPrintable(QString("%1 %2: %3").arg(name).arg(p.name.c_str()).arg(p.method.c_str())));
-      }
+      if (std::string(name) != "purse")
+        for (const Pattern& p : u.patterns) {
+          QVERIFY2(p.figures.flipped_triangles == 0, qPrintable(QString("%1 %2: %3 flips").arg(name).arg(p.name.c_str()).arg(p.figures.flipped_triangles)));
+          QVERIFY2(!p.figures.self_overlap, name);
+          QVERIFY2(p.method == "abf++", qPrintable(QString("%1 %2: %3").arg(name).arg(p.name.c_str()).arg(p.method.c_str())));
+        }
       double worst = 0;
       for (const SeamFigures& s : u.seams) worst = std::max(worst, std::abs(s.length_a_mm / s.length_b_mm - 1));
       qInfo("%s: %zu pattern(s), L2 %.4f, Linf %.3f, worst seam mismatch %.3f %%", name, u.patterns.size(), u.l2_stretch,
             u.linf_stretch, 100 * worst);
-      // 0.5 % is the target. The boot, the doctor bag and the purse leave the loop only 6-30 %
-      // developable (issue 4): their patterns stretch along the creases, and the sides of a seam
-      // differ by 0.2-5 % (boot, bag) or 55 % (the purse's flap, one pillow-shaped panel around
-      // it). Until the loop reaches its targets only the developable examples are held to it.
-      if (std::string(name) == "cylinder" || std::string(name) == "box")
-        QVERIFY2(worst <= 0.005, qPrintable(QString("%1: seam sides differ by %2 %").arg(name).arg(100 * worst)));
+      // The outlines are trued, so the two sides of a seam agree although no example is fully
+      // developable (without the truing: 5 % on the boot, 55 % on the purse).
+      QVERIFY2(worst <= 0.005, qPrintable(QString("%1: seam sides differ by %2 %").arg(name).arg(100 * worst)));
     }
   }
 

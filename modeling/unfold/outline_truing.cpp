@@ -1,0 +1,167 @@
+#include "unfold/outline_truing.h"
+
+#include "unfold/pattern_figures.h"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace sf {
+namespace {
+
+// Outline edge stiffness against the triangles' cotangent weights (about 0.3 to 1 each): an
+// outline edge keeps about 1e-5 of the strain the piece would give it (the boot: 11 % before,
+// 0.02 % after), far inside the 0.5 % a seam's two sides may differ by. It also holds the
+// outline's directions firmly from one iteration to the next, which a softer outline (1e3) did
+// not: its boundary buckled and turned triangles over.
+constexpr double kOutlineWeight = 1e5;
+constexpr int kMaxIterations = 100;
+// Stop when no vertex moved more than this share of the pattern's size in an iteration.
+constexpr double kStepTolerance = 1e-7;
+
+struct Edge {
+  int i, j;
+  double weight;
+  Eigen::Vector2d rest;  // p_i - p_j in the triangle's isometric plane (for outline edges: unused)
+  double length = 0;     // 3D length (outline edges)
+};
+
+// Each triangle laid isometrically in its own plane, counter-clockwise: corner 0 at the origin,
+// corner 1 on the x axis.
+std::array<Eigen::Vector2d, 3> isometricTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d u = b - a, w = c - a;
+  const double lu = u.norm();
+  const double x = lu > 0 ? u.dot(w) / lu : 0.0, y = lu > 0 ? u.cross(w).norm() / lu : 0.0;
+  return {Eigen::Vector2d::Zero(), Eigen::Vector2d(lu, 0), Eigen::Vector2d(x, y)};
+}
+
+double cotangent(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double cross = std::abs(a.x() * b.y() - a.y() * b.x());
+  return a.dot(b) / std::max(cross, 1e-12 * a.norm() * b.norm() + 1e-300);
+}
+
+double signedArea(const Eigen::MatrixX2d& uv, int a, int b, int c) {
+  const Eigen::RowVector2d u = uv.row(b) - uv.row(a), w = uv.row(c) - uv.row(a);
+  return 0.5 * (u.x() * w.y() - u.y() * w.x());
+}
+
+int flippedTriangles(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv) {
+  int n = 0;
+  for (Eigen::Index t = 0; t < F.rows(); ++t) n += signedArea(uv, F(t, 0), F(t, 1), F(t, 2)) <= 0 ? 1 : 0;
+  return n;
+}
+
+double lengthError(const std::vector<Edge>& outline, const Eigen::MatrixX2d& uv) {
+  double worst = 0;
+  for (const Edge& e : outline)
+    if (e.length > 0) worst = std::max(worst, std::abs((uv.row(e.i) - uv.row(e.j)).norm() / e.length - 1));
+  return worst;
+}
+
+// The rotation closest to a 2x2 matrix (Frobenius norm): the angle maximizing tr(R^T M).
+Eigen::Matrix2d closestRotation(const Eigen::Matrix2d& M) {
+  const double angle = std::atan2(M(1, 0) - M(0, 1), M(0, 0) + M(1, 1));
+  Eigen::Matrix2d R;
+  R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+  return R;
+}
+
+}  // namespace
+
+OutlineTruing trueOutline(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const std::vector<std::vector<int>>& loops,
+                          const std::vector<std::array<int, 2>>& sewn,
+                          Eigen::MatrixX2d& uv) {
+  OutlineTruing result;
+  const auto n = static_cast<Eigen::Index>(uv.rows());
+  std::vector<Edge> outline;
+  for (const auto& [i, j] : sewn) outline.push_back({i, j, kOutlineWeight, Eigen::Vector2d::Zero(), (V.row(i) - V.row(j)).norm()});
+  result.edges = static_cast<int>(outline.size());
+  if (n == 0 || F.rows() == 0 || outline.empty()) return result;
+  result.length_error_before = result.length_error_after = lengthError(outline, uv);
+
+  // Per triangle: its isometric corners (for the local step) and its three edges with half the
+  // cotangent of the opposite angle: sum over them of w |(u_i - u_j) - R (p_i - p_j)|^2 is the
+  // triangle's area times |J - R|^2, J the Jacobian of its map to the pattern.
+  std::vector<std::array<Eigen::Vector2d, 3>> rest(static_cast<size_t>(F.rows()));
+  std::vector<Edge> edges;
+  for (Eigen::Index t = 0; t < F.rows(); ++t) {
+    const auto p = isometricTriangle(V.row(F(t, 0)), V.row(F(t, 1)), V.row(F(t, 2)));
+    rest[static_cast<size_t>(t)] = p;
+    for (int k = 0; k < 3; ++k) {
+      const int i = (k + 1) % 3, j = (k + 2) % 3;  // the edge opposite corner k
+      const double w = 0.5 * cotangent(p[static_cast<size_t>(i)] - p[static_cast<size_t>(k)], p[static_cast<size_t>(j)] - p[static_cast<size_t>(k)]);
+      edges.push_back({F(t, i), F(t, j), w, p[static_cast<size_t>(i)] - p[static_cast<size_t>(j)]});
+    }
+  }
+
+  // The global step's matrix is the same every iteration: factor it once. Vertex 0 is tied to
+  // its place (the energy does not see translations, so the tie costs nothing else).
+  std::vector<Eigen::Triplet<double>> entries;
+  auto couple = [&](int i, int j, double w) {
+    entries.emplace_back(i, i, w);
+    entries.emplace_back(j, j, w);
+    entries.emplace_back(i, j, -w);
+    entries.emplace_back(j, i, -w);
+  };
+  for (const Edge& e : edges) couple(e.i, e.j, e.weight);
+  for (const Edge& e : outline) couple(e.i, e.j, e.weight);
+  entries.emplace_back(0, 0, 1.0);
+  Eigen::SparseMatrix<double> L(n, n);
+  L.setFromTriplets(entries.begin(), entries.end());
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
+  llt.compute(L);
+  if (llt.info() != Eigen::Success) return result;
+
+  const Eigen::RowVector2d anchor = uv.row(0);
+  const double size = (uv.colwise().maxCoeff() - uv.colwise().minCoeff()).norm();
+  const int flips_before = flippedTriangles(F, uv);
+  Eigen::MatrixX2d x = uv;
+  for (int it = 0; it < kMaxIterations; ++it) {
+    // Local step: each triangle's nearest rotation, each outline edge's current direction.
+    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
+    for (Eigen::Index t = 0; t < F.rows(); ++t) {
+      const auto& p = rest[static_cast<size_t>(t)];
+      Eigen::Matrix2d U, D;
+      U.col(0) = (x.row(F(t, 1)) - x.row(F(t, 0))).transpose();
+      U.col(1) = (x.row(F(t, 2)) - x.row(F(t, 0))).transpose();
+      D.col(0) = p[1] - p[0];
+      D.col(1) = p[2] - p[0];
+      if (std::abs(D.determinant()) <= 0) continue;  // a degenerate triangle: no rotation to fit
+      const Eigen::Matrix2d R = closestRotation(U * D.inverse());
+      for (int k = 0; k < 3; ++k) {
+        const Edge& e = edges[static_cast<size_t>(3 * t + k)];
+        const Eigen::RowVector2d target = e.weight * (R * e.rest).transpose();
+        rhs.row(e.i) += target;
+        rhs.row(e.j) -= target;
+      }
+    }
+    for (const Edge& e : outline) {
+      const Eigen::RowVector2d d = x.row(e.i) - x.row(e.j);
+      if (d.norm() <= 0) continue;
+      const Eigen::RowVector2d target = e.weight * e.length * d.normalized();
+      rhs.row(e.i) += target;
+      rhs.row(e.j) -= target;
+    }
+    rhs.row(0) += anchor;
+    // Global step.
+    const Eigen::MatrixX2d next = llt.solve(rhs);
+    if (llt.info() != Eigen::Success || !next.allFinite()) return result;
+    const double step = (next - x).rowwise().norm().maxCoeff();
+    x = next;
+    result.iterations = it + 1;
+    if (step <= kStepTolerance * size) break;
+  }
+  // A slit's sides trued shorter may close over each other (the doctor bag's did).
+  if (flippedTriangles(F, x) > flips_before || (outlinesCross(x, loops) && !outlinesCross(uv, loops))) return result;
+  uv = x;
+  result.length_error_after = lengthError(outline, uv);
+  result.kept = true;
+  return result;
+}
+
+}  // namespace sf

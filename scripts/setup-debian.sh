@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libcgal-dev libopenmesh-dev libceres-dev libsuitesparse-dev
   libvtk9-dev nlohmann-json3-dev
   xvfb xauth libgl1-mesa-dri
+  poppler-utils  # pdftoppm: the tests rasterize the PDF patterns to measure their scale bar
 )
 
 if [ "$(id -u)" -ne 0 ]; then

@@ -23,13 +23,14 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 int main() {
   std::printf("unfolding a spherical cap (radius 100 mm, 120 mm square), ABF++ vs CGAL LSCM\n");
-  std::printf("%8s | %9s %6s %10s %9s %6s %7s | %9s %10s %9s %6s\n", "faces", "abf_ms", "newton", "residual", "mean_deg",
+  std::printf("%8s | %9s %9s %6s %10s %9s %6s %7s | %9s %10s %9s %6s\n", "faces", "abf_ms", "angles_ms", "newton", "residual", "mean_deg",
               "max", "flips", "lscm_ms", "mean_deg", "max", "flips");
   for (int n : {32, 71, 158}) {
     const test::GridMesh g = test::sphereCap(100, 60, n);
     const auto loops = boundaryLoops(g.F, static_cast<int>(g.V.rows()));
     auto t0 = std::chrono::steady_clock::now();
     const AbfResult abf = abfPlusPlus(g.V, g.F);
+    const double angles_ms = since(t0);
     const auto uv = abf.converged ? positionsFromAngles(g.V, g.F, abf.angles) : std::nullopt;
     const double abf_ms = since(t0);
     t0 = std::chrono::steady_clock::now();
@@ -40,7 +41,7 @@ int main() {
       return 1;
     }
     const PatternFigures a = measurePattern(g.V, g.F, *uv, loops), l = measurePattern(g.V, g.F, *lscm, loops);
-    std::printf("%8ld | %9.1f %6d %10.1e %9.4f %6.2f %7d | %9.1f %10.4f %9.2f %6d\n", static_cast<long>(g.F.rows()), abf_ms,
+    std::printf("%8ld | %9.1f %9.1f %6d %10.1e %9.4f %6.2f %7d | %9.1f %10.4f %9.2f %6d\n", static_cast<long>(g.F.rows()), abf_ms, angles_ms,
                 abf.iterations, abf.residual, a.angle_error_mean_deg, a.angle_error_max_deg, a.flipped_triangles, lscm_ms,
                 l.angle_error_mean_deg, l.angle_error_max_deg, l.flipped_triangles);
   }

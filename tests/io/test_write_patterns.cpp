@@ -1,10 +1,13 @@
 // The pattern files read back: the SVG's and the DXF's outlines are the patterns' (lengths to
-// 1e-3 mm), both at 1:1 with a 100 mm scale bar; the PDF page is the sheet's size.
+// 1e-3 mm), both at 1:1 with a 100 mm scale bar; the PDF page is the sheet's size, and its
+// scale bar, printed (rasterized by poppler's pdftoppm), is 100 mm long.
 #include "io/pattern_sheet.h"
 #include "io/write_patterns.h"
 #include "support/examples.h"
 
 #include <QGuiApplication>
+#include <QImage>
+#include <QProcess>
 #include <QRegularExpression>
 #include <QtTest/QtTest>
 
@@ -125,6 +128,37 @@ class TestWritePatterns : public QObject {
     QVERIFY(b.hasMatch());
     QVERIFY(std::abs(b.captured(3).toDouble() - b.captured(1).toDouble() - 100.0) < 1e-6);
     QCOMPARE(b.captured(2), b.captured(4));
+  }
+
+  void pdfScaleBarPrintsAt100mm() {
+    // Rasterized at 254 dpi (10 px per mm), as a printer would. The bar's major ticks (k = 0, 5,
+    // 10; 4 mm tall) are the only marks 3 mm above the bar: their centres must be 50 mm apart.
+    constexpr double kPxPerMm = 10;
+    const QString prefix = dir_.filePath("raster");
+    QProcess pdftoppm;
+    pdftoppm.start("pdftoppm", {"-r", "254", "-gray", "-png", "-singlefile", dir_.filePath("p.pdf"), prefix});
+    QVERIFY2(pdftoppm.waitForFinished(60000) && pdftoppm.exitCode() == 0, "pdftoppm (poppler-utils) failed or is missing");
+    const QImage page(prefix + ".png");
+    QVERIFY(!page.isNull());
+    QVERIFY(std::abs(page.width() / kPxPerMm - sheet_.width_mm) < 0.5);
+    // The bar lies 12 mm above the sheet's bottom edge (y up on the sheet, down in the image),
+    // from x = 20 mm; its ticks rise from it.
+    const int row = static_cast<int>(std::lround((sheet_.height_mm - 12 - 3) * kPxPerMm));
+    std::vector<double> centres;
+    int run_start = -1;
+    for (int x = 0; x <= static_cast<int>(140 * kPxPerMm); ++x) {
+      const bool dark = x < page.width() && qGray(page.pixel(x, row)) < 128;
+      if (dark && run_start < 0) run_start = x;
+      if (!dark && run_start >= 0) {
+        centres.push_back(0.5 * (run_start + x - 1) / kPxPerMm);
+        run_start = -1;
+      }
+    }
+    QCOMPARE(centres.size(), size_t(3));
+    qInfo("PDF scale bar, printed: major ticks at %.2f, %.2f, %.2f mm", centres[0], centres[1], centres[2]);
+    QVERIFY2(std::abs(centres[0] - 20) < 0.2, qPrintable(QString::number(centres[0])));
+    QVERIFY2(std::abs(centres[2] - centres[0] - 100) < 0.2, qPrintable(QString::number(centres[2] - centres[0])));
+    QVERIFY2(std::abs(centres[1] - centres[0] - 50) < 0.2, qPrintable(QString::number(centres[1] - centres[0])));
   }
 
   void pdfPageIsTheSheet() {

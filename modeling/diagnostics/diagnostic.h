@@ -42,6 +42,7 @@ enum class Code {
   PairNoOverlap,          // warning
   FeatureMissesModel,     // warning
   TessellationFailed,
+  MeshQualityRelaxed,  // warning
   TrimRemovedEverything,
   PanelNotDisk,
   UnfoldFallback,  // warning

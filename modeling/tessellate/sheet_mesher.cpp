@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <queue>
 #include <set>
 
@@ -36,11 +37,16 @@ using SplittingMesher = CGAL::Delaunay_mesher_2<CDT, Criteria>;
 // is set for a mean edge of target_edge_mm.
 constexpr double kMeanToLongestEdge = 0.6;
 
+// The shape bound of CGAL's criteria, (sin of the smallest angle)^2 / ... : 0.125 asks for about
+// 20.6 degrees, the most for which Ruppert refinement is known to end; 0 asks only for size.
+constexpr double kQualityShapeBound = 0.125;
+constexpr double kSizeOnlyShapeBound = 0;
+
 // Refines until the criteria hold, or gives up (false) past `max_vertices`: where input points or
-// lines lie closer together than the mesher can separate, Ruppert refinement need not end.
+// lines lie closer together than the mesher can separate, the shape criterion cascades.
 template <class Mesher>
-bool refine(CDT& cdt, double h, size_t max_vertices) {
-  Mesher mesher(cdt, Criteria(0.125, h / kMeanToLongestEdge));
+bool refine(CDT& cdt, double h, double shape_bound, size_t max_vertices) {
+  Mesher mesher(cdt, Criteria(shape_bound, h / kMeanToLongestEdge));
   mesher.init(true);
   while (!mesher.is_refinement_done()) {
     if (cdt.number_of_vertices() > max_vertices) return false;
@@ -49,13 +55,15 @@ bool refine(CDT& cdt, double h, size_t max_vertices) {
   return true;
 }
 
-// Many times the vertices a mesh of the input's bounding box at edge h would have.
+// A few times the vertices a mesh of the input's bounding box at edge h would have. A mesh
+// refined past it is cascading (a crowded replayed doctor bag reached 190,000 vertices for
+// about 12,000, and the later stages then took minutes).
 size_t vertexLimit(const SheetMeshInput& in) {
   Eigen::AlignedBox2d box;
   for (const auto& p : in.points) box.extend(p);
   const double h = std::max(1e-6, in.target_edge_mm);
   const double cells = box.isEmpty() ? 0 : box.volume() / (0.43 * h * h);
-  return static_cast<size_t>(std::min(1e8, 25 * cells)) + 4 * in.points.size() + 1000;
+  return static_cast<size_t>(std::min(1e8, 4 * cells)) + 4 * in.points.size() + 1000;
 }
 
 std::pair<int, int> key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
@@ -108,12 +116,20 @@ bool crosses(const K::Point_2& p, const K::Point_2& q, const K::Point_2& r, cons
   return o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o1 != o2 && o3 != CGAL::COLLINEAR && o4 != CGAL::COLLINEAR && o3 != o4;
 }
 
-}  // namespace
-
-SheetMeshOutput meshSheet(const SheetMeshInput& in) {
+// The constrained triangulation of the input, its domain marked. Feature segments that would
+// cross a constraint where no point was given are left out (`usable`, their tags in `dropped`).
+struct Triangulation {
   CDT cdt;
-  std::vector<int> out_dropped;
-  std::vector<CDT::Vertex_handle> vh(in.points.size());
+  std::vector<CDT::Vertex_handle> vh;
+  std::vector<char> usable;
+  std::vector<int> dropped;
+  std::map<std::pair<int, int>, int> feature_of;
+};
+
+void triangulate(const SheetMeshInput& in, Triangulation& t) {
+  CDT& cdt = t.cdt;
+  std::vector<CDT::Vertex_handle>& vh = t.vh;
+  vh.resize(in.points.size());
   for (size_t i = 0; i < in.points.size(); ++i) {
     vh[i] = cdt.insert(K::Point_2(in.points[i].x(), in.points[i].y()));
     vh[i]->info().value = static_cast<int>(i);
@@ -125,26 +141,26 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
     cdt.insert_constraint(vh[e[0]], vh[e[1]]);
     if (!in.boundary_inside[k]) boundary.insert(key(vh[e[0]]->info().value, vh[e[1]]->info().value));
   }
-  // Feature segments that would cross a constraint where no point was given are left out
-  // (feature crossings are split before meshing, so this only catches rounding misses).
-  std::vector<char> usable(in.features.size(), 1);
+  // (Feature crossings are split before meshing, so this only catches rounding misses.)
+  std::vector<char>& usable = t.usable;
+  usable.assign(in.features.size(), 1);
   std::vector<std::array<int, 2>> others = in.boundary;
   for (size_t k = 0; k < in.features.size(); ++k) {
     const auto& e = in.features[k];
     const K::Point_2 &p = vh[e[0]]->point(), &q = vh[e[1]]->point();
     const auto box = K::Segment_2(p, q).bbox();
     auto clash = [&](const std::array<int, 2>& o) {
-      const K::Point_2 &r = vh[o[0]]->point(), &t = vh[o[1]]->point();
-      return CGAL::do_overlap(box, K::Segment_2(r, t).bbox()) && crosses(p, q, r, t);
+      const K::Point_2 &r = vh[o[0]]->point(), &u = vh[o[1]]->point();
+      return CGAL::do_overlap(box, K::Segment_2(r, u).bbox()) && crosses(p, q, r, u);
     };
     bool bad = std::any_of(others.begin(), others.end(), clash);
     for (size_t j = 0; j < k && !bad; ++j) bad = usable[j] && clash(in.features[j]);
     if (bad) {
       usable[k] = 0;
-      out_dropped.push_back(in.feature_tag[k]);
+      t.dropped.push_back(in.feature_tag[k]);
     }
   }
-  std::map<std::pair<int, int>, int> feature_of;
+  std::map<std::pair<int, int>, int>& feature_of = t.feature_of;
   for (size_t k = 0; k < in.features.size(); ++k) {
     const auto& e = in.features[k];
     if (vh[e[0]] == vh[e[1]] || !usable[k]) continue;
@@ -152,12 +168,33 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
     feature_of[key(vh[e[0]]->info().value, vh[e[1]]->info().value)] = in.feature_tag[k];
   }
   markDomain(cdt, boundary);
-  const bool refined = in.split_constraints ? refine<SplittingMesher>(cdt, in.target_edge_mm, vertexLimit(in))
-                                             : refine<FixedEdgeMesher>(cdt, in.target_edge_mm, vertexLimit(in));
+}
+
+}  // namespace
+
+SheetMeshOutput meshSheet(const SheetMeshInput& in) {
   SheetMeshOutput out;
-  out.refinement_stopped = !refined;
-  if (!refined) return out;
-  out.dropped_feature_tags = std::move(out_dropped);
+  auto t = std::make_unique<Triangulation>();
+  auto refineWith = [&](double shape_bound) {
+    triangulate(in, *t);
+    return in.split_constraints ? refine<SplittingMesher>(t->cdt, in.target_edge_mm, shape_bound, vertexLimit(in))
+                                : refine<FixedEdgeMesher>(t->cdt, in.target_edge_mm, shape_bound, vertexLimit(in));
+  };
+  // Where the shape criterion cascades, the mesh is made again from scratch to size only: thin
+  // triangles near the crowded lines (the report counts them), but a mesh.
+  if (!refineWith(kQualityShapeBound)) {
+    t = std::make_unique<Triangulation>();
+    out.shape_relaxed = true;
+    if (!refineWith(kSizeOnlyShapeBound)) {
+      out.refinement_stopped = true;
+      return out;
+    }
+  }
+  CDT& cdt = t->cdt;
+  const auto& vh = t->vh;
+  const auto& usable = t->usable;
+  const auto& feature_of = t->feature_of;
+  out.dropped_feature_tags = t->dropped;
   out.points = in.points;
   for (auto v : cdt.finite_vertex_handles()) {
     if (v->info().value >= 0) continue;

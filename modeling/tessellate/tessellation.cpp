@@ -346,12 +346,21 @@ class Builder {
     }
     in.split_constraints = split;
     const SheetMeshOutput out = meshSheet(in);
+    const std::string silhouette = strokeAt(sketch_, {sheet.view, sheet.stroke}).id;
     if (out.refinement_stopped) {
-      diag_.error(Code::TessellationFailed, std::string("A piece of the hull on the ") + viewName(sheet.view) +
-                                                " silhouette could not be tessellated: the mesher kept refining between lines "
-                                                "or points closer together than it can separate.");
+      diag_.error(Code::TessellationFailed,
+                  "The piece of the hull on '" + silhouette + "' (" + viewName(sheet.view) +
+                      " view) could not be tessellated: the mesher kept refining between lines or points closer together than it "
+                      "can separate. Simplify that silhouette or move apart the lines that crowd it.",
+                  silhouette);
       return false;
     }
+    if (out.shape_relaxed)
+      diag_.warning(Code::MeshQualityRelaxed,
+                    "The piece of the hull on '" + silhouette + "' (" + viewName(sheet.view) +
+                        " view) has lines or points too close together for a well-shaped mesh; it is meshed to size only, with thin "
+                        "triangles there (see the tessellation figures).",
+                    silhouette);
     for (int tag : out.dropped_feature_tags) {
       const FeatureCurve& fc = features_[static_cast<size_t>(feature_pieces[static_cast<size_t>(tag)].first)];
       const std::string& id = strokeAt(sketch_, fc.stroke).id;

@@ -85,6 +85,12 @@ case("views-apart", "views-disagree", "",
 case("tube-without-seam", "panel-not-disk", "",
      variant(CYLINDER, lambda p: p["views"]["front"].update(strokes=[s for s in p["views"]["front"]["strokes"] if s["id"] != "f-seam"])))
 
+# The doctor bag drawn through the application before its strokes were simplified: CGAL's mesher
+# used to cascade on one side-view piece (190,000 vertices, then minutes in the later stages, or a
+# segfault in star_hole); now it stops at its vertex limit, also when meshing to size only.
+# This one is a recorded file, not written here.
+cases.append({"file": "crowded-replayed-bag.sfold", "code": "tessellation-failed", "stroke": "s-sil-1"})
+
 with open(os.path.join(HERE, "catalogue.json"), "w") as f:
     json.dump(cases, f, indent=1)
     f.write("\n")

@@ -43,6 +43,7 @@ add_library(sketchfold_modeling STATIC
   unfold/pattern_layout.cpp
   unfold/seam_suggestion.cpp
   unfold/unfolding.cpp
+  pipeline/memory_use.cpp
   pipeline/pipeline.cpp
   import/mesh_repair.cpp
   pipeline/flatten_model.cpp
@@ -53,3 +54,7 @@ target_link_libraries(sketchfold_modeling
   PRIVATE CGAL::CGAL SuiteSparse::CHOLMOD Ceres::ceres)
 target_compile_definitions(sketchfold_modeling PUBLIC _USE_MATH_DEFINES)
 set_source_files_properties(unfold/lscm.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)  # its LSCM solver
+# CGAL's 2D mesher keeps its assertions in release builds: where an input defeats it (a fuzz
+# input: "n == zone.fh" in Refine_edges.h) it then throws, which meshSheet reports, instead of
+# running on into a segfault.
+set_source_files_properties(tessellate/sheet_mesher.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")

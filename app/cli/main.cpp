@@ -15,7 +15,7 @@ namespace {
 const char* kUsage =
     "usage:\n"
     "  sketchfold-cli run PROJECT.sfold -o OUTDIR [--target-vertices N] [--max-iterations K] [--threads T]\n"
-    "                    [--time-limit SECONDS] [--quiet]\n"
+    "                    [--time-limit SECONDS] [--memory-limit MB] [--quiet]\n"
     "  sketchfold-cli validate PROJECT.sfold\n"
     "  sketchfold-cli flatten MODEL.(obj|ply|off|stl) -o OUTDIR [--optimize] [--quiet]\n"
     "  sketchfold-cli --help | --version\n";
@@ -103,7 +103,8 @@ int run(int argc, char** argv, const std::vector<std::string>& args) {
     return count(i, "--target-vertices", 4, run.target_vertices, "a whole number >= 4", e) ||
            count(i, "--max-iterations", 0, run.max_iterations, "a whole number >= 0", e) ||
            count(i, "--threads", 1, run.threads, "a whole number >= 1", e) ||
-           count(i, "--time-limit", 1, run.time_limit_s, "a whole number of seconds >= 1", e);
+           count(i, "--time-limit", 1, run.time_limit_s, "a whole number of seconds >= 1", e) ||
+           count(i, "--memory-limit", 64, run.memory_limit_mb, "a whole number of MB >= 64", e);
   });
   if (!error.empty()) return usageError(error);
   run.project = common.input;

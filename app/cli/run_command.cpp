@@ -3,6 +3,7 @@
 #include "app/cli/command_support.h"
 #include "io/project_file.h"
 #include "io/write_report.h"
+#include "pipeline/memory_use.h"
 #include "pipeline/pipeline.h"
 
 #include <iostream>
@@ -25,8 +26,12 @@ int runCommand(const RunArgs& args) {
   options.max_iterations = args.max_iterations;
   options.threads = args.threads;
   options.time_budget_s = args.time_limit_s;
+  options.memory_budget_mb = args.memory_limit_mb;
   if (!args.quiet) options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
-  PipelineResult result = runPipeline(load.project->sketch, options);
+  PipelineResult result = [&] {
+    const AddressSpaceCap cap(args.memory_limit_mb);  // the outputs are written without it
+    return runPipeline(load.project->sketch, options);
+  }();
   Diagnostics diag = load.diag;
   diag.append(result.diag);
   printDiagnostics(diag);

@@ -13,6 +13,7 @@ struct RunArgs {
   int threads = 2;
   bool quiet = false;
   int time_limit_s = 600;  // the run stops with time-budget-exceeded after this long
+  int memory_limit_mb = 8192;  // ... and with memory-budget-exceeded past this much memory
 };
 
 // Exit status: 0 success, 2 input rejected, 1 internal failure. report.json is always written.

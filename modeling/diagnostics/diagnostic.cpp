@@ -44,6 +44,7 @@ const char* codeName(Code code) {
     case Code::ErrorMapNotRendered: return "errormap-not-rendered";
     case Code::Cancelled: return "cancelled";
     case Code::TimeBudgetExceeded: return "time-budget-exceeded";
+    case Code::MemoryBudgetExceeded: return "memory-budget-exceeded";
     case Code::LoopStopped: return "loop-stopped";
     case Code::ModelUnreadable: return "model-unreadable";
     case Code::ModelRepaired: return "model-repaired";

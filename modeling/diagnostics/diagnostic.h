@@ -51,6 +51,7 @@ enum class Code {
   ErrorMapNotRendered,  // warning
   Cancelled,
   TimeBudgetExceeded,
+  MemoryBudgetExceeded,
   LoopStopped,  // warning
   // an imported 3D model (sketchfold-cli flatten)
   ModelUnreadable,      // not a mesh file we read, or a broken one (the line is named)

@@ -1,5 +1,6 @@
 #include "pipeline/pipeline.h"
 
+#include "pipeline/memory_use.h"
 #include "smooth/taubin_smoothing.h"
 #include "sketch/validate_sketch.h"
 
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <new>
 #include <exception>
 
 namespace sf {
@@ -55,15 +57,22 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
   auto say = [&](const std::string& line) {
     if (options.progress) options.progress(line);
   };
-  // Between stages and iterations: a cancelled run, or one over its time budget, ends with an
-  // error and no result (the same mechanism).
+  // Between stages and iterations: a cancelled run, or one over its time or memory budget, ends
+  // with an error and no result (the same mechanism).
   auto over_budget = [&] { return options.time_budget_s > 0 && secondsSince(t0) > options.time_budget_s; };
-  auto halted = [&] { return over_budget() || (options.cancelled && options.cancelled()); };
+  auto over_memory = [&] { return options.memory_budget_mb > 0 && residentMegabytes() > options.memory_budget_mb; };
+  auto halted = [&] { return over_budget() || over_memory() || (options.cancelled && options.cancelled()); };
+  const std::string memory_advice = "; raise --memory-limit or target_edge_mm.";
   auto stopped = [&] {
     if (!halted()) return false;
     if (over_budget())
       result.diag.error(Code::TimeBudgetExceeded, "The run took longer than its budget of " + std::to_string(options.time_budget_s) +
                                                       " s and was stopped; raise --time-limit or target_edge_mm.");
+    else if (over_memory())
+      result.diag.error(Code::MemoryBudgetExceeded, "The run held " + std::to_string(static_cast<long>(residentMegabytes())) +
+                                                        " MB, more than its budget of " +
+                                                        std::to_string(static_cast<long>(options.memory_budget_mb)) +
+                                                        " MB, and was stopped" + memory_advice);
     else
       result.diag.error(Code::Cancelled, "The run was cancelled.");
     return true;
@@ -155,6 +164,12 @@ PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options)
       options.progress("unfold: " + std::to_string(result.unfolding.patterns.size()) + " pattern(s), L2 stretch " +
                        std::to_string(result.unfolding.l2_stretch));
     result.ok = true;
+  } catch (const std::bad_alloc&) {
+    result.diag.error(Code::MemoryBudgetExceeded,
+                      (options.memory_budget_mb > 0 ? "The run needed more than its memory budget of " +
+                                                          std::to_string(static_cast<long>(options.memory_budget_mb)) + " MB"
+                                                    : std::string("The run ran out of memory")) +
+                          " and was stopped" + memory_advice);
   } catch (const std::exception& e) {
     result.diag.error(Code::Internal, std::string("Internal failure while modeling: ") + e.what());
   }

@@ -28,6 +28,8 @@ struct PipelineOptions {
   std::function<void(const std::string&)> progress;  // one line per stage; may be empty
   std::function<bool()> cancelled;  // polled between stages and iterations; true stops the run (Code::Cancelled)
   double time_budget_s = 0;         // > 0: a run still going after this long stops (Code::TimeBudgetExceeded)
+  double memory_budget_mb = 0;      // > 0: a run whose process holds more memory (resident, MB) stops
+                                    // (Code::MemoryBudgetExceeded); checked where the time budget is
 };
 
 struct StageTimes {

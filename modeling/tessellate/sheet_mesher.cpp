@@ -9,6 +9,7 @@
 #include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/assertions_behaviour.h>
 
 #include <algorithm>
 #include <cmath>
@@ -37,20 +38,31 @@ using SplittingMesher = CGAL::Delaunay_mesher_2<CDT, Criteria>;
 // is set for a mean edge of target_edge_mm.
 constexpr double kMeanToLongestEdge = 0.6;
 
-// The shape bound of CGAL's criteria, (sin of the smallest angle)^2 / ... : 0.125 asks for about
-// 20.6 degrees, the most for which Ruppert refinement is known to end; 0 asks only for size.
+// The shape bound of CGAL's criteria, the squared sine of the smallest angle: 0.125 asks for
+// about 20.7 degrees, the most for which Ruppert refinement is known to end; the relaxed bound
+// asks for about 5.7. (A bound of 0, size only, made CGAL's mesher segfault on a fuzz input.)
 constexpr double kQualityShapeBound = 0.125;
-constexpr double kSizeOnlyShapeBound = 0;
+constexpr double kRelaxedShapeBound = 0.01;
 
-// Refines until the criteria hold, or gives up (false) past `max_vertices`: where input points or
-// lines lie closer together than the mesher can separate, the shape criterion cascades.
+// Refines until the criteria hold, or gives up (false) past `max_vertices` or as many steps, or
+// when CGAL fails: where input points or lines lie closer together than the mesher can
+// separate, the shape criterion cascades.
 template <class Mesher>
 bool refine(CDT& cdt, double h, double shape_bound, size_t max_vertices) {
-  Mesher mesher(cdt, Criteria(shape_bound, h / kMeanToLongestEdge));
-  mesher.init(true);
-  while (!mesher.is_refinement_done()) {
-    if (cdt.number_of_vertices() > max_vertices) return false;
-    mesher.step_by_step_refine_mesh();
+  // A step normally inserts a point; CGAL's mesher can also cycle without inserting any (a
+  // pipeline fuzz input: two triangular silhouettes, 185 vertices, steps without end), so the
+  // steps are bounded too. Its assertions stay on in this file (CMakeLists.txt): one that fails
+  // ends the refinement here.
+  try {
+    Mesher mesher(cdt, Criteria(shape_bound, h / kMeanToLongestEdge));
+    mesher.init(true);
+    const size_t max_steps = 4 * max_vertices + 10000;
+    for (size_t steps = 0; !mesher.is_refinement_done(); ++steps) {
+      if (cdt.number_of_vertices() > max_vertices || steps > max_steps) return false;
+      mesher.step_by_step_refine_mesh();
+    }
+  } catch (const CGAL::Failure_exception&) {
+    return false;
   }
   return true;
 }
@@ -180,12 +192,12 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
     return in.split_constraints ? refine<SplittingMesher>(t->cdt, in.target_edge_mm, shape_bound, vertexLimit(in))
                                 : refine<FixedEdgeMesher>(t->cdt, in.target_edge_mm, shape_bound, vertexLimit(in));
   };
-  // Where the shape criterion cascades, the mesh is made again from scratch to size only: thin
-  // triangles near the crowded lines (the report counts them), but a mesh.
+  // Where the shape criterion cascades, the mesh is made again from scratch with the relaxed
+  // bound: thin triangles near the crowded lines (the report counts them), but a mesh.
   if (!refineWith(kQualityShapeBound)) {
     t = std::make_unique<Triangulation>();
     out.shape_relaxed = true;
-    if (!refineWith(kSizeOnlyShapeBound)) {
+    if (!refineWith(kRelaxedShapeBound)) {
       out.refinement_stopped = true;
       return out;
     }

@@ -36,7 +36,7 @@ struct SheetMeshOutput {
   };
   std::vector<Split> splits;  // points the mesher put on constrained segments (split_constraints only)
   std::vector<int> dropped_feature_tags;  // feature segments left out: they cross a constraint where no point was given
-  bool shape_relaxed = false;       // the angle bound cascaded (crowded input): meshed to size only
+  bool shape_relaxed = false;       // the angle bound cascaded (crowded input): meshed to a 5.7 degree bound
   bool refinement_stopped = false;  // the mesher would not finish (input too fine to separate): no triangles
 };
 

@@ -358,8 +358,8 @@ class Builder {
     if (out.shape_relaxed)
       diag_.warning(Code::MeshQualityRelaxed,
                     "The piece of the hull on '" + silhouette + "' (" + viewName(sheet.view) +
-                        " view) has lines or points too close together for a well-shaped mesh; it is meshed to size only, with thin "
-                        "triangles there (see the tessellation figures).",
+                        " view) has lines or points too close together for a well-shaped mesh; it is meshed with angles down to "
+                        "about 6 degrees there (see the tessellation figures).",
                     silhouette);
     for (int tag : out.dropped_feature_tags) {
       const FeatureCurve& fc = features_[static_cast<size_t>(feature_pieces[static_cast<size_t>(tag)].first)];

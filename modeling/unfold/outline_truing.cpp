@@ -21,6 +21,7 @@ namespace {
 // not: its boundary buckled and turned triangles over.
 constexpr double kOutlineWeight = 1e5;
 constexpr int kMaxIterations = 100;
+constexpr int kCheckEvery = 10;  // iterations between the checks for flips and crossings
 // Stop when no vertex moved more than this share of the pattern's size in an iteration.
 constexpr double kStepTolerance = 1e-7;
 
@@ -114,13 +115,20 @@ OutlineTruing trueOutline(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
   Eigen::SparseMatrix<double> L(n, n);
   L.setFromTriplets(entries.begin(), entries.end());
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
+  llt.cholmod().print = 0;
   llt.compute(L);
   if (llt.info() != Eigen::Success) return result;
 
   const Eigen::RowVector2d anchor = uv.row(0);
   const double size = (uv.colwise().maxCoeff() - uv.colwise().minCoeff()).norm();
   const int flips_before = flippedTriangles(F, uv);
-  Eigen::MatrixX2d x = uv;
+  const bool crossed_before = outlinesCross(uv, loops);
+  // A slit's sides trued shorter may close over each other (the doctor bag's did), and the stiff
+  // outline can turn a triangle over on the way: the iterate that stands is the last one checked
+  // (every few iterations, and the final one) that did neither.
+  auto valid = [&](const Eigen::MatrixX2d& x) { return flippedTriangles(F, x) <= flips_before && (crossed_before || !outlinesCross(x, loops)); };
+  Eigen::MatrixX2d x = uv, best = uv;
+  int best_iterations = 0;
   for (int it = 0; it < kMaxIterations; ++it) {
     // Local step: each triangle's nearest rotation, each outline edge's current direction.
     Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
@@ -150,15 +158,16 @@ OutlineTruing trueOutline(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
     rhs.row(0) += anchor;
     // Global step.
     const Eigen::MatrixX2d next = llt.solve(rhs);
-    if (llt.info() != Eigen::Success || !next.allFinite()) return result;
+    if (llt.info() != Eigen::Success || !next.allFinite()) break;
     const double step = (next - x).rowwise().norm().maxCoeff();
     x = next;
-    result.iterations = it + 1;
-    if (step <= kStepTolerance * size) break;
+    const bool last = step <= kStepTolerance * size || it + 1 == kMaxIterations;
+    if ((last || (it + 1) % kCheckEvery == 0) && valid(x)) best = x, best_iterations = it + 1;
+    if (last) break;
   }
-  // A slit's sides trued shorter may close over each other (the doctor bag's did).
-  if (flippedTriangles(F, x) > flips_before || (outlinesCross(x, loops) && !outlinesCross(uv, loops))) return result;
-  uv = x;
+  if (best_iterations == 0) return result;
+  uv = best;
+  result.iterations = best_iterations;
   result.length_error_after = lengthError(outline, uv);
   result.kept = true;
   return result;

@@ -195,6 +195,20 @@ class TestCli : public QObject {
     QCOMPARE(r["errors"][0]["code"].get<std::string>(), std::string("time-budget-exceeded"));
   }
 
+  void memoryBudgetStopsTheRun() {
+    // The boot at 100k vertices needs more than 150 MB: exit 2 with the reason, no crash.
+    QTemporaryDir out;
+    QString err;
+    QCOMPARE(runCli({"run", QString::fromStdString(examplePath("boot")), "-o", out.path(), "--quiet", "--memory-limit", "150",
+                     "--target-vertices", "100000"},
+                    &err),
+             2);
+    const Json r = readJson(out.filePath("report.json"));
+    QCOMPARE(r["errors"][0]["code"].get<std::string>(), std::string("memory-budget-exceeded"));
+    QVERIFY2(err.contains("150 MB"), qPrintable(err));
+    QCOMPARE(runCli({"run", QString::fromStdString(examplePath("boot")), "-o", out.path(), "--memory-limit", "12"}), 2);  // usage
+  }
+
   void validateAcceptsTheExamples() {
     for (const auto& n : exampleNames()) QCOMPARE(runCli({"validate", QString::fromStdString(examplePath(n))}), 0);
   }

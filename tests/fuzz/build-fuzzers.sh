@@ -12,4 +12,12 @@ clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -I . -I modeling -
   tests/fuzz/fuzz_model_reader.cpp io/read_mesh_file.cpp modeling/import/mesh_repair.cpp modeling/mesh/model_mesh.cpp \
   modeling/diagnostics/diagnostic.cpp modeling/sketch/sketch.cpp \
   -lOpenMeshCore -o build-fuzz/fuzz_model_reader
-echo "built build-fuzz/fuzz_project_reader and build-fuzz/fuzz_model_reader"
+# The pipeline target links the release build's modeling library (scripts/build.sh first): only
+# the harness is instrumented, so libFuzzer mutates without the library's coverage, and the
+# library runs without ASan (a clang ASan build of the CGAL code takes longer than this allows).
+[ -f build/modeling/libsketchfold_modeling.a ] || { echo "run scripts/build.sh first" >&2; exit 1; }
+clang++ -std=c++17 -O1 -g -fsanitize=fuzzer -D_USE_MATH_DEFINES -I . -I modeling -isystem /usr/include/eigen3 \
+  tests/fuzz/fuzz_pipeline.cpp io/project_file.cpp io/atomic_file.cpp build/modeling/libsketchfold_modeling.a \
+  -lOpenMeshCore -lgmpxx -lmpfr -lgmp /usr/lib/x86_64-linux-gnu/libceres.a -lglog -lgflags -lspqr -lcholmod -lamd -lcamd \
+  -lccolamd -lcolamd -lsuitesparseconfig -lcxsparse -llapack -lblas -lpthread -o build-fuzz/fuzz_pipeline
+echo "built build-fuzz/fuzz_project_reader, build-fuzz/fuzz_model_reader and build-fuzz/fuzz_pipeline"

@@ -236,11 +236,10 @@ class TestTessellation : public QObject {
     if (s.small_angle_triangles == 0) QVERIFY(s.min_angle_deg >= 20.0);
   }
 
-  void meshingLinesTooCloseRelaxesInsteadOfHanging() {
-    // Two feature lines 1e-7 mm apart in a 100 mm square: quality triangles between them would
-    // need billions of points. The mesher gives up its angle bound past its vertex limit and
-    // meshes to size only, saying so. (Where even that cascades it stops: the crowded replayed
-    // bag of the bad-input catalogue.)
+  void meshingLinesTooCloseStopsInsteadOfHanging() {
+    // Two feature lines 1e-7 mm apart in a 100 mm square: well-shaped triangles between them would
+    // need billions of points. The mesher gives up its angle bound past its vertex limit, tries the
+    // relaxed one, gives that up too, and says so, in well under a second.
     SheetMeshInput in;
     in.points = {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {10, 50}, {90, 50}, {10, 50 + 1e-7}, {90, 50 + 1e-7}};
     in.boundary = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
@@ -253,9 +252,9 @@ class TestTessellation : public QObject {
     QElapsedTimer clock;
     clock.start();
     const SheetMeshOutput out = meshSheet(in);
-    qInfo("meshed to size only after %.2f s: %zu triangles", clock.elapsed() / 1e3, out.triangles.size());
-    QVERIFY(out.shape_relaxed && !out.refinement_stopped);
-    QVERIFY(!out.triangles.empty() && out.triangles.size() < 10000);
+    qInfo("stopped after %.2f s", clock.elapsed() / 1e3);
+    QVERIFY(out.shape_relaxed && out.refinement_stopped);
+    QVERIFY(out.triangles.empty());
     // The same square with the lines 10 mm apart meshes with its angle bound.
     in.points[6].y() = in.points[7].y() = 60;
     const SheetMeshOutput fine = meshSheet(in);

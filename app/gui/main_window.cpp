@@ -281,6 +281,7 @@ void MainWindow::onFinished(std::shared_ptr<const PipelineResult> result) {
                                       .arg(result_->developability.percent_developable, 0, 'f', 1)
                                       .arg(result_->unfolding.patterns.size())
                                 : QString("The run stopped");
+  for (SketchCanvas* canvas : canvases_) canvas->setProblems(result_->diag);
   if (!result_->diag.errors.empty()) {
     const Diagnostic& d = result_->diag.errors.front();
     message += ": " + QString::fromStdString(d.message) + (d.stroke.empty() ? "" : " [" + QString::fromStdString(d.stroke) + "]");

@@ -50,6 +50,8 @@ SketchCanvas::SketchCanvas(Document* doc, View view, QWidget* parent) : QWidget(
   setMinimumSize(200, 150);
   setObjectName(QString("canvas-") + viewName(view));
   connect(doc_, &Document::changed, this, qOverload<>(&QWidget::update));
+  // A problem found by a run belongs to the drawing it ran on.
+  connect(doc_, &Document::changed, this, [this] { problems_.clear(); });
 }
 
 QPointF SketchCanvas::toWidget(const Eigen::Vector2d& mm) const {
@@ -185,6 +187,7 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
     }
     if (!s.pair.empty()) p.drawText(toWidget(s.points.front()) + QPointF(4, 12), QString::fromStdString("↔ " + s.pair));
   }
+  paintProblems(p);
   // While a feature is drawn: the extent of its candidate partners, to end it on.
   if (isPen(tool_) && !trace_.empty()) {
     p.setPen(QPen(QColor(80, 140, 255), 1, Qt::DotLine));
@@ -198,6 +201,46 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
       }
     p.setPen(QPen(Qt::gray, 1.5));
     for (size_t i = 1; i < trace_.size(); ++i) p.drawLine(toWidget(trace_[i - 1]), toWidget(trace_[i]));
+  }
+}
+
+void SketchCanvas::setProblems(const Diagnostics& diag) {
+  problems_.clear();
+  for (bool error : {true, false})
+    for (const Diagnostic& d : error ? diag.errors : diag.warnings)
+      for (const Stroke& s : doc_->sketch().view(view_).strokes)
+        if (!d.stroke.empty() && s.id == d.stroke) problems_.push_back({d, error});
+  update();
+}
+
+void SketchCanvas::paintProblems(QPainter& p) {
+  const QFontMetrics metrics(font());
+  for (const auto& [d, error] : problems_) {
+    const Stroke* stroke = nullptr;
+    for (const Stroke& s : doc_->sketch().view(view_).strokes)
+      if (s.id == d.stroke) stroke = &s;
+    if (!stroke || stroke->points.empty()) continue;
+    const QColor colour = error ? QColor(220, 30, 30) : QColor(230, 140, 0);
+    QPainterPath path(toWidget(stroke->points[0]));
+    for (size_t i = 1; i < stroke->points.size(); ++i) path.lineTo(toWidget(stroke->points[i]));
+    if (stroke->closed) path.closeSubpath();
+    QColor halo = colour;
+    halo.setAlpha(90);
+    p.setPen(QPen(halo, 9, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p.setBrush(Qt::NoBrush);
+    p.drawPath(path);
+    // The message in a box beside the stroke's first point, kept inside the canvas.
+    const QString text = QString::fromStdString(d.stroke + ": " + d.message);
+    QRect box = metrics.boundingRect(QRect(0, 0, 280, 2000), Qt::TextWordWrap, text).adjusted(-6, -4, 6, 4);
+    QPointF at = toWidget(stroke->points[0]) + QPointF(10, 10);
+    at.setX(std::clamp(at.x(), 4.0, std::max(4.0, width() - box.width() - 4.0)));
+    at.setY(std::clamp(at.y(), 24.0, std::max(24.0, height() - box.height() - 4.0)));
+    box.moveTopLeft(at.toPoint());
+    p.setPen(QPen(colour, 1.5));
+    p.setBrush(QColor(255, 255, 255, 235));
+    p.drawRoundedRect(box, 4, 4);
+    p.setPen(Qt::black);
+    p.drawText(box.adjusted(6, 4, -6, -4), Qt::TextWordWrap, text);
   }
 }
 

@@ -9,8 +9,10 @@
 #pragma once
 
 #include "app/gui/document.h"
+#include "diagnostics/diagnostic.h"
 
 #include <QImage>
+#include <QPainter>
 #include <QWidget>
 
 #include <Eigen/Core>
@@ -43,6 +45,14 @@ class SketchCanvas : public QWidget {
   Eigen::Vector2d toMm(const QPointF& px) const;
   // Stroke nearest to a widget point within `radius_px`, or -1.
   int strokeAt(const QPointF& px, double radius_px = 10) const;
+  // The run's errors and warnings that name a stroke of this view, shown next to it (the stroke
+  // haloed, the message beside its first point) until the drawing changes.
+  struct Problem {
+    Diagnostic diagnostic;
+    bool error;  // else a warning
+  };
+  void setProblems(const Diagnostics& diag);
+  const std::vector<Problem>& problems() const { return problems_; }
 
  signals:
   void cursorMoved(View view, QPointF mm);
@@ -72,6 +82,7 @@ class SketchCanvas : public QWidget {
   void finishTrace();
   void zoomAt(const QPointF& px, double factor);
   void moved();  // repaints and emits viewMoved
+  void paintProblems(QPainter& p);
   const QImage* backgroundImage();
 
   Document* doc_;
@@ -87,6 +98,7 @@ class SketchCanvas : public QWidget {
   std::optional<QPointF> pan_from_;
   QString image_path_;
   QImage image_;
+  std::vector<Problem> problems_;
 };
 
 }  // namespace sf::gui

@@ -321,6 +321,26 @@ class TestReplay : public QObject {
     QVERIFY(!window_->canvas(View::Top)->isHidden());
   }
 
+  void problemsShowNextToTheirStroke() {
+    // A seam drawn off the object: the run's error is shown on the front canvas, beside that
+    // seam, and only there; the next edit of the drawing clears it.
+    QString error;
+    QVERIFY(window_->openProject(QString(SKETCHFOLD_TEST_DATA) + "/bad-input/seam-outside.sfold", error));
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    QVERIFY(player.runAndWait());
+    const auto& shown = window_->canvas(View::Front)->problems();
+    QCOMPARE(shown.size(), size_t(1));
+    QCOMPARE(shown[0].diagnostic.stroke, std::string("f-seam-front"));
+    QCOMPARE(shown[0].diagnostic.code, Code::FeatureOutsideSilhouette);
+    QVERIFY(shown[0].error);
+    QVERIFY(window_->canvas(View::Side)->problems().empty() && window_->canvas(View::Top)->problems().empty());
+    const QImage before = window_->canvas(View::Front)->grab().toImage();
+    player.clickTool(gui::Tool::Silhouette);
+    player.drawStroke(View::Front, test::rectangle(-30, 0, 30, 60));
+    QVERIFY(window_->canvas(View::Front)->problems().empty());
+    QVERIFY(window_->canvas(View::Front)->grab().toImage() != before);
+  }
+
   void cancelStopsTheRun() {
     QString error;
     QVERIFY(window_->openProject(QString::fromStdString(test::examplePath("doctor-bag")), error));

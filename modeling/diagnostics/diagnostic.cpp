@@ -15,6 +15,7 @@ const char* codeName(Code code) {
     case Code::UnknownView: return "unknown-view";
     case Code::DuplicateId: return "duplicate-id";
     case Code::TooFewPoints: return "too-few-points";
+    case Code::TooManyPoints: return "too-many-points";
     case Code::NonFiniteCoordinate: return "non-finite-coordinate";
     case Code::CoordinateOutOfRange: return "coordinate-out-of-range";
     case Code::SilhouetteNotClosed: return "silhouette-not-closed";

@@ -20,6 +20,7 @@ enum class Code {
   UnknownView,   // warning
   DuplicateId,
   TooFewPoints,
+  TooManyPoints,
   NonFiniteCoordinate,
   CoordinateOutOfRange,
   // the sketch

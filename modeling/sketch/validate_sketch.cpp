@@ -167,8 +167,32 @@ bool silhouetteExtent(const Sketch& sketch, View view, int world_axis, double& l
   return any;
 }
 
+namespace {
+
+// Points a stroke may have. A freehand stroke sampled every millimetre stays far below it; a
+// 100,000-point silhouette overflowed the stack in CGAL's lazy exact arithmetic (its evaluation
+// recurses along the chain of constructions the hull builds from the outline).
+constexpr size_t kMaxStrokePoints = 10000;
+
+bool checkPointCounts(const Sketch& sketch, Diagnostics& diag) {
+  bool ok = true;
+  for (View v : kAllViews)
+    for (const Stroke& s : sketch.view(v).strokes)
+      if (s.points.size() > kMaxStrokePoints) {
+        diag.error(Code::TooManyPoints,
+                   "Stroke '" + s.id + "' has " + std::to_string(s.points.size()) + " points; a stroke may have at most " +
+                       std::to_string(kMaxStrokePoints) + ". Simplify it (a point every millimetre or two is plenty).",
+                   s.id);
+        ok = false;
+      }
+  return ok;
+}
+
+}  // namespace
+
 bool validateSketch(const Sketch& sketch, Diagnostics& diag) {
   const size_t before = diag.errors.size();
+  if (!checkPointCounts(sketch, diag)) return false;  // the checks below would take long on them
   const bool silhouettes_ok = checkSilhouettes(sketch, diag);
   int silhouetted = 0;
   for (View v : kAllViews) silhouetted += hasSilhouette(sketch, v) ? 1 : 0;

@@ -85,6 +85,19 @@ case("views-apart", "views-disagree", "",
 case("tube-without-seam", "panel-not-disk", "",
      variant(CYLINDER, lambda p: p["views"]["front"].update(strokes=[s for s in p["views"]["front"]["strokes"] if s["id"] != "f-seam"])))
 
+def dense_silhouette(p):
+    # The front silhouette resampled to over 100,000 points along its own segments.
+    sil = stroke(p, "f-sil")
+    pts, out = sil["points"], []
+    per = 100000 // len(pts) + 1
+    for i, a in enumerate(pts):
+        b = pts[(i + 1) % len(pts)]
+        out += [[round(a[0] + (b[0] - a[0]) * k / per, 3), round(a[1] + (b[1] - a[1]) * k / per, 3)] for k in range(per)]
+    sil["points"] = out
+
+
+case("hundred-thousand-points", "too-many-points", "f-sil", json.dumps(boot(dense_silhouette), separators=(",", ":")))
+
 # The doctor bag drawn through the application before its strokes were simplified: CGAL's mesher
 # used to cascade on one side-view piece (190,000 vertices, then minutes in the later stages, or a
 # segfault in star_hole); now it stops at its vertex limit, also with the relaxed angle bound.

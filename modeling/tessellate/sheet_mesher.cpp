@@ -44,11 +44,13 @@ constexpr double kMeanToLongestEdge = 0.6;
 constexpr double kQualityShapeBound = 0.125;
 constexpr double kRelaxedShapeBound = 0.01;
 
-// Refines until the criteria hold, or gives up (false) past `max_vertices` or as many steps, or
-// when CGAL fails: where input points or lines lie closer together than the mesher can
-// separate, the shape criterion cascades.
+enum class Refinement { Done, Cascaded, Failed };
+
+// Refines until the criteria hold, or gives up past `max_vertices` or as many steps (Cascaded:
+// where input points or lines lie closer together than the mesher can separate, the shape
+// criterion cascades), or when one of CGAL's assertions fails (Failed).
 template <class Mesher>
-bool refine(CDT& cdt, double h, double shape_bound, size_t max_vertices) {
+Refinement refine(CDT& cdt, double h, double shape_bound, size_t max_vertices) {
   // A step normally inserts a point; CGAL's mesher can also cycle without inserting any (a
   // pipeline fuzz input: two triangular silhouettes, 185 vertices, steps without end), so the
   // steps are bounded too. Its assertions stay on in this file (CMakeLists.txt): one that fails
@@ -58,13 +60,13 @@ bool refine(CDT& cdt, double h, double shape_bound, size_t max_vertices) {
     mesher.init(true);
     const size_t max_steps = 4 * max_vertices + 10000;
     for (size_t steps = 0; !mesher.is_refinement_done(); ++steps) {
-      if (cdt.number_of_vertices() > max_vertices || steps > max_steps) return false;
+      if (cdt.number_of_vertices() > max_vertices || steps > max_steps) return Refinement::Cascaded;
       mesher.step_by_step_refine_mesh();
     }
   } catch (const CGAL::Failure_exception&) {
-    return false;
+    return Refinement::Failed;
   }
-  return true;
+  return Refinement::Done;
 }
 
 // A few times the vertices a mesh of the input's bounding box at edge h would have. A mesh
@@ -194,11 +196,12 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
   };
   // Where the shape criterion cascades, the mesh is made again from scratch with the relaxed
   // bound: thin triangles near the crowded lines (the report counts them), but a mesh.
-  if (!refineWith(kQualityShapeBound)) {
+  if (refineWith(kQualityShapeBound) != Refinement::Done) {
     t = std::make_unique<Triangulation>();
     out.shape_relaxed = true;
-    if (!refineWith(kRelaxedShapeBound)) {
+    if (const Refinement r = refineWith(kRelaxedShapeBound); r != Refinement::Done) {
       out.refinement_stopped = true;
+      out.mesher_failed = r == Refinement::Failed;
       return out;
     }
   }

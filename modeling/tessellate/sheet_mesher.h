@@ -38,6 +38,7 @@ struct SheetMeshOutput {
   std::vector<int> dropped_feature_tags;  // feature segments left out: they cross a constraint where no point was given
   bool shape_relaxed = false;       // the angle bound cascaded (crowded input): meshed to a 5.7 degree bound
   bool refinement_stopped = false;  // the mesher would not finish (input too fine to separate): no triangles
+  bool mesher_failed = false;       // ... because one of CGAL's assertions failed in it
 };
 
 SheetMeshOutput meshSheet(const SheetMeshInput& in);

@@ -348,10 +348,13 @@ class Builder {
     const SheetMeshOutput out = meshSheet(in);
     const std::string silhouette = strokeAt(sketch_, {sheet.view, sheet.stroke}).id;
     if (out.refinement_stopped) {
+      const std::string why = out.mesher_failed
+                                  ? "CGAL's mesher failed on a configuration of its lines it cannot refine (seen where silhouettes "
+                                    "meet at sharp corners). Change that silhouette slightly, e.g. round its corners."
+                                  : "the mesher kept refining between lines or points closer together than it can separate. "
+                                    "Simplify that silhouette or move apart the lines that crowd it.";
       diag_.error(Code::TessellationFailed,
-                  "The piece of the hull on '" + silhouette + "' (" + viewName(sheet.view) +
-                      " view) could not be tessellated: the mesher kept refining between lines or points closer together than it "
-                      "can separate. Simplify that silhouette or move apart the lines that crowd it.",
+                  "The piece of the hull on '" + silhouette + "' (" + viewName(sheet.view) + " view) could not be tessellated: " + why,
                   silhouette);
       return false;
     }

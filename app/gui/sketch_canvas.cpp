@@ -164,9 +164,7 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
   p.drawText(8, 18, QString(viewName(view_)));
   for (const Stroke& s : doc_->sketch().view(view_).strokes) {
     if (s.points.empty()) continue;
-    QPainterPath path(toWidget(s.points[0]));
-    for (size_t i = 1; i < s.points.size(); ++i) path.lineTo(toWidget(s.points[i]));
-    if (s.closed) path.closeSubpath();
+    const QPainterPath path = strokePath(s);
     QPen pen(colourOf(s.type), s.type == StrokeType::Silhouette ? 2.2 : 2.0);
     if (s.type == StrokeType::Seam) pen.setStyle(Qt::DashLine);
     p.setPen(pen);
@@ -204,6 +202,13 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
   }
 }
 
+QPainterPath SketchCanvas::strokePath(const Stroke& s) const {
+  QPainterPath path(toWidget(s.points[0]));
+  for (size_t i = 1; i < s.points.size(); ++i) path.lineTo(toWidget(s.points[i]));
+  if (s.closed) path.closeSubpath();
+  return path;
+}
+
 void SketchCanvas::setProblems(const Diagnostics& diag) {
   problems_.clear();
   for (bool error : {true, false})
@@ -221,9 +226,7 @@ void SketchCanvas::paintProblems(QPainter& p) {
       if (s.id == d.stroke) stroke = &s;
     if (!stroke || stroke->points.empty()) continue;
     const QColor colour = error ? QColor(220, 30, 30) : QColor(230, 140, 0);
-    QPainterPath path(toWidget(stroke->points[0]));
-    for (size_t i = 1; i < stroke->points.size(); ++i) path.lineTo(toWidget(stroke->points[i]));
-    if (stroke->closed) path.closeSubpath();
+    const QPainterPath path = strokePath(*stroke);
     QColor halo = colour;
     halo.setAlpha(90);
     p.setPen(QPen(halo, 9, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));

@@ -12,11 +12,13 @@
 #include "diagnostics/diagnostic.h"
 
 #include <QImage>
-#include <QPainter>
 #include <QWidget>
 
 #include <Eigen/Core>
 #include <optional>
+
+class QPainter;
+class QPainterPath;
 
 namespace sf::gui {
 
@@ -83,6 +85,7 @@ class SketchCanvas : public QWidget {
   void zoomAt(const QPointF& px, double factor);
   void moved();  // repaints and emits viewMoved
   void paintProblems(QPainter& p);
+  QPainterPath strokePath(const Stroke& s) const;  // widget pixels; s has at least one point
   const QImage* backgroundImage();
 
   Document* doc_;

@@ -188,16 +188,17 @@ void triangulate(const SheetMeshInput& in, Triangulation& t) {
 
 SheetMeshOutput meshSheet(const SheetMeshInput& in) {
   SheetMeshOutput out;
-  auto t = std::make_unique<Triangulation>();
-  auto refineWith = [&](double shape_bound) {
-    triangulate(in, *t);
-    return in.split_constraints ? refine<SplittingMesher>(t->cdt, in.target_edge_mm, shape_bound, vertexLimit(in))
-                                : refine<FixedEdgeMesher>(t->cdt, in.target_edge_mm, shape_bound, vertexLimit(in));
-  };
-  // Where the shape criterion cascades, the mesh is made again from scratch with the relaxed
-  // bound: thin triangles near the crowded lines (the report counts them), but a mesh.
-  if (refineWith(kQualityShapeBound) != Refinement::Done) {
+  const size_t limit = vertexLimit(in);
+  std::unique_ptr<Triangulation> t;
+  auto refineWith = [&](double shape_bound) {  // from scratch each time
     t = std::make_unique<Triangulation>();
+    triangulate(in, *t);
+    return in.split_constraints ? refine<SplittingMesher>(t->cdt, in.target_edge_mm, shape_bound, limit)
+                                : refine<FixedEdgeMesher>(t->cdt, in.target_edge_mm, shape_bound, limit);
+  };
+  // Where the shape criterion cascades, the mesh is made again with the relaxed bound: thin
+  // triangles near the crowded lines (the report counts them), but a mesh.
+  if (refineWith(kQualityShapeBound) != Refinement::Done) {
     out.shape_relaxed = true;
     if (const Refinement r = refineWith(kRelaxedShapeBound); r != Refinement::Done) {
       out.refinement_stopped = true;

@@ -46,17 +46,6 @@ double cotangent(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.dot(b) / std::max(cross, 1e-12 * a.norm() * b.norm() + 1e-300);
 }
 
-double signedArea(const Eigen::MatrixX2d& uv, int a, int b, int c) {
-  const Eigen::RowVector2d u = uv.row(b) - uv.row(a), w = uv.row(c) - uv.row(a);
-  return 0.5 * (u.x() * w.y() - u.y() * w.x());
-}
-
-int flippedTriangles(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv) {
-  int n = 0;
-  for (Eigen::Index t = 0; t < F.rows(); ++t) n += signedArea(uv, F(t, 0), F(t, 1), F(t, 2)) <= 0 ? 1 : 0;
-  return n;
-}
-
 double lengthError(const std::vector<Edge>& outline, const Eigen::MatrixX2d& uv) {
   double worst = 0;
   for (const Edge& e : outline)

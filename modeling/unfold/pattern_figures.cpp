@@ -12,7 +12,17 @@ namespace {
 
 double cross2(const Eigen::RowVector2d& a, const Eigen::RowVector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+double signedArea(const Eigen::MatrixX2d& uv, int a, int b, int c) {
+  return 0.5 * cross2(uv.row(b) - uv.row(a), uv.row(c) - uv.row(a));
+}
+
 }  // namespace
+
+int flippedTriangles(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv) {
+  int n = 0;
+  for (Eigen::Index t = 0; t < F.rows(); ++t) n += signedArea(uv, F(t, 0), F(t, 1), F(t, 2)) <= 0 ? 1 : 0;
+  return n;
+}
 
 bool outlinesCross(const Eigen::MatrixX2d& uv, const std::vector<std::vector<int>>& loops) {
   std::vector<std::pair<int, int>> edges;
@@ -37,11 +47,11 @@ PatternFigures measurePattern(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i&
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     const Eigen::RowVector3d e1 = V.row(F(f, 1)) - V.row(F(f, 0)), e2 = V.row(F(f, 2)) - V.row(F(f, 0));
     a3[static_cast<size_t>(f)] = 0.5 * e1.cross(e2).norm();
-    a2[static_cast<size_t>(f)] = 0.5 * cross2(uv.row(F(f, 1)) - uv.row(F(f, 0)), uv.row(F(f, 2)) - uv.row(F(f, 0)));
+    a2[static_cast<size_t>(f)] = signedArea(uv, F(f, 0), F(f, 1), F(f, 2));
     fig.area_3d_mm2 += a3[static_cast<size_t>(f)];
     fig.area_2d_mm2 += a2[static_cast<size_t>(f)];
-    if (a2[static_cast<size_t>(f)] <= 0) ++fig.flipped_triangles;
   }
+  fig.flipped_triangles = flippedTriangles(F, uv);
   // Stretch of the map pattern -> 3D, the pattern scaled to the 3D area first.
   const double scale = fig.area_2d_mm2 > 0 ? std::sqrt(fig.area_3d_mm2 / fig.area_2d_mm2) : 1.0;
   fig.linf_stretch = 0;

@@ -22,6 +22,9 @@ struct PatternFigures {
 PatternFigures measurePattern(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv,
                               const std::vector<std::vector<int>>& loops);
 
+// Pattern triangles with area <= 0 (counter-clockwise is up): PatternFigures::flipped_triangles.
+int flippedTriangles(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv);
+
 // Whether the pattern's outline edges cross (edges sharing an end are not counted). A sweep would
 // be O(n log n); outlines have hundreds of edges, where this is already instantaneous.
 bool outlinesCross(const Eigen::MatrixX2d& uv, const std::vector<std::vector<int>>& loops);

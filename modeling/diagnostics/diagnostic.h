@@ -35,6 +35,7 @@ enum class Code {
   PairNotSymmetric,
   PairOnSilhouette,
   FeatureOutsideSilhouette,
+  FoldNoRoom,
   MissingBackground,  // warning
   // the pipeline
   HullEmpty,

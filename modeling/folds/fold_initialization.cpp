@@ -72,7 +72,7 @@ std::optional<FoldTargets> initializeFolds(const Sketch& sketch, ModelMesh& M, c
   FoldTargets targets;
   targets.in_fold.assign(m.n_faces(), 0);
   targets.normal.assign(m.n_faces(), Eigen::Vector3d::Zero());
-  const double lambda = kFoldInfluencePerThickness * sketch.material.thickness_mm;
+  const double lambda = sketch.material.foldRegionRadius_mm();
   const double theta = sketch.material.fold_angle_deg * M_PI / 180.0;
 
   // Fold contour segments, grouped by stroke.

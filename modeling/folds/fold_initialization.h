@@ -8,8 +8,8 @@
 // border; rotations of overlapping regions are blended as quaternions. One As-2D-as-possible
 // deformation with those rotations as targets, features held, bends the mesh.
 //
-// lambda = kFoldInfluencePerThickness x material.thickness_mm: thicker leather makes wider folds
-// (after Rohmer et al. 2010). Geodesic distance: Dijkstra along mesh edges from the contour.
+// lambda = Material::foldRegionRadius_mm(). Geodesic distance: Dijkstra along mesh edges from the
+// contour.
 #pragma once
 
 #include "deform/as_2d_as_possible.h"
@@ -23,8 +23,6 @@
 #include <vector>
 
 namespace sf {
-
-inline constexpr double kFoldInfluencePerThickness = 15.0;
 
 struct FoldTargets {
   std::vector<char> in_fold;                // per face: inside some fold's region of influence

@@ -55,6 +55,10 @@ struct ViewSketch {
 struct Material {
   double thickness_mm = 1.4;
   double fold_angle_deg = 60.0;
+  // The geodesic radius (mm) of a fold's region of influence: thicker leather makes wider folds
+  // (after Rohmer et al. 2010). Fold initialization bends that much surface on the fold's side;
+  // validation asks for room for it.
+  double foldRegionRadius_mm() const { return 15.0 * thickness_mm; }
 };
 
 struct Settings {

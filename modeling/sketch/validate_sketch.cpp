@@ -3,6 +3,7 @@
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -147,6 +148,68 @@ void checkFeaturesMeetSilhouette(const Sketch& sketch, Diagnostics& diag) {
   }
 }
 
+// How far (mm, at most `reach`) the view's surface extends from q in direction n: until the ray
+// leaves the silhouettes or comes within a step of a border (the surface is trimmed there).
+double roomAlong(const std::vector<Outline>& outlines, const std::vector<const Stroke*>& borders, const Eigen::Vector2d& q,
+                 const Eigen::Vector2d& n, double reach) {
+  const double step = reach / 40;
+  double r = 0;
+  while (r < reach) {
+    const Eigen::Vector2d p = q + (r + step) * n;
+    if (!insideOutlines(outlines, p)) break;
+    bool at_border = false;
+    for (const Stroke* b : borders) at_border = at_border || distanceToPolyline(b->points, b->closed, p) < step;
+    if (at_border) break;
+    r += step;
+  }
+  return r;
+}
+
+// A fold bends the surface on its left (seen along its drawing direction) over the region radius
+// of the material; a fold with the silhouette or a border closer than half of it along most of
+// its length cannot bend as drawn.
+void checkFoldsHaveRoom(const Sketch& sketch, Diagnostics& diag) {
+  const double reach = sketch.material.foldRegionRadius_mm();
+  if (!(reach > 0)) return;
+  for (View v : kAllViews) {
+    const auto& strokes = sketch.view(v).strokes;
+    const std::vector<Outline> outlines = silhouetteOutlines(sketch, v);
+    if (outlines.empty()) continue;
+    std::vector<const Stroke*> borders;
+    for (const Stroke& s : strokes)
+      if (s.type == StrokeType::Border) borders.push_back(&s);
+    for (int i = 0; i < static_cast<int>(strokes.size()); ++i) {
+      const Stroke& s = strokes[static_cast<size_t>(i)];
+      if (s.type != StrokeType::Fold) continue;
+      double length = 0, roomy = 0;
+      std::vector<double> rooms;
+      for (size_t k = 0; k + 1 < s.points.size(); ++k) {
+        const Eigen::Vector2d a = s.points[k], d = s.points[k + 1] - a;
+        const double l = d.norm();
+        if (l <= 0) continue;
+        const Eigen::Vector2d left(-d.y() / l, d.x() / l);
+        const int samples = 1 + static_cast<int>(l / (reach / 4));
+        for (int j = 0; j < samples; ++j) {
+          const Eigen::Vector2d q = a + (j + 0.5) / samples * d;
+          if (!insideOutlines(outlines, q)) continue;  // an overshoot beyond the outline is clipped
+          const double room = roomAlong(outlines, borders, q, left, reach);
+          length += l / samples;
+          roomy += room >= reach / 2 ? l / samples : 0;
+          rooms.push_back(room);
+        }
+      }
+      if (rooms.empty() || roomy >= length / 2) continue;
+      std::nth_element(rooms.begin(), rooms.begin() + static_cast<long>(rooms.size() / 2), rooms.end());
+      diag.error(Code::FoldNoRoom,
+                 "The fold '" + s.id + "' has no room to bend: it bends the surface up to " + mm(reach) +
+                     " to its left (seen along the drawing direction; 15 times the leather's thickness), but the " + viewName(v) +
+                     " silhouette or a border is only " + mm(rooms[rooms.size() / 2]) +
+                     " away along most of it. Draw it further from the edge, draw it the other way round, or use thinner leather.",
+                 s.id, strokePath(v, i));
+    }
+  }
+}
+
 }  // namespace
 
 bool silhouetteExtent(const Sketch& sketch, View view, int world_axis, double& lo, double& hi) {
@@ -204,6 +267,7 @@ bool validateSketch(const Sketch& sketch, Diagnostics& diag) {
   if (silhouettes_ok) {
     checkSharedAxes(sketch, diag);
     checkFeaturesMeetSilhouette(sketch, diag);
+    checkFoldsHaveRoom(sketch, diag);
   }
   return diag.errors.size() == before;
 }

@@ -81,6 +81,11 @@ case("seam-outside", "feature-outside-silhouette", "f-seam-front",
      boot(lambda p: stroke(p, "f-seam-front").update(points=[[300, 200], [300, 0]])))
 case("views-apart", "views-disagree", "",
      boot(lambda p: [pt.__setitem__(1, pt[1] + 1000) for pt in stroke(p, "s-sil")["points"]]))
+# A fold bends 15 x thickness_mm of surface on its left; under the top border, or in leather this
+# thick, the boot's fold has no room for it.
+case("fold-under-the-top", "fold-no-room", "f-fold",
+     boot(lambda p: [pt.__setitem__(1, pt[1] + 42) for pt in stroke(p, "f-fold")["points"]]))
+case("thick-leather-fold", "fold-no-room", "f-fold", boot(lambda p: p["material"].update(thickness_mm=8)))
 # The pipeline.
 case("tube-without-seam", "panel-not-disk", "",
      variant(CYLINDER, lambda p: p["views"]["front"].update(strokes=[s for s in p["views"]["front"]["strokes"] if s["id"] != "f-seam"])))

@@ -51,3 +51,11 @@ add_test(NAME bench_flatten COMMAND bench_flatten)
 sketchfold_test(test_replay gui/test_replay.cpp gui/replay_player.cpp)
 target_link_libraries(test_replay PRIVATE sketchfold_gui)
 add_dependencies(test_replay sketchfold-cli)
+
+# The sanitizer build (SKETCHFOLD_SANITIZE) runs several times slower: child processes and Qt
+# Test functions get longer to finish, and UBSan reads its suppressions (CGAL's own casts).
+if(SKETCHFOLD_SANITIZE)
+  get_property(all_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${all_tests} PROPERTIES ENVIRONMENT
+    "SKETCHFOLD_TEST_TIME_SCALE=10;QTEST_FUNCTION_TIMEOUT=3000000;ASAN_OPTIONS=detect_leaks=0;UBSAN_OPTIONS=print_stacktrace=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/ubsan.supp")
+endif()

@@ -1,5 +1,6 @@
 // sketchfold-cli as a user runs it: exit codes, report.json and the mesh files.
 #include "support/examples.h"
+#include "support/time_scale.h"
 
 #include <QImage>
 #include <QtTest/QtTest>
@@ -21,7 +22,7 @@ int runCli(const QStringList& args, QString* err = nullptr, bool without_display
     p.setProcessEnvironment(env);
   }
   p.start(SKETCHFOLD_CLI, args);
-  if (!p.waitForFinished(120000)) return -1;
+  if (!p.waitForFinished(waitMs(120000))) return -1;
   const QString stderr_text = QString::fromUtf8(p.readAllStandardError());
   if (err) *err = stderr_text;
   if (p.exitStatus() == QProcess::NormalExit) return p.exitCode();

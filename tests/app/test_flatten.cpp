@@ -3,6 +3,7 @@
 #include "import/mesh_repair.h"
 #include "io/read_mesh_file.h"
 #include "pipeline/flatten_model.h"
+#include "support/time_scale.h"
 
 #include <QtTest/QtTest>
 
@@ -161,7 +162,7 @@ std::pair<double, double> rectangleSides(const Pattern& p) {
 int runCli(const QStringList& args) {
   QProcess p;
   p.start(SKETCHFOLD_CLI, args);
-  if (!p.waitForFinished(120000) || p.exitStatus() != QProcess::NormalExit) return -1;
+  if (!p.waitForFinished(sf::test::waitMs(120000)) || p.exitStatus() != QProcess::NormalExit) return -1;
   return p.exitCode();
 }
 

@@ -1,5 +1,7 @@
 #include "gui/replay_player.h"
 
+#include "support/time_scale.h"
+
 #include <QApplication>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -132,7 +134,7 @@ void ReplayPlayer::keys(const QKeySequence& sequence) { QTest::keySequence(windo
 bool ReplayPlayer::runAndWait(int timeout_ms) {
   QSignalSpy finished(window_, &gui::MainWindow::runFinished);
   keys(QKeySequence(Qt::CTRL | Qt::Key_R));
-  return finished.wait(timeout_ms);
+  return finished.wait(waitMs(timeout_ms));
 }
 
 bool ReplayPlayer::play(const QString& file, QString& error) {
@@ -189,7 +191,7 @@ bool ReplayPlayer::play(const QString& file, QString& error) {
       QSignalSpy finished(window_, &gui::MainWindow::runFinished);
       keys(QKeySequence(Qt::CTRL | Qt::Key_R));
       keys(QKeySequence(Qt::Key_Escape));
-      if (!finished.wait(180000)) return fail("the cancelled run did not end");
+      if (!finished.wait(waitMs(180000))) return fail("the cancelled run did not end");
     } else if (what == "save") {
       QString why;
       if (!window_->saveProject(output_.filePath(a["path"].toString()), why)) return fail(why);

@@ -6,6 +6,7 @@
 #include "gui/replay_player.h"
 #include "sketch/outline.h"
 #include "support/examples.h"
+#include "support/time_scale.h"
 
 #include <QApplication>
 #include <QProcess>
@@ -30,7 +31,7 @@ double hausdorff(const Stroke& a, const Stroke& b) {
 nlohmann::json cliReport(const QString& project, const QString& out) {
   QProcess p;
   p.start(SKETCHFOLD_CLI, {"run", project, "-o", out, "--quiet"});
-  p.waitForFinished(300000);
+  p.waitForFinished(test::waitMs(300000));
   std::ifstream in((out + "/report.json").toStdString());
   return nlohmann::json::parse(in);
 }

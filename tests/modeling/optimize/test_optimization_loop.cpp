@@ -1,6 +1,7 @@
 // The optimization loop: zippering covers every silhouette; at the end the silhouettes and
 // features are matched exactly, nothing reaches beyond an outline by more than 0.05 mm, and the
 // loop improves on the draft.
+#include "optimize/optimization_loop.h"
 #include "pipeline/pipeline.h"
 #include "silhouette/zippering.h"
 #include "sketch/view_frame.h"
@@ -93,6 +94,30 @@ class TestOptimizationLoop : public QObject {
     const PipelineResult none = runPipeline(loadExample("boot"), o);
     QVERIFY(none.ok);
     QCOMPARE(none.loop.iterations, 0);
+  }
+
+  void aSystemThatCannotBeSolvedEndsTheLoopNotTheRun() {
+    // Fold targets that are not numbers make the first developability solve fail: the loop
+    // stops with loop-stopped, ok, and the model exactly as it came in.
+    PipelineOptions o;
+    o.max_iterations = 0;
+    const Sketch sketch = loadExample("cylinder");
+    const PipelineResult r = runPipeline(sketch, o);
+    QVERIFY(r.ok);
+    ModelMesh model = r.tessellation.mesh;
+    FoldTargets broken;
+    broken.in_fold.assign(model.mesh.n_faces(), 1);
+    broken.normal.assign(model.mesh.n_faces(), Eigen::Vector3d::Constant(std::nan("")));
+    broken.fold_faces = static_cast<int>(model.mesh.n_faces());
+    Diagnostics diag;
+    const LoopResult loop = runOptimizationLoop(sketch, r.tessellation, broken, model, LoopOptions{}, diag);
+    QVERIFY(loop.ok);
+    QCOMPARE(loop.iterations, 0);
+    QVERIFY(loop.history.empty());
+    QCOMPARE(diag.warnings.size(), size_t(1));
+    QCOMPARE(std::string(codeName(diag.warnings[0].code)), std::string("loop-stopped"));
+    QVERIFY(diag.warnings[0].message.find("iteration 1") != std::string::npos);
+    for (auto v : model.mesh.vertices()) QCOMPARE(model.mesh.point(v), r.tessellation.mesh.mesh.point(v));
   }
 };
 

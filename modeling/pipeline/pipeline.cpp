@@ -51,7 +51,8 @@ std::optional<Tessellation> tessellate(const Sketch& sketch, const ModelMesh& hu
 
 }  // namespace
 
-PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options) {
+PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) {
+  const Sketch sketch = withoutRepeatedPoints(drawn);
   PipelineResult result;
   const auto t0 = std::chrono::steady_clock::now();
   auto say = [&](const std::string& line) {

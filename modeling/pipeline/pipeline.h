@@ -61,7 +61,8 @@ struct PipelineResult {
   StageTimes times;
 };
 
-// Validates the sketch, then runs every stage. Never throws: failures become diag errors.
+// Validates the sketch (its repeated points dropped: withoutRepeatedPoints), then runs every
+// stage. Never throws: failures become diag errors.
 PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options);
 
 }  // namespace sf

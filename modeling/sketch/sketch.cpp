@@ -46,4 +46,17 @@ const Stroke& strokeAt(const Sketch& sketch, StrokeRef ref) {
   return sketch.view(ref.view).strokes.at(static_cast<size_t>(ref.stroke));
 }
 
+Sketch withoutRepeatedPoints(Sketch sketch) {
+  for (View v : kAllViews)
+    for (Stroke& s : sketch.view(v).strokes) {
+      std::vector<Eigen::Vector2d> kept;
+      for (const Eigen::Vector2d& p : s.points)
+        if (kept.empty() || (p - kept.back()).norm() >= kSamePoint_mm) kept.push_back(p);
+      if (s.closed)
+        while (kept.size() > 1 && (kept.back() - kept.front()).norm() < kSamePoint_mm) kept.pop_back();
+      s.points = std::move(kept);
+    }
+  return sketch;
+}
+
 }  // namespace sf

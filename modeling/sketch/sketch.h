@@ -105,6 +105,15 @@ std::optional<StrokeType> strokeTypeFromName(const std::string& name);
 
 // The stroke with this id, searched across all views.
 std::optional<StrokeRef> findStroke(const Sketch& sketch, const std::string& id);
+
 const Stroke& strokeAt(const Sketch& sketch, StrokeRef ref);
+
+// Points of one stroke closer than this (mm) are one point: far below what a pen draws, far above
+// what exact geometry can tell apart without slivers (a point repeated, or a nanometre off,
+// left CGAL's mesher with a zero-length constraint it could not refine).
+inline constexpr double kSamePoint_mm = 1e-3;
+// The sketch with every stroke's repeated points dropped: each point closer than kSamePoint_mm
+// to the last one kept (and, for a closed stroke, a last point on its first).
+Sketch withoutRepeatedPoints(Sketch sketch);
 
 }  // namespace sf

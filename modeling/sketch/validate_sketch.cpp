@@ -241,7 +241,12 @@ bool checkPointCounts(const Sketch& sketch, Diagnostics& diag) {
   bool ok = true;
   for (View v : kAllViews)
     for (const Stroke& s : sketch.view(v).strokes)
-      if (s.points.size() > kMaxStrokePoints) {
+      if (s.points.size() < 2) {  // its points were one point (withoutRepeatedPoints)
+        diag.error(Code::TooFewPoints,
+                   "Stroke '" + s.id + "' has no length: its points lie within " + mm(kSamePoint_mm) + " of each other. Draw it longer or delete it.",
+                   s.id);
+        ok = false;
+      } else if (s.points.size() > kMaxStrokePoints) {
         diag.error(Code::TooManyPoints,
                    "Stroke '" + s.id + "' has " + std::to_string(s.points.size()) + " points; a stroke may have at most " +
                        std::to_string(kMaxStrokePoints) + ". Simplify it (a point every millimetre or two is plenty).",

@@ -1,4 +1,5 @@
 // sketchfold-cli as a user runs it: exit codes, report.json and the mesh files.
+#include "io/project_file.h"
 #include "support/examples.h"
 #include "support/time_scale.h"
 
@@ -9,6 +10,7 @@
 
 #include <fstream>
 
+using namespace sf;
 using namespace sf::test;
 using Json = nlohmann::json;
 
@@ -184,6 +186,75 @@ class TestCli : public QObject {
     QCOMPARE(QString::fromStdString(e.value("stroke", std::string())), stroke);
     QVERIFY(!e["message"].get<std::string>().empty());
     QVERIFY2(err.contains(code), qPrintable(err));  // stderr repeats it
+  }
+
+  void degenerateGeometryWorksOrSaysWhy_data() {
+    // The open tray (box example) drawn in degenerate ways. `must_work`: the run succeeds with
+    // every constraint met; otherwise it may also be refused, with a message naming the stroke
+    // or field at fault. Never a crash or a hang.
+    QTest::addColumn<QString>("case_name");
+    QTest::addColumn<bool>("must_work");
+    for (const auto& [name, must] : std::vector<std::pair<const char*, bool>>{{"collinear points", true},
+                                                                             {"duplicate points", true},
+                                                                             {"seam ends on the outline", true},
+                                                                             {"paired borders along hull edges", true},
+                                                                             {"points a nanometre apart", true},
+                                                                             {"seam along a hull edge", false},
+                                                                             {"thin slot", false},
+                                                                             {"thin wall", false}})
+      QTest::newRow(name) << QString(name) << must;
+  }
+  void degenerateGeometryWorksOrSaysWhy() {
+    QFETCH(QString, case_name);
+    QFETCH(bool, must_work);
+    io::Project project;
+    Sketch& s = project.sketch = boxSketch(60, 40, 60);
+    auto& front = s.view(View::Front).strokes;
+    auto& side = s.view(View::Side).strokes;
+    auto& top = s.view(View::Top).strokes;
+    front.push_back(makeStroke("f-top", StrokeType::Border, {{-60, 60}, {60, 60}}, false));
+    const std::string c = case_name.toStdString();
+    if (c == "collinear points") {
+      front[0].points = {{-60, 0}, {-20, 0}, {20, 0}, {60, 0}, {60, 30}, {60, 60}, {0, 60}, {-60, 60}, {-60, 30}};
+    } else if (c == "duplicate points") {
+      std::vector<Eigen::Vector2d> doubled;
+      for (const auto& p : front[0].points) doubled.push_back(p), doubled.push_back(p);
+      front[0].points = doubled;
+      front.push_back(makeStroke("f-seam", StrokeType::Seam, {{0, 60}, {0, 30}, {0, 30}, {0, 0}}, false));
+    } else if (c == "seam ends on the outline") {
+      front.push_back(makeStroke("f-seam", StrokeType::Seam, {{0, 60}, {0, 0}}, false));
+    } else if (c == "paired borders along hull edges") {
+      side.push_back(makeStroke("s-top", StrokeType::Border, {{-40, 60}, {40, 60}}, false));
+      front.back().pair = "s-top";
+      side.back().pair = "f-top";
+    } else if (c == "points a nanometre apart") {
+      front[0].points.insert(front[0].points.begin() + 1, Eigen::Vector2d(-60 + 1e-6, 1e-6));
+    } else if (c == "seam along a hull edge") {
+      front.push_back(makeStroke("f-seam", StrokeType::Seam, {{-60, 60}, {-60, 0}}, false));
+    } else if (c == "thin slot") {  // two walls 0.5 mm apart
+      top[0].points = {{-60, -40}, {60, -40}, {60, 40}, {0.25, 40}, {0.25, 0}, {-0.25, 0}, {-0.25, 40}, {-60, 40}};
+    } else if (c == "thin wall") {  // a wall 0.5 mm thick joining two halves
+      top[0].points = {{-60, -40}, {-0.25, -40}, {-0.25, 20}, {0.25, 20}, {0.25, -40}, {60, -40}, {60, 40}, {-60, 40}};
+    }
+    QTemporaryDir out;
+    std::string error;
+    QVERIFY2(io::writeProject(project, out.filePath("degenerate.sfold").toStdString(), error), error.c_str());
+    QString err;
+    const int status = runCli({"run", out.filePath("degenerate.sfold"), "-o", out.filePath("o"), "--quiet"}, &err);
+    QVERIFY2(status == 0 || (!must_work && status == 2), qPrintable(QString("exit %1: %2").arg(status).arg(err)));
+    const Json r = readJson(out.filePath("o/report.json"));
+    if (status == 2) {
+      const Json& e = r["errors"][0];
+      QVERIFY(!e["message"].get<std::string>().empty());
+      QVERIFY2(!e.value("stroke", std::string()).empty() || !e.value("path", std::string()).empty(), qPrintable(err));
+      return;
+    }
+    QCOMPARE(r["status"].get<std::string>(), std::string("ok"));
+    QVERIFY(r["constraints"]["silhouette_max_dev_mm"].get<double>() <= 1e-6);
+    QVERIFY(r["constraints"]["feature_max_dev_mm"].get<double>() <= 1e-6);
+    QVERIFY(r["constraints"]["silhouette_max_protrusion_mm"].get<double>() <= 0.05);
+    QVERIFY2(r["constraints"]["silhouette_coverage"].get<double>() >= 0.99, qPrintable(QString::fromStdString(r["constraints"].dump())));
+    for (const auto& p : r["patterns"]) QCOMPARE(p["flipped_triangles"].get<int>(), 0);
   }
 
   void timeBudgetStopsTheRun() {

@@ -105,7 +105,6 @@ std::optional<StrokeType> strokeTypeFromName(const std::string& name);
 
 // The stroke with this id, searched across all views.
 std::optional<StrokeRef> findStroke(const Sketch& sketch, const std::string& id);
-
 const Stroke& strokeAt(const Sketch& sketch, StrokeRef ref);
 
 // Points of one stroke closer than this (mm) are one point: far below what a pen draws, far above

@@ -130,9 +130,7 @@ void checkPairs(const Sketch& sketch, Diagnostics& diag) {
 void checkFeaturesMeetSilhouette(const Sketch& sketch, Diagnostics& diag) {
   for (View v : kAllViews) {
     const auto& strokes = sketch.view(v).strokes;
-    std::vector<Outline> outlines;
-    for (const Stroke& s : strokes)
-      if (s.type == StrokeType::Silhouette) outlines.push_back(Outline::fromStroke(s));
+    const std::vector<Outline> outlines = silhouetteOutlines(sketch, v);
     if (outlines.empty()) continue;  // a view without silhouette is clipped by the model's projection later
     for (int i = 0; i < static_cast<int>(strokes.size()); ++i) {
       const Stroke& s = strokes[i];

@@ -55,6 +55,7 @@ enum class Code {
   TimeBudgetExceeded,
   MemoryBudgetExceeded,
   LoopStopped,  // warning
+  ConstraintNotMet,  // warning: a final constraint figure outside the report's tolerance
   // an imported 3D model (sketchfold-cli flatten)
   ModelUnreadable,      // not a mesh file we read, or a broken one (the line is named)
   ModelRepaired,        // warning: what the import repaired (welds, degenerate faces, orientation, splits)

@@ -156,6 +156,7 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     // The report's figures, measured on the final mesh.
     result.developability = measureDevelopability(result.model, threshold);
     result.constraints = measureConstraints(sketch, result.model, result.loop.selection);
+    warnUnmetConstraints(result.constraints, result.diag);
     // Stage 4: the patterns. A panel that cannot be flattened is an error of the sketch (it
     // needs a seam), but the model and the other patterns are still results.
     result.unfolding = unfoldModel(result.model, result.developability.defect_deg_per_m2, &sketch);

@@ -4,6 +4,7 @@
 #include "sketch/view_frame.h"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 namespace sf {
@@ -77,8 +78,10 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
     const Stroke& stroke = strokeAt(sketch, s.stroke);
     const ViewFrame f = ViewFrame::of(s.stroke.view);
     for (const SilhouetteEdge& e : s.edges)
-      for (int v : {e.a, e.b})
-        fig.silhouette_max_dev_mm = std::max(fig.silhouette_max_dev_mm, distanceToPolyline(stroke.points, true, f.toCanvas(toEigen(m.point(TriMesh::VertexHandle(v))))));
+      for (int v : {e.a, e.b}) {
+        const double d = distanceToPolyline(stroke.points, true, f.toCanvas(toEigen(m.point(TriMesh::VertexHandle(v)))));
+        if (d > fig.silhouette_max_dev_mm) fig.silhouette_max_dev_mm = d, fig.worst_matched_stroke = stroke.id;
+      }
   }
   fig.silhouette_coverage = 1;
   for (View v : kAllViews) {
@@ -106,8 +109,10 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
     }
     for (auto vh : m.vertices()) {
       const Eigen::Vector2d q = f.toCanvas(toEigen(m.point(vh)));
-      if (!insideOutlines(outlines, q))
-        fig.silhouette_max_protrusion_mm = std::max(fig.silhouette_max_protrusion_mm, nearestOnOutlines(outlines, q).at.distance);
+      if (insideOutlines(outlines, q)) continue;
+      const OutlinePoint nearest = nearestOnOutlines(outlines, q);
+      if (nearest.at.distance > fig.silhouette_max_protrusion_mm)
+        fig.silhouette_max_protrusion_mm = nearest.at.distance, fig.most_protruded_stroke = ids[static_cast<size_t>(nearest.outline)];
     }
   }
   for (auto e : m.edges()) {
@@ -118,18 +123,40 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
       for (const StrokeRef& ref : {t.stroke, t.partner}) {
         if (!ref.valid()) continue;
         const Stroke& s = strokeAt(sketch, ref);
-        fig.feature_max_dev_mm = std::max(fig.feature_max_dev_mm, distanceToPolyline(s.points, s.closed, ViewFrame::of(ref.view).toCanvas(toEigen(m.point(v)))));
+        const double d = distanceToPolyline(s.points, s.closed, ViewFrame::of(ref.view).toCanvas(toEigen(m.point(v))));
+        if (d > fig.feature_max_dev_mm) fig.feature_max_dev_mm = d, fig.worst_feature_stroke = s.id;
       }
   }
   return fig;
 }
 
 bool worseConstraints(const ConstraintFigures& a, const ConstraintFigures& b) {
-  constexpr double kExact_mm = 1e-6, kProtrusion_mm = 0.05;
-  auto worse = [&](double x, double y) { return x > std::max(y, kExact_mm); };
+  auto worse = [&](double x, double y) { return x > std::max(y, kExactMatch_mm); };
   return worse(a.silhouette_max_dev_mm, b.silhouette_max_dev_mm) || worse(a.feature_max_dev_mm, b.feature_max_dev_mm) ||
          a.silhouette_coverage < b.silhouette_coverage ||
-         a.silhouette_max_protrusion_mm > std::max(b.silhouette_max_protrusion_mm, kProtrusion_mm);
+         a.silhouette_max_protrusion_mm > std::max(b.silhouette_max_protrusion_mm, kProtrusionTolerance_mm);
+}
+
+void warnUnmetConstraints(const ConstraintFigures& c, Diagnostics& diag) {
+  auto num = [](double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, x < 0.01 ? "%.2g" : "%.2f", x);
+    return std::string(text);
+  };
+  if (c.silhouette_max_dev_mm > kExactMatch_mm)
+    diag.warning(Code::ConstraintNotMet, "The model's silhouette edges lie up to " + num(c.silhouette_max_dev_mm) + " mm off silhouette '" +
+                     c.worst_matched_stroke + "' (they should lie on it).", c.worst_matched_stroke);
+  if (c.silhouette_coverage < 1)
+    diag.warning(Code::ConstraintNotMet, "The model matches silhouette '" + c.least_covered_stroke + "' along only " +
+                     num(100 * c.silhouette_coverage) + " % of its length (within 0.05 mm): the model is smaller than drawn along the rest.",
+                 c.least_covered_stroke);
+  if (c.silhouette_max_protrusion_mm > kProtrusionTolerance_mm)
+    diag.warning(Code::ConstraintNotMet, "The model reaches " + num(c.silhouette_max_protrusion_mm) + " mm outside silhouette '" +
+                     c.most_protruded_stroke + "' (at most 0.05 mm is allowed): the model is larger than drawn there.",
+                 c.most_protruded_stroke);
+  if (c.feature_max_dev_mm > kExactMatch_mm)
+    diag.warning(Code::ConstraintNotMet, "The model's curve for stroke '" + c.worst_feature_stroke + "' lies up to " +
+                     num(c.feature_max_dev_mm) + " mm off it (it should lie on it).", c.worst_feature_stroke);
 }
 
 }  // namespace sf

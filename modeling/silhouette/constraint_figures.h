@@ -2,6 +2,7 @@
 // the canvas of the view a stroke was drawn in).
 #pragma once
 
+#include "diagnostics/diagnostic.h"
 #include "mesh/model_mesh.h"
 #include "silhouette/zippering.h"
 #include "sketch/sketch.h"
@@ -13,15 +14,26 @@ namespace sf {
 
 struct ConstraintFigures {
   double silhouette_max_dev_mm = 0;        // s-edge vertices to their stroke
+  std::string worst_matched_stroke;        // the stroke of that maximum
   double silhouette_coverage = 0;          // min over strokes of the share within 0.05 mm of the projection
   std::string least_covered_stroke;        // the stroke of that minimum
   double silhouette_max_protrusion_mm = 0; // the projection beyond a view's silhouettes
+  std::string most_protruded_stroke;       // the silhouette nearest to that farthest point
   double feature_max_dev_mm = 0;           // border/seam/fold vertices to their strokes
+  std::string worst_feature_stroke;        // the stroke of that maximum
 };
+
+// The report's tolerances (CLI-AND-REPORT.md, issue 4): strokes matched exactly, the outline
+// covered, the projection at most 0.05 mm beyond it.
+constexpr double kExactMatch_mm = 1e-6;
+constexpr double kProtrusionTolerance_mm = 0.05;
 
 // True when `a` breaks a constraint `b` keeps: deviations past 1e-6 mm where b is within it, less
 // coverage, or a protrusion past both b's and the report's 0.05 mm.
 bool worseConstraints(const ConstraintFigures& a, const ConstraintFigures& b);
+
+// A `constraint-not-met` warning for each figure outside its tolerance, naming the stroke at fault.
+void warnUnmetConstraints(const ConstraintFigures& figures, Diagnostics& diag);
 
 ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& model, const std::vector<StrokeSelection>& selection);
 

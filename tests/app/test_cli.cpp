@@ -37,6 +37,25 @@ Json readJson(const QString& path) {
   return Json::parse(in);
 }
 
+// Whether a report's constraint figures are within its tolerances, and whether its warnings
+// say so: a `constraint-not-met` warning naming a stroke exactly when a figure is out.
+struct ConstraintCheck {
+  bool met = false;
+  bool reported = false;
+};
+ConstraintCheck checkConstraints(const Json& r) {
+  const Json& c = r["constraints"];
+  ConstraintCheck check;
+  check.met = c["silhouette_max_dev_mm"].get<double>() <= 1e-6 && c["feature_max_dev_mm"].get<double>() <= 1e-6 &&
+              c["silhouette_max_protrusion_mm"].get<double>() <= 0.05 && c["silhouette_coverage"].get<double>() >= 1;
+  bool warned = false, named = true;
+  for (const auto& w : r["warnings"])
+    if (w["code"] == "constraint-not-met") warned = true, named = named && !w.value("stroke", std::string()).empty();
+  check.reported = warned != check.met && named;
+  if (!check.reported) qWarning("constraints %s, warnings %s", c.dump().c_str(), r["warnings"].dump().c_str());
+  return check;
+}
+
 int countLines(const QString& path, const char* prefix) {
   std::ifstream in(path.toStdString());
   int n = 0;
@@ -80,6 +99,7 @@ class TestCli : public QObject {
     for (const char* array : {"Name=\"defect_deg_per_m2\"", "Name=\"panel\"", "Name=\"feature\""})
       QVERIFY2(xml.find(array) != std::string::npos, array);
     QVERIFY(r["developability"]["percent_developable"].get<double>() >= 0);
+    QVERIFY(checkConstraints(r).reported);
     // Patterns and the error map.
     for (const char* file : {"patterns.svg", "patterns.pdf", "patterns.dxf", "errormap.png"})
       QVERIFY2(QFileInfo(out.filePath(file)).size() > 0, file);
@@ -250,13 +270,12 @@ class TestCli : public QObject {
       return;
     }
     QCOMPARE(r["status"].get<std::string>(), std::string("ok"));
-    // The thin wall has ended with its projection beyond the report's 0.05 mm in one build (ASan's)
-    // and within it in another: the cases that may fail are held to running, not to the figures.
+    // A run that ends with a figure out of tolerance says so (the thin wall has ended 0.05 mm past
+    // its outline in ASan's build and within it in the release build).
+    const ConstraintCheck check = checkConstraints(r);
+    QVERIFY(check.reported);
     if (!must_work) return;
-    QVERIFY(r["constraints"]["silhouette_max_dev_mm"].get<double>() <= 1e-6);
-    QVERIFY(r["constraints"]["feature_max_dev_mm"].get<double>() <= 1e-6);
-    QVERIFY(r["constraints"]["silhouette_max_protrusion_mm"].get<double>() <= 0.05);
-    QVERIFY2(r["constraints"]["silhouette_coverage"].get<double>() >= 0.99, qPrintable(QString::fromStdString(r["constraints"].dump())));
+    QVERIFY(check.met);
     for (const auto& p : r["patterns"]) QCOMPARE(p["flipped_triangles"].get<int>(), 0);
   }
 

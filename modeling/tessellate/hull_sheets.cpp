@@ -3,6 +3,8 @@
 #include "sketch/view_frame.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <stdexcept>
 
 namespace sf {
@@ -81,15 +83,30 @@ bool onOtherSilhouette(const Sketch& sketch, const ModelMesh& hull, TriMesh::Edg
   return false;
 }
 
+// The points of a silhouette stroke whose corner lines are kept: going along the stroke, each
+// point at least `spacing` of arclength past the last kept one (and, on a closed stroke, before
+// its end, where the chart is cut anyway).
+std::vector<char> keptCorners(const Stroke& s, double spacing) {
+  std::vector<char> kept(s.points.size(), 0);
+  double total = 0;
+  for (int k = 0; k < s.segmentCount(); ++k) total += (s.segmentEnd(k) - s.segmentStart(k)).norm();
+  double at = 0, last = 0;
+  for (int k = 1; k < static_cast<int>(s.points.size()); ++k) {
+    at += (s.segmentEnd(k - 1) - s.segmentStart(k - 1)).norm();
+    if (at - last >= spacing && (!s.closed || total - at >= spacing)) kept[static_cast<size_t>(k)] = 1, last = at;
+  }
+  return kept;
+}
+
 }  // namespace
 
-HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull) {
+HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull, double corner_spacing_mm) {
   const TriMesh& m = hull.mesh;
   HullSheets out;
   out.sheet_of_face.assign(m.n_faces(), -1);
   out.break_edge.assign(m.n_edges(), 0);
   out.sheet_boundary.assign(m.n_edges(), 0);
-  out.touch_line.assign(m.n_edges(), 0);
+  out.inside_line.assign(m.n_edges(), 0);
   auto key = [&](TriMesh::FaceHandle f) {
     const HullSource& s = hull.hullSource(f);
     if (s.count == 0) throw std::runtime_error("tessellation: a hull face has no source segment");
@@ -126,6 +143,7 @@ HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull) {
     }
     out.sheets.push_back(std::move(sheet));
   }
+  std::map<std::pair<View, int>, std::vector<char>> kept_corners;  // per silhouette stroke, per point
   for (auto e : m.edges()) {
     const auto f0 = m.face_handle(m.halfedge_handle(e, 0)), f1 = m.face_handle(m.halfedge_handle(e, 1));
     if (!f0.is_valid() || !f1.is_valid() || out.sheet_of_face[f0.idx()] != out.sheet_of_face[f1.idx()] ||
@@ -135,8 +153,16 @@ HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull) {
       continue;
     }
     const auto n0 = m.normal(f0), n1 = m.normal(f1);
-    if ((n0 | n1) < 1.0 - 1e-12) out.break_edge[e.idx()] = 1;  // a crease: the prism's corner line
-    if (onOtherSilhouette(sketch, hull, e)) out.touch_line[e.idx()] = out.break_edge[e.idx()] = 1;
+    if ((n0 | n1) < 1.0 - 1e-12) {  // a crease: the prism's corner line
+      out.break_edge[e.idx()] = 1;
+      const SegmentRef a = key(f0), b = key(f1);
+      if (std::abs(a.segment - b.segment) == 1) {
+        auto [it, fresh] = kept_corners.try_emplace({a.view, a.stroke});
+        if (fresh) it->second = keptCorners(sketch.view(a.view).strokes[static_cast<size_t>(a.stroke)], corner_spacing_mm);
+        if (it->second[static_cast<size_t>(std::max(a.segment, b.segment))]) out.inside_line[e.idx()] = 1;
+      }
+    }
+    if (onOtherSilhouette(sketch, hull, e)) out.inside_line[e.idx()] = out.break_edge[e.idx()] = 1;
   }
   return out;
 }

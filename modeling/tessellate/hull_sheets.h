@@ -52,12 +52,16 @@ struct HullSheets {
   // (sheet boundaries, creases between non-coplanar faces, the hull's own boundary).
   std::vector<char> break_edge;
   std::vector<char> sheet_boundary;  // per hull edge: between two sheets, or on the hull boundary
-  // Per hull edge inside a sheet: lies on another silhouette's extrusion, where the hull only
-  // touches that extrusion (a cylinder's tangent lines). Kept as mesh edges for zippering.
-  std::vector<char> touch_line;
+  // Per hull edge inside a sheet, kept as a mesh edge (a line the sheet's tessellation conforms
+  // to): where the hull only touches another silhouette's extrusion (a cylinder's tangent lines,
+  // for zippering), and the prism's corner lines at stroke points at least `corner_spacing_mm`
+  // of arclength apart. A corner line is straight; kept as a chain of mesh edges it lets the
+  // surface keep a crease there with every vertex on it developable.
+  std::vector<char> inside_line;
 };
 
-// Requires a hull whose faces all have a HullSource.
-HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull);
+// Requires a hull whose faces all have a HullSource. Corner lines closer together than the
+// spacing are not all kept: they would crowd the tessellation.
+HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull, double corner_spacing_mm);
 
 }  // namespace sf

@@ -31,6 +31,10 @@ struct PointFeatures {
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
 };
 
+// The hull's corner lines kept as mesh edges are at least this many target edges apart
+// (hull_sheets.h): closer ones would force triangles narrower than the target.
+constexpr double kCornerSpacing = 0.75;
+
 int pieces(double length, double h) { return std::max(1, static_cast<int>(std::ceil(length / h - 1e-9))); }
 
 class Builder {
@@ -39,7 +43,7 @@ class Builder {
       : sketch_(sketch), hull_(hull), m_(hull.mesh), h_(h), diag_(diag) {}
 
   std::optional<Tessellation> run() {
-    sheets_ = findSheets(sketch_, hull_);
+    sheets_ = findSheets(sketch_, hull_, kCornerSpacing * h_);
     features_ = layFeatureCurves(sketch_, hull_, sheets_, diag_);
     for (auto v : m_.vertices()) table_.add(toEigen(m_.point(v)));
     registerFeatures();
@@ -153,7 +157,7 @@ class Builder {
 
   // The hull edge a feature segment runs along (both its ends on it), or -1. Points put on such a
   // segment are points of that edge, shared with the edge's boundary chain when it has one (a
-  // seam drawn along a touch line), so the mesher never sees two points at one place.
+  // seam drawn along an inside line), so the mesher never sees two points at one place.
   int hullEdgeAlong(const FeaturePoint& a, const FeaturePoint& b) const {
     auto edgesOf = [&](const FeaturePoint& p) {
       std::vector<int> edges;
@@ -193,7 +197,7 @@ class Builder {
   // on it included; both sheets along the edge use this one chain.
   void splitSheetBoundaries() {
     for (auto e : m_.edges()) {
-      if (!sheets_.sheet_boundary[e.idx()] && !sheets_.touch_line[e.idx()]) continue;
+      if (!sheets_.sheet_boundary[e.idx()] && !sheets_.inside_line[e.idx()]) continue;
       const auto h = m_.halfedge_handle(e, 0);
       const int a = m_.from_vertex_handle(h).idx(), b = m_.to_vertex_handle(h).idx();
       std::vector<std::pair<double, int>> stops{{0.0, a}};
@@ -306,7 +310,7 @@ class Builder {
       }
       for (auto h : m_.fh_range(f)) {
         const auto e = m_.edge_handle(h);
-        const bool inside = sheets_.touch_line[e.idx()] != 0;
+        const bool inside = sheets_.inside_line[e.idx()] != 0;
         if (!sheets_.sheet_boundary[e.idx()] && !(inside && h == m_.halfedge_handle(e, 0))) continue;
         const auto& chain = boundary_chain_.at(e.idx());
         const bool reversed = h != m_.halfedge_handle(e, 0);

@@ -85,12 +85,13 @@ class TestDevelopabilityPolish : public QObject {
 
   void examplesImproveWithinTheirConstraints_data() {
     QTest::addColumn<QString>("name");
-    // percent_developable measured when this was written, less a margin: cylinder 96.3; boot
-    // 80.9 to 83.3 over runs, from 11 to 12 % after the loop (CGAL's mesher orders equal
-    // candidates by address, so the mesh varies a little between processes, and the polish stops
-    // at its iteration budget before it converges)
+    // The cylinder is held to issue 4's 99 % (it measures 100: its hull's corner lines are mesh
+    // edges, so the polish can keep the prism's creases). The boot measures 80.9 to 83.3 over
+    // runs, from 11 to 12 % after the loop (CGAL's mesher orders equal candidates by address, so
+    // the mesh varies a little between processes, and the polish stops at its iteration budget
+    // before it converges); it is held to that less a margin.
     QTest::addColumn<double>("at_least");
-    QTest::newRow("cylinder") << "cylinder" << 95.0;
+    QTest::newRow("cylinder") << "cylinder" << 99.0;
     QTest::newRow("boot") << "boot" << 75.0;
   }
   void examplesImproveWithinTheirConstraints() {

@@ -1,4 +1,5 @@
 // The feature-aware tessellation and the draft model, over every example.
+#include "develop/angle_defect.h"
 #include "pipeline/pipeline.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
@@ -234,6 +235,29 @@ class TestTessellation : public QObject {
     // Triangles below 20 degrees only where a constraint prevents refinement (CGAL's bound is 20.7).
     QVERIFY(s.unforced_small_angles <= s.small_angle_triangles / 2);
     if (s.small_angle_triangles == 0) QVERIFY(s.min_angle_deg >= 20.0);
+  }
+
+  void theHullOfAPolygonTessellatesDevelopable() {
+    // An octagonal tube (the top view a regular octagon of radius 50, the rims trimmed by borders)
+    // is exactly developable. Four of its corner lines touch the front and side walls; the other
+    // four are creases only (sides of 38 mm, target 5 mm), kept as mesh edges too, so every
+    // triangle lies in one wall and every interior vertex of the unsmoothed tessellation is flat
+    // to rounding.
+    Sketch s = boxSketch(50, 50, 60);
+    std::vector<Eigen::Vector2d> octagon;
+    for (int k = 0; k < 8; ++k) octagon.push_back(50 * Eigen::Vector2d(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4)));
+    s.view(View::Top).strokes[0].points = octagon;
+    s.view(View::Front).strokes.push_back(makeStroke("f-top", StrokeType::Border, {{-50, 60}, {50, 60}}, false));
+    s.view(View::Front).strokes.push_back(makeStroke("f-bottom", StrokeType::Border, {{-50, 0}, {50, 0}}, false));
+    s.settings.target_edge_mm = 5;
+    PipelineOptions options;
+    options.initialize_only = true;
+    const PipelineResult r = runPipeline(s, options);
+    QVERIFY(r.ok);
+    const DevelopabilityFigures d = measureDevelopability(r.tessellation.mesh, 5);
+    qInfo("octagonal tube tessellation: %d interior vertices, max defect %.3g deg", d.interior_vertices, d.max_defect_deg);
+    QVERIFY(d.interior_vertices > 300);
+    QVERIFY2(d.max_defect_deg <= 1e-9, qPrintable(QString::number(d.max_defect_deg)));
   }
 
   void meshingLinesTooCloseStopsInsteadOfHanging() {

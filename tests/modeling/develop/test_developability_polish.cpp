@@ -120,9 +120,9 @@ class TestDevelopabilityPolish : public QObject {
     const FoldDrift before = foldDrift(draft), after = foldDrift(r);
     qInfo("boot fold, %d triangles: off their fold normals by %.2f deg on average (%.2f at most) on the draft, %.2f (%.2f) at the end",
           r.folds.fold_faces, before.mean_deg, before.max_deg, after.mean_deg, after.max_deg);
-    // Issue 4 asks for 10 degrees; runs measure 10.6 to 11.6 (the polish holds fold triangles; the drift
-    // is the loop's), so 10 is not met. This bound catches a regression.
-    QVERIFY2(after.mean_deg <= 12.5, qPrintable(QString::number(after.mean_deg)));
+    // Issue 4's bound. Runs measure 5.1 to 5.3 degrees (3.3 on the draft); before the hull's corner
+    // lines were mesh edges, 10.6 to 11.6.
+    QVERIFY2(after.mean_deg <= 10, qPrintable(QString::number(after.mean_deg)));
   }
 };
 

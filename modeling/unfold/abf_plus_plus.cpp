@@ -44,6 +44,31 @@ Wheel interiorVertices(const Eigen::MatrixX3i& F, int n) {
   return w;
 }
 
+// Solves M x = b by conjugate gradients preconditioned with the factorization of an earlier
+// Newton matrix: near convergence M changes little between steps, and a few such iterations
+// cost less than factoring M again. False if the residual has not fallen below tol |b| within
+// max_iterations.
+template <class Factor>
+bool solveNearFactored(const Sparse& M, const Eigen::VectorXd& b, const Factor& factor, double tol, int max_iterations,
+                       Eigen::VectorXd& x) {
+  x = factor.solve(b);
+  Eigen::VectorXd r = b - M * x;
+  const double goal = tol * b.norm();
+  Eigen::VectorXd z = factor.solve(r), p = z;
+  double rz = r.dot(z);
+  for (int it = 0; it < max_iterations && r.norm() > goal; ++it) {
+    const Eigen::VectorXd Mp = M * p;
+    const double step = rz / p.dot(Mp);
+    x += step * p;
+    r -= step * Mp;
+    z = factor.solve(r);
+    const double rz_next = r.dot(z);
+    p = z + (rz_next / rz) * p;
+    rz = rz_next;
+  }
+  return r.norm() <= goal && x.allFinite();
+}
+
 }  // namespace
 
 Eigen::MatrixX3d cornerAngles(const Eigen::MatrixXd& V, const Eigen::MatrixX3i& F) {
@@ -129,6 +154,11 @@ AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, cons
   Eigen::CholmodSupernodalLLT<Sparse> llt;
   llt.cholmod().print = 0;
   if (ni > 0) llt.analyzePattern(M);
+  // Newton steps after the first reuse its factorization while a few preconditioned CG
+  // iterations solve them to kStepTolerance; M is factored again when they do not.
+  constexpr double kStepTolerance = 1e-10;
+  constexpr int kStepIterations = 12;
+  bool factored = false;
 
   for (int it = 0;; ++it) {
     // Constraints: C1 (triangle sums), C2 = [planarity; wheel], and the local rows of J2.
@@ -203,9 +233,10 @@ AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, cons
       }
     }
     Eigen::VectorXd dlambda2 = Eigen::VectorXd::Zero(2 * ni);
-    if (ni > 0) {
+    if (ni > 0 && !(factored && solveNearFactored(M, rhs, llt, kStepTolerance, kStepIterations, dlambda2))) {
       llt.factorize(M);
       if (llt.info() != Eigen::Success) break;
+      factored = true;
       dlambda2 = llt.solve(rhs);
       if (llt.info() != Eigen::Success || !dlambda2.allFinite()) break;
     }

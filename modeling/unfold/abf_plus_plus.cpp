@@ -15,7 +15,6 @@ namespace sf {
 namespace {
 
 using Sparse = Eigen::SparseMatrix<double>;
-using Triplet = Eigen::Triplet<double>;
 
 // The optimal angles are kept within [1 deg, 179 deg] (as common ABF implementations do): a
 // sliver's near-0 or near-pi 3D angle would otherwise get a near-infinite weight and a target
@@ -128,25 +127,37 @@ AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, cons
       l.row[static_cast<size_t>(l.count++)] = row;
       l.row[static_cast<size_t>(l.count++)] = static_cast<int>(ni) + row;
     }
-  Sparse M(2 * ni, 2 * ni);
-  std::vector<int> slot;  // per triangle, per (i, j) of its local rows: index into M's values
-  if (ni > 0) {
-    std::vector<Triplet> pattern;
-    for (const LocalRows& l : local)
-      for (int i = 0; i < l.count; ++i)
-        for (int j = 0; j < l.count; ++j) pattern.emplace_back(l.row[static_cast<size_t>(i)], l.row[static_cast<size_t>(j)], 1.0);
-    M.setFromTriplets(pattern.begin(), pattern.end());
-    M.makeCompressed();
-    for (const LocalRows& l : local)
-      for (int i = 0; i < l.count; ++i)
-        for (int j = 0; j < l.count; ++j) {
-          const int r = l.row[static_cast<size_t>(i)], c = l.row[static_cast<size_t>(j)];
-          const int* begin = M.innerIndexPtr() + M.outerIndexPtr()[c];
-          const int* end = M.innerIndexPtr() + M.outerIndexPtr()[c + 1];
-          slot.push_back(static_cast<int>(std::lower_bound(begin, end, r) - M.innerIndexPtr()));
-        }
+  // M's pattern, built directly: rows v and ni + v of an interior vertex v meet rows u and ni + u
+  // of every interior vertex u sharing a triangle with it (v itself included).
+  std::vector<std::vector<int>> near(static_cast<size_t>(ni));
+  for (const LocalRows& l : local)
+    for (int i = 0; i < l.count; i += 2)
+      for (int j = 0; j < l.count; j += 2) near[static_cast<size_t>(l.row[static_cast<size_t>(i)])].push_back(l.row[static_cast<size_t>(j)]);
+  Eigen::Index nnz = 0;
+  for (auto& list : near) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    nnz += 4 * static_cast<Eigen::Index>(list.size());
   }
-
+  Sparse M(2 * ni, 2 * ni);
+  M.resizeNonZeros(nnz);
+  M.outerIndexPtr()[0] = 0;
+  for (Eigen::Index c = 0; c < 2 * ni; ++c) {
+    const auto& list = near[static_cast<size_t>(c % ni)];
+    int* inner = M.innerIndexPtr() + M.outerIndexPtr()[c];
+    for (size_t k = 0; k < list.size(); ++k) inner[k] = list[k], inner[k + list.size()] = list[k] + static_cast<int>(ni);
+    M.outerIndexPtr()[c + 1] = M.outerIndexPtr()[c] + static_cast<int>(2 * list.size());
+  }
+  std::fill(M.valuePtr(), M.valuePtr() + nnz, 0.0);
+  std::vector<int> slot;  // per triangle, per (i, j) of its local rows: index into M's values
+  for (const LocalRows& l : local)
+    for (int i = 0; i < l.count; ++i)
+      for (int j = 0; j < l.count; ++j) {
+        const int r = l.row[static_cast<size_t>(i)], c = l.row[static_cast<size_t>(j)];
+        const auto& list = near[static_cast<size_t>(c % ni)];
+        const int at = static_cast<int>(std::lower_bound(list.begin(), list.end(), r % ni) - list.begin());
+        slot.push_back(M.outerIndexPtr()[c] + (r >= ni ? static_cast<int>(list.size()) : 0) + at);
+      }
   AbfResult result;
   Eigen::VectorXd alpha = beta;
   Eigen::VectorXd lambda_tri = Eigen::VectorXd::Zero(m), lambda2 = Eigen::VectorXd::Zero(2 * ni);

@@ -4,6 +4,7 @@
 #include <Eigen/Sparse>
 
 #include <cmath>
+#include <complex>
 #include <vector>
 
 namespace sf {
@@ -28,54 +29,51 @@ std::optional<Eigen::MatrixX2d> positionsFromAngles(const Eigen::MatrixX3d& V, c
   if (n < 3 || F.rows() == 0) return std::nullopt;
   const auto [pa, pb] = farPair(V);
   if (pa == pb) return std::nullopt;
-  // Unknowns: x and y of every vertex but the two pinned ones.
+  // Unknowns: the position x + iy of every vertex but the two pinned ones, as complex numbers:
+  // the relations below are complex-linear, and the complex least squares equals the real one
+  // on (x, y) pairs at half the factorization's size.
+  using Complex = std::complex<double>;
   std::vector<int> column(static_cast<size_t>(n), -1);
   int free_count = 0;
   for (int v = 0; v < n; ++v)
     if (v != pa && v != pb) column[static_cast<size_t>(v)] = free_count++;
-  Eigen::Vector2d pinned[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d((V.row(pb) - V.row(pa)).norm(), 0.0)};
+  const Complex pinned[2] = {0.0, (V.row(pb) - V.row(pa)).norm()};
   auto pinIndex = [&](int v) { return v == pa ? 0 : 1; };
 
   // Each triangle, from each of its corners i (j, k the next ones): the law of sines gives
-  // p_k - p_i = (sin a_j / sin a_k) R(a_i) (p_j - p_i), two linear rows.
-  std::vector<Eigen::Triplet<double>> rows;
-  std::vector<double> rhs;
+  // p_k - p_i = (sin a_j / sin a_k) e^{i a_i} (p_j - p_i), one complex row.
+  std::vector<Eigen::Triplet<Complex>> rows;
+  std::vector<Complex> rhs;
   int row = 0;
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int c = 0; c < 3; ++c) {
-      const int i = F(f, c), j = F(f, (c + 1) % 3), k = F(f, (c + 2) % 3);
-      const double ratio = std::sin(angles(f, (c + 1) % 3)) / std::sin(angles(f, (c + 2) % 3));
-      const double co = ratio * std::cos(angles(f, c)), si = ratio * std::sin(angles(f, c));
-      // x row: x_k - x_i - co (x_j - x_i) + si (y_j - y_i); y row: y_k - y_i - si (x_j - x_i) - co (y_j - y_i).
-      const double cx[3][2] = {{co - 1, -si}, {-co, si}, {1, 0}};   // (x, y) coefficients of i, j, k
-      const double cy[3][2] = {{si, co - 1}, {-si, -co}, {0, 1}};
-      const int ids[3] = {i, j, k};
-      for (const auto* coeff : {cx, cy}) {
-        double b = 0;
-        for (int t = 0; t < 3; ++t)
-          for (int axis = 0; axis < 2; ++axis) {
-            const int col = column[static_cast<size_t>(ids[t])];
-            if (col >= 0) rows.emplace_back(row, 2 * col + axis, coeff[t][axis]);
-            else b -= coeff[t][axis] * pinned[pinIndex(ids[t])](axis);
-          }
-        rhs.push_back(b);
-        ++row;
+      const int ids[3] = {F(f, c), F(f, (c + 1) % 3), F(f, (c + 2) % 3)};
+      const Complex r = std::sin(angles(f, (c + 1) % 3)) / std::sin(angles(f, (c + 2) % 3)) * std::polar(1.0, angles(f, c));
+      const Complex coeff[3] = {r - 1.0, -r, 1.0};  // of p_i, p_j, p_k
+      Complex b = 0;
+      for (int t = 0; t < 3; ++t) {
+        const int col = column[static_cast<size_t>(ids[t])];
+        if (col >= 0) rows.emplace_back(row, col, coeff[t]);
+        else b -= coeff[t] * pinned[pinIndex(ids[t])];
       }
+      rhs.push_back(b);
+      ++row;
     }
-  Eigen::SparseMatrix<double> A(row, 2 * free_count);
+  Eigen::SparseMatrix<Complex> A(row, free_count);
   A.setFromTriplets(rows.begin(), rows.end());
-  const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), row);
-  const Eigen::SparseMatrix<double> normal = A.transpose() * A;
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
+  const Eigen::Map<const Eigen::VectorXcd> b(rhs.data(), row);
+  const Eigen::SparseMatrix<Complex> normal = A.adjoint() * A;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<Complex>> llt;
   llt.cholmod().print = 0;
   llt.compute(normal);
   if (llt.info() != Eigen::Success) return std::nullopt;
-  const Eigen::VectorXd x = llt.solve(A.transpose() * b);
+  const Eigen::VectorXcd x = llt.solve(A.adjoint() * b);
   if (llt.info() != Eigen::Success || !x.allFinite()) return std::nullopt;
   Eigen::MatrixX2d uv(n, 2);
   for (int v = 0; v < n; ++v) {
     const int col = column[static_cast<size_t>(v)];
-    uv.row(v) = col >= 0 ? Eigen::RowVector2d(x(2 * col), x(2 * col + 1)) : pinned[pinIndex(v)].transpose();
+    const Complex p = col >= 0 ? x(col) : pinned[pinIndex(v)];
+    uv.row(v) = Eigen::RowVector2d(p.real(), p.imag());
   }
   scaleToLengths(V, F, uv);
   return uv;

@@ -24,8 +24,9 @@ void setPositions(TriMesh& m, const std::vector<Eigen::Vector3d>& p) {
   m.update_normals();
 }
 
-// The report's tolerance for silhouette protrusion, with a margin.
-constexpr double kProtrusionTolerance_mm = 0.02;
+// After the loop, vertices beyond an outline by more than this are pulled back (a margin under
+// the report's kProtrusionTolerance_mm).
+constexpr double kPullBackTolerance_mm = 0.02;
 constexpr int kProtrusionRounds = 6;
 
 // Adds the seconds since the last call to `into`.
@@ -110,7 +111,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
   if (!best.empty()) setPositions(M.mesh, best);
   if (!result.selection.empty())
     result.protrusion_rounds = pullBackProtrusions(solver, M.mesh, H, sketch, result.selection, tess.constraints,
-                                                   kProtrusionTolerance_mm, kProtrusionRounds);
+                                                   kPullBackTolerance_mm, kProtrusionRounds);
   result.ok = true;
   return result;
 }

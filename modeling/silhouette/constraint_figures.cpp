@@ -11,7 +11,6 @@ namespace sf {
 namespace {
 
 constexpr double kSampleStep_mm = 0.5;
-constexpr double kCoverageTolerance_mm = 0.05;
 
 double pointSegment(const Eigen::Vector2d& q, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const double len2 = (b - a).squaredNorm();
@@ -148,11 +147,13 @@ void warnUnmetConstraints(const ConstraintFigures& c, Diagnostics& diag) {
                      c.worst_matched_stroke + "' (they should lie on it).", c.worst_matched_stroke);
   if (c.silhouette_coverage < 1)
     diag.warning(Code::ConstraintNotMet, "The model matches silhouette '" + c.least_covered_stroke + "' along only " +
-                     num(100 * c.silhouette_coverage) + " % of its length (within 0.05 mm): the model is smaller than drawn along the rest.",
+                     num(100 * c.silhouette_coverage) + " % of its length (within " + num(kCoverageTolerance_mm) +
+                     " mm): the model is smaller than drawn along the rest.",
                  c.least_covered_stroke);
   if (c.silhouette_max_protrusion_mm > kProtrusionTolerance_mm)
     diag.warning(Code::ConstraintNotMet, "The model reaches " + num(c.silhouette_max_protrusion_mm) + " mm outside silhouette '" +
-                     c.most_protruded_stroke + "' (at most 0.05 mm is allowed): the model is larger than drawn there.",
+                     c.most_protruded_stroke + "' (at most " + num(kProtrusionTolerance_mm) +
+                     " mm is allowed): the model is larger than drawn there.",
                  c.most_protruded_stroke);
   if (c.feature_max_dev_mm > kExactMatch_mm)
     diag.warning(Code::ConstraintNotMet, "The model's curve for stroke '" + c.worst_feature_stroke + "' lies up to " +

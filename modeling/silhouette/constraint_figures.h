@@ -23,9 +23,11 @@ struct ConstraintFigures {
   std::string worst_feature_stroke;        // the stroke of that maximum
 };
 
-// The report's tolerances (CLI-AND-REPORT.md, issue 4): strokes matched exactly, the outline
-// covered, the projection at most 0.05 mm beyond it.
+// The report's tolerances (CLI-AND-REPORT.md, issue 4): strokes matched exactly, every point of
+// an outline within kCoverageTolerance_mm of the projection, which reaches at most
+// kProtrusionTolerance_mm beyond the outlines.
 constexpr double kExactMatch_mm = 1e-6;
+constexpr double kCoverageTolerance_mm = 0.05;
 constexpr double kProtrusionTolerance_mm = 0.05;
 
 // True when `a` breaks a constraint `b` keeps: deviations past 1e-6 mm where b is within it, less

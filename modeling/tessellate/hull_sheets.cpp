@@ -84,16 +84,20 @@ bool onOtherSilhouette(const Sketch& sketch, const ModelMesh& hull, TriMesh::Edg
 }
 
 // The points of a silhouette stroke whose corner lines are kept: going along the stroke, each
-// point at least `spacing` of arclength past the last kept one (and, on a closed stroke, before
-// its end, where the chart is cut anyway).
+// corner (its two segments not collinear, as the faces' crease test sees it) at least `spacing`
+// of arclength past the last kept one (and, on a closed stroke, before its end, where the chart
+// is cut anyway).
 std::vector<char> keptCorners(const Stroke& s, double spacing) {
-  std::vector<char> kept(s.points.size(), 0);
+  const int n = static_cast<int>(s.points.size());
+  std::vector<char> kept(static_cast<size_t>(n), 0);
+  auto direction = [&](int k) { return (s.segmentEnd(k) - s.segmentStart(k)).normalized(); };
   double total = 0;
   for (int k = 0; k < s.segmentCount(); ++k) total += (s.segmentEnd(k) - s.segmentStart(k)).norm();
   double at = 0, last = 0;
-  for (int k = 1; k < static_cast<int>(s.points.size()); ++k) {
+  for (int k = 1; k < n && k < s.segmentCount(); ++k) {
     at += (s.segmentEnd(k - 1) - s.segmentStart(k - 1)).norm();
-    if (at - last >= spacing && (!s.closed || total - at >= spacing)) kept[static_cast<size_t>(k)] = 1, last = at;
+    const bool corner = direction(k - 1).dot(direction(k)) < 1.0 - 1e-12;
+    if (corner && at - last >= spacing && (!s.closed || total - at >= spacing)) kept[static_cast<size_t>(k)] = 1, last = at;
   }
   return kept;
 }

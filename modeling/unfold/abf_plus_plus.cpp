@@ -44,7 +44,7 @@ Wheel interiorVertices(const Eigen::MatrixX3i& F, int n) {
 }
 
 // Solves M x = b by conjugate gradients preconditioned with the factorization of an earlier
-// Newton matrix: near convergence M changes little between steps, and a few such iterations
+// step's Newton matrix: near convergence M changes little between steps, and a few such iterations
 // cost less than factoring M again. False if the residual has not fallen below tol |b| within
 // max_iterations.
 template <class Factor>
@@ -165,7 +165,7 @@ AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, cons
   Eigen::CholmodSupernodalLLT<Sparse> llt;
   llt.cholmod().print = 0;
   if (ni > 0) llt.analyzePattern(M);
-  // Newton steps after the first reuse its factorization while a few preconditioned CG
+  // Newton steps after the first reuse the latest factorization while a few preconditioned CG
   // iterations solve them to kStepTolerance; M is factored again when they do not.
   constexpr double kStepTolerance = 1e-10;
   constexpr int kStepIterations = 12;

@@ -8,7 +8,7 @@ namespace sf {
 
 struct AbfOptions {
   int max_iterations = 30;
-  double tolerance = 1e-9;  // on the largest constraint residual (radians; log-ratio for the wheel)
+  double tolerance = 1e-9;  // on the largest constraint residual (radians; the sine-product difference for the wheel)
 };
 
 struct AbfResult {

@@ -41,7 +41,7 @@ std::optional<Eigen::MatrixX2d> positionsFromAngles(const Eigen::MatrixX3d& V, c
   auto pinIndex = [&](int v) { return v == pa ? 0 : 1; };
 
   // Each triangle, from each of its corners i (j, k the next ones): the law of sines gives
-  // p_k - p_i = (sin a_j / sin a_k) e^{i a_i} (p_j - p_i), one complex row.
+  // p_k - p_i = (sin a_j / sin a_k) (cos a_i + sqrt(-1) sin a_i) (p_j - p_i), one complex row.
   std::vector<Eigen::Triplet<Complex>> rows;
   std::vector<Complex> rhs;
   int row = 0;

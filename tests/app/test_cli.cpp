@@ -1,5 +1,6 @@
 // sketchfold-cli as a user runs it: exit codes, report.json and the mesh files.
 #include "io/project_file.h"
+#include "silhouette/constraint_figures.h"
 #include "support/examples.h"
 #include "support/time_scale.h"
 
@@ -38,20 +39,30 @@ Json readJson(const QString& path) {
 }
 
 // Whether a report's constraint figures are within its tolerances, and whether its warnings
-// say so: a `constraint-not-met` warning naming a stroke exactly when a figure is out.
+// say so: one `constraint-not-met` warning naming a stroke per figure out (the coverage one
+// naming the least covered silhouette), none when all are in.
 struct ConstraintCheck {
   bool met = false;
   bool reported = false;
 };
 ConstraintCheck checkConstraints(const Json& r) {
   const Json& c = r["constraints"];
+  const bool coverage_out = c["silhouette_coverage"].get<double>() < 1;
+  const int out = (c["silhouette_max_dev_mm"].get<double>() > kExactMatch_mm ? 1 : 0) +
+                  (c["feature_max_dev_mm"].get<double>() > kExactMatch_mm ? 1 : 0) +
+                  (c["silhouette_max_protrusion_mm"].get<double>() > kProtrusionTolerance_mm ? 1 : 0) + (coverage_out ? 1 : 0);
+  int warned = 0;
+  bool named = true, coverage_named = !coverage_out;
+  for (const auto& w : r["warnings"]) {
+    if (w["code"] != "constraint-not-met") continue;
+    ++warned;
+    const std::string stroke = w.value("stroke", std::string());
+    named = named && !stroke.empty();
+    coverage_named = coverage_named || (stroke == c["least_covered_silhouette"] && w["message"].get<std::string>().find("along only") != std::string::npos);
+  }
   ConstraintCheck check;
-  check.met = c["silhouette_max_dev_mm"].get<double>() <= 1e-6 && c["feature_max_dev_mm"].get<double>() <= 1e-6 &&
-              c["silhouette_max_protrusion_mm"].get<double>() <= 0.05 && c["silhouette_coverage"].get<double>() >= 1;
-  bool warned = false, named = true;
-  for (const auto& w : r["warnings"])
-    if (w["code"] == "constraint-not-met") warned = true, named = named && !w.value("stroke", std::string()).empty();
-  check.reported = warned != check.met && named;
+  check.met = out == 0;
+  check.reported = warned == out && named && coverage_named;
   if (!check.reported) qWarning("constraints %s, warnings %s", c.dump().c_str(), r["warnings"].dump().c_str());
   return check;
 }

@@ -87,17 +87,17 @@ bool onOtherSilhouette(const Sketch& sketch, const ModelMesh& hull, TriMesh::Edg
 // corner (its two segments not collinear, as the faces' crease test sees it) at least `spacing`
 // of arclength past the last kept one (and, on a closed stroke, before its end, where the chart
 // is cut anyway).
-std::vector<char> keptCorners(const Stroke& s, double spacing) {
+std::vector<char> keptCorners(const Sketch& sketch, View view, int stroke, double spacing) {
+  const Stroke& s = sketch.view(view).strokes[static_cast<size_t>(stroke)];
+  const StrokeChart chart(sketch, view, stroke);
   const int n = static_cast<int>(s.points.size());
   std::vector<char> kept(static_cast<size_t>(n), 0);
   auto direction = [&](int k) { return (s.segmentEnd(k) - s.segmentStart(k)).normalized(); };
-  double total = 0;
-  for (int k = 0; k < s.segmentCount(); ++k) total += (s.segmentEnd(k) - s.segmentStart(k)).norm();
-  double at = 0, last = 0;
+  double last = 0;
   for (int k = 1; k < n && k < s.segmentCount(); ++k) {
-    at += (s.segmentEnd(k - 1) - s.segmentStart(k - 1)).norm();
+    const double at = chart.segmentStartArclength(k);
     const bool corner = direction(k - 1).dot(direction(k)) < 1.0 - 1e-12;
-    if (corner && at - last >= spacing && (!s.closed || total - at >= spacing)) kept[static_cast<size_t>(k)] = 1, last = at;
+    if (corner && at - last >= spacing && (!s.closed || chart.length() - at >= spacing)) kept[static_cast<size_t>(k)] = 1, last = at;
   }
   return kept;
 }
@@ -162,7 +162,7 @@ HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull, double corner
       const SegmentRef a = key(f0), b = key(f1);
       if (std::abs(a.segment - b.segment) == 1) {
         auto [it, fresh] = kept_corners.try_emplace({a.view, a.stroke});
-        if (fresh) it->second = keptCorners(sketch.view(a.view).strokes[static_cast<size_t>(a.stroke)], corner_spacing_mm);
+        if (fresh) it->second = keptCorners(sketch, a.view, a.stroke, corner_spacing_mm);
         if (it->second[static_cast<size_t>(std::max(a.segment, b.segment))]) out.inside_line[e.idx()] = 1;
       }
     }

@@ -282,8 +282,8 @@ class TestCli : public QObject {
       return;
     }
     QCOMPARE(r["status"].get<std::string>(), std::string("ok"));
-    // A run that ends with a figure out of tolerance says so (the thin wall has ended 0.05 mm past
-    // its outline in ASan's build and within it in the release build).
+    // A run that ends with a figure out of tolerance says so (the thin wall has ended more than
+    // 0.05 mm past its outline in ASan's build and within it in the release build).
     const ConstraintCheck check = checkConstraints(r);
     QVERIFY(check.reported);
     if (!must_work) return;

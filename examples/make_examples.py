@@ -57,6 +57,19 @@ def clamp(points, u0, v0, u1, v1):
     return polyline([(min(max(u, u0), u1), min(max(v, v0), v1)) for u, v in points])
 
 
+def inset(points, distance, toward):
+    """The curve `distance` mm inside an open curve: each point moved along its normal, on the side of `toward`."""
+    out = []
+    for i, (u, v) in enumerate(points):
+        (ua, va), (ub, vb) = points[max(0, i - 1)], points[min(len(points) - 1, i + 1)]
+        length = math.hypot(ub - ua, vb - va)
+        nu, nv = -(vb - va) / length, (ub - ua) / length
+        if (toward[0] - u) * nu + (toward[1] - v) * nv < 0:
+            nu, nv = -nu, -nv
+        out.append((u + distance * nu, v + distance * nv))
+    return out
+
+
 def stroke(id, type, points, closed=False, pair=None, bulge=None):
     s = {"id": id, "type": type, "closed": closed, "points": pts(points)}
     if pair:
@@ -178,10 +191,8 @@ def doctor_bag():
 
 
 def purse():
-    front = polyline(
-        [(-110, 140), (110, 140)][::-1],
-        catmull_rom([(-110, 140), (-106, 70), (-80, 22), (-40, 3), (0, 0), (40, 3), (80, 22), (106, 70), (110, 140)], 5),
-    )
+    rim = catmull_rom([(-110, 140), (-106, 70), (-80, 22), (-40, 3), (0, 0), (40, 3), (80, 22), (106, 70), (110, 140)], 5)
+    front = polyline([(-110, 140), (110, 140)][::-1], rim)
     side = polyline(
         [(8, 140), (-8, 140)],
         catmull_rom([(-8, 140), (-30, 90), (-35, 50), (-26, 14), (0, 0), (26, 14), (35, 50), (30, 90), (8, 140)], 5),
@@ -189,12 +200,19 @@ def purse():
     front = clamp(front, -110, 0, 110, 140)
     side = clamp(side, -35, 0, 35, 140)
     top = [(110 * math.cos(2 * math.pi * k / 64), 35 * math.sin(2 * math.pi * k / 64)) for k in range(64)]
+    # The front panel's seam, 12 mm inside the rim and drawn across the opening: a pouch closed at
+    # the bottom cannot be cut from one flat piece, so the front is sewn to a body that wraps the
+    # rim and the back (cut as one piece, it came out 27 % stretched and its seams 53 % apart).
+    front_seam = inset(rim, 12, (0, 70))
+    front_seam = [(u, min(v, 141)) for u, v in front_seam]
+    front_seam[0], front_seam[-1] = (front_seam[0][0], 141), (front_seam[-1][0], 141)
     return project("purse", {
         "front": {"background": art("front", "purse", (-130, -20, 130, 160)), "strokes": [
             stroke("f-sil", "silhouette", front, closed=True),
             stroke("f-opening", "border", [(-110, 140), (110, 140)], pair="s-opening"),
             # The flap: a seam from the opening down, across and back up, so both panels are disks.
-            stroke("f-flap-seam", "seam", catmull_rom([(-96, 140), (-100, 104), (-50, 84), (0, 80), (50, 84), (100, 104), (96, 140)], 6)),
+            stroke("f-flap-seam", "seam", catmull_rom([(-77, 140), (-80, 104), (-40, 84), (0, 80), (40, 84), (80, 104), (77, 140)], 6)),
+            stroke("f-front-seam", "seam", front_seam),
         ]},
         "side": {"background": art("side", "purse", (-50, -20, 50, 160)), "strokes": [
             stroke("s-sil", "silhouette", side, closed=True),

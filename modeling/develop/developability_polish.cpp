@@ -39,6 +39,13 @@ int iterationBudget(int interior_vertices) { return std::clamp(300000 / std::max
 constexpr double kOutsideWeight = 0.1;
 constexpr double kOutlineBand_mm = 1.0;  // vertices this close to an outline get the penalty
 constexpr double kKeepAreaWeight = 1.0;
+// A fold triangle may turn this far from the fold's normal (or from where the loop left it, if
+// farther) before its penalty starts: room for the fold's vertices to become developable (a
+// folded sheet is developable across its crease) while the fold keeps its angle.
+constexpr double kFoldLeeway_deg = 3.0;
+// Residual per unit of cosine lost beyond the leeway: 1 degree beyond 3 costs as much as a
+// defect of 1e-3 rad, a hundred times the defects left.
+constexpr double kFoldWeight = 1.0;
 
 // 2 pi minus the corner angles at the centre vertex (block 0) of its fan. Each corner is a pair
 // of blocks (its two other vertices, in the face's order). Analytic derivatives: the angle at c
@@ -112,6 +119,23 @@ struct KeepAreaResidual {
     const T along = (u[1] * w[2] - u[2] * w[1]) * normal.x() + (u[2] * w[0] - u[0] * w[2]) * normal.y() + (u[0] * w[1] - u[1] * w[0]) * normal.z();
     const T lost = T(0.5) - along / T(area2);
     r[0] = lost > T(0) ? T(kKeepAreaWeight) * lost : T(0);
+    return true;
+  }
+};
+
+// Keeps a fold triangle's unit normal within its band of the fold's normal t: residual per unit
+// of cosine below cos(band) (zero inside).
+struct FoldNormalResidual {
+  Eigen::Vector3d target;
+  double cos_band;
+  template <typename T>
+  bool operator()(const T* a, const T* b, const T* c, T* r) const {
+    T u[3], w[3];
+    for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], w[k] = c[k] - a[k];
+    const T n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const T len = ceres::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const T lost = T(cos_band) - (n[0] * target.x() + n[1] * target.y() + n[2] * target.z()) / len;
+    r[0] = lost > T(0) ? T(kFoldWeight) * lost : T(0);
     return true;
   }
 };
@@ -199,8 +223,22 @@ struct Solve {
   bool converged = false;  // rather than stopped by its iteration or time limit
 };
 
-Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<char>& in_fold, TriMesh& m, const PolishConstraints& c,
-                double leeway_mm, double defect_scale_rad, int iterations, int threads, double seconds) {
+// The cosine of each fold triangle's band (FoldNormalResidual) at the loop's mesh; -2 (no band)
+// outside the folds.
+std::vector<double> foldBands(const TriMesh& m, const FoldTargets& folds) {
+  std::vector<double> cos_band(m.n_faces(), -2.0);
+  const double leeway = std::cos(kFoldLeeway_deg * M_PI / 180);
+  for (auto f : m.faces()) {
+    if (folds.in_fold.empty() || !folds.in_fold[static_cast<size_t>(f.idx())]) continue;
+    const auto q = faceCorners(m, f);
+    const double now = (q[1] - q[0]).cross(q[2] - q[0]).normalized().dot(folds.normal[static_cast<size_t>(f.idx())]);
+    cos_band[static_cast<size_t>(f.idx())] = std::min(now, leeway);
+  }
+  return cos_band;
+}
+
+Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const FoldTargets& folds, const std::vector<double>& fold_bands, TriMesh& m,
+                const PolishConstraints& c, double leeway_mm, double defect_scale_rad, int iterations, int threads, double seconds) {
   std::vector<Eigen::Vector3d> x = positions(m);
   ceres::Problem problem;
   auto besideSliver = [&](TriMesh::VertexHandle v) {
@@ -212,9 +250,8 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<
   };
   for (auto v : m.vertices()) {
     // A vertex beside a sliver has a corner of about 0 or 180 degrees, where the angle has no
-    // usable derivative: its defect is left out (it still counts in the report). A fold's
-    // crease is meant to keep its defect (as in the local flattening).
-    if (!isPanelInterior(model, v) || besideSliver(v) || touchesMarkedFace(m, v, in_fold)) continue;
+    // usable derivative: its defect is left out (it still counts in the report).
+    if (!isPanelInterior(model, v) || besideSliver(v)) continue;
     std::vector<double*> blocks{x[static_cast<size_t>(v.idx())].data()};
     std::vector<int> index_of(1, v.idx());
     auto block = [&](TriMesh::VertexHandle u) {
@@ -234,8 +271,7 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<
   for (auto v : m.vertices()) {
     double* p = x[static_cast<size_t>(v.idx())].data();
     const auto free = c.freeDirections(v.idx());
-    // A fold triangle keeps the normal the fold gave it: its vertices stay where the loop left them.
-    if (free.empty() || touchesMarkedFace(m, v, in_fold)) {
+    if (free.empty()) {
       if (problem.HasParameterBlock(p)) problem.SetParameterBlockConstant(p);
       continue;
     }
@@ -250,6 +286,10 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<
     if (sliver(q[0], q[1], q[2]) || !problem.HasParameterBlock(p[0]) || !problem.HasParameterBlock(p[1]) || !problem.HasParameterBlock(p[2])) continue;
     const Eigen::Vector3d n = (q[1] - q[0]).cross(q[2] - q[0]);
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<KeepAreaResidual, 1, 3, 3, 3>(new KeepAreaResidual{n.normalized(), n.norm()}), nullptr, p[0], p[1], p[2]);
+    if (const double cos_band = fold_bands[static_cast<size_t>(f.idx())]; cos_band > -2)
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FoldNormalResidual, 1, 3, 3, 3>(
+                                   new FoldNormalResidual{folds.normal[static_cast<size_t>(f.idx())], cos_band}),
+                               nullptr, p[0], p[1], p[2]);
   }
   for (const OutlineSide& side : outlineSides(sketch, m, kOutlineBand_mm, leeway_mm)) {
     double* p = x[static_cast<size_t>(side.vertex)].data();
@@ -291,7 +331,7 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const std::vector<
 }  // namespace
 
 PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const std::vector<VertexConstraint>& constraints,
-                                  const std::vector<StrokeSelection>& selection, const std::vector<char>& in_fold,
+                                  const std::vector<StrokeSelection>& selection, const FoldTargets& folds,
                                   const PolishOptions& options) {
   TriMesh& m = model.mesh;
   PolishResult result;
@@ -302,6 +342,7 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Eigen::Vector3d> before = positions(m);
   PolishConstraints c = polishConstraints(sketch, m, constraints, selection);
+  const std::vector<double> fold_bands = foldBands(m, folds);
   result.ran = true;
   const int scales = static_cast<int>(kDefectScales_rad.size());
   int retries = 0, used = 0;  // `used`: iterations of the rounds that stood, against the budget
@@ -311,7 +352,7 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
     const bool last_scale = round >= scales - 1;
     const int iterations = std::min(budget - used, std::max(10, budget / (scales + 1)));
     const std::vector<Eigen::Vector3d> round_start = positions(m);
-    const Solve s = solveOnce(sketch, model, in_fold, m, c, options.protrusion_leeway_mm,
+    const Solve s = solveOnce(sketch, model, folds, fold_bands, m, c, options.protrusion_leeway_mm,
                               kDefectScales_rad[static_cast<size_t>(std::min(round, scales - 1))], iterations, options.threads, left);
     if (round == 0 && retries == 0) result.initial_cost = s.initial_cost;
     result.iterations += s.iterations;

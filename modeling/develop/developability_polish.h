@@ -13,10 +13,12 @@
 // Levenberg-Marquardt runs with identity damping, each vertex's motion measured in units of its
 // smallest triangle altitude: its steps are damped minimum-norm Gauss-Newton steps, which move
 // the mesh as little as a step needs and small triangles in proportion. Fold triangles keep
-// their vertices where the loop left them. After each solve the active set adds what
+// their fold normals within a few degrees (a penalty beyond them), so a fold's crease can become
+// developable as a folded sheet is, without losing its angle. After each solve the active set adds what
 // planes cannot say (segment ends, outlines) and the solve is repeated. World mm.
 #pragma once
 
+#include "folds/fold_initialization.h"
 #include "mesh/model_mesh.h"
 #include "silhouette/zippering.h"
 #include "sketch/sketch.h"
@@ -46,9 +48,9 @@ struct PolishResult {
   bool kept = false;    // set by the pipeline: the polished mesh became the model
 };
 
-// `in_fold` (per face, empty for none): the fold triangles; their vertices keep their defects.
+// `folds`: the fold triangles and their normals (empty for none).
 PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const std::vector<VertexConstraint>& constraints,
-                                  const std::vector<StrokeSelection>& selection, const std::vector<char>& in_fold,
+                                  const std::vector<StrokeSelection>& selection, const FoldTargets& folds,
                                   const PolishOptions& options);
 
 }  // namespace sf

@@ -1,8 +1,9 @@
 #include "hull/exact_to_model.h"
 
+#include <algorithm>
 #include <map>
-#include <stdexcept>
 #include <numeric>
+#include <stdexcept>
 
 namespace sf::hull {
 namespace {
@@ -13,6 +14,33 @@ struct UnionFind {
   int find(int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); }
   void unite(int a, int b) { parent[find(a)] = find(b); }
 };
+
+using Corners = std::vector<ExactMesh::Vertex_index>;
+
+// A face's corners starting at its lexicographically smallest point (the orientation kept).
+Corners canonicalCorners(const ExactMesh& mesh, ExactMesh::Face_index f) {
+  Corners c;
+  for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) c.push_back(v);
+  const auto first = std::min_element(c.begin(), c.end(), [&](auto a, auto b) { return CGAL::compare_xyz(mesh.point(a), mesh.point(b)) == CGAL::SMALLER; });
+  std::rotate(c.begin(), first, c.end());
+  return c;
+}
+
+// The kept faces in an order set by their geometry alone. Corefinement creates faces and
+// vertices in the order its box intersections are reported, which varies with the memory
+// layout; copied in that order, the model, and every figure after it, changed between runs.
+std::vector<std::pair<ExactMesh::Face_index, Corners>> facesInCanonicalOrder(const ExactMesh& mesh, const std::vector<char>& keep) {
+  std::vector<std::pair<ExactMesh::Face_index, Corners>> faces;
+  for (auto f : mesh.faces())
+    if (keep[f.idx()]) faces.emplace_back(f, canonicalCorners(mesh, f));
+  auto less = [&](const auto& a, const auto& b) {
+    for (size_t k = 0; k < std::min(a.second.size(), b.second.size()); ++k)
+      if (const auto c = CGAL::compare_xyz(mesh.point(a.second[k]), mesh.point(b.second[k])); c != CGAL::EQUAL) return c == CGAL::SMALLER;
+    return a.second.size() < b.second.size();
+  };
+  std::sort(faces.begin(), faces.end(), less);
+  return faces;
+}
 
 }  // namespace
 
@@ -36,14 +64,14 @@ ModelMesh toModelMesh(const ExactMesh& mesh, const std::vector<HullSource>& sour
 
   ModelMesh out;
   std::map<int, TriMesh::VertexHandle> fan_vertex;  // fan root -> output vertex
-  for (auto f : mesh.faces()) {
-    if (!keep[f.idx()]) continue;
+  for (const auto& [f, corners] : facesInCanonicalOrder(mesh, keep)) {
     std::vector<TriMesh::VertexHandle> vs;
-    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+    for (auto v : corners) {
       const int root = fans.find(corner_id.at({static_cast<int>(f.idx()), static_cast<int>(v.idx())}));
       auto it = fan_vertex.find(root);
       if (it == fan_vertex.end()) {
         const auto& p = mesh.point(v);
+        CGAL::exact(p);  // rounded from the exact value, not from an interval that depends on how it was built
         it = fan_vertex.emplace(root, out.mesh.add_vertex({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())})).first;
       }
       vs.push_back(it->second);

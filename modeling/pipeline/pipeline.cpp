@@ -144,7 +144,7 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     polish.threads = options.threads;
     if (options.time_budget_s > 0)  // the polish ends within what is left of the run's budget
       polish.time_budget_s = std::min(polish.time_budget_s, std::max(0.0, options.time_budget_s - secondsSince(t0)));
-    result.polish = polishDevelopability(sketch, polished, result.tessellation.constraints, result.loop.selection, result.folds.in_fold, polish);
+    result.polish = polishDevelopability(sketch, polished, result.tessellation.constraints, result.loop.selection, result.folds, polish);
     if (result.polish.ran && !result.polish.folded &&
         measureDevelopability(polished, threshold).percent_developable > result.loop_percent_developable &&
         !worseConstraints(measureConstraints(sketch, polished, result.loop.selection),

@@ -25,8 +25,26 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 struct Index {
   int value = -1;  // the input point, or -1 for a point the mesher or an intersection added
 };
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<Index, K>;
-using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
+// Handles compared by insertion order instead of address: CGAL's mesher keeps its clusters in
+// maps keyed by vertex handle (and markDomain keys faces by handle), so with addresses the order
+// it visits them in, and with it the mesh, could change with the heap's layout.
+template <class Base>
+class TimeStamped : public Base {
+ public:
+  using Has_timestamp = CGAL::Tag_true;
+  template <class Tds2>
+  struct Rebind_TDS {
+    using Other = TimeStamped<typename Base::template Rebind_TDS<Tds2>::Other>;
+  };
+  using Base::Base;
+  std::size_t time_stamp() const { return time_stamp_; }
+  void set_time_stamp(std::size_t stamp) { time_stamp_ = stamp; }
+
+ private:
+  std::size_t time_stamp_ = std::size_t(-1);
+};
+using Vb = TimeStamped<CGAL::Triangulation_vertex_base_with_info_2<Index, K>>;
+using Fb = TimeStamped<CGAL::Delaunay_mesh_face_base_2<K>>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
 using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;

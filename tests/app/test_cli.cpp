@@ -117,8 +117,7 @@ class TestCli : public QObject {
     QVERIFY(!r["patterns"].empty());
     // L2 stretch is at least 1 (an isometry, as the cylinder's, gives 1 up to rounding).
     QVERIFY(r["stretch"]["l2"].get<double>() >= 1.0 - 1e-9);
-    if (name != "purse")  // folded over in places: see test_unfolding's examplesGiveCleanPatterns
-      for (const auto& p : r["patterns"]) QCOMPARE(p["flipped_triangles"].get<int>(), 0);
+    for (const auto& p : r["patterns"]) QCOMPARE(p["flipped_triangles"].get<int>(), 0);
     QVERIFY(r["timing_s"]["unfold"].get<double>() > 0);
   }
 

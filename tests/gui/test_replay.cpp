@@ -108,20 +108,13 @@ class TestReplay : public QObject {
     for (auto f : gui->model.mesh.faces()) panels.insert(gui->model.panel(f));
     QCOMPARE(cli["mesh"]["panels"].get<size_t>(), panels.size());
     QCOMPARE(cli["patterns"].size(), gui->unfolding.patterns.size());
-    // CGAL's mesher orders equal-quality triangles by address, so two processes mesh alike but
-    // not vertex for vertex: the vertex counts agree within 2 %, and coverage within 0.01 where
-    // the loop covers the silhouettes. The replayed bag's loop stops early (loop-stopped, an
-    // open defect of issue 6) at a coverage near 0.95 that varies by up to 0.03 between runs.
-    const double cli_coverage = cli["constraints"]["silhouette_coverage"].get<double>();
-    const double coverage_tolerance = std::min(cli_coverage, gui->constraints.silhouette_coverage) >= 0.999 ? 0.01 : 0.03;
-    QVERIFY2(std::abs(cli_coverage - gui->constraints.silhouette_coverage) < coverage_tolerance,
-             qPrintable(QString("coverage: CLI %1 (polish kept %2), window %3 (polish kept %4)")
-                            .arg(cli["constraints"]["silhouette_coverage"].get<double>())
-                            .arg(cli["polish"]["kept"].get<bool>())
-                            .arg(gui->constraints.silhouette_coverage)
-                            .arg(gui->polish.kept)));
-    const double vertices = cli["mesh"]["vertices"].get<double>();
-    QVERIFY(std::abs(vertices / gui->model.mesh.n_vertices() - 1) < 0.02);
+    // A sketch gives the same model in any process (theSameSketchGivesTheSameDraft), so the
+    // window's figures are the CLI's.
+    QCOMPARE(cli["mesh"]["vertices"].get<size_t>(), gui->model.mesh.n_vertices());
+    QCOMPARE(cli["constraints"]["silhouette_coverage"].get<double>(), gui->constraints.silhouette_coverage);
+    QCOMPARE(cli["constraints"]["silhouette_max_protrusion_mm"].get<double>(), gui->constraints.silhouette_max_protrusion_mm);
+    QCOMPARE(cli["developability"]["percent_developable"].get<double>(), gui->developability.percent_developable);
+    QCOMPARE(cli["stretch"]["l2"].get<double>(), gui->unfolding.l2_stretch);
   }
 
   void importModelShowsItsPatterns() {

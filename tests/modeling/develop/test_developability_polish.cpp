@@ -86,10 +86,9 @@ class TestDevelopabilityPolish : public QObject {
   void examplesImproveWithinTheirConstraints_data() {
     QTest::addColumn<QString>("name");
     // The cylinder is held to issue 4's 99 % (it measures 100: its hull's corner lines are mesh
-    // edges, so the polish can keep the prism's creases). The boot measures 80.9 to 83.3 over
-    // runs, from 11 to 12 % after the loop (CGAL's mesher orders equal candidates by address, so
-    // the mesh varies a little between processes, and the polish stops at its iteration budget
-    // before it converges); it is held to that less a margin.
+    // edges, so the polish can keep the prism's creases). The boot measures 83.4, from 13.7 %
+    // after the loop (the polish stops at its iteration budget before it converges); it is held
+    // to that less a margin, since any change to the stages before it moves the figure a little.
     QTest::addColumn<double>("at_least");
     QTest::newRow("cylinder") << "cylinder" << 99.0;
     QTest::newRow("boot") << "boot" << 75.0;
@@ -120,8 +119,8 @@ class TestDevelopabilityPolish : public QObject {
     const FoldDrift before = foldDrift(draft), after = foldDrift(r);
     qInfo("boot fold, %d triangles: off their fold normals by %.2f deg on average (%.2f at most) on the draft, %.2f (%.2f) at the end",
           r.folds.fold_faces, before.mean_deg, before.max_deg, after.mean_deg, after.max_deg);
-    // Issue 4's bound. Runs measure 5.1 to 5.3 degrees (3.3 on the draft); before the hull's corner
-    // lines were mesh edges, 10.6 to 11.6.
+    // Issue 4's bound. It measures 5.1 degrees (3.3 on the draft; the polish may turn a fold
+    // triangle 3 degrees off its normal); before the hull's corner lines were mesh edges, 10.6 to 11.6.
     QVERIFY2(after.mean_deg <= 10, qPrintable(QString::number(after.mean_deg)));
   }
 };

@@ -61,9 +61,7 @@ class TestOptimizationLoop : public QObject {
     QVERIFY(a.ok && b.ok);
     QVERIFY(a.folds.fold_faces > 20);
     // How far the fold region stands out toward the front viewer from its contour (FORMAT.md:
-    // "out" turns the fold's side toward the viewer). The two runs tessellate alike but not
-    // vertex for vertex (CGAL's mesher orders equal-quality triangles by address), so each run is
-    // measured on its own.
+    // "out" turns the fold's side toward the viewer). Each run is measured on its own.
     const Eigen::Vector3d toward = ViewFrame::of(View::Front).towardViewer();
     auto standOut = [&](const PipelineResult& r) {
       const TriMesh& m = r.model.mesh;

@@ -202,9 +202,9 @@ class TestTessellation : public QObject {
     QVERIFY(held > 0);
     QVERIFY(isEdgeManifold(m));
     // No degenerate triangles after smoothing: none loses more than 99.9 % of its area on H or
-    // gets an angle below 0.2 degrees. (CGAL's mesher orders equal-quality triangles by address,
-    // so meshes, and these extremes, vary a little between runs: seen 0.55 to 1.2 degrees on the
-    // doctor bag, whose hull has 0.001 mm edges where three walls nearly meet.)
+    // gets an angle below 0.2 degrees. (Any change to the stages before it moves these extremes:
+    // seen 0.55 to 7.2 degrees on the doctor bag, whose hull has 0.001 mm edges where three walls
+    // nearly meet.)
     const TriMesh& H = r.tessellation.mesh.mesh;
     double worst_ratio = 1e300, worst_angle = 180;
     for (auto f : m.faces()) {
@@ -283,6 +283,29 @@ class TestTessellation : public QObject {
     in.points[6].y() = in.points[7].y() = 60;
     const SheetMeshOutput fine = meshSheet(in);
     QVERIFY(!fine.refinement_stopped && !fine.shape_relaxed && !fine.triangles.empty());
+  }
+
+  void theSameSketchGivesTheSameDraft() {
+    // Corefinement reports its intersections, and CGAL's mesher breaks its ties, in an order set
+    // by memory addresses; the hull is copied in an order set by its geometry and the mesher
+    // compares insertion stamps, so a sketch gives the same model whatever the heap holds (before,
+    // the doctor bag came out with 9197 to 9264 vertices from one run to the next).
+    const Sketch bag = loadExample("doctor-bag");
+    PipelineOptions o;
+    o.initialize_only = true;
+    const PipelineResult first = runPipeline(bag, o);
+    std::vector<std::vector<char>> clutter;  // blocks of assorted sizes, kept, so the heap differs
+    for (size_t k = 1; k <= 300; ++k) clutter.emplace_back((k * 7919) % 200000 + 16);
+    const PipelineResult second = runPipeline(bag, o);
+    QVERIFY(first.ok && second.ok);
+    const TriMesh &a = first.model.mesh, &b = second.model.mesh;
+    QCOMPARE(b.n_vertices(), a.n_vertices());
+    QCOMPARE(b.n_faces(), a.n_faces());
+    for (auto v : a.vertices()) QVERIFY(a.point(v) == b.point(v));
+    for (auto f : a.faces()) {
+      auto i = a.cfv_begin(f), j = b.cfv_begin(TriMesh::FaceHandle(f.idx()));
+      for (int k = 0; k < 3; ++k, ++i, ++j) QCOMPARE(j->idx(), i->idx());
+    }
   }
 
   void targetVerticesLandsNearTheCount() {

@@ -167,27 +167,19 @@ class TestUnfolding : public QObject {
       const UnfoldResult& u = r.unfolding;
       QVERIFY2(u.diag.errors.empty(), name);
       QVERIFY2(!u.patterns.empty(), name);
-      // The purse's model is folded over (dihedral turns of 140-180 deg) at its top view's crease
-      // near (27, -34, 73) mm already in the draft, a tessellation defect not fixed yet: about
-      // half of the runs (the mesher's order depends on addresses) fall back to LSCM with flips.
-      if (std::string(name) != "purse")
-        for (const Pattern& p : u.patterns) {
-          QVERIFY2(p.figures.flipped_triangles == 0, qPrintable(QString("%1 %2: %3 flips").arg(name).arg(p.name.c_str()).arg(p.figures.flipped_triangles)));
-          QVERIFY2(!p.figures.self_overlap, name);
-          QVERIFY2(p.method == "abf++", qPrintable(QString("%1 %2: %3").arg(name).arg(p.name.c_str()).arg(p.method.c_str())));
-        }
+      for (const Pattern& p : u.patterns) {
+        QVERIFY2(p.figures.flipped_triangles == 0, qPrintable(QString("%1 %2: %3 flips").arg(name).arg(p.name.c_str()).arg(p.figures.flipped_triangles)));
+        QVERIFY2(!p.figures.self_overlap, name);
+        QVERIFY2(p.method == "abf++", qPrintable(QString("%1 %2: %3").arg(name).arg(p.name.c_str()).arg(p.method.c_str())));
+      }
       double worst = 0;
       for (const SeamFigures& s : u.seams) worst = std::max(worst, std::abs(s.length_a_mm / s.length_b_mm - 1));
       qInfo("%s: %zu pattern(s), L2 %.4f, Linf %.3f, worst seam mismatch %.3f %%", name, u.patterns.size(), u.l2_stretch,
             u.linf_stretch, 100 * worst);
       // The outlines are trued, so the two sides of a seam agree although no example is fully
-      // developable (without the truing: 5 % on the boot, 55 % on the purse). Where the truing
-      // could not stand (in some processes the purse's mesh comes out folded, see above) the
-      // report says so with outline-not-trued, and that example is not held to it.
-      const bool trued = std::none_of(u.diag.warnings.begin(), u.diag.warnings.end(),
-                                      [](const Diagnostic& d) { return d.code == Code::OutlineNotTrued; });
-      if (trued || std::string(name) != "purse")
-        QVERIFY2(worst <= 0.005, qPrintable(QString("%1: seam sides differ by %2 %").arg(name).arg(100 * worst)));
+      // developable (without the truing the sides of the boot's front seam differ by 5 %).
+      for (const Diagnostic& d : u.diag.warnings) QVERIFY2(d.code != Code::OutlineNotTrued, qPrintable(QString("%1: %2").arg(name).arg(d.message.c_str())));
+      QVERIFY2(worst <= 0.005, qPrintable(QString("%1: seam sides differ by %2 %").arg(name).arg(100 * worst)));
     }
   }
 

@@ -3,6 +3,7 @@
 #include "app/gui/sketch_commands.h"
 #include "sketch/freehand.h"
 #include "sketch/outline.h"
+#include "sketch/stroke_snapping.h"
 #include "sketch/view_frame.h"
 
 #include <QContextMenuEvent>
@@ -19,6 +20,7 @@ namespace {
 
 constexpr double kSnapPx = 12;        // endpoints this close to a partner's extent snap onto it
 constexpr double kOutlineSnapPx = 4;  // seam and border ends this close to an outline end on it
+constexpr double kFollowOutlinePx = 6;  // a border this close to an outline all along follows it
 
 QColor colourOf(StrokeType t) {
   switch (t) {
@@ -114,7 +116,6 @@ int SketchCanvas::strokeAt(const QPointF& px, double radius_px) const {
 
 std::vector<SketchCanvas::Extent> SketchCanvas::partnerExtents(StrokeType type) const {
   std::vector<Extent> out;
-  if (type == StrokeType::Silhouette) return out;
   const ViewFrame mine = ViewFrame::of(view_);
   for (View other : kAllViews) {
     if (other == view_) continue;
@@ -123,12 +124,16 @@ std::vector<SketchCanvas::Extent> SketchCanvas::partnerExtents(StrokeType type) 
       const int world = a == 0 ? mine.u_axis : mine.v_axis;
       const int b = theirs.u_axis == world ? 0 : theirs.v_axis == world ? 1 : -1;
       if (b < 0) continue;
+      // A silhouette's partner is the whole of the other view's outline: all its silhouettes.
+      Extent outline{viewName(other), a, 1e300, -1e300};
       for (const Stroke& s : doc_->sketch().view(other).strokes) {
         if (s.type != type || !s.pair.empty() || s.points.empty()) continue;
         Extent e{s.id, a, 1e300, -1e300};
         for (const auto& p : s.points) e.lo = std::min(e.lo, p[b]), e.hi = std::max(e.hi, p[b]);
-        out.push_back(e);
+        if (type != StrokeType::Silhouette) out.push_back(e);
+        outline.lo = std::min(outline.lo, e.lo), outline.hi = std::max(outline.hi, e.hi);
       }
+      if (type == StrokeType::Silhouette && outline.lo <= outline.hi) out.push_back(outline);
     }
   }
   return out;
@@ -186,7 +191,8 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
     if (!s.pair.empty()) p.drawText(toWidget(s.points.front()) + QPointF(4, 12), QString::fromStdString("↔ " + s.pair));
   }
   paintProblems(p);
-  // While a feature is drawn: the extent of its candidate partners, to end it on.
+  // While a stroke is drawn: the extent of its candidate partners (for a silhouette, the other
+  // views' outlines), to end it on.
   if (isPen(tool_) && !trace_.empty()) {
     p.setPen(QPen(QColor(80, 140, 255), 1, Qt::DotLine));
     for (const Extent& e : partnerExtents(typeOf(tool_)))
@@ -323,11 +329,22 @@ void SketchCanvas::finishTrace() {
   trace_.clear();
   update();
   if (s.points.size() < (s.closed ? 3u : 2u)) return;  // a click, not a stroke
-  // Snap the ends onto a candidate partner's extent, so that a pairing (context menu) matches.
+  // A silhouette spans the shared axis as the other views' outlines do; a feature's ends snap
+  // onto a candidate partner's extent, so that a pairing (context menu) matches.
   for (const Extent& e : partnerExtents(type))
-    for (Eigen::Vector2d* end : {&s.points.front(), &s.points.back()})
-      for (double c : {e.lo, e.hi})
-        if (std::abs((*end)[e.canvas_axis] - c) * scale_ < kSnapPx) (*end)[e.canvas_axis] = c;
+    if (type == StrokeType::Silhouette) snapExtent(s.points, e.canvas_axis, e.lo, e.hi, kSnapPx / scale_);
+    else
+      for (Eigen::Vector2d* end : {&s.points.front(), &s.points.back()})
+        for (double c : {e.lo, e.hi})
+          if (std::abs((*end)[e.canvas_axis] - c) * scale_ < kSnapPx) (*end)[e.canvas_axis] = c;
+  // A border drawn along a silhouette is that part of the outline (an open sole or top).
+  if (type == StrokeType::Border)
+    for (const Stroke& other : doc_->sketch().view(view_).strokes)
+      if (other.type == StrokeType::Silhouette)
+        if (auto along = followOutline(s.points, other.points, kFollowOutlinePx / scale_)) {
+          s.points = std::move(*along);
+          break;
+        }
   // Seam and border ends snap onto this view's silhouettes and borders when they end a few pixels
   // from one: a seam that stops just short of the outline would leave a slit instead of a cut.
   if (type == StrokeType::Seam || type == StrokeType::Border)

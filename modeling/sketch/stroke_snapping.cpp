@@ -1,0 +1,97 @@
+#include "sketch/stroke_snapping.h"
+
+#include "sketch/outline.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sf {
+
+bool snapExtent(std::vector<Eigen::Vector2d>& points, int axis, double lo, double hi, double tolerance_mm) {
+  if (points.empty() || !(hi > lo)) return false;
+  double a = points[0][axis], b = a;
+  for (const auto& p : points) a = std::min(a, p[axis]), b = std::max(b, p[axis]);
+  if (!(b > a) || std::abs(a - lo) > tolerance_mm || std::abs(b - hi) > tolerance_mm) return false;
+  for (auto& p : points) p[axis] = lo + (p[axis] - a) * (hi - lo) / (b - a);
+  for (auto& p : points) p[axis] = std::clamp(p[axis], lo, hi);  // the ends exactly, past rounding
+  return true;
+}
+
+namespace {
+
+// Arclength along a closed polyline of a point on its segment i.
+double arclengthAt(const std::vector<Eigen::Vector2d>& outline, const std::vector<double>& start, const PolylinePoint& at) {
+  return start[static_cast<size_t>(at.segment)] + (at.point - outline[static_cast<size_t>(at.segment)]).norm();
+}
+
+// Whether s lies on the way forward (increasing arclength, wrapping at `length`) from a to b.
+bool onTheWayForward(double a, double b, double s, double length) {
+  auto ahead = [&](double x) { return std::fmod(x - a + 2 * length, length); };
+  return ahead(s) <= ahead(b);
+}
+
+}  // namespace
+
+std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eigen::Vector2d>& stroke,
+                                                          const std::vector<Eigen::Vector2d>& outline, double tolerance_mm) {
+  const size_t n = outline.size();
+  if (stroke.size() < 2 || n < 3 || !(tolerance_mm > 0)) return std::nullopt;
+  // Within the band everywhere, sampled finer than the tolerance: a straight chord across a
+  // curve of the outline leaves it between its ends.
+  for (size_t i = 0; i + 1 < stroke.size(); ++i) {
+    const Eigen::Vector2d a = stroke[i], b = stroke[i + 1];
+    const int steps = std::max(1, static_cast<int>(std::ceil(2 * (b - a).norm() / tolerance_mm)));
+    for (int k = 0; k <= steps; ++k)
+      if (distanceToPolyline(outline, true, a + (b - a) * (static_cast<double>(k) / steps)) > tolerance_mm) return std::nullopt;
+  }
+  std::vector<double> start(n + 1, 0.0);
+  for (size_t i = 0; i < n; ++i) start[i + 1] = start[i] + (outline[(i + 1) % n] - outline[i]).norm();
+  const double length = start[n];
+  const PolylinePoint first = nearestOnPolyline(outline, true, stroke.front()), last = nearestOnPolyline(outline, true, stroke.back());
+  // The way round: the one passing the outline point nearest the stroke's middle.
+  double along = 0;
+  for (size_t i = 0; i + 1 < stroke.size(); ++i) along += (stroke[i + 1] - stroke[i]).norm();
+  Eigen::Vector2d middle = stroke.back();
+  double walked = 0;
+  for (size_t i = 0; i + 1 < stroke.size(); ++i) {
+    const double l = (stroke[i + 1] - stroke[i]).norm();
+    if (l > 0 && walked + l >= along / 2) {
+      middle = stroke[i] + (stroke[i + 1] - stroke[i]) * ((along / 2 - walked) / l);
+      break;
+    }
+    walked += l;
+  }
+  const double a = arclengthAt(outline, start, first), b = arclengthAt(outline, start, last);
+  const bool forward = onTheWayForward(a, b, arclengthAt(outline, start, nearestOnPolyline(outline, true, middle)), length);
+  std::vector<Eigen::Vector2d> run{first.point};
+  auto add = [&](const Eigen::Vector2d& p) {
+    if ((p - run.back()).norm() > 1e-9) run.push_back(p);
+  };
+  const int m = static_cast<int>(n);
+  if (forward) {
+    // The outline's points after the first's segment start, up to the last's segment start.
+    const int count = (last.segment - first.segment + m) % m + (a > b && first.segment == last.segment ? m : 0);
+    for (int k = 1; k <= count; ++k) add(outline[static_cast<size_t>((first.segment + k) % m)]);
+  } else {
+    // Backward: the first's segment start, then down to the point after the last's segment start.
+    const int count = (first.segment - last.segment + m) % m + (b > a && first.segment == last.segment ? m : 0);
+    for (int k = 0; k < count; ++k) add(outline[static_cast<size_t>((first.segment - k + m) % m)]);
+  }
+  add(last.point);
+  // Each end on the outline's nearest point of its segment's two when that is within the
+  // tolerance: a run starting a hair from an outline point would give the mesher a sliver of a
+  // segment to resolve (the replayed doctor bag's mesh grew from 9k to 24k vertices).
+  auto snapEnd = [&](Eigen::Vector2d& end, const PolylinePoint& at) {
+    const Eigen::Vector2d& p = outline[static_cast<size_t>(at.segment)];
+    const Eigen::Vector2d& q = outline[static_cast<size_t>((at.segment + 1) % m)];
+    const Eigen::Vector2d& nearer = (p - at.point).norm() <= (q - at.point).norm() ? p : q;
+    if ((nearer - at.point).norm() <= tolerance_mm) end = nearer;
+  };
+  snapEnd(run.front(), first);
+  snapEnd(run.back(), last);
+  run.erase(std::unique(run.begin(), run.end(), [](const auto& x, const auto& y) { return (x - y).norm() <= 1e-9; }), run.end());
+  if (run.size() < 2) return std::nullopt;
+  return run;
+}
+
+}  // namespace sf

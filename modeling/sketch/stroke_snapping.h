@@ -1,0 +1,28 @@
+// Drawing aids for freehand strokes: what a designer means when a stroke lands within a few
+// pixels of what is already drawn. Canvas millimetres; the callers turn their pixel tolerances
+// into millimetres at the canvas's zoom.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <vector>
+
+namespace sf {
+
+// A silhouette drawn in a second view spans the shared axis as the first view's silhouettes do:
+// when its lowest and highest coordinates along canvas axis `axis` (0: u, 1: v) both lie within
+// `tolerance_mm` of lo and hi, that coordinate is mapped linearly onto [lo, hi], so the views
+// agree exactly (a hand misses by a little, and the model would then follow the narrower
+// view). Returns whether it snapped; otherwise the points are unchanged.
+bool snapExtent(std::vector<Eigen::Vector2d>& points, int axis, double lo, double hi, double tolerance_mm);
+
+// An open border drawn along a closed outline (every point of it within `tolerance_mm` of the
+// outline) becomes the outline's own run, from the outline point nearest its first point to
+// the one nearest its last, the way round the stroke goes: an open sole drawn along the bottom
+// of a wobbly freehand outline then lies exactly on it, as the hull's trimming needs. nullopt
+// when the stroke leaves the outline's band somewhere.
+std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eigen::Vector2d>& stroke,
+                                                          const std::vector<Eigen::Vector2d>& outline, double tolerance_mm);
+
+}  // namespace sf

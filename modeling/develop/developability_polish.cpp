@@ -107,6 +107,14 @@ struct OutsideResidual {
   }
 };
 
+// (b - a) x (c - a): the triangle's normal, twice its area long.
+template <typename T>
+std::array<T, 3> areaNormal(const T* a, const T* b, const T* c) {
+  T u[3], w[3];
+  for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], w[k] = c[k] - a[k];
+  return {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+}
+
 // Keeps a triangle from collapsing or turning over (which defects alone do not see): residual
 // per unit of its area lost below half, measured along its original normal.
 struct KeepAreaResidual {
@@ -114,9 +122,8 @@ struct KeepAreaResidual {
   double area2 = 0;        // twice the original area
   template <typename T>
   bool operator()(const T* a, const T* b, const T* c, T* r) const {
-    T u[3], w[3];
-    for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], w[k] = c[k] - a[k];
-    const T along = (u[1] * w[2] - u[2] * w[1]) * normal.x() + (u[2] * w[0] - u[0] * w[2]) * normal.y() + (u[0] * w[1] - u[1] * w[0]) * normal.z();
+    const std::array<T, 3> n = areaNormal(a, b, c);
+    const T along = n[0] * normal.x() + n[1] * normal.y() + n[2] * normal.z();
     const T lost = T(0.5) - along / T(area2);
     r[0] = lost > T(0) ? T(kKeepAreaWeight) * lost : T(0);
     return true;
@@ -130,9 +137,7 @@ struct FoldNormalResidual {
   double cos_band;
   template <typename T>
   bool operator()(const T* a, const T* b, const T* c, T* r) const {
-    T u[3], w[3];
-    for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], w[k] = c[k] - a[k];
-    const T n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const std::array<T, 3> n = areaNormal(a, b, c);
     const T len = ceres::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     const T lost = T(cos_band) - (n[0] * target.x() + n[1] * target.y() + n[2] * target.z()) / len;
     r[0] = lost > T(0) ? T(kFoldWeight) * lost : T(0);

@@ -46,6 +46,10 @@ Eigen::Vector3d StrokeChart::toWorld(const Eigen::Vector2d& sd) const {
 
 namespace {
 
+// Two unit directions (segments, face normals) this close to parallel count as one: no corner,
+// no crease.
+constexpr double kCollinearCosine = 1.0 - 1e-12;
+
 // True when both ends of the edge lie on one segment of a silhouette of a view whose walls
 // neither neighbouring face lies on: the hull touches that wall along this edge only.
 bool onOtherSilhouette(const Sketch& sketch, const ModelMesh& hull, TriMesh::EdgeHandle e) {
@@ -96,7 +100,7 @@ std::vector<char> keptCorners(const Sketch& sketch, View view, int stroke, doubl
   double last = 0;
   for (int k = 1; k < n && k < s.segmentCount(); ++k) {
     const double at = chart.segmentStartArclength(k);
-    const bool corner = direction(k - 1).dot(direction(k)) < 1.0 - 1e-12;
+    const bool corner = direction(k - 1).dot(direction(k)) < kCollinearCosine;
     if (corner && at - last >= spacing && (!s.closed || chart.length() - at >= spacing)) kept[static_cast<size_t>(k)] = 1, last = at;
   }
   return kept;
@@ -157,7 +161,7 @@ HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull, double corner
       continue;
     }
     const auto n0 = m.normal(f0), n1 = m.normal(f1);
-    if ((n0 | n1) < 1.0 - 1e-12) {  // a crease: the prism's corner line
+    if ((n0 | n1) < kCollinearCosine) {  // a crease: the prism's corner line
       out.break_edge[e.idx()] = 1;
       const SegmentRef a = key(f0), b = key(f1);
       if (std::abs(a.segment - b.segment) == 1) {

@@ -286,10 +286,11 @@ class TestTessellation : public QObject {
   }
 
   void theSameSketchGivesTheSameDraft() {
-    // Corefinement reports its intersections, and CGAL's mesher breaks its ties, in an order set
-    // by memory addresses; the hull is copied in an order set by its geometry and the mesher
-    // compares insertion stamps, so a sketch gives the same model whatever the heap holds (before,
-    // the doctor bag came out with 9197 to 9264 vertices from one run to the next).
+    // Corefinement reports its intersections in an order set by memory addresses, and CGAL's
+    // mesher keys its clusters by handle; the hull is copied in an order set by its geometry and
+    // the mesher's handles compare by insertion stamps, so a sketch gives the same model whatever
+    // the heap holds (before, the doctor bag came out with 9197 to 9264 vertices from one run to
+    // the next).
     const Sketch bag = loadExample("doctor-bag");
     PipelineOptions o;
     o.initialize_only = true;

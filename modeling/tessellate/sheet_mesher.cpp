@@ -47,7 +47,44 @@ using Vb = TimeStamped<CGAL::Triangulation_vertex_base_with_info_2<Index, K>>;
 using Fb = TimeStamped<CGAL::Delaunay_mesh_face_base_2<K>>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
-using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
+
+// CGAL's size and shape criteria, except that a triangle whose circumradius is below a floor is
+// not refined for its shape: refinement would split it at its circumcentre, closer than the floor
+// to its corners. Where a feature crosses a hull crease at a small angle, the shape bound cannot
+// hold at the crossing, and Ruppert refinement cascades toward it: the boot's fold crosses its
+// instep creases at 11-20 degrees, and left clusters of triangles with 0.005 mm edges, hundreds of
+// vertices whose 1-rings were too small to reach the report's threshold. A sliver (an angle below
+// about 0.6 degrees: lines too close to separate) is still refined, and the mesher stops there.
+constexpr double kSliverShapeBound = 1e-4;  // the squared sine of the smallest angle
+class Criteria : public CGAL::Delaunay_mesh_size_criteria_2<CDT> {
+  using Base = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
+
+ public:
+  Criteria(double shape_bound, double size_bound, double floor) : Base(shape_bound, size_bound), floor_(floor) {}
+
+  class Is_bad : public Base::Is_bad {
+   public:
+    Is_bad(const Base::Is_bad& base, double floor) : Base::Is_bad(base), squared_floor_(floor * floor) {}
+    using Base::Is_bad::operator();
+    CGAL::Mesh_2::Face_badness operator()(const CDT::Face_handle& f, Quality& q) const {
+      const CGAL::Mesh_2::Face_badness badness = Base::Is_bad::operator()(f, q);
+      if (badness != CGAL::Mesh_2::BAD || q.sine() < kSliverShapeBound) return badness;
+      const K::Point_2 &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
+      const double area = CGAL::area(a, b, c);  // R^2 = |ab|^2 |bc|^2 |ca|^2 / (16 area^2)
+      if (CGAL::squared_distance(a, b) * CGAL::squared_distance(b, c) * CGAL::squared_distance(c, a) >= 16 * area * area * squared_floor_)
+        return badness;
+      q.first = this->B;  // its stored quality must say the same (CGAL reads it back)
+      return CGAL::Mesh_2::NOT_BAD;
+    }
+
+   private:
+    double squared_floor_;
+  };
+  Is_bad is_bad_object() const { return Is_bad(Base::is_bad_object(), floor_); }
+
+ private:
+  double floor_;
+};
 using FixedEdgeMesher = CGAL::Delaunay_mesher_no_edge_refinement_2<CDT, Criteria>;
 using SplittingMesher = CGAL::Delaunay_mesher_2<CDT, Criteria>;
 
@@ -62,6 +99,10 @@ constexpr double kMeanToLongestEdge = 0.6;
 constexpr double kQualityShapeBound = 0.125;
 constexpr double kRelaxedShapeBound = 0.01;
 
+// The circumradius, as a share of the target edge, below which a triangle is not refined for its
+// shape (Criteria).
+constexpr double kShapeFloor = 0.5;
+
 enum class Refinement { Done, Cascaded, Failed };
 
 // Refines until the criteria hold, or gives up past `max_vertices` or as many steps (Cascaded:
@@ -74,7 +115,7 @@ Refinement refine(CDT& cdt, double h, double shape_bound, size_t max_vertices) {
   // steps are bounded too. Its assertions stay on in this file (CMakeLists.txt): one that fails
   // ends the refinement here.
   try {
-    Mesher mesher(cdt, Criteria(shape_bound, h / kMeanToLongestEdge));
+    Mesher mesher(cdt, Criteria(shape_bound, h / kMeanToLongestEdge, kShapeFloor * h));
     mesher.init(true);
     const size_t max_steps = 4 * max_vertices + 10000;
     for (size_t steps = 0; !mesher.is_refinement_done(); ++steps) {

@@ -237,6 +237,20 @@ class TestTessellation : public QObject {
     if (s.small_angle_triangles == 0) QVERIFY(s.min_angle_deg >= 20.0);
   }
 
+  void refinementDoesNotCascadeAtCrossings_data() { examplesData(); }
+  void refinementDoesNotCascadeAtCrossings() {
+    // Where a feature crosses a hull crease at a small angle the angle bound cannot hold, and
+    // refinement used to cascade toward the crossing: the boot had 447 edges under a fiftieth of
+    // its target (the shortest 0.004 mm), the purse 2503, 15 % of its edges.
+    QFETCH(QString, name);
+    const PipelineResult& r = resultFor(name.toStdString());
+    const TriMesh& m = r.tessellation.mesh.mesh;
+    int tiny = 0;
+    for (auto e : m.edges()) tiny += m.calc_edge_length(e) < r.target_edge_mm / 50 ? 1 : 0;
+    qInfo("%s: %d of %zu edges shorter than %.3f mm", qPrintable(name), tiny, m.n_edges(), r.target_edge_mm / 50);
+    QVERIFY(tiny <= 0.01 * m.n_edges());
+  }
+
   void theHullOfAPolygonTessellatesDevelopable() {
     // An octagonal tube (the top view a regular octagon of radius 50, the rims trimmed by borders)
     // is exactly developable. Four of its corner lines touch the front and side walls; the other

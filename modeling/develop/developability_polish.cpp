@@ -30,10 +30,15 @@ constexpr std::array<double, 3> kDefectScales_rad = {1e-3, 1e-4, 1e-5};
 // the CLI give the same model): at most 300 in all, fewer on large meshes (an iteration costs
 // about V^1.3), at least 30, in rounds of a quarter of it: one per scale, then as many at the
 // last scale as the active set needs and the budget allows. The time budget (PolishOptions) is
-// only a safety net.
+// only a safety net. (The boot, 3400 interior vertices: 92.6 % developable after 88 iterations,
+// 95.3 % after 293.)
 constexpr int kMaxRounds = 8;
 constexpr int kMaxFoldRetries = 3;
-int iterationBudget(int interior_vertices) { return std::clamp(300000 / std::max(1, interior_vertices), 30, 300); }
+// After the first round, only vertices within 3 rings of one whose D(V) is above half the
+// threshold move (activeRegion).
+constexpr int kActiveRings = 3;
+constexpr double kActiveShare = 0.5;
+int iterationBudget(int interior_vertices) { return std::clamp(1000000 / std::max(1, interior_vertices), 30, 300); }
 // The penalty for reaching outside a silhouette: residual per mm, against defects in radians. A
 // protrusion of 0.01 mm weighs as much as a defect of 1e-3 rad, a hundred times the defects left.
 constexpr double kOutsideWeight = 0.1;
@@ -243,7 +248,8 @@ std::vector<double> foldBands(const TriMesh& m, const FoldTargets& folds) {
 }
 
 Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const FoldTargets& folds, const std::vector<double>& fold_bands, TriMesh& m,
-                const PolishConstraints& c, double leeway_mm, double defect_scale_rad, int iterations, int threads, double seconds) {
+                const PolishConstraints& c, const std::vector<char>& active, double leeway_mm, double defect_scale_rad, int iterations,
+                int threads, double seconds) {
   std::vector<Eigen::Vector3d> x = positions(m);
   ceres::Problem problem;
   auto besideSliver = [&](TriMesh::VertexHandle v) {
@@ -253,10 +259,16 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const FoldTargets&
     }
     return false;
   };
+  auto touchesActive = [&](TriMesh::VertexHandle v) {
+    if (active[static_cast<size_t>(v.idx())]) return true;
+    for (auto u : m.vv_range(v))
+      if (active[static_cast<size_t>(u.idx())]) return true;
+    return false;
+  };
   for (auto v : m.vertices()) {
     // A vertex beside a sliver has a corner of about 0 or 180 degrees, where the angle has no
     // usable derivative: its defect is left out (it still counts in the report).
-    if (!isPanelInterior(model, v) || besideSliver(v)) continue;
+    if (!isPanelInterior(model, v) || besideSliver(v) || !touchesActive(v)) continue;
     std::vector<double*> blocks{x[static_cast<size_t>(v.idx())].data()};
     std::vector<int> index_of(1, v.idx());
     auto block = [&](TriMesh::VertexHandle u) {
@@ -276,7 +288,7 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const FoldTargets&
   for (auto v : m.vertices()) {
     double* p = x[static_cast<size_t>(v.idx())].data();
     const auto free = c.freeDirections(v.idx());
-    if (free.empty()) {
+    if (free.empty() || !active[static_cast<size_t>(v.idx())]) {
       if (problem.HasParameterBlock(p)) problem.SetParameterBlockConstant(p);
       continue;
     }
@@ -288,7 +300,9 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const FoldTargets&
     std::array<Eigen::Vector3d, 3> q;
     int k = 0;
     for (auto v : m.fv_range(f)) p[static_cast<size_t>(k)] = x[static_cast<size_t>(v.idx())].data(), q[static_cast<size_t>(k++)] = x[static_cast<size_t>(v.idx())];
-    if (sliver(q[0], q[1], q[2]) || !problem.HasParameterBlock(p[0]) || !problem.HasParameterBlock(p[1]) || !problem.HasParameterBlock(p[2])) continue;
+    if (sliver(q[0], q[1], q[2]) || !std::all_of(p.begin(), p.end(), [&](double* b) { return problem.HasParameterBlock(b); }) ||
+        std::all_of(p.begin(), p.end(), [&](double* b) { return problem.IsParameterBlockConstant(b); }))
+      continue;
     const Eigen::Vector3d n = (q[1] - q[0]).cross(q[2] - q[0]);
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<KeepAreaResidual, 1, 3, 3, 3>(new KeepAreaResidual{n.normalized(), n.norm()}), nullptr, p[0], p[1], p[2]);
     if (const double cos_band = fold_bands[static_cast<size_t>(f.idx())]; cos_band > -2)
@@ -333,6 +347,26 @@ Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const FoldTargets&
           summary.termination_type == ceres::CONVERGENCE};
 }
 
+// The vertices within kActiveRings of a panel-interior vertex whose D(V) is above a share of the
+// threshold: after the first round the rest of the mesh is developable, and holding it keeps
+// each later round's normal equations (whose factorization is most of an iteration) small.
+std::vector<char> activeRegion(const ModelMesh& model, double threshold_deg_per_m2) {
+  const TriMesh& m = model.mesh;
+  const DevelopabilityFigures d = measureDevelopability(model, threshold_deg_per_m2);
+  std::vector<char> active(m.n_vertices(), 0);
+  for (auto v : m.vertices())
+    if (isPanelInterior(model, v) && d.defect_deg_per_m2[static_cast<size_t>(v.idx())] >= kActiveShare * threshold_deg_per_m2)
+      active[static_cast<size_t>(v.idx())] = 1;
+  for (int ring = 0; ring < kActiveRings; ++ring) {
+    std::vector<char> grown = active;
+    for (auto v : m.vertices())
+      if (active[static_cast<size_t>(v.idx())])
+        for (auto u : m.vv_range(v)) grown[static_cast<size_t>(u.idx())] = 1;
+    active = std::move(grown);
+  }
+  return active;
+}
+
 }  // namespace
 
 PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const std::vector<VertexConstraint>& constraints,
@@ -357,7 +391,8 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
     const bool last_scale = round >= scales - 1;
     const int iterations = std::min(budget - used, std::max(10, budget / (scales + 1)));
     const std::vector<Eigen::Vector3d> round_start = positions(m);
-    const Solve s = solveOnce(sketch, model, folds, fold_bands, m, c, options.protrusion_leeway_mm,
+    const std::vector<char> active = round == 0 ? std::vector<char>(m.n_vertices(), 1) : activeRegion(model, sketch.settings.developable_threshold_deg_per_m2);
+    const Solve s = solveOnce(sketch, model, folds, fold_bands, m, c, active, options.protrusion_leeway_mm,
                               kDefectScales_rad[static_cast<size_t>(std::min(round, scales - 1))], iterations, options.threads, left);
     if (round == 0 && retries == 0) result.initial_cost = s.initial_cost;
     result.iterations += s.iterations;

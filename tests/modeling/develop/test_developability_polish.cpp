@@ -85,13 +85,12 @@ class TestDevelopabilityPolish : public QObject {
 
   void examplesImproveWithinTheirConstraints_data() {
     QTest::addColumn<QString>("name");
-    // The cylinder is held to issue 4's 99 % (it measures 100: its hull's corner lines are mesh
-    // edges, so the polish can keep the prism's creases). The boot measures 83.4, from 13.7 %
-    // after the loop (the polish stops at its iteration budget before it converges); it is held
-    // to that less a margin, since any change to the stages before it moves the figure a little.
+    // Issue 4's targets: the cylinder 99 % (it measures 100: its hull's corner lines are mesh
+    // edges, so the polish can keep the prism's creases), the boot 95 % (it measures 95.3, from
+    // 15.2 % after the loop; the paper's boot: 94.5).
     QTest::addColumn<double>("at_least");
     QTest::newRow("cylinder") << "cylinder" << 99.0;
-    QTest::newRow("boot") << "boot" << 75.0;
+    QTest::newRow("boot") << "boot" << 95.0;
   }
   void examplesImproveWithinTheirConstraints() {
     QFETCH(QString, name);
@@ -119,7 +118,7 @@ class TestDevelopabilityPolish : public QObject {
     const FoldDrift before = foldDrift(draft), after = foldDrift(r);
     qInfo("boot fold, %d triangles: off their fold normals by %.2f deg on average (%.2f at most) on the draft, %.2f (%.2f) at the end",
           r.folds.fold_faces, before.mean_deg, before.max_deg, after.mean_deg, after.max_deg);
-    // Issue 4's bound. It measures 5.1 degrees (3.3 on the draft; the polish may turn a fold
+    // Issue 4's bound. It measures 7.2 degrees (6.5 on the draft; the polish may turn a fold
     // triangle 3 degrees off its normal); before the hull's corner lines were mesh edges, 10.6 to 11.6.
     QVERIFY2(after.mean_deg <= 10, qPrintable(QString::number(after.mean_deg)));
   }

@@ -391,7 +391,8 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
     const bool last_scale = round >= scales - 1;
     const int iterations = std::min(budget - used, std::max(10, budget / (scales + 1)));
     const std::vector<Eigen::Vector3d> round_start = positions(m);
-    const std::vector<char> active = round == 0 ? std::vector<char>(m.n_vertices(), 1) : activeRegion(model, sketch.settings.developable_threshold_deg_per_m2);
+    const std::vector<char> active =
+        round == 0 ? std::vector<char>(m.n_vertices(), 1) : activeRegion(model, sketch.settings.developable_threshold_deg_per_m2);
     const Solve s = solveOnce(sketch, model, folds, fold_bands, m, c, active, options.protrusion_leeway_mm,
                               kDefectScales_rad[static_cast<size_t>(std::min(round, scales - 1))], iterations, options.threads, left);
     if (round == 0 && retries == 0) result.initial_cost = s.initial_cost;

@@ -17,28 +17,26 @@ struct UnionFind {
 
 using Corners = std::vector<ExactMesh::Vertex_index>;
 
-// A face's corners starting at its lexicographically smallest point (the orientation kept).
-Corners canonicalCorners(const ExactMesh& mesh, ExactMesh::Face_index f) {
-  Corners c;
-  for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) c.push_back(v);
-  const auto first = std::min_element(c.begin(), c.end(), [&](auto a, auto b) { return CGAL::compare_xyz(mesh.point(a), mesh.point(b)) == CGAL::SMALLER; });
-  std::rotate(c.begin(), first, c.end());
-  return c;
-}
-
-// The kept faces in an order set by their geometry alone. Corefinement creates faces and
-// vertices in the order its box intersections are reported, which varies with the memory
-// layout; copied in that order, the model, and every figure after it, changed between runs.
+// The kept faces in an order set by their geometry alone: each face's corners start at its
+// lexicographically smallest point (the orientation kept), and faces are sorted by their corner
+// sequences. Corefinement creates faces and vertices in the order its box intersections are
+// reported, which varies with the memory layout; copied in that order, the model, and every
+// figure after it, changed between runs.
 std::vector<std::pair<ExactMesh::Face_index, Corners>> facesInCanonicalOrder(const ExactMesh& mesh, const std::vector<char>& keep) {
-  std::vector<std::pair<ExactMesh::Face_index, Corners>> faces;
-  for (auto f : mesh.faces())
-    if (keep[f.idx()]) faces.emplace_back(f, canonicalCorners(mesh, f));
-  auto less = [&](const auto& a, const auto& b) {
-    for (size_t k = 0; k < std::min(a.second.size(), b.second.size()); ++k)
-      if (const auto c = CGAL::compare_xyz(mesh.point(a.second[k]), mesh.point(b.second[k])); c != CGAL::EQUAL) return c == CGAL::SMALLER;
-    return a.second.size() < b.second.size();
+  auto pointLess = [&](ExactMesh::Vertex_index a, ExactMesh::Vertex_index b) {
+    return CGAL::compare_xyz(mesh.point(a), mesh.point(b)) == CGAL::SMALLER;
   };
-  std::sort(faces.begin(), faces.end(), less);
+  std::vector<std::pair<ExactMesh::Face_index, Corners>> faces;
+  for (auto f : mesh.faces()) {
+    if (!keep[f.idx()]) continue;
+    Corners c;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) c.push_back(v);
+    std::rotate(c.begin(), std::min_element(c.begin(), c.end(), pointLess), c.end());
+    faces.emplace_back(f, std::move(c));
+  }
+  std::sort(faces.begin(), faces.end(), [&](const auto& a, const auto& b) {
+    return std::lexicographical_compare(a.second.begin(), a.second.end(), b.second.begin(), b.second.end(), pointLess);
+  });
   return faces;
 }
 

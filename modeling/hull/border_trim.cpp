@@ -28,7 +28,7 @@ Where locateInRegion(const ViewRegion& region, const EK::Point_2& q) {
 }
 
 // Outline segments (as stroke segments) that the border runs along for at least half their length.
-void collectCoveredSegments(const Stroke& border, const ViewRegion& region, std::vector<SegmentRef>& covered) {
+void collectCoveredSegments(const Stroke& border, const ViewRegion& region, BorderCuts& cuts) {
   for (const RegionOutline& r : region.outlines) {
     const int n = r.outline.size();
     for (int k = 0; k < n; ++k) {
@@ -39,7 +39,9 @@ void collectCoveredSegments(const Stroke& border, const ViewRegion& region, std:
         const Eigen::Vector2d q = a + (b - a) * ((s + 0.5) / samples);
         if (distanceToPolyline(border.points, border.closed, q) <= kBorderOnOutline_mm) ++near;
       }
-      if (2 * near >= samples) covered.push_back({region.view, r.stroke, r.outline.source_segment[static_cast<size_t>(k)]});
+      if (2 * near < samples) continue;
+      cuts.covered_segments.push_back({region.view, r.stroke, r.outline.source_segment[static_cast<size_t>(k)]});
+      cuts.covered_lines.push_back({region.view, EK::Segment_2(EK::Point_2(a.x(), a.y()), EK::Point_2(b.x(), b.y()))});
     }
   }
 }
@@ -167,7 +169,7 @@ BorderCuts cutAlongBorders(ExactMesh& hull, const Sketch& sketch, const std::arr
         continue;
       }
       const size_t covered_before = cuts.covered_segments.size(), sides_before = cuts.removed_sides.size();
-      collectCoveredSegments(border, region, cuts.covered_segments);
+      collectCoveredSegments(border, region, cuts);
 
       // Runs of the border strictly inside the silhouette, from outline to outline.
       const auto pts = splitAtOutline(border, region);
@@ -219,6 +221,16 @@ bool isTrimmed(const ExactMesh& hull, ExactMesh::Face_index f, const HullSource&
   for (const auto& side : cuts.removed_sides) {
     const EK::Point_2 q = toCanvas(ViewFrame::of(side.view), c);
     if (CGAL::bounded_side_2(side.polygon.begin(), side.polygon.end(), q, EK()) != CGAL::ON_UNBOUNDED_SIDE) return true;
+  }
+  return false;
+}
+
+bool isCutAlong(const ExactMesh& hull, ExactMesh::Edge_index e, const BorderCuts& cuts) {
+  const auto h = hull.halfedge(e);
+  for (const auto& line : cuts.covered_lines) {
+    const ViewFrame frame = ViewFrame::of(line.view);
+    const EK::Point_2 a = toCanvas(frame, hull.point(hull.source(h))), b = toCanvas(frame, hull.point(hull.target(h)));
+    if (a != b && line.segment.has_on(a) && line.segment.has_on(b)) return true;
   }
   return false;
 }

@@ -11,6 +11,11 @@ namespace sf::hull {
 
 struct BorderCuts {
   std::vector<SegmentRef> covered_segments;  // outline segments a border runs along: their walls go
+  struct Line {
+    View view;
+    EK::Segment_2 segment;  // a covered outline segment, exact, in the view's canvas
+  };
+  std::vector<Line> covered_lines;
   struct Side {
     View view;
     ExactPolygon polygon;  // the smaller side of a crossing border, in the view's canvas
@@ -26,5 +31,10 @@ BorderCuts cutAlongBorders(ExactMesh& hull, const Sketch& sketch, const std::arr
 
 // True when the face lies in something `cuts` removes.
 bool isTrimmed(const ExactMesh& hull, ExactMesh::Face_index f, const HullSource& source, const BorderCuts& cuts);
+
+// True when the edge lies along a covered outline segment in its view: the hull only touches
+// that wall there (a ridge of one view just reaching the flat top of another), so the wall left
+// no face to trim, and the opening goes on along the edge as a cut.
+bool isCutAlong(const ExactMesh& hull, ExactMesh::Edge_index e, const BorderCuts& cuts);
 
 }  // namespace sf::hull

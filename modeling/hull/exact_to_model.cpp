@@ -42,7 +42,8 @@ std::vector<std::pair<ExactMesh::Face_index, Corners>> facesInCanonicalOrder(con
 
 }  // namespace
 
-ModelMesh toModelMesh(const ExactMesh& mesh, const std::vector<HullSource>& sources, const std::vector<char>& keep) {
+ModelMesh toModelMesh(const ExactMesh& mesh, const std::vector<HullSource>& sources, const std::vector<char>& keep,
+                      const std::vector<char>& cut) {
   // Corners (face, vertex) of kept faces; corners of one vertex joined across kept shared edges.
   std::map<std::pair<int, int>, int> corner_id;  // (face, vertex) -> corner
   for (auto f : mesh.faces()) {
@@ -53,7 +54,9 @@ ModelMesh toModelMesh(const ExactMesh& mesh, const std::vector<HullSource>& sour
   UnionFind fans(corner_id.size());
   for (auto h : mesh.halfedges()) {
     const auto f = mesh.face(h), g = mesh.face(mesh.opposite(h));
-    if (f == ExactMesh::null_face() || g == ExactMesh::null_face() || !keep[f.idx()] || !keep[g.idx()]) continue;
+    if (f == ExactMesh::null_face() || g == ExactMesh::null_face() || !keep[f.idx()] || !keep[g.idx()] ||
+        cut[mesh.edge(h).idx()])
+      continue;
     // Faces f and g share the edge (source, target): their corners at both ends are in one fan.
     for (auto v : {mesh.source(h), mesh.target(h)})
       fans.unite(corner_id.at({static_cast<int>(f.idx()), static_cast<int>(v.idx())}),

@@ -6,9 +6,11 @@
 
 namespace sf::hull {
 
-// Copies the faces with keep[f] set, rounding coordinates to double. A vertex where the kept
-// faces form several fans (two trimmed regions touching at a point) becomes one vertex per fan,
-// so the result is always a manifold surface.
-ModelMesh toModelMesh(const ExactMesh& mesh, const std::vector<HullSource>& sources, const std::vector<char>& keep);
+// Copies the faces with keep[f] set, rounding coordinates to double; edges with cut[e] set become
+// boundary on both sides. A vertex where the kept faces form several fans (two trimmed regions
+// touching at a point, or a cut through it) becomes one vertex per fan, so the result is always
+// a manifold surface.
+ModelMesh toModelMesh(const ExactMesh& mesh, const std::vector<HullSource>& sources, const std::vector<char>& keep,
+                      const std::vector<char>& cut);
 
 }  // namespace sf::hull

@@ -34,6 +34,15 @@ class Simplifier {
 
   bool tryRemove(TriMesh::VertexHandle v) {
     if (m_.is_isolated(v)) return false;
+    // A neighbour at the same point (up to the rounding): the faces on the edge between them are
+    // slivers of zero width, which no tessellation can mesh.
+    for (auto h : m_.voh_range(v)) {
+      const auto w = m_.to_vertex_handle(h);
+      if ((m_.point(w) - m_.point(v)).norm() <= tol_ && m_.is_collapse_ok(h) && fanStaysValid(v, w)) {
+        m_.collapse(h);
+        return true;
+      }
+    }
     // The planes of the fan: faces grouped by normal, each group of one silhouette source.
     std::vector<TriMesh::FaceHandle> faces;
     std::vector<int> group;

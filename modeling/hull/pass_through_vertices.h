@@ -5,7 +5,9 @@
 // nothing geometrically, but each one is a point the tessellation must keep, and two of them a
 // fraction of a millimetre apart force a band of tiny triangles along a rim. Such a vertex is
 // collapsed onto a neighbour along its line (or, inside a facet, onto any neighbour) when every
-// face it leaves keeps its plane, its silhouette source and its orientation. World mm.
+// face it leaves keeps its plane, its silhouette source and its orientation. A vertex at the same
+// point as a neighbour (where a crease of one prism just touches a facet of another, the exact
+// intersection leaves two) is merged into it, and the zero-width faces between them go. World mm.
 #pragma once
 
 #include "mesh/model_mesh.h"

@@ -133,8 +133,14 @@ HullResult buildVisualHull(const Sketch& sketch, const HullOptions& options, Dia
                "The borders remove every face of the visual hull; a border should cut off only an opening.");
     return result;
   }
+  std::vector<char> cut(hull->number_of_edges() + hull->number_of_removed_edges(), 0);
+  if (options.trim_borders)
+    for (auto e : hull->edges()) {
+      const auto f = hull->face(hull->halfedge(e, 0)), g = hull->face(hull->halfedge(e, 1));
+      if (keep[f.idx()] && keep[g.idx()] && hull::isCutAlong(*hull, e, cuts)) cut[e.idx()] = 1, ++result.stats.cut_edges;
+    }
   closedHullFigures(*hull, result.stats);
-  result.mesh = hull::toModelMesh(*hull, sources, keep);
+  result.mesh = hull::toModelMesh(*hull, sources, keep, cut);
   result.stats.removed_vertices = hull::removePassThroughVertices(result.mesh, kPassThroughTolerance_mm);
   result.ok = true;
   return result;

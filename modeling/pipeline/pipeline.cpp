@@ -87,7 +87,8 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     if (!hull.ok || stopped()) return result;
     result.hull = hull.stats;
     say("initialize: hull " + std::to_string(hull.stats.hull_faces) + " faces, " +
-        std::to_string(hull.stats.removed_faces) + " trimmed by borders, " +
+        std::to_string(hull.stats.removed_faces) + " trimmed by borders, " + std::to_string(hull.stats.cut_edges) +
+        " edges cut open, " +
         std::to_string(hull.stats.removed_vertices) + " pass-through vertices removed");
 
     const auto tt = std::chrono::steady_clock::now();

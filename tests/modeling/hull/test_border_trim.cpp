@@ -156,6 +156,32 @@ class TestBorderTrim : public QObject {
     QVERIFY(!hasFaceInPlaneZ(hull.mesh.mesh, 60));
   }
 
+  void openingGoesOnWhereTheHullOnlyTouchesItsWall() {
+    // A bag: the front's top is flat for |x| <= 10 at z = 100, the side's top a ridge reaching
+    // z = 100 only at y = 0. An opening along the front's top leaves wedges of the front's walls
+    // to trim either side of the flat; over the flat the hull only touches the front's wall along
+    // the ridge, and the opening must go on along it as a cut, not stop at a bridge.
+    Sketch s;
+    s.view(View::Front).strokes.push_back(
+        makeStroke("f-sil", StrokeType::Silhouette, {{-50, 0}, {50, 0}, {50, 80}, {10, 100}, {-10, 100}, {-50, 80}}, true));
+    s.view(View::Side).strokes.push_back(makeStroke("s-sil", StrokeType::Silhouette, {{-30, 0}, {30, 0}, {30, 80}, {0, 100}, {-30, 80}}, true));
+    addBorder(s, View::Front, "f-opening", {{50, 80}, {10, 100}, {-10, 100}, {-50, 80}});
+    const HullResult hull = trimmedHull(s);
+    QVERIFY(hull.ok);
+    QVERIFY(isEdgeManifold(hull.mesh.mesh));
+    QCOMPARE(hull.stats.cut_edges > 0, true);
+    const auto loops = boundaryLoops(hull.mesh.mesh);
+    QCOMPARE(loops.size(), size_t(1));
+    QCOMPARE(loops[0].zmax, 100.0);
+    // Both sides of the 20 mm ridge are on the loop (and the wedges' sides on to the shoulders).
+    double on_ridge = 0;
+    const TriMesh& m = hull.mesh.mesh;
+    for (auto h : m.halfedges())
+      if (m.is_boundary(h) && m.point(m.from_vertex_handle(h))[2] == 100 && m.point(m.to_vertex_handle(h))[2] == 100)
+        on_ridge += (m.point(m.to_vertex_handle(h)) - m.point(m.from_vertex_handle(h))).norm();
+    QVERIFY2(std::abs(on_ridge - 40) < 1e-9, qPrintable(QString::number(on_ridge, 'g', 12)));
+  }
+
   void everyExampleIsAManifoldSurfaceWithBoundary_data() {
     QTest::addColumn<QString>("name");
     for (const auto& n : exampleNames()) QTest::newRow(n.c_str()) << QString::fromStdString(n);

@@ -1,5 +1,6 @@
 // The feature-aware tessellation and the draft model, over every example.
 #include "develop/angle_defect.h"
+#include "io/project_file.h"
 #include "pipeline/pipeline.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
@@ -297,6 +298,24 @@ class TestTessellation : public QObject {
     in.points[6].y() = in.points[7].y() = 60;
     const SheetMeshOutput fine = meshSheet(in);
     QVERIFY(!fine.refinement_stopped && !fine.shape_relaxed && !fine.triangles.empty());
+  }
+
+  void freehandTangenciesTessellate() {
+    // The doctor bag drawn freehand (test_replay's saved project): extents snapped equal across
+    // views make one view's outline just touch another's flat run. The exact hull then had pairs
+    // of vertices 4e-13 mm apart, whose zero-width faces stopped the mesher on t-sil-1, and the
+    // front's flat top only touched the side's ridge, so the top opening stopped short in two loops.
+    const io::LoadResult loaded = io::readProject(std::string(SKETCHFOLD_TEST_DATA) + "/regression/doctor-bag-freehand.sfold");
+    QVERIFY(loaded.project);
+    PipelineOptions o;
+    o.initialize_only = true;
+    const PipelineResult r = runPipeline(loaded.project->sketch, o);
+    QVERIFY2(r.ok, r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
+    const TriMesh& m = r.model.mesh;
+    double shortest = std::numeric_limits<double>::infinity();
+    for (auto e : m.edges()) shortest = std::min(shortest, static_cast<double>(m.calc_edge_length(e)));
+    QVERIFY2(shortest > 1e-6, qPrintable(QString::number(shortest)));
+    QCOMPARE(boundaryLoopCount(m), 1);
   }
 
   void theSameSketchGivesTheSameDraft() {

@@ -1,5 +1,5 @@
 // Turning a freehand pen trace into a stroke: light smoothing (the hand's jitter) and even
-// resampling along its length. Canvas millimetres.
+// resampling along its length, with the corners the designer drew kept sharp. Canvas millimetres.
 #pragma once
 
 #include <Eigen/Core>
@@ -7,9 +7,12 @@
 
 namespace sf {
 
-// Three passes of neighbour averaging (ends kept on open traces), points every `spacing_mm`
-// along the trace (the last point kept), then only those needed to stay within 2 % of the
-// spacing (Douglas-Peucker). Fewer than three distinct points: the distinct points as they are.
+// Corners are the trace's sharpest points where it turns by more than 40° between the chords
+// to the points two spacings before and after. The runs between corners (and ends) each get
+// three passes of neighbour averaging (their ends kept), points every `spacing_mm` along them
+// (their last point kept), then only those needed to stay within 2 % of the spacing
+// (Douglas-Peucker). A closed trace without corners is averaged all round. Fewer than three
+// distinct points: the distinct points as they are.
 std::vector<Eigen::Vector2d> smoothFreehand(const std::vector<Eigen::Vector2d>& trace, bool closed, double spacing_mm);
 
 }  // namespace sf

@@ -84,8 +84,8 @@ class TestReplay : public QObject {
         QCOMPARE(got[i]->type, want[i]->type);
         QCOMPARE(got[i]->closed, want[i]->closed);
         QCOMPARE(got[i]->bulge, want[i]->bulge);
-        // The smoothing tolerance: the trace is sampled every 2 px and smoothed, and corners are
-        // rounded by a few pixels (about 0.5 mm per pixel at the replay's zoom).
+        // The smoothing tolerance: the trace is sampled every 2 px and smoothed (about 0.5 mm per
+        // pixel at the replay's zoom); corners are kept, rounded ones a little sharper.
         const double d = hausdorff(*got[i], *want[i]);
         QVERIFY2(d < 2.5, qPrintable(QString("%1: %2 mm from %3").arg(got[i]->id.c_str()).arg(d).arg(want[i]->id.c_str())));
         id[want[i]->id] = got[i]->id;

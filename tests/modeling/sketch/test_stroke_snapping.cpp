@@ -1,4 +1,6 @@
-// The freehand drawing aids: silhouette extents snapped across views, borders following outlines.
+// The freehand drawing aids: smoothing that keeps corners, silhouette extents snapped across
+// views, borders following outlines.
+#include "sketch/freehand.h"
 #include "sketch/outline.h"
 #include "sketch/stroke_snapping.h"
 
@@ -13,11 +15,62 @@ std::vector<Eigen::Vector2d> wobblyOutline() {
   return {{0, 0.4}, {25, 1.2}, {50, 0.6}, {75, 1.5}, {100, 0.5}, {100, 100}, {0, 100}};
 }
 
+// A pen trace along the polyline: a sample every `step` mm, each rounded to a 0.5 mm pixel grid.
+std::vector<Eigen::Vector2d> trace(const std::vector<Eigen::Vector2d>& poly, bool closed, double step) {
+  std::vector<Eigen::Vector2d> out;
+  const size_t n = poly.size(), segments = closed ? n : n - 1;
+  for (size_t k = 0; k < segments; ++k) {
+    const Eigen::Vector2d a = poly[k], b = poly[(k + 1) % n];
+    const int m = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+    for (int i = 0; i < m; ++i) out.push_back(a + (b - a) * (static_cast<double>(i) / m));
+  }
+  if (!closed) out.push_back(poly.back());
+  for (auto& p : out) p = (p * 2).array().round() / 2;
+  return out;
+}
+
 }  // namespace
 
 class TestStrokeSnapping : public QObject {
   Q_OBJECT
  private slots:
+  void freehandKeepsTheCornersItWasDrawnWith() {
+    // A 100 x 60 mm rectangle traced from the middle of its bottom edge, resampled every 2 mm.
+    const std::vector<Eigen::Vector2d> box{{0, 0}, {50, 0}, {50, 60}, {-50, 60}, {-50, 0}};
+    const auto s = smoothFreehand(trace(box, true, 1.0), true, 2.0);
+    // Each corner is a point of the stroke (to the pixel), and the sides stay straight: a boot's
+    // rim drawn level in two views must meet its sides at the same height in both.
+    for (const Eigen::Vector2d& corner : {box[1], box[2], box[3], box[4]}) {
+      double nearest = 1e9;
+      for (const auto& p : s) nearest = std::min(nearest, (p - corner).norm());
+      QVERIFY2(nearest < 0.5, qPrintable(QString("(%1, %2): %3 mm").arg(corner.x()).arg(corner.y()).arg(nearest)));
+    }
+    for (const auto& p : s) QVERIFY(distanceToPolyline(box, true, p) < 0.3);
+    // Straight sides need only their corners (and the trace's start).
+    QVERIFY2(s.size() <= 6, qPrintable(QString::number(s.size())));
+  }
+
+  void freehandCurvesStaySmooth() {
+    // A circle of 40 mm radius has no corner: it is smoothed all round, every turn small.
+    std::vector<Eigen::Vector2d> circle;
+    for (int k = 0; k < 64; ++k) circle.push_back(40 * Eigen::Vector2d(std::cos(k * M_PI / 32), std::sin(k * M_PI / 32)));
+    const auto s = smoothFreehand(trace(circle, true, 1.0), true, 2.0);
+    QVERIFY(s.size() > 30);
+    for (size_t i = 0; i < s.size(); ++i) {
+      QVERIFY(std::abs(s[i].norm() - 40) < 0.3);
+      const Eigen::Vector2d in = s[i] - s[(i + s.size() - 1) % s.size()], out = s[(i + 1) % s.size()] - s[i];
+      QVERIFY(std::atan2(std::abs(in.x() * out.y() - in.y() * out.x()), in.dot(out)) < 20 * M_PI / 180);
+    }
+  }
+
+  void freehandOpenTraceKeepsItsEndsAndCorner() {
+    const auto s = smoothFreehand(trace({{0, 0}, {50, 0}, {50, 30}}, false, 1.0), false, 2.0);
+    QCOMPARE(s.front(), Eigen::Vector2d(0, 0));
+    QCOMPARE(s.back(), Eigen::Vector2d(50, 30));
+    QCOMPARE(s.size(), size_t(3));
+    QVERIFY((s[1] - Eigen::Vector2d(50, 0)).norm() < 0.5);
+  }
+
   void extentSnapsWhenBothEndsAreNear() {
     std::vector<Eigen::Vector2d> s{{0, 0.5}, {40, 30}, {80, 99.2}, {10, 60}};
     QVERIFY(snapExtent(s, 1, 0, 100, 1.0));

@@ -19,6 +19,7 @@ namespace sf::gui {
 namespace {
 
 constexpr double kSnapPx = 12;        // endpoints this close to a partner's extent snap onto it
+constexpr double kVertexSnapPx = 0.5;  // silhouette points this close to the other view's vertex heights go there
 constexpr double kOutlineSnapPx = 4;  // seam and border ends this close to an outline end on it
 constexpr double kFollowOutlinePx = 6;  // a border this close to an outline all along follows it
 
@@ -125,13 +126,14 @@ std::vector<SketchCanvas::Extent> SketchCanvas::partnerExtents(StrokeType type) 
       const int b = theirs.u_axis == world ? 0 : theirs.v_axis == world ? 1 : -1;
       if (b < 0) continue;
       // A silhouette's partner is the whole of the other view's outline: all its silhouettes.
-      Extent outline{viewName(other), a, 1e300, -1e300};
+      Extent outline{viewName(other), a, 1e300, -1e300, {}};
       for (const Stroke& s : doc_->sketch().view(other).strokes) {
         if (s.type != type || !s.pair.empty() || s.points.empty()) continue;
-        Extent e{s.id, a, 1e300, -1e300};
-        for (const auto& p : s.points) e.lo = std::min(e.lo, p[b]), e.hi = std::max(e.hi, p[b]);
+        Extent e{s.id, a, 1e300, -1e300, {}};
+        for (const auto& p : s.points) e.lo = std::min(e.lo, p[b]), e.hi = std::max(e.hi, p[b]), e.vertices.push_back(p[b]);
         if (type != StrokeType::Silhouette) out.push_back(e);
         outline.lo = std::min(outline.lo, e.lo), outline.hi = std::max(outline.hi, e.hi);
+        outline.vertices.insert(outline.vertices.end(), e.vertices.begin(), e.vertices.end());
       }
       if (type == StrokeType::Silhouette && outline.lo <= outline.hi) out.push_back(outline);
     }
@@ -329,11 +331,14 @@ void SketchCanvas::finishTrace() {
   trace_.clear();
   update();
   if (s.points.size() < (s.closed ? 3u : 2u)) return;  // a click, not a stroke
-  // A silhouette spans the shared axis as the other views' outlines do; a feature's ends snap
-  // onto a candidate partner's extent, so that a pairing (context menu) matches.
+  // A silhouette spans the shared axis as the other views' outlines do, its points within half a
+  // pixel of their vertices' coordinates there; a feature's ends snap onto a candidate partner's
+  // extent, so that a pairing (context menu) matches.
   for (const Extent& e : partnerExtents(type))
-    if (type == StrokeType::Silhouette) snapExtent(s.points, e.canvas_axis, e.lo, e.hi, kSnapPx / scale_);
-    else
+    if (type == StrokeType::Silhouette) {
+      snapExtent(s.points, e.canvas_axis, e.lo, e.hi, kSnapPx / scale_);
+      snapToCoordinates(s.points, e.canvas_axis, e.vertices, kVertexSnapPx / scale_);
+    } else
       for (Eigen::Vector2d* end : {&s.points.front(), &s.points.back()})
         for (double c : {e.lo, e.hi})
           if (std::abs((*end)[e.canvas_axis] - c) * scale_ < kSnapPx) (*end)[e.canvas_axis] = c;

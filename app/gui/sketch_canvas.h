@@ -79,6 +79,7 @@ class SketchCanvas : public QWidget {
     std::string id;
     int canvas_axis;  // 0: u, 1: v of this canvas
     double lo, hi;
+    std::vector<double> vertices;  // its points' coordinates on that axis
   };
   std::vector<Extent> partnerExtents(StrokeType type) const;
   void finishTrace();

@@ -17,6 +17,15 @@ namespace sf {
 // view). Returns whether it snapped; otherwise the points are unchanged.
 bool snapExtent(std::vector<Eigen::Vector2d>& points, int axis, double lo, double hi, double tolerance_mm);
 
+// A silhouette drawn in a second view puts each of its points whose coordinate along canvas axis
+// `axis` lies within `tolerance_mm` of one of `coordinates` (the other view's outline vertices on
+// the axis the views share) exactly there. Two views' outline corners at almost the same height
+// make the hull's faces between their creases a fraction of a millimetre wide (the freehand
+// doctor bag had 13 under 0.05 mm), and the mesh there slivers; at the same height they meet in
+// a point. Returns how many points moved.
+int snapToCoordinates(std::vector<Eigen::Vector2d>& points, int axis, const std::vector<double>& coordinates,
+                      double tolerance_mm);
+
 // An open border drawn along a closed outline (every point of it within `tolerance_mm` of the
 // outline) becomes the outline's own run, from the outline point nearest its first point to
 // the one nearest its last, the way round the stroke goes: an open sole drawn along the bottom

@@ -90,6 +90,17 @@ class TestStrokeSnapping : public QObject {
     QCOMPARE(s, drawn);
   }
 
+  void pointsGoToTheOtherViewsVertexCoordinates() {
+    std::vector<Eigen::Vector2d> s{{0, 10.2}, {5, 20.05}, {9, 29.7}, {3, 40}};
+    QCOMPARE(snapToCoordinates(s, 1, {40, 20, 10, 30.3}, 0.25), 2);
+    QCOMPARE(s[0].y(), 10.0);   // 0.2 off
+    QCOMPARE(s[1].y(), 20.0);   // 0.05 off
+    QCOMPARE(s[2].y(), 29.7);   // 0.6 off 30.3: left
+    QCOMPARE(s[3].y(), 40.0);   // already there: not counted
+    QCOMPARE(s[1].x(), 5.0);    // the other axis is left alone
+    QCOMPARE(snapToCoordinates(s, 1, {}, 1.0), 0);
+  }
+
   void borderAlongTheBottomBecomesTheOutlinesRun() {
     const auto outline = wobblyOutline();
     const auto run = followOutline({{0, 0}, {100, 0}}, outline, 2.0);

@@ -21,7 +21,6 @@ namespace {
 // not: its boundary buckled and turned triangles over.
 constexpr double kOutlineWeight = 1e5;
 constexpr int kMaxIterations = 100;
-constexpr int kCheckEvery = 10;  // iterations between the checks for flips and crossings
 // Stop when no vertex moved more than this share of the pattern's size in an iteration.
 constexpr double kStepTolerance = 1e-7;
 
@@ -113,8 +112,9 @@ OutlineTruing trueOutline(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
   const int flips_before = flippedTriangles(F, uv);
   const bool crossed_before = outlinesCross(uv, loops);
   // A slit's sides trued shorter may close over each other (the doctor bag's did), and the stiff
-  // outline can turn a triangle over on the way: the iterate that stands is the last one checked
-  // (every few iterations, and the final one) that did neither.
+  // outline can turn a triangle over on the way: the iterate that stands is the last one that did
+  // neither. Every iterate is checked: the freehand bag's were valid only from the 4th to the 7th
+  // (seams then within 0.21 % of their 3D lengths), which checks every 10th missed.
   auto valid = [&](const Eigen::MatrixX2d& x) { return flippedTriangles(F, x) <= flips_before && (crossed_before || !outlinesCross(x, loops)); };
   Eigen::MatrixX2d x = uv, best = uv;
   int best_iterations = 0;
@@ -151,7 +151,7 @@ OutlineTruing trueOutline(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
     const double step = (next - x).rowwise().norm().maxCoeff();
     x = next;
     const bool last = step <= kStepTolerance * size || it + 1 == kMaxIterations;
-    if ((last || (it + 1) % kCheckEvery == 0) && valid(x)) best = x, best_iterations = it + 1;
+    if (valid(x)) best = x, best_iterations = it + 1;
     if (last) break;
   }
   if (best_iterations == 0) return result;

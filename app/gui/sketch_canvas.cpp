@@ -19,7 +19,7 @@ namespace sf::gui {
 namespace {
 
 constexpr double kSnapPx = 12;        // endpoints this close to a partner's extent snap onto it
-constexpr double kVertexSnapPx = 0.5;  // silhouette points this close to the other view's vertex heights go there
+constexpr double kVertexSnapPx = 0.5;  // silhouette points this close to another view's vertex heights go there
 constexpr double kOutlineSnapPx = 4;  // seam and border ends this close to an outline end on it
 constexpr double kFollowOutlinePx = 6;  // a border this close to an outline all along follows it
 
@@ -130,7 +130,10 @@ std::vector<SketchCanvas::Extent> SketchCanvas::partnerExtents(StrokeType type) 
       for (const Stroke& s : doc_->sketch().view(other).strokes) {
         if (s.type != type || !s.pair.empty() || s.points.empty()) continue;
         Extent e{s.id, a, 1e300, -1e300, {}};
-        for (const auto& p : s.points) e.lo = std::min(e.lo, p[b]), e.hi = std::max(e.hi, p[b]), e.vertices.push_back(p[b]);
+        for (const auto& p : s.points) {
+          e.lo = std::min(e.lo, p[b]), e.hi = std::max(e.hi, p[b]);
+          e.vertices.push_back(p[b]);
+        }
         if (type != StrokeType::Silhouette) out.push_back(e);
         outline.lo = std::min(outline.lo, e.lo), outline.hi = std::max(outline.hi, e.hi);
         outline.vertices.insert(outline.vertices.end(), e.vertices.begin(), e.vertices.end());

@@ -19,14 +19,15 @@ bool snapExtent(std::vector<Eigen::Vector2d>& points, int axis, double lo, doubl
 
 int snapToCoordinates(std::vector<Eigen::Vector2d>& points, int axis, const std::vector<double>& coordinates,
                       double tolerance_mm) {
+  if (coordinates.empty()) return 0;
   std::vector<double> sorted = coordinates;
   std::sort(sorted.begin(), sorted.end());
   int moved = 0;
   for (auto& p : points) {
     // The nearest coordinate: the first at or above p's, or the one before it.
     const auto above = std::lower_bound(sorted.begin(), sorted.end(), p[axis]);
-    double nearest = above == sorted.end() ? sorted.empty() ? p[axis] : sorted.back() : *above;
-    if (above != sorted.begin() && std::abs(*(above - 1) - p[axis]) < std::abs(nearest - p[axis])) nearest = *(above - 1);
+    double nearest = above == sorted.end() ? sorted.back() : *above;
+    if (above != sorted.begin() && p[axis] - *(above - 1) < std::abs(nearest - p[axis])) nearest = *(above - 1);
     if (nearest != p[axis] && std::abs(nearest - p[axis]) <= tolerance_mm) p[axis] = nearest, ++moved;
   }
   return moved;

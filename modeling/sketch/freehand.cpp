@@ -1,5 +1,7 @@
 #include "sketch/freehand.h"
 
+#include "sketch/outline.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -12,39 +14,17 @@ using Points = std::vector<Eigen::Vector2d>;
 // so; a smooth curve drawn at this scale turns by a few degrees over the window.
 constexpr double kCornerTurn = 40.0 * M_PI / 180.0;
 
-// Cumulative arclength of a polyline; closed ones also count the closing segment.
-struct Arclength {
-  std::vector<double> at;  // at[i]: length to point i
-  double total = 0;
-  Arclength(const Points& p, bool closed) : at(p.size(), 0) {
-    for (size_t i = 1; i < p.size(); ++i) at[i] = at[i - 1] + (p[i] - p[i - 1]).norm();
-    total = at.back() + (closed ? (p.front() - p.back()).norm() : 0);
-  }
-};
-
-// The point at arclength s (wrapped on closed polylines).
-Eigen::Vector2d pointAt(const Points& p, const Arclength& a, bool closed, double s) {
-  if (closed) s -= a.total * std::floor(s / a.total);
-  const size_t n = p.size();
-  const size_t i = static_cast<size_t>(std::upper_bound(a.at.begin(), a.at.end(), s) - a.at.begin()) - 1;
-  if (!closed && i + 1 >= n) return p.back();
-  const Eigen::Vector2d& q0 = p[i];
-  const Eigen::Vector2d& q1 = p[(i + 1) % n];
-  const double length = (i + 1 < n ? a.at[i + 1] : a.total) - a.at[i];
-  return length > 0 ? q0 + (q1 - q0) * ((s - a.at[i]) / length) : q0;
-}
-
 // The trace's corners: at each point, the turn between the chords to the points `window` mm
 // before and after it; every run of points above kCornerTurn is one corner, at its sharpest
 // point. On open traces only points a window away from both ends count (a pen's lift hooks).
 std::vector<size_t> sharpCorners(const Points& p, bool closed, double window) {
-  const Arclength a(p, closed);
+  const PolylineArclength a(p, closed);
   const size_t n = p.size();
   std::vector<double> turn(n, 0);
   for (size_t i = 0; i < n; ++i) {
-    if (!closed && (a.at[i] < window || a.at[i] > a.total - window)) continue;
-    const Eigen::Vector2d in = p[i] - pointAt(p, a, closed, a.at[i] - window);
-    const Eigen::Vector2d out = pointAt(p, a, closed, a.at[i] + window) - p[i];
+    if (!closed && (a.at(i) < window || a.at(i) > a.total() - window)) continue;
+    const Eigen::Vector2d in = p[i] - a.pointAt(a.at(i) - window);
+    const Eigen::Vector2d out = a.pointAt(a.at(i) + window) - p[i];
     turn[i] = std::atan2(std::abs(in.x() * out.y() - in.y() * out.x()), in.dot(out));
   }
   // Runs start after a point below the threshold; a closed trace entirely above it has none.

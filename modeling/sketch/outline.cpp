@@ -4,6 +4,7 @@
 #include <CGAL/Polygon_2_algorithms.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace sf {
 namespace {
@@ -122,6 +123,25 @@ PolylinePoint nearestOnPolyline(const std::vector<Eigen::Vector2d>& polyline, bo
 
 Eigen::Vector2d closestPointOnPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q) {
   return nearestOnPolyline(polyline, closed, q).point;
+}
+
+PolylineArclength::PolylineArclength(const std::vector<Eigen::Vector2d>& points, bool closed)
+    : points_(points), closed_(closed), at_(points.size(), 0) {
+  for (size_t i = 1; i < points.size(); ++i) at_[i] = at_[i - 1] + (points[i] - points[i - 1]).norm();
+  if (!points.empty()) total_ = at_.back() + (closed ? (points.front() - points.back()).norm() : 0);
+}
+
+Eigen::Vector2d PolylineArclength::pointAt(double s) const {
+  if (points_.empty()) return Eigen::Vector2d::Zero();
+  if (!(total_ > 0)) return points_.front();
+  s = closed_ ? s - total_ * std::floor(s / total_) : std::clamp(s, 0.0, total_);
+  const size_t n = points_.size();
+  // The segment i with at_[i] <= s < at_[i + 1] (zero-length segments are passed over).
+  const size_t i = static_cast<size_t>(std::upper_bound(at_.begin(), at_.end(), s) - at_.begin()) - 1;
+  if (!closed_ && i + 1 >= n) return points_.back();
+  const Eigen::Vector2d &q0 = points_[i], &q1 = points_[(i + 1) % n];
+  const double length = (i + 1 < n ? at_[i + 1] : total_) - at_[i];
+  return length > 0 ? q0 + (q1 - q0) * ((s - at_[i]) / length) : q0;
 }
 
 double distanceToPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q) {

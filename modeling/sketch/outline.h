@@ -58,6 +58,23 @@ Eigen::Vector2d closestPointOnPolyline(const std::vector<Eigen::Vector2d>& polyl
 // Distance in mm from q to the closest point of a polyline.
 double distanceToPolyline(const std::vector<Eigen::Vector2d>& polyline, bool closed, const Eigen::Vector2d& q);
 
+// Arclength (mm) along a polyline, open or closed (then with the segment back to point 0). It
+// refers to the points, which must outlive it.
+class PolylineArclength {
+ public:
+  PolylineArclength(const std::vector<Eigen::Vector2d>& points, bool closed);
+  double at(size_t i) const { return at_[i]; }  // to point i
+  double total() const { return total_; }
+  // The point at arclength s: wrapped round a closed polyline, clamped to an open one's ends.
+  Eigen::Vector2d pointAt(double s) const;
+
+ private:
+  const std::vector<Eigen::Vector2d>& points_;
+  bool closed_;
+  std::vector<double> at_;
+  double total_ = 0;
+};
+
 // The outlines of a view's silhouette strokes, in stroke order.
 std::vector<Outline> silhouetteOutlines(const Sketch& sketch, View view);
 // Inside the region a view's outlines bound, or on one of them: an odd number of them contains

@@ -35,9 +35,9 @@ int snapToCoordinates(std::vector<Eigen::Vector2d>& points, int axis, const std:
 
 namespace {
 
-// Arclength along a closed polyline of a point on its segment i.
-double arclengthAt(const std::vector<Eigen::Vector2d>& outline, const std::vector<double>& start, const PolylinePoint& at) {
-  return start[static_cast<size_t>(at.segment)] + (at.point - outline[static_cast<size_t>(at.segment)]).norm();
+// Arclength along a polyline of a point on its segment i.
+double arclengthAt(const std::vector<Eigen::Vector2d>& outline, const PolylineArclength& arc, const PolylinePoint& at) {
+  return arc.at(static_cast<size_t>(at.segment)) + (at.point - outline[static_cast<size_t>(at.segment)]).norm();
 }
 
 // Whether s lies on the way forward (increasing arclength, wrapping at `length`) from a to b.
@@ -60,25 +60,13 @@ std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eige
     for (int k = 0; k <= steps; ++k)
       if (distanceToPolyline(outline, true, a + (b - a) * (static_cast<double>(k) / steps)) > tolerance_mm) return std::nullopt;
   }
-  std::vector<double> start(n + 1, 0.0);
-  for (size_t i = 0; i < n; ++i) start[i + 1] = start[i] + (outline[(i + 1) % n] - outline[i]).norm();
-  const double length = start[n];
+  const PolylineArclength arc(outline, true);
   const PolylinePoint first = nearestOnPolyline(outline, true, stroke.front()), last = nearestOnPolyline(outline, true, stroke.back());
   // The way round: the one passing the outline point nearest the stroke's middle.
-  double along = 0;
-  for (size_t i = 0; i + 1 < stroke.size(); ++i) along += (stroke[i + 1] - stroke[i]).norm();
-  Eigen::Vector2d middle = stroke.back();
-  double walked = 0;
-  for (size_t i = 0; i + 1 < stroke.size(); ++i) {
-    const double l = (stroke[i + 1] - stroke[i]).norm();
-    if (l > 0 && walked + l >= along / 2) {
-      middle = stroke[i] + (stroke[i + 1] - stroke[i]) * ((along / 2 - walked) / l);
-      break;
-    }
-    walked += l;
-  }
-  const double a = arclengthAt(outline, start, first), b = arclengthAt(outline, start, last);
-  const bool forward = onTheWayForward(a, b, arclengthAt(outline, start, nearestOnPolyline(outline, true, middle)), length);
+  const PolylineArclength along(stroke, false);
+  const Eigen::Vector2d middle = along.pointAt(along.total() / 2);
+  const double a = arclengthAt(outline, arc, first), b = arclengthAt(outline, arc, last);
+  const bool forward = onTheWayForward(a, b, arclengthAt(outline, arc, nearestOnPolyline(outline, true, middle)), arc.total());
   std::vector<Eigen::Vector2d> run{first.point};
   auto add = [&](const Eigen::Vector2d& p) {
     if ((p - run.back()).norm() > 1e-9) run.push_back(p);

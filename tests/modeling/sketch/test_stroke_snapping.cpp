@@ -71,6 +71,20 @@ class TestStrokeSnapping : public QObject {
     QVERIFY((s[1] - Eigen::Vector2d(50, 0)).norm() < 0.5);
   }
 
+  void arclengthPointsWrapOnClosedAndClampOnOpenPolylines() {
+    const std::vector<Eigen::Vector2d> square{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+    const PolylineArclength closed(square, true), open(square, false);
+    QCOMPARE(closed.total(), 40.0);
+    QCOMPARE(open.total(), 30.0);
+    QCOMPARE(closed.at(2), 20.0);
+    QCOMPARE(closed.pointAt(35), Eigen::Vector2d(0, 5));   // on the closing segment
+    QCOMPARE(closed.pointAt(-5), Eigen::Vector2d(0, 5));   // wrapped
+    QCOMPARE(closed.pointAt(45), Eigen::Vector2d(5, 0));
+    QCOMPARE(open.pointAt(35), Eigen::Vector2d(0, 10));    // clamped to the ends
+    QCOMPARE(open.pointAt(-1), Eigen::Vector2d(0, 0));
+    QCOMPARE(open.pointAt(15), Eigen::Vector2d(10, 5));
+  }
+
   void extentSnapsWhenBothEndsAreNear() {
     std::vector<Eigen::Vector2d> s{{0, 0.5}, {40, 30}, {80, 99.2}, {10, 60}};
     QVERIFY(snapExtent(s, 1, 0, 100, 1.0));

@@ -15,6 +15,7 @@ Json diagnosticsJson(const std::vector<Diagnostic>& list) {
     Json e = {{"code", codeName(d.code)}, {"message", d.message}};
     if (!d.stroke.empty()) e["stroke"] = d.stroke;
     if (!d.path.empty()) e["path"] = d.path;
+    if (d.panel >= 0) e["panel"] = d.panel;
     a.push_back(e);
   }
   return a;
@@ -72,8 +73,13 @@ void addUnfoldingJson(const UnfoldResult& u, Json& r) {
                                             {"length_error_before", p.truing.length_error_before},
                                             {"length_error_after", p.truing.length_error_after}}},
                         {"faces", p.panel.F.rows()},
+                        {"quantity", 1},
+                        {"mirrored", false},
                         {"area_3d_mm2", f.area_3d_mm2},
                         {"area_2d_mm2", f.area_2d_mm2},
+                        {"area_error", f.area_error},
+                        {"edge_length_error", {{"mean", f.edge_error_mean}, {"p95", f.edge_error_p95}, {"max", f.edge_error_max}}},
+                        {"curvature_deg", f.curvature_deg},
                         {"l2_stretch", f.l2_stretch},
                         {"linf_stretch", f.linf_stretch},
                         {"angle_error_deg", {{"mean", f.angle_error_mean_deg}, {"max", f.angle_error_max_deg}}},
@@ -81,6 +87,7 @@ void addUnfoldingJson(const UnfoldResult& u, Json& r) {
                         {"self_overlap", f.self_overlap}});
   }
   r["patterns"] = patterns;
+  r["fidelity"] = {{"worst_area_error", u.worst_area_error}, {"worst_edge_length_error_p95", u.worst_edge_error_p95}};
   Json seams = Json::array();
   for (const SeamFigures& s : u.seams)
     seams.push_back({{"id", s.id},

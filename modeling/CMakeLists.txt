@@ -38,6 +38,7 @@ add_library(sketchfold_modeling STATIC
   unfold/panel_cut.cpp
   unfold/abf_plus_plus.cpp
   unfold/angles_to_positions.cpp
+  unfold/distortion_hint.cpp
   unfold/lscm.cpp
   unfold/outline_truing.cpp
   unfold/pattern_figures.cpp

@@ -25,6 +25,7 @@ int runCommand(const RunArgs& args) {
   options.target_vertices = args.target_vertices;
   options.max_iterations = args.max_iterations;
   options.threads = args.threads;
+  options.polish = args.polish;
   options.time_budget_s = args.time_limit_s;
   options.memory_budget_mb = args.memory_limit_mb;
   if (!args.quiet) options.progress = [](const std::string& line) { std::cerr << line << "\n"; };

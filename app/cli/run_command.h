@@ -12,6 +12,7 @@ struct RunArgs {
   int max_iterations = -1;
   int threads = 2;
   bool quiet = false;
+  bool polish = false;  // the Ceres polish after the loop (PipelineOptions::polish)
   int time_limit_s = 600;  // the run stops with time-budget-exceeded after this long
   int memory_limit_mb = 8192;  // ... and with memory-budget-exceeded past this much memory
 };

@@ -33,6 +33,19 @@ namespace {
 
 constexpr int kAutosaveMs = 30000;
 
+// The status bar's headline: whether the pieces sew into the shape (their worst unscaled area
+// error and edge p95 against the 1 % / 2 % tolerances), then the paper's figure.
+QString fidelitySummary(const UnfoldResult& u, double percent_developable) {
+  int distorted = 0;
+  for (const Pattern& p : u.patterns) distorted += patternDistorted(p.figures) ? 1 : 0;
+  QString text = QString("%1 pattern(s), worst area error %2 %, edge p95 %3 %")
+                     .arg(u.patterns.size())
+                     .arg(100 * u.worst_area_error, 0, 'f', 1)
+                     .arg(100 * u.worst_edge_error_p95, 0, 'f', 1);
+  if (distorted > 0) text += QString(" (%1 out of tolerance)").arg(distorted);
+  return text + QString("; %1 % developable").arg(percent_developable, 0, 'f', 1);
+}
+
 }  // namespace
 
 MainWindow::MainWindow() {
@@ -277,9 +290,7 @@ void MainWindow::onFinished(std::shared_ptr<const PipelineResult> result) {
   const double threshold = sketch.settings.developable_threshold_deg_per_m2;
   showOutputs(result_->ok ? &result_->model : nullptr, sketch, result_->developability.defect_deg_per_m2, threshold, result_->loop.selection,
               result_->ok ? &result_->unfolding : nullptr, io::reportJson(result_->diag, result_.get(), threshold));
-  QString message = result_->ok ? QString("Model: %1 % developable, %2 pattern(s)")
-                                      .arg(result_->developability.percent_developable, 0, 'f', 1)
-                                      .arg(result_->unfolding.patterns.size())
+  QString message = result_->ok ? "Model: " + fidelitySummary(result_->unfolding, result_->developability.percent_developable)
                                 : QString("The run stopped");
   for (SketchCanvas* canvas : canvases_) canvas->setProblems(result_->diag);
   if (!result_->diag.errors.empty()) {
@@ -322,10 +333,8 @@ bool MainWindow::importModel(const QString& path, QString& error) {
   showOutputs(&flattened_->model, imported_->sketch, flattened_->developability.defect_deg_per_m2, kThreshold, {}, &flattened_->unfolding,
               io::flattenReportJson(diag, imported_.get(), flattened_.get(), kThreshold));
   results_->setCurrentWidget(model_view_);
-  QString message = QString("Imported %1: %2 % developable, %3 pattern(s)")
-                        .arg(QFileInfo(path).fileName())
-                        .arg(flattened_->developability.percent_developable, 0, 'f', 1)
-                        .arg(flattened_->unfolding.patterns.size());
+  QString message = QString("Imported %1: %2")
+                        .arg(QFileInfo(path).fileName(), fidelitySummary(flattened_->unfolding, flattened_->developability.percent_developable));
   if (!diag.errors.empty()) message += ": " + QString::fromStdString(diag.errors.front().message);
   else if (!diag.warnings.empty()) message += ": " + QString::fromStdString(diag.warnings.front().message);
   statusBar()->showMessage(message);

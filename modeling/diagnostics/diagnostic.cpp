@@ -48,6 +48,7 @@ const char* codeName(Code code) {
     case Code::MemoryBudgetExceeded: return "memory-budget-exceeded";
     case Code::LoopStopped: return "loop-stopped";
     case Code::ConstraintNotMet: return "constraint-not-met";
+    case Code::PatternDistorted: return "pattern-distorted";
     case Code::FoldNoRoom: return "fold-no-room";
     case Code::ModelUnreadable: return "model-unreadable";
     case Code::ModelRepaired: return "model-repaired";

@@ -56,6 +56,7 @@ enum class Code {
   MemoryBudgetExceeded,
   LoopStopped,  // warning
   ConstraintNotMet,  // warning: a final constraint figure outside the report's tolerance
+  PatternDistorted,  // warning: a pattern's area or edge lengths too far from its 3D panel's
   // an imported 3D model (sketchfold-cli flatten)
   ModelUnreadable,      // not a mesh file we read, or a broken one (the line is named)
   ModelRepaired,        // warning: what the import repaired (welds, degenerate faces, orientation, splits)
@@ -73,6 +74,7 @@ struct Diagnostic {
   std::string message;
   std::string stroke;  // stroke id, when the problem belongs to one
   std::string path;    // JSON pointer into the project file, when known (e.g. "/views/front/strokes/2")
+  int panel = -1;      // the panel label, when the problem belongs to a panel
 };
 
 // Errors stop the run; warnings are reported and the run goes on.
@@ -85,6 +87,9 @@ struct Diagnostics {
   }
   void warning(Code c, std::string message, std::string stroke = {}, std::string path = {}) {
     warnings.push_back({c, std::move(message), std::move(stroke), std::move(path)});
+  }
+  void panelWarning(Code c, std::string message, int panel) {
+    warnings.push_back({c, std::move(message), {}, {}, panel});
   }
   bool ok() const { return errors.empty(); }
   void append(const Diagnostics& other) {

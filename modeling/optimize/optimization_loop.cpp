@@ -27,7 +27,7 @@ void setPositions(TriMesh& m, const std::vector<Eigen::Vector3d>& p) {
 // After the loop, vertices beyond an outline by more than this are pulled back (a margin under
 // the report's kProtrusionTolerance_mm).
 constexpr double kPullBackTolerance_mm = 0.02;
-constexpr int kProtrusionRounds = 6;
+constexpr int kProtrusionRounds = 12;
 
 // Adds the seconds since the last call to `into`.
 class StageClock {

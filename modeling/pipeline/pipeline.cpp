@@ -137,23 +137,25 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     result.times.per_iteration_s = result.loop.seconds;
     result.loop_percent_developable = measureDevelopability(result.model, threshold).percent_developable;
 
-    // The Ceres polish; kept only if it raises the share of developable vertices and leaves the
-    // silhouettes as matched as the loop did.
-    const auto tp = std::chrono::steady_clock::now();
-    ModelMesh polished = result.model;
-    PolishOptions polish;
-    polish.threads = options.threads;
-    if (options.time_budget_s > 0)  // the polish ends within what is left of the run's budget
-      polish.time_budget_s = std::min(polish.time_budget_s, std::max(0.0, options.time_budget_s - secondsSince(t0)));
-    result.polish = polishDevelopability(sketch, polished, result.tessellation.constraints, result.loop.selection, result.folds, polish);
-    if (result.polish.ran && !result.polish.folded &&
-        measureDevelopability(polished, threshold).percent_developable > result.loop_percent_developable &&
-        !worseConstraints(measureConstraints(sketch, polished, result.loop.selection),
-                          measureConstraints(sketch, result.model, result.loop.selection))) {
-      result.model = std::move(polished);
-      result.polish.kept = true;
+    // The Ceres polish, on request; kept only if it raises the share of developable vertices
+    // and leaves the silhouettes as matched as the loop did.
+    if (options.polish) {
+      const auto tp = std::chrono::steady_clock::now();
+      ModelMesh polished = result.model;
+      PolishOptions polish;
+      polish.threads = options.threads;
+      if (options.time_budget_s > 0)  // the polish ends within what is left of the run's budget
+        polish.time_budget_s = std::min(polish.time_budget_s, std::max(0.0, options.time_budget_s - secondsSince(t0)));
+      result.polish = polishDevelopability(sketch, polished, result.tessellation.constraints, result.loop.selection, result.folds, polish);
+      if (result.polish.ran && !result.polish.folded &&
+          measureDevelopability(polished, threshold).percent_developable > result.loop_percent_developable &&
+          !worseConstraints(measureConstraints(sketch, polished, result.loop.selection),
+                            measureConstraints(sketch, result.model, result.loop.selection))) {
+        result.model = std::move(polished);
+        result.polish.kept = true;
+      }
+      result.times.polish_s = secondsSince(tp);
     }
-    result.times.polish_s = secondsSince(tp);
     // The report's figures, measured on the final mesh.
     result.developability = measureDevelopability(result.model, threshold);
     result.constraints = measureConstraints(sketch, result.model, result.loop.selection);

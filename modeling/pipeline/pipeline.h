@@ -24,6 +24,7 @@ struct PipelineOptions {
   int target_vertices = 0;  // > 0 overrides settings.target_edge_mm (from the tessellation stage on)
   int max_iterations = -1;  // >= 0 overrides settings.max_iterations
   int threads = 2;          // for the stages that run in parallel (the Ceres polish)
+  bool polish = false;      // run the Ceres polish after the loop (slow; raises percent_developable, not the patterns)
   bool initialize_only = false;  // stop after the draft model (benchmarks of the initialization)
   std::function<void(const std::string&)> progress;  // one line per stage; may be empty
   std::function<bool()> cancelled;  // polled between stages and iterations; true stops the run (Code::Cancelled)

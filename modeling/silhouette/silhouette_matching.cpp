@@ -1,5 +1,6 @@
 #include "silhouette/silhouette_matching.h"
 
+#include <algorithm>
 #include <map>
 #include <numeric>
 
@@ -100,7 +101,7 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
   FixedCoordinates base = features;
   holdSilhouetteEdges(selection, H, base, features);
   FixedCoordinates held = base;
-  std::vector<char> released(M.n_vertices(), 0);  // pulling these collapsed a triangle: left free
+  std::vector<char> released(M.n_vertices(), 0);  // pulling these collapsed a triangle: left free this round
   int done = 0;
   for (; done < rounds; ++done) {
     bool outside_any = false;
@@ -139,8 +140,9 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
     const auto out = solver.solve(M, std::vector<Eigen::Matrix3d>(M.n_faces(), Eigen::Matrix3d::Identity()), fixed);
     if (!out) break;
     // Outline points nearest to several vertices (at a corner of the outline) would stack them
-    // up: a triangle whose area collapses or whose normal turns over releases the vertices this
-    // round pulled, and the round is tried again without them.
+    // up: a triangle whose area collapses (to under a hundredth) or whose normal turns over
+    // releases the vertices this round pulled, and the round is tried again without them. (At a
+    // tenth the boot's rim released vertices 0.7 mm outside whose triangles only shrank.)
     std::vector<char> pulled_now(M.n_vertices(), 0);
     for (int v : pulled) pulled_now[static_cast<size_t>(v)] = 1;
     bool collapsed = false;
@@ -149,11 +151,13 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
       int k = 0;
       for (auto v : M.fv_range(face)) p[k] = toEigen(M.point(v)), q[k++] = (*out)[v.idx()];
       const Eigen::Vector3d n0 = (p[1] - p[0]).cross(p[2] - p[0]), n1 = (q[1] - q[0]).cross(q[2] - q[0]);
-      if (n1.dot(n0) > 0.1 * n0.squaredNorm()) continue;
+      if (n1.dot(n0) > 0.01 * n0.squaredNorm()) continue;
       for (auto v : M.fv_range(face))
         if (pulled_now[static_cast<size_t>(v.idx())]) released[static_cast<size_t>(v.idx())] = 1, collapsed = true;
     }
     if (collapsed) continue;
+    // The others moved: the released vertices may be pulled without a collapse now.
+    std::fill(released.begin(), released.end(), 0);
     held = round;
     for (auto v : M.vertices()) M.set_point(v, {(*out)[v.idx()].x(), (*out)[v.idx()].y(), (*out)[v.idx()].z()});
   }

@@ -16,6 +16,43 @@ double signedArea(const Eigen::MatrixX2d& uv, int a, int b, int c) {
   return 0.5 * cross2(uv.row(b) - uv.row(a), uv.row(c) - uv.row(a));
 }
 
+// |pattern length / 3D length - 1| over the mesh's edges (each once): mean, 95th percentile, max.
+void measureEdgeLengths(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv, PatternFigures& fig) {
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(static_cast<size_t>(3 * F.rows()));
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) edges.push_back(std::minmax(F(f, k), F(f, (k + 1) % 3)));
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<double> error;
+  error.reserve(edges.size());
+  for (const auto& [a, b] : edges) {
+    const double l3 = (V.row(a) - V.row(b)).norm();
+    if (l3 > 0) error.push_back(std::abs((uv.row(a) - uv.row(b)).norm() / l3 - 1));
+  }
+  if (error.empty()) return;
+  double sum = 0;
+  for (double e : error) sum += e;
+  fig.edge_error_mean = sum / static_cast<double>(error.size());
+  fig.edge_error_max = *std::max_element(error.begin(), error.end());
+  const size_t at = std::min(error.size() - 1, static_cast<size_t>(std::ceil(0.95 * static_cast<double>(error.size()))) - 1);
+  std::nth_element(error.begin(), error.begin() + static_cast<std::ptrdiff_t>(at), error.end());
+  fig.edge_error_p95 = error[at];
+}
+
+// The sum of |2 pi - corner angle sum| over the vertices on no boundary loop (degrees).
+double interiorCurvatureDeg(const Eigen::MatrixX3i& F, const Eigen::MatrixX3d& angles3, Eigen::Index vertex_count,
+                            const std::vector<std::vector<int>>& loops) {
+  std::vector<double> angle_sum(static_cast<size_t>(vertex_count), 0.0);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) angle_sum[static_cast<size_t>(F(f, k))] += angles3(f, k);
+  for (const auto& loop : loops)
+    for (int v : loop) angle_sum[static_cast<size_t>(v)] = 2 * M_PI;
+  double curvature = 0;
+  for (double s : angle_sum) curvature += std::abs(2 * M_PI - s);
+  return curvature * 180.0 / M_PI;
+}
+
 }  // namespace
 
 int flippedTriangles(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv) {
@@ -51,6 +88,8 @@ PatternFigures measurePattern(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i&
     fig.area_3d_mm2 += a3[static_cast<size_t>(f)];
     fig.area_2d_mm2 += a2[static_cast<size_t>(f)];
   }
+  fig.area_error = fig.area_3d_mm2 > 0 ? fig.area_2d_mm2 / fig.area_3d_mm2 - 1 : 0.0;
+  measureEdgeLengths(V, F, uv, fig);
   fig.flipped_triangles = flippedTriangles(F, uv);
   // Stretch of the map pattern -> 3D, the pattern scaled to the 3D area first.
   const double scale = fig.area_2d_mm2 > 0 ? std::sqrt(fig.area_3d_mm2 / fig.area_2d_mm2) : 1.0;
@@ -73,6 +112,7 @@ PatternFigures measurePattern(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i&
   Eigen::MatrixXd uv3 = uv;
   const Eigen::MatrixX3d angles3 = cornerAngles(V, F), angles2 = cornerAngles(uv3, F);
   const Eigen::ArrayXXd error = (angles3 - angles2).array().abs() * (180.0 / M_PI);
+  fig.curvature_deg = interiorCurvatureDeg(F, angles3, V.rows(), loops);
   fig.corner_count = static_cast<int>(error.size());
   fig.angle_error_mean_deg = fig.corner_count > 0 ? error.mean() : 0.0;
   fig.angle_error_max_deg = fig.corner_count > 0 ? error.maxCoeff() : 0.0;

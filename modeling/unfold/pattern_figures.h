@@ -1,8 +1,12 @@
 // The figures of one pattern against its 3D panel, as CLI-AND-REPORT.md defines them:
-// stretch (Sander et al. 2001), angle error, flips, outline self-overlap, areas.
+// stretch (Sander et al. 2001), angle error, flips, outline self-overlap, areas, and the
+// fidelity figures measured on the pattern as cut (never rescaled): area and edge-length error
+// and the curvature the flat piece cannot take.
 #pragma once
 
 #include <Eigen/Core>
+
+#include <cmath>
 #include <vector>
 
 namespace sf {
@@ -14,6 +18,9 @@ struct PatternFigures {
   double area_weight = 0;                   // sum A3(t), to combine panels into the model's l2
   double angle_error_mean_deg = 0, angle_error_max_deg = 0;
   int corner_count = 0;                     // to combine means
+  double area_error = 0;                    // signed, unscaled: area_2d / area_3d - 1
+  double edge_error_mean = 0, edge_error_p95 = 0, edge_error_max = 0;  // |2D / 3D length - 1| over mesh edges
+  double curvature_deg = 0;                 // sum of the angle defects of the interior vertices (degrees)
   int flipped_triangles = 0;                // pattern triangles with area <= 0 (counter-clockwise is up)
   bool self_overlap = false;                // the outline crosses itself or another loop
 };
@@ -21,6 +28,14 @@ struct PatternFigures {
 // V: 3D (mm), F: faces, uv: pattern (mm), loops: the pattern's boundary loops (vertex ids).
 PatternFigures measurePattern(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv,
                               const std::vector<std::vector<int>>& loops);
+
+// A pattern the cut pieces would not sew back into the drawn shape: |area_error| above 1 % or
+// edge_error_p95 above 2 % (the report's `pattern-distorted`).
+constexpr double kAreaErrorTolerance = 0.01;
+constexpr double kEdgeErrorP95Tolerance = 0.02;
+inline bool patternDistorted(const PatternFigures& f) {
+  return std::abs(f.area_error) > kAreaErrorTolerance || f.edge_error_p95 > kEdgeErrorP95Tolerance;
+}
 
 // Pattern triangles with area <= 0 (counter-clockwise is up): PatternFigures::flipped_triangles.
 int flippedTriangles(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv);

@@ -2,6 +2,7 @@
 
 #include "unfold/abf_plus_plus.h"
 #include "unfold/angles_to_positions.h"
+#include "unfold/distortion_hint.h"
 #include "unfold/lscm.h"
 #include "unfold/outline_truing.h"
 #include "unfold/pattern_layout.h"
@@ -181,6 +182,11 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
     corners += f.corner_count;
     result.linf_stretch = std::max(result.linf_stretch, f.linf_stretch);
     result.angle_error_max_deg = std::max(result.angle_error_max_deg, f.angle_error_max_deg);
+    result.worst_area_error = std::max(result.worst_area_error, std::abs(f.area_error));
+    result.worst_edge_error_p95 = std::max(result.worst_edge_error_p95, f.edge_error_p95);
+    if (patternDistorted(f))
+      result.diag.panelWarning(Code::PatternDistorted,
+                               describeDistortedPattern(pattern.name, f, curvatureSpots(pattern.panel, sketch)), pattern.panel.panel);
   }
   result.l2_stretch = area_weight > 0 ? std::sqrt(l2_weight / area_weight) : 1.0;
   result.angle_error_mean_deg = corners > 0 ? angle_sum / corners : 0.0;

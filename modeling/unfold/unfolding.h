@@ -1,6 +1,7 @@
 // Pipeline stage 4: every panel of the final model unfolded into a pattern (ABF++, CGAL's
-// LSCM as a reported fallback), its outline trued to the 3D lengths, measured, oriented as it sits in the front view, and laid
-// out on one sheet. Pattern coordinates are millimetres of material, y up.
+// LSCM as a reported fallback), its outline trued to the 3D lengths, measured (a pattern out of
+// the fidelity tolerances is warned about with where to cut), oriented as it sits in the front
+// view, and laid out on one sheet. Pattern coordinates are millimetres of material, y up.
 #pragma once
 
 #include "diagnostics/diagnostic.h"
@@ -47,7 +48,8 @@ struct UnfoldResult {
   std::vector<SeamFigures> seams;
   double sheet_width_mm = 0, sheet_height_mm = 0;  // the layout's extent, patterns from (0, 0)
   double l2_stretch = 1, linf_stretch = 1, angle_error_mean_deg = 0, angle_error_max_deg = 0;
-  Diagnostics diag;                // errors: panels that are not disks; warnings: fallbacks
+  double worst_area_error = 0, worst_edge_error_p95 = 0;  // over the patterns, absolute (the report's `fidelity`)
+  Diagnostics diag;                // errors: panels that are not disks; warnings: fallbacks, distorted patterns
   double seconds = 0;
 };
 

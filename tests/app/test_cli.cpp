@@ -119,13 +119,29 @@ class TestCli : public QObject {
     QVERIFY(r["stretch"]["l2"].get<double>() >= 1.0 - 1e-9);
     for (const auto& p : r["patterns"]) QCOMPARE(p["flipped_triangles"].get<int>(), 0);
     QVERIFY(r["timing_s"]["unfold"].get<double>() > 0);
+    // Fidelity, unscaled: the area error is the two areas' ratio, the fidelity block the worst
+    // pattern, and `pattern-distorted` names exactly the panels out of tolerance.
+    double worst_area = 0, worst_p95 = 0;
+    for (const auto& p : r["patterns"]) {
+      const double area_error = p["area_error"], p95 = p["edge_length_error"]["p95"];
+      QVERIFY(std::abs(area_error - (p["area_2d_mm2"].get<double>() / p["area_3d_mm2"].get<double>() - 1)) < 1e-9);
+      QVERIFY(p["edge_length_error"]["mean"].get<double>() <= p["edge_length_error"]["max"].get<double>());
+      QVERIFY(p["curvature_deg"].get<double>() >= 0);
+      worst_area = std::max(worst_area, std::abs(area_error));
+      worst_p95 = std::max(worst_p95, p95);
+      bool warned = false;
+      for (const auto& w : r["warnings"]) warned = warned || (w["code"] == "pattern-distorted" && w["panel"] == p["panel"]);
+      QCOMPARE(warned, std::abs(area_error) > 0.01 || p95 > 0.02);
+    }
+    QCOMPARE(r["fidelity"]["worst_area_error"].get<double>(), worst_area);
+    QCOMPARE(r["fidelity"]["worst_edge_length_error_p95"].get<double>(), worst_p95);
   }
 
   void errorMapWithoutADisplay() {
     // No DISPLAY (CI, servers): the CLI starts its own Xvfb instead of letting VTK abort.
     QTemporaryDir out;
     QString err;
-    QCOMPARE(runCli({"run", QString::fromStdString(examplePath("box")), "-o", out.path(), "--quiet"}, &err, true), 0);
+    QCOMPARE(runCli({"run", QString::fromStdString(examplePath("cylinder")), "-o", out.path(), "--quiet"}, &err, true), 0);
     QVERIFY2(QFileInfo(out.filePath("errormap.png")).size() > 0, qPrintable(err));
     const QImage image(out.filePath("errormap.png"));
     QCOMPARE(image.size(), QSize(1200, 900));

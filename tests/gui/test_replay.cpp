@@ -102,9 +102,10 @@ class TestReplay : public QObject {
     const PipelineResult* gui = window_->lastResult();
     QVERIFY(gui);
     QVERIFY2(gui->ok, gui->diag.errors.empty() ? "" : (gui->diag.errors[0].message + " " + gui->diag.errors[0].stroke).c_str());
-    // Drawn by hand, the sketch models as its example does: without a warning (the examples have
-    // none). Rims that missed one view, outlines crossed, seams left untrued all warn.
-    QVERIFY2(gui->diag.warnings.empty(), gui->diag.warnings.empty() ? "" : gui->diag.warnings[0].message.c_str());
+    // Drawn by hand, the sketch models as its example does: with no warning but the fidelity one
+    // its example has too (pattern-distorted, for pieces the drawn seams leave out of tolerance).
+    // Rims that missed one view, outlines crossed, seams left untrued all warn.
+    for (const Diagnostic& w : gui->diag.warnings) QVERIFY2(w.code == Code::PatternDistorted, w.message.c_str());
     const auto cli = cliReport(saved, dir_.filePath("cli"));
     QCOMPARE(cli["status"].get<std::string>(), std::string(gui->diag.ok() ? "ok" : "error"));
     std::set<int> panels;

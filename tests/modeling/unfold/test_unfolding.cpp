@@ -5,6 +5,7 @@
 #include "support/grid_meshes.h"
 #include "unfold/abf_plus_plus.h"
 #include "unfold/angles_to_positions.h"
+#include "unfold/distortion_hint.h"
 #include "unfold/lscm.h"
 #include "unfold/outline_truing.h"
 #include "unfold/panel_cut.h"
@@ -73,6 +74,40 @@ class TestUnfolding : public QObject {
     QVERIFY2(f.l2_stretch <= 1.001, qPrintable(QString::number(f.l2_stretch, 'g', 10)));
     QVERIFY(!f.self_overlap);
     QVERIFY2(std::abs(f.area_2d_mm2 / f.area_3d_mm2 - 1) < 1e-6, "1:1, not normalised");
+    // Exactly developable: the fidelity figures are zero.
+    QVERIFY2(std::abs(f.area_error) < 1e-6, qPrintable(QString::number(f.area_error)));
+    QVERIFY2(f.edge_error_max < 1e-6, qPrintable(QString::number(f.edge_error_max)));
+    QVERIFY(f.edge_error_mean <= f.edge_error_p95 && f.edge_error_p95 <= f.edge_error_max);
+    QVERIFY2(f.curvature_deg < 1e-9, qPrintable(QString::number(f.curvature_deg)));
+    QVERIFY(!patternDistorted(f));
+  }
+
+  void sphereCapsCurvatureIsGaussBonnets() {
+    // A disk's interior angle defects sum to 2 pi minus the boundary's turning (sum of pi minus
+    // each boundary vertex's angle sum): the discrete Gauss-Bonnet theorem, exact. On a sphere
+    // every defect of a regular grid on it is positive, so curvature_deg is that sum; and it is
+    // about the cap's area over r^2. ABF++ keeps the angles and scales the pattern to the 3D
+    // lengths, so its area is about right but its edges stretch and shrink: distorted.
+    const double r = 100, e = 60;
+    const test::GridMesh g = test::gridMesh(24, 24, [&](double s, double t) {
+      const double x = (2 * s - 1) * e, y = (2 * t - 1) * e;
+      return Eigen::Vector3d(x, y, std::sqrt(r * r - x * x - y * y));
+    }, 0.0);
+    const Eigen::MatrixX2d uv = unfold(g);
+    const PatternFigures f = figures(g, uv);
+    const Eigen::MatrixX3d angles = cornerAngles(Eigen::MatrixXd(g.V), g.F);
+    std::vector<double> sum(static_cast<size_t>(g.V.rows()), 0.0);
+    for (Eigen::Index t = 0; t < g.F.rows(); ++t)
+      for (int k = 0; k < 3; ++k) sum[static_cast<size_t>(g.F(t, k))] += angles(t, k);
+    double turning = 0;
+    const auto loops = boundaryLoops(g.F, static_cast<int>(g.V.rows()));
+    for (int v : loops.at(0)) turning += M_PI - sum[static_cast<size_t>(v)];
+    const double gauss_bonnet_deg = (2 * M_PI - turning) * 180 / M_PI;
+    QVERIFY2(std::abs(f.curvature_deg - gauss_bonnet_deg) < 1e-9, qPrintable(QString("%1 vs %2").arg(f.curvature_deg).arg(gauss_bonnet_deg)));
+    const double cap_area_over_r2 = f.area_3d_mm2 / (r * r) * 180 / M_PI;
+    QVERIFY2(std::abs(f.curvature_deg / cap_area_over_r2 - 1) < 0.15, qPrintable(QString("%1 vs %2").arg(f.curvature_deg).arg(cap_area_over_r2)));
+    qInfo("sphere cap: area error %.3f %%, edge p95 %.2f %%, curvature %.2f deg", 100 * f.area_error, 100 * f.edge_error_p95, f.curvature_deg);
+    QVERIFY2(f.edge_error_p95 > kEdgeErrorP95Tolerance && patternDistorted(f), qPrintable(QString::number(f.edge_error_p95)));
   }
 
   void planarPanelUnfoldsIsometrically() {
@@ -181,6 +216,40 @@ class TestUnfolding : public QObject {
       for (const Diagnostic& d : u.diag.warnings) QVERIFY2(d.code != Code::OutlineNotTrued, qPrintable(QString("%1: %2").arg(name).arg(d.message.c_str())));
       QVERIFY2(worst <= 0.005, qPrintable(QString("%1: seam sides differ by %2 %").arg(name).arg(100 * worst)));
     }
+  }
+
+  void distortedPatternsAreWarnedAbout() {
+    // pattern-distorted names exactly the panels whose area or edge lengths are out of
+    // tolerance, and says where their curvature sits in the sketch's terms.
+    int distorted = 0;
+    for (const std::string& name : test::exampleNames()) {
+      const UnfoldResult& u = test::exampleResult(name).unfolding;
+      for (const Pattern& p : u.patterns) {
+        const Diagnostic* warning = nullptr;
+        for (const Diagnostic& d : u.diag.warnings)
+          if (d.code == Code::PatternDistorted && d.panel == p.panel.panel) warning = &d;
+        const PatternFigures& f = p.figures;
+        qInfo("%s %s: area %+.2f %%, edge p95 %.2f %%, curvature %.1f deg%s", name.c_str(), p.name.c_str(), 100 * f.area_error,
+              100 * f.edge_error_p95, f.curvature_deg, warning ? ", warned" : "");
+        QCOMPARE(warning != nullptr, patternDistorted(f));
+        if (!warning) continue;
+        ++distorted;
+        QVERIFY2(warning->message.find(p.name) == 0, warning->message.c_str());
+        QVERIFY2(warning->message.find(" view (") != std::string::npos, warning->message.c_str());
+      }
+      double worst = 0;
+      for (const Pattern& p : u.patterns) worst = std::max(worst, std::abs(p.figures.area_error));
+      QCOMPARE(u.worst_area_error, worst);
+    }
+    // The open tray cannot lie flat as one piece: its rim does not turn, so by Gauss-Bonnet its
+    // defects sum to 360 deg (90 at each bottom corner; the loop's mesh adds defects of both
+    // signs, which curvature_deg, a sum of magnitudes, counts too).
+    QVERIFY(distorted > 0);
+    const Pattern& tray = test::exampleResult("box").unfolding.patterns.at(0);
+    QVERIFY2(tray.figures.curvature_deg >= 360 - 1e-6, qPrintable(QString::number(tray.figures.curvature_deg)));
+    const auto spots = curvatureSpots(tray.panel, nullptr);
+    QVERIFY2(spots.size() >= 4, qPrintable(QString::number(spots.size())));
+    for (size_t k = 0; k < 4; ++k) QVERIFY2(spots[k].world.z() < 5, qPrintable(QString::number(spots[k].world.z())));
   }
 
   void cylinderExampleIsItsRectangle() {

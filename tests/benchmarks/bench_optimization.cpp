@@ -1,6 +1,7 @@
 // Benchmark of the optimization loop on the ankle boot at about 2k, 8k and 32k vertices: time
 // per iteration, iterations, percent_developable of the draft, after the loop and after the Ceres
-// polish. Prints figures; asserts nothing about time. Not run by ctest (the 32k case takes
+// polish (run here although the pipeline's default leaves it out). Prints figures; asserts
+// nothing about time. Not run by ctest (the 32k case takes
 // minutes): build/bin/bench_optimization [vertices ...].
 #include "pipeline/pipeline.h"
 #include "support/examples.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   for (int asked : sizes) {
     PipelineOptions options;
     options.target_vertices = asked;
+    options.polish = true;
     const PipelineResult r = runPipeline(*boot, options);
     if (!r.ok) {
       std::fprintf(stderr, "the pipeline failed at %d vertices\n", asked);

@@ -54,6 +54,21 @@ Json developabilityJson(const DevelopabilityFigures& d, double threshold) {
           {"max_defect_deg", d.max_defect_deg}};
 }
 
+Json suggestionsJson(const CutSuggestions& s) {
+  Json cuts = Json::array();
+  for (const SuggestedCut& c : s.cuts) {
+    Json points = Json::array();
+    for (const Eigen::Vector2d& p : c.points) points.push_back({p.x(), p.y()});
+    cuts.push_back({{"id", c.id},
+                    {"view", viewName(c.view)},
+                    {"points", points},
+                    {"kind", cutKindName(c.kind)},
+                    {"panel", c.panel},
+                    {"reason", c.reason}});
+  }
+  return cuts;
+}
+
 }  // namespace
 
 void addUnfoldingJson(const UnfoldResult& u, Json& r) {
@@ -128,6 +143,7 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                    {"per_iteration", result->times.per_iteration_s},
                    {"polish", result->times.polish_s},
                    {"unfold", result->times.unfold_s},
+                   {"suggest", result->times.suggest_s},
                    {"total", result->times.total_s}};
   r["developability"] = developabilityJson(result->developability, threshold);
   r["developability"]["draft_percent_developable"] = result->draft_percent_developable;
@@ -141,7 +157,16 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                       {"silhouette_max_protrusion_mm", c.silhouette_max_protrusion_mm},
                       {"feature_max_dev_mm", c.feature_max_dev_mm}};
   addUnfoldingJson(result->unfolding, r);
+  if (result->suggestions.ran) addSuggestionsJson(result->suggestions, r);
   return r;
+}
+
+void addSuggestionsJson(const CutSuggestions& s, Json& r) {
+  r["suggested_seams"] = suggestionsJson(s);
+  if (!s.cuts.empty())
+    r["suggested_fidelity"] = {{"pieces", s.pieces.patterns.size()},
+                               {"worst_area_error", s.pieces.worst_area_error},
+                               {"worst_edge_length_error_p95", s.pieces.worst_edge_error_p95}};
 }
 
 Json flattenReportJson(const Diagnostics& diag, const ImportedModel* imported, const FlattenResult* result, double threshold) {

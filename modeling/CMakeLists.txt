@@ -45,6 +45,7 @@ add_library(sketchfold_modeling STATIC
   unfold/pattern_layout.cpp
   unfold/seam_suggestion.cpp
   unfold/unfolding.cpp
+  suggest/cut_suggestion.cpp
   pipeline/memory_use.cpp
   pipeline/pipeline.cpp
   import/mesh_repair.cpp

@@ -26,6 +26,7 @@ sketchfold_test(test_as_2d_as_possible modeling/deform/test_as_2d_as_possible.cp
 sketchfold_test(test_optimization_loop modeling/optimize/test_optimization_loop.cpp)
 sketchfold_test(test_developability_polish modeling/develop/test_developability_polish.cpp)
 sketchfold_test(test_unfolding modeling/unfold/test_unfolding.cpp)
+sketchfold_test(test_cut_suggestion modeling/suggest/test_cut_suggestion.cpp)
 sketchfold_test(test_cli app/test_cli.cpp)
 add_dependencies(test_cli sketchfold-cli)
 sketchfold_test(test_flatten app/test_flatten.cpp)

@@ -15,7 +15,8 @@ namespace {
 const char* kUsage =
     "usage:\n"
     "  sketchfold-cli run PROJECT.sfold -o OUTDIR [--target-vertices N] [--max-iterations K] [--threads T]\n"
-    "                    [--time-limit SECONDS] [--memory-limit MB] [--polish] [--quiet]\n"
+    "                    [--time-limit SECONDS] [--memory-limit MB] [--polish]\n"
+    "                    [--suggest-seams | --auto-seams] [--quiet]\n"
     "  sketchfold-cli validate PROJECT.sfold\n"
     "  sketchfold-cli flatten MODEL.(obj|ply|off|stl) -o OUTDIR [--optimize] [--quiet]\n"
     "  sketchfold-cli --help | --version\n";
@@ -101,6 +102,8 @@ int run(int argc, char** argv, const std::vector<std::string>& args) {
   };
   const std::string error = parseFileCommand(args, "project", common, [&](size_t& i, std::string& e) {
     if (args[i] == "--polish") return run.polish = true;
+    if (args[i] == "--suggest-seams") return run.suggest_seams = true;
+    if (args[i] == "--auto-seams") return run.auto_seams = true;
     return count(i, "--target-vertices", 4, run.target_vertices, "a whole number >= 4", e) ||
            count(i, "--max-iterations", 0, run.max_iterations, "a whole number >= 0", e) ||
            count(i, "--threads", 1, run.threads, "a whole number >= 1", e) ||

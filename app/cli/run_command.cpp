@@ -6,9 +6,37 @@
 #include "pipeline/memory_use.h"
 #include "pipeline/pipeline.h"
 
+#include <filesystem>
 #include <iostream>
 
 namespace sf::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::ordered_json fidelityJson(const UnfoldResult& u) {
+  return {{"pieces", u.patterns.size()},
+          {"worst_area_error", u.worst_area_error},
+          {"worst_edge_length_error_p95", u.worst_edge_error_p95}};
+}
+
+// The project with the suggested seams added, its background images found from `out_dir`.
+io::Project withSeams(const io::Project& project, const std::string& project_path, const std::string& out_dir,
+                      const std::vector<SuggestedCut>& cuts) {
+  io::Project with = project;
+  with.sketch = withSuggestedSeams(project.sketch, cuts);
+  std::error_code ec;
+  const fs::path from = fs::absolute(fs::path(project_path)).parent_path(), to = fs::absolute(fs::path(out_dir));
+  for (View v : kAllViews) {
+    auto& background = with.sketch.view(v).background;
+    if (!background || background->image.empty() || fs::path(background->image).is_absolute()) continue;
+    const fs::path rebased = fs::relative(from / background->image, to, ec);
+    if (!ec) background->image = rebased.generic_string();
+  }
+  return with;
+}
+
+}  // namespace
 
 int runCommand(const RunArgs& args) {
   const std::optional<std::string> report_path = prepareOutputFolder(args.out_dir);
@@ -26,23 +54,56 @@ int runCommand(const RunArgs& args) {
   options.max_iterations = args.max_iterations;
   options.threads = args.threads;
   options.polish = args.polish;
+  options.suggest_seams = args.suggest_seams || args.auto_seams;
   options.time_budget_s = args.time_limit_s;
   options.memory_budget_mb = args.memory_limit_mb;
   if (!args.quiet) options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
-  PipelineResult result = [&] {
+  auto run = [&](const Sketch& sketch) {
     const AddressSpaceCap cap(args.memory_limit_mb);  // the outputs are written without it
-    return runPipeline(load.project->sketch, options);
-  }();
+    return runPipeline(sketch, options);
+  };
+  PipelineResult result = run(load.project->sketch);
+  Sketch sketch = load.project->sketch;
+  nlohmann::ordered_json auto_seams;
+  Diagnostics saving;
+  // --auto-seams: the sketch with the suggested seams, saved and run again; its outputs are the
+  // run's. A seam laid again can miss what it cut on this model (it is meshed anew); if the
+  // run with them has an error this one has not, it is tried with the first half of them.
+  if (args.auto_seams && result.ok && !result.suggestions.cuts.empty()) {
+    const CutSuggestions suggested = result.suggestions;
+    auto_seams = {{"suggested", suggested.cuts.size()}, {"before", fidelityJson(result.unfolding)}};
+    options.suggest_seams = false;  // the runs with them report the seams added
+    for (size_t count = suggested.cuts.size(); count > 0; count /= 2) {
+      const std::vector<SuggestedCut> cuts(suggested.cuts.begin(), suggested.cuts.begin() + static_cast<std::ptrdiff_t>(count));
+      const io::Project with = withSeams(*load.project, args.project, args.out_dir, cuts);
+      PipelineResult again = run(with.sketch);
+      if (!again.ok || again.diag.errors.size() > result.diag.errors.size()) continue;
+      std::string error;
+      if (!io::writeProject(with, (fs::path(args.out_dir) / "with-seams.sfold").string(), error))
+        saving.error(Code::Io, "with-seams.sfold could not be written: " + error);
+      auto_seams["added"] = count;
+      auto_seams["project"] = "with-seams.sfold";
+      auto_seams["after"] = fidelityJson(again.unfolding);
+      again.suggestions = suggested;
+      again.suggestions.cuts = cuts;  // the report lists the seams that were added
+      result = std::move(again);
+      sketch = with.sketch;
+      break;
+    }
+    if (!auto_seams.contains("added")) auto_seams["added"] = 0;
+  }
   Diagnostics diag = load.diag;
   diag.append(result.diag);
+  diag.append(saving);
   printDiagnostics(diag);
 
   // Outputs whenever there is a model, also when a panel could not be flattened (an error).
   if (result.ok)
-    writeModelOutputs(result.model, load.project->sketch, result.developability.defect_deg_per_m2, result.unfolding,
-                      load.project->sketch.settings.developable_threshold_deg_per_m2, args.out_dir, diag);
-  return finishWithReport(io::reportJson(diag, &result, load.project->sketch.settings.developable_threshold_deg_per_m2), *report_path,
-                          exitStatus(diag, result.ok));
+    writeModelOutputs(result.model, sketch, result.developability.defect_deg_per_m2, result.unfolding,
+                      sketch.settings.developable_threshold_deg_per_m2, args.out_dir, diag);
+  nlohmann::ordered_json report = io::reportJson(diag, &result, sketch.settings.developable_threshold_deg_per_m2);
+  if (!auto_seams.is_null()) report["auto_seams"] = auto_seams;
+  return finishWithReport(report, *report_path, exitStatus(diag, result.ok));
 }
 
 int validateCommand(const std::string& project) {

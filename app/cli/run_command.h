@@ -13,6 +13,8 @@ struct RunArgs {
   int threads = 2;
   bool quiet = false;
   bool polish = false;  // the Ceres polish after the loop (PipelineOptions::polish)
+  bool suggest_seams = false;  // the report's suggested_seams (PipelineOptions::suggest_seams)
+  bool auto_seams = false;  // suggest seams, add them, run again with them, write OUT/with-seams.sfold
   int time_limit_s = 600;  // the run stops with time-budget-exceeded after this long
   int memory_limit_mb = 8192;  // ... and with memory-budget-exceeded past this much memory
 };

@@ -165,6 +165,13 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     result.unfolding = unfoldModel(result.model, result.developability.defect_deg_per_m2, &sketch);
     result.diag.append(result.unfolding.diag);
     result.times.unfold_s = result.unfolding.seconds;
+    if (options.suggest_seams) {
+      result.suggestions = suggestCuts(result.model, result.unfolding, sketch, result.developability.defect_deg_per_m2);
+      result.times.suggest_s = result.suggestions.seconds;
+      if (!result.suggestions.cuts.empty())
+        say("suggest: " + std::to_string(result.suggestions.cuts.size()) + " seam(s) and dart(s), worst area error " +
+            std::to_string(result.unfolding.worst_area_error) + " -> " + std::to_string(result.suggestions.pieces.worst_area_error));
+    }
     if (options.progress)
       options.progress("unfold: " + std::to_string(result.unfolding.patterns.size()) + " pattern(s), L2 stretch " +
                        std::to_string(result.unfolding.l2_stretch));

@@ -11,6 +11,7 @@
 #include "optimize/optimization_loop.h"
 #include "silhouette/constraint_figures.h"
 #include "tessellate/tessellation.h"
+#include "suggest/cut_suggestion.h"
 #include "unfold/unfolding.h"
 #include "mesh/model_mesh.h"
 #include "sketch/sketch.h"
@@ -25,6 +26,7 @@ struct PipelineOptions {
   int max_iterations = -1;  // >= 0 overrides settings.max_iterations
   int threads = 2;          // for the stages that run in parallel (the Ceres polish)
   bool polish = false;      // run the Ceres polish after the loop (slow; raises percent_developable, not the patterns)
+  bool suggest_seams = false;  // suggest seams and darts for the distorted patterns (suggest/cut_suggestion.h)
   bool initialize_only = false;  // stop after the draft model (benchmarks of the initialization)
   std::function<void(const std::string&)> progress;  // one line per stage; may be empty
   std::function<bool()> cancelled;  // polled between stages and iterations; true stops the run (Code::Cancelled)
@@ -41,6 +43,7 @@ struct StageTimes {
   std::vector<double> per_iteration_s;  // the optimization loop
   double polish_s = 0;
   double unfold_s = 0;      // cutting, flattening, measuring and laying out the patterns
+  double suggest_s = 0;     // the seam suggestions (each tried cut unfolds the model again)
   double total_s = 0;
 };
 
@@ -59,6 +62,7 @@ struct PipelineResult {
   PolishResult polish;
   ConstraintFigures constraints;          // of `model`
   UnfoldResult unfolding;                 // the patterns of `model`
+  CutSuggestions suggestions;             // with PipelineOptions::suggest_seams: the cuts and the pieces they give
   StageTimes times;
 };
 

@@ -51,7 +51,7 @@ std::string percent(double fraction) {
 
 }  // namespace
 
-std::vector<CurvatureSpot> curvatureSpots(const PanelMesh& panel, const Sketch* sketch, int max_spots) {
+std::vector<CurvatureSpot> curvatureSpots(const PanelMesh& panel, const Sketch* sketch, int max_spots, double min_share) {
   std::vector<double> defect;
   std::vector<Eigen::Vector3d> normal;
   defectsAndNormals(panel, defect, normal);
@@ -83,7 +83,7 @@ std::vector<CurvatureSpot> curvatureSpots(const PanelMesh& panel, const Sketch* 
       spot.curvature_deg += defect[v] * 180.0 / M_PI;
       facing += normal[v];
     }
-    if (!spots.empty() && spot.curvature_deg * M_PI / 180.0 < 0.1 * total) break;
+    if (!spots.empty() && spot.curvature_deg * M_PI / 180.0 < min_share * total) break;
     double best = -2;
     for (View view : views) {
       const double c = ViewFrame::of(view).towardViewer().dot(facing.normalized());

@@ -24,9 +24,9 @@ struct CurvatureSpot {
 };
 
 // The spots of the panel's interior curvature, largest first: the first, then each further one
-// that holds at least a tenth of the whole (at most `max_spots`). The view is one of the
+// that holds at least `min_share` of the whole (at most `max_spots`). The view is one of the
 // sketch's present ones (any of the three without a sketch).
-std::vector<CurvatureSpot> curvatureSpots(const PanelMesh& panel, const Sketch* sketch, int max_spots = 6);
+std::vector<CurvatureSpot> curvatureSpots(const PanelMesh& panel, const Sketch* sketch, int max_spots = 6, double min_share = 0.1);
 
 // "panel 0: the pattern is 6.9 % smaller than its surface ...; a dart or seam toward (x, y) mm
 // in the front view ... would let it lie flat." For patternDistorted(figures).

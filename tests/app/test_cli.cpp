@@ -137,6 +137,46 @@ class TestCli : public QObject {
     QCOMPARE(r["fidelity"]["worst_edge_length_error_p95"].get<double>(), worst_p95);
   }
 
+  void autoSeamsAddsTheSuggestionsAndRunsAgain() {
+    // The open tray: --suggest-seams lists darts (strokes in a view, mm); --auto-seams adds them,
+    // saves with-seams.sfold (which reads back with them as seam strokes) and runs it again:
+    // one piece, much closer to tolerance than the tray as drawn (not within it: the loop leaves
+    // the remeshed tray's walls bulged).
+    QTemporaryDir listed, added;
+    QCOMPARE(runCli({"run", QString::fromStdString(examplePath("box")), "-o", listed.path(), "--quiet", "--suggest-seams"}), 0);
+    const Json suggested = readJson(listed.filePath("report.json"));
+    QVERIFY(!suggested["suggested_seams"].empty());
+    for (const auto& c : suggested["suggested_seams"]) {
+      QVERIFY(c["points"].size() >= 2);
+      QVERIFY(c["kind"] == "dart" || c["kind"] == "seam");
+      QVERIFY(c["view"] == "front" || c["view"] == "side" || c["view"] == "top");
+    }
+    QVERIFY(suggested["suggested_fidelity"]["worst_area_error"].get<double>() < suggested["fidelity"]["worst_area_error"].get<double>());
+    // Without the option the report has no suggestions (the run stays fast).
+    QTemporaryDir plain;
+    QCOMPARE(runCli({"run", QString::fromStdString(examplePath("box")), "-o", plain.path(), "--quiet"}), 0);
+    QVERIFY(!readJson(plain.filePath("report.json")).contains("suggested_seams"));
+
+    QCOMPARE(runCli({"run", QString::fromStdString(examplePath("box")), "-o", added.path(), "--quiet", "--auto-seams"}), 0);
+    const Json r = readJson(added.filePath("report.json"));
+    const io::LoadResult saved = io::readProject(added.filePath("with-seams.sfold").toStdString());
+    QVERIFY(saved.project);
+    int seams = 0;
+    for (View v : kAllViews)
+      for (const Stroke& st : saved.project->sketch.view(v).strokes) seams += st.id.rfind("auto-seam-", 0) == 0 && st.type == StrokeType::Seam;
+    QCOMPARE(seams, static_cast<int>(r["suggested_seams"].size()));
+    QCOMPARE(r["auto_seams"]["added"].get<int>(), seams);
+    QVERIFY(seams > 0 && seams <= r["auto_seams"]["suggested"].get<int>());
+    QCOMPARE(r["auto_seams"]["after"]["pieces"].get<int>(), 1);  // darts: the tray stays one piece
+    qInfo("box --auto-seams: %d seam(s); worst area error %.2f %% -> %.2f %% (%.2f %% on the model cut), edge p95 %.1f %% -> %.1f %%", seams,
+          100 * r["auto_seams"]["before"]["worst_area_error"].get<double>(), 100 * r["auto_seams"]["after"]["worst_area_error"].get<double>(),
+          100 * suggested["suggested_fidelity"]["worst_area_error"].get<double>(),
+          100 * r["auto_seams"]["before"]["worst_edge_length_error_p95"].get<double>(),
+          100 * r["auto_seams"]["after"]["worst_edge_length_error_p95"].get<double>());
+    QVERIFY(r["auto_seams"]["after"]["worst_area_error"].get<double>() < 0.5 * r["auto_seams"]["before"]["worst_area_error"].get<double>());
+    QCOMPARE(r["fidelity"]["worst_area_error"], r["auto_seams"]["after"]["worst_area_error"]);
+  }
+
   void errorMapWithoutADisplay() {
     // No DISPLAY (CI, servers): the CLI starts its own Xvfb instead of letting VTK abort.
     QTemporaryDir out;

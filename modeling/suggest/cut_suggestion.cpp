@@ -1,0 +1,219 @@
+#include "suggest/cut_suggestion.h"
+
+#include "sketch/view_frame.h"
+#include "tessellate/panels.h"
+#include "unfold/distortion_hint.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <limits>
+#include <queue>
+#include <set>
+
+namespace sf {
+namespace {
+
+// How far a pattern is out of tolerance: 1 at the tolerance, 0 for an exact piece.
+double excess(const PatternFigures& f) {
+  return std::max(std::abs(f.area_error) / kAreaErrorTolerance, f.edge_error_p95 / kEdgeErrorP95Tolerance);
+}
+
+// The model's total excess over tolerance, summed over its pieces.
+double totalExcess(const UnfoldResult& u) {
+  double sum = 0;
+  for (const Pattern& p : u.patterns) sum += std::max(0.0, excess(p.figures) - 1);
+  return sum;
+}
+
+// The shortest way from `start` to the panel's boundary over its edges (panel vertex ids,
+// boundary end first). An edge costs its length, up to four times more where the surface turns
+// away from the viewer, so the cut stays on surface its view sees and its stroke lays back there.
+std::vector<int> pathToBoundary(const PanelMesh& panel, int start, const Eigen::Vector3d& toward_viewer) {
+  const size_t n = static_cast<size_t>(panel.V.rows());
+  std::vector<Eigen::Vector3d> normal(n, Eigen::Vector3d::Zero());
+  std::vector<std::vector<int>> adjacent(n);
+  for (Eigen::Index f = 0; f < panel.F.rows(); ++f) {
+    const Eigen::Vector3d a = panel.V.row(panel.F(f, 0)), b = panel.V.row(panel.F(f, 1)), c = panel.V.row(panel.F(f, 2));
+    const Eigen::Vector3d area_normal = (b - a).cross(c - a);
+    for (int k = 0; k < 3; ++k) {
+      const int v = panel.F(f, k), w = panel.F(f, (k + 1) % 3);
+      normal[static_cast<size_t>(v)] += area_normal;
+      adjacent[static_cast<size_t>(v)].push_back(w);
+      adjacent[static_cast<size_t>(w)].push_back(v);
+    }
+  }
+  std::vector<char> on_boundary(n, 0);
+  for (const auto& loop : panel.boundary_loops)
+    for (int v : loop) on_boundary[static_cast<size_t>(v)] = 1;
+  auto facing = [&](int v) { return std::max(0.0, normal[static_cast<size_t>(v)].normalized().dot(toward_viewer)); };
+  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+  std::vector<int> previous(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  distance[static_cast<size_t>(start)] = 0;
+  queue.push({0, start});
+  int reached = -1;
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > distance[static_cast<size_t>(v)]) continue;
+    if (on_boundary[static_cast<size_t>(v)]) {
+      reached = v;
+      break;
+    }
+    for (int w : adjacent[static_cast<size_t>(v)]) {
+      const double cost = (panel.V.row(v) - panel.V.row(w)).norm() * (1 + 3 * (1 - 0.5 * (facing(v) + facing(w))));
+      if (d + cost < distance[static_cast<size_t>(w)]) {
+        distance[static_cast<size_t>(w)] = d + cost;
+        previous[static_cast<size_t>(w)] = v;
+        queue.push({d + cost, w});
+      }
+    }
+  }
+  std::vector<int> path;
+  for (int v = reached; v >= 0; v = previous[static_cast<size_t>(v)]) path.push_back(v);
+  return path;  // boundary end first, `start` last; empty if the boundary cannot be reached
+}
+
+// Douglas-Peucker simplification of an open polyline within `tolerance` (mm), ends kept.
+void simplify(const std::vector<Eigen::Vector2d>& in, size_t a, size_t b, double tolerance, std::vector<char>& keep) {
+  if (b <= a + 1) return;
+  double worst = -1;
+  size_t at = a;
+  const Eigen::Vector2d d = in[b] - in[a];
+  for (size_t i = a + 1; i < b; ++i) {
+    const double t = d.squaredNorm() > 0 ? std::clamp((in[i] - in[a]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double off = (in[a] + t * d - in[i]).norm();
+    if (off > worst) worst = off, at = i;
+  }
+  if (worst <= tolerance) return;
+  keep[at] = 1;
+  simplify(in, a, at, tolerance, keep);
+  simplify(in, at, b, tolerance, keep);
+}
+
+// The stroke that lays the cut back in `view`: the path's projection, simplified within a tenth
+// of a millimetre, its edge end drawn 3 mm on past the panel's edge so that the laid seam
+// reaches it.
+std::vector<Eigen::Vector2d> strokeOf(const std::vector<Eigen::Vector3d>& path, View view) {
+  const ViewFrame f = ViewFrame::of(view);
+  std::vector<Eigen::Vector2d> canvas;
+  for (const Eigen::Vector3d& p : path) {
+    const Eigen::Vector2d q = f.toCanvas(p);
+    if (canvas.empty() || (q - canvas.back()).norm() > 1e-3) canvas.push_back(q);
+  }
+  if (canvas.size() < 2) return canvas;
+  std::vector<char> keep(canvas.size(), 0);
+  keep.front() = keep.back() = 1;
+  simplify(canvas, 0, canvas.size() - 1, 0.1, keep);
+  std::vector<Eigen::Vector2d> out;
+  for (size_t i = 0; i < canvas.size(); ++i)
+    if (keep[i]) out.push_back(canvas[i]);
+  const Eigen::Vector2d outward = (out[0] - out[1]).normalized();
+  out.insert(out.begin(), out[0] + 3.0 * outward);
+  return out;
+}
+
+std::string nextId(const Sketch& sketch, int& counter) {
+  for (;;) {
+    const std::string id = "auto-seam-" + std::to_string(++counter);
+    bool used = false;
+    for (View v : kAllViews)
+      for (const Stroke& s : sketch.view(v).strokes) used = used || s.id == id;
+    if (!used) return id;
+  }
+}
+
+std::string percent(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f %%", 100 * x);
+  return text;
+}
+
+// Tags the model's edges along `path` with the new seam stroke and labels the panels again.
+void cutAlong(ModelMesh& model, const std::vector<int>& path, StrokeRef ref) {
+  TriMesh& m = model.mesh;
+  for (size_t k = 0; k + 1 < path.size(); ++k) {
+    const auto h = m.find_halfedge(TriMesh::VertexHandle(path[k]), TriMesh::VertexHandle(path[k + 1]));
+    if (!h.is_valid()) continue;
+    FeatureTag& tag = model.feature(m.edge_handle(h));
+    if (separatesPanels(model, m.edge_handle(h))) continue;
+    tag = FeatureTag{ref, {}, StrokeType::Seam};
+  }
+  labelPanels(model);
+}
+
+}  // namespace
+
+const char* cutKindName(SuggestedCut::Kind kind) { return kind == SuggestedCut::Kind::Dart ? "dart" : "seam"; }
+
+Stroke seamStroke(const SuggestedCut& cut) { return {cut.id, StrokeType::Seam, false, cut.points, {}, Bulge::Out}; }
+
+Sketch withSuggestedSeams(Sketch sketch, const std::vector<SuggestedCut>& cuts) {
+  for (const SuggestedCut& c : cuts) {
+    sketch.view(c.view).present = true;
+    sketch.view(c.view).strokes.push_back(seamStroke(c));
+  }
+  return sketch;
+}
+
+CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding, const Sketch& sketch,
+                           const std::vector<double>& defect, const SuggestionOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CutSuggestions s{true, {}, sketch, model, unfolding, 0};
+  std::set<int> tried;  // model vertices a cut was tried to
+  int counter = 0;
+  for (int attempt = 0; static_cast<int>(s.cuts.size()) < options.max_cuts && attempt < 3 * options.max_cuts; ++attempt) {
+    // The worst piece that still has a place to cut to.
+    const Pattern* worst = nullptr;
+    CurvatureSpot spot;
+    for (const Pattern& p : s.pieces.patterns) {
+      if (!patternDistorted(p.figures) || (worst && excess(p.figures) <= excess(worst->figures))) continue;
+      for (const CurvatureSpot& c : curvatureSpots(p.panel, &s.sketch, 24, 0.0))
+        if (!tried.count(p.panel.model_vertex[static_cast<size_t>(c.vertex)])) {
+          worst = &p, spot = c;
+          break;
+        }
+    }
+    if (!worst) break;
+    const int peak = worst->panel.model_vertex[static_cast<size_t>(spot.vertex)];
+    tried.insert(peak);
+    const std::vector<int> panel_path = pathToBoundary(worst->panel, spot.vertex, ViewFrame::of(spot.view).towardViewer());
+    if (panel_path.size() < 2) continue;
+    SuggestedCut cut;
+    std::vector<Eigen::Vector3d> points;
+    for (int v : panel_path) {
+      cut.path.push_back(worst->panel.model_vertex[static_cast<size_t>(v)]);
+      points.push_back(worst->panel.V.row(v));
+    }
+    cut.view = spot.view;
+    cut.points = strokeOf(points, spot.view);
+    if (cut.points.size() < 2) continue;
+    cut.panel = worst->panel.panel;
+    cut.id = nextId(s.sketch, counter);
+    // Try it: cut the model there and unfold it again; kept if the pieces get closer to tolerance.
+    Sketch sketch_with = withSuggestedSeams(s.sketch, {cut});
+    ModelMesh cut_model = s.model;
+    cutAlong(cut_model, cut.path, StrokeRef{cut.view, static_cast<int>(sketch_with.view(cut.view).strokes.size()) - 1});
+    UnfoldResult pieces = unfoldModel(cut_model, defect, &sketch_with);
+    if (!pieces.diag.ok() || totalExcess(pieces) >= 0.99 * totalExcess(s.pieces)) continue;
+    const double before_area = s.pieces.worst_area_error, before_edges = s.pieces.worst_edge_error_p95;
+    cut.kind = pieces.patterns.size() > s.pieces.patterns.size() ? SuggestedCut::Kind::Seam : SuggestedCut::Kind::Dart;
+    char where[160];
+    std::snprintf(where, sizeof where, "releases %.0f deg of curvature at (%.0f, %.0f) mm in the %s view", spot.curvature_deg, spot.canvas.x(),
+                  spot.canvas.y(), viewName(spot.view));
+    cut.reason = std::string(where) + "; worst area error " + percent(before_area) + " -> " + percent(pieces.worst_area_error) +
+                 ", worst edge p95 " + percent(before_edges) + " -> " + percent(pieces.worst_edge_error_p95);
+    s.sketch = std::move(sketch_with);
+    s.model = std::move(cut_model);
+    s.pieces = std::move(pieces);
+    s.cuts.push_back(std::move(cut));
+  }
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+}  // namespace sf

@@ -1,0 +1,56 @@
+// Beyond the paper: seams and darts that let distorted panels lie flat (CLI-AND-REPORT.md,
+// `suggested_seams`). A panel whose pattern is out of the fidelity tolerances holds curvature a
+// flat piece cannot take; it sits in a few places (unfold/distortion_hint's spots). Each cut runs
+// from such a place along the shortest way, over surface its view sees, to the panel's edge (its
+// boundary, a seam, or an earlier cut): a dart when it ends inside the panel, a seam when it
+// splits it. Cuts are added one at a time to the worst piece, each measured by cutting the model
+// there and unfolding it again, until every piece is within tolerance or no place is left.
+// Every cut is an ordinary seam stroke in the view that sees it (canvas mm), which, added to the
+// sketch, gives the same cut.
+#pragma once
+
+#include "mesh/model_mesh.h"
+#include "sketch/sketch.h"
+#include "unfold/unfolding.h"
+
+#include <string>
+#include <vector>
+
+namespace sf {
+
+struct SuggestedCut {
+  std::string id;                       // "auto-seam-1", ... (unique in the sketch)
+  View view = View::Front;
+  std::vector<Eigen::Vector2d> points;  // the seam stroke, canvas mm, from the panel's edge inward
+  enum class Kind { Dart, Seam } kind = Kind::Dart;
+  int panel = 0;                        // the panel it cuts (labels of the model it was found on)
+  std::string reason;                   // what it releases and what it gives, for the designer
+  std::vector<int> path;                // model vertices along the cut, edge end first
+};
+
+struct CutSuggestions {
+  bool ran = false;
+  std::vector<SuggestedCut> cuts;  // in the order they were added
+  Sketch sketch;                   // the sketch with the cuts as seam strokes
+  ModelMesh model;                 // the model cut along them (panels labelled again)
+  UnfoldResult pieces;             // its patterns: the pieces the cuts give
+  double seconds = 0;
+};
+
+struct SuggestionOptions {
+  int max_cuts = 12;  // over the whole model
+};
+
+// model: the final mesh with its panels; unfolding: its patterns; defect: per model vertex D(V)
+// (for the unfolding's advice). Returns no cuts when every pattern is within tolerance.
+CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding, const Sketch& sketch,
+                           const std::vector<double>& defect, const SuggestionOptions& options = {});
+
+const char* cutKindName(SuggestedCut::Kind kind);  // "dart", "seam"
+
+// The cut as the seam stroke a designer would draw (its id, open, in its view).
+Stroke seamStroke(const SuggestedCut& cut);
+// `sketch` with every cut added as a seam stroke in its view (the view marked present).
+Sketch withSuggestedSeams(Sketch sketch, const std::vector<SuggestedCut>& cuts);
+
+}  // namespace sf

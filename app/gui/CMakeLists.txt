@@ -7,6 +7,7 @@ add_library(sketchfold_gui STATIC
   model_view.cpp
   pattern_view.cpp
   pipeline_runner.cpp
+  seam_proposals.cpp
   main_window.cpp
 )
 target_include_directories(sketchfold_gui PUBLIC ${CMAKE_SOURCE_DIR})

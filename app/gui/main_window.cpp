@@ -184,6 +184,16 @@ void MainWindow::buildMenus() {
   run_ = run->addAction("&Run model", QKeySequence(Qt::CTRL | Qt::Key_R), this, &MainWindow::runModel);
   cancel_ = run->addAction("&Cancel", QKeySequence(Qt::Key_Escape), this, [this] { runner_.cancel(); });
   cancel_->setEnabled(false);
+  run->addSeparator();
+  suggest_ = run->addAction("&Suggest seams", this, &MainWindow::suggestSeams);
+  accept_ = run->addAction("&Accept suggested seams", this, [this] { proposals_.accept(); });
+  reject_ = run->addAction("Re&ject suggested seams", this, [this] { proposals_.reject(); });
+  suggest_->setEnabled(false);
+  accept_->setEnabled(false);
+  reject_->setEnabled(false);
+  connect(&proposals_, &SeamProposals::changed, this, &MainWindow::showProposals);
+  // Suggestions are found on the last run's model: not for a drawing edited since.
+  connect(&doc_, &Document::changed, this, [this] { suggest_->setEnabled(false); });
   QToolBar* running = addToolBar("Run");
   running->addAction(run_);
   running->addAction(cancel_);
@@ -281,6 +291,7 @@ void MainWindow::runModel() {
 void MainWindow::onFinished(std::shared_ptr<const PipelineResult> result) {
   runner_.wait();
   result_ = std::move(result);
+  suggest_->setEnabled(result_->ok && result_->unfolding.diag.ok());
   progress_->setVisible(false);
   run_->setEnabled(true);
   cancel_->setEnabled(false);
@@ -308,6 +319,32 @@ void MainWindow::showOutputs(const ModelMesh* model, const Sketch& sketch, const
   else pattern_view_->setSheet(std::nullopt);
   if (report.is_null()) report_->clear();
   else report_->setPlainText(QString::fromStdString(io::reportText(report)));
+}
+
+void MainWindow::suggestSeams() {
+  if (!result_ || !result_->ok) return;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  const bool any = proposals_.suggest(*result_);
+  QApplication::restoreOverrideCursor();
+  if (!any) statusBar()->showMessage("No seam to suggest: every pattern is within tolerance, or no cut brings one closer");
+}
+
+void MainWindow::showProposals() {
+  const auto& s = proposals_.current();
+  for (View v : kAllViews) canvases_[static_cast<size_t>(v)]->setProposals(proposals_.strokes(v));
+  accept_->setEnabled(s.has_value());
+  reject_->setEnabled(s.has_value());
+  const double threshold = doc_.sketch().settings.developable_threshold_deg_per_m2;
+  if (s) {
+    // The pieces the cuts would give, on the model as it is.
+    pattern_view_->setSheet(io::buildPatternSheet(s->pieces, result_->developability.defect_deg_per_m2, threshold));
+    results_->setCurrentWidget(pattern_view_);
+    statusBar()->showMessage(QString("%1 seam(s) and dart(s) suggested; the pieces: %2. Run > Accept or Reject.")
+                                 .arg(s->cuts.size())
+                                 .arg(fidelitySummary(s->pieces, result_->developability.percent_developable)));
+  } else if (result_ && result_->ok) {
+    pattern_view_->setSheet(io::buildPatternSheet(result_->unfolding, result_->developability.defect_deg_per_m2, threshold));
+  }
 }
 
 bool MainWindow::importModel(const QString& path, QString& error) {

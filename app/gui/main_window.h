@@ -5,6 +5,7 @@
 
 #include "app/gui/document.h"
 #include "app/gui/pipeline_runner.h"
+#include "app/gui/seam_proposals.h"
 #include "app/gui/sketch_canvas.h"
 #include "pipeline/flatten_model.h"
 
@@ -47,6 +48,10 @@ class MainWindow : public QMainWindow {
   bool importModel(const QString& path, QString& error);
   void selectTool(Tool tool);
   void runModel();
+  // Run > Suggest seams / Accept / Reject: the last run's suggested seams as proposals on the
+  // canvases, and the pieces they would give in the pattern view.
+  void suggestSeams();
+  SeamProposals* proposals() { return &proposals_; }
   // Fits the three canvases to their drawings at one scale (the smallest that fits each), the
   // side and top views aligned with the front along the axes they share.
   void fitCanvases();
@@ -76,8 +81,11 @@ class MainWindow : public QMainWindow {
   void showOutputs(const ModelMesh* model, const Sketch& sketch, const std::vector<double>& defect, double threshold,
                    const std::vector<StrokeSelection>& selection, const UnfoldResult* unfolding, const nlohmann::ordered_json& report);
 
+  void showProposals();
+
   Document doc_;
   PipelineRunner runner_;
+  SeamProposals proposals_{&doc_};
   std::shared_ptr<const PipelineResult> result_;
   std::shared_ptr<const ImportedModel> imported_;  // with flattened_: the imported model on show
   std::shared_ptr<const FlattenResult> flattened_;
@@ -91,6 +99,9 @@ class MainWindow : public QMainWindow {
   QActionGroup* tools_ = nullptr;
   QAction* run_ = nullptr;
   QAction* cancel_ = nullptr;
+  QAction* suggest_ = nullptr;
+  QAction* accept_ = nullptr;
+  QAction* reject_ = nullptr;
   QMenu* recent_ = nullptr;
   QSplitter* top_row_ = nullptr;
   QSplitter* bottom_row_ = nullptr;

@@ -196,6 +196,7 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
     if (!s.pair.empty()) p.drawText(toWidget(s.points.front()) + QPointF(4, 12), QString::fromStdString("↔ " + s.pair));
   }
   paintProblems(p);
+  paintProposals(p);
   // While a stroke is drawn: the extent of its candidate partners (for a silhouette, the other
   // views' outlines), to end it on.
   if (isPen(tool_) && !trace_.empty()) {
@@ -227,6 +228,22 @@ void SketchCanvas::setProblems(const Diagnostics& diag) {
       for (const Stroke& s : doc_->sketch().view(view_).strokes)
         if (!d.stroke.empty() && s.id == d.stroke) problems_.push_back({d, error});
   update();
+}
+
+void SketchCanvas::setProposals(std::vector<Stroke> proposals) {
+  proposals_ = std::move(proposals);
+  update();
+}
+
+void SketchCanvas::paintProposals(QPainter& p) {
+  const QColor colour(200, 0, 160);
+  for (const Stroke& s : proposals_) {
+    if (s.points.size() < 2) continue;
+    p.setPen(QPen(colour, 2.5, Qt::DashLine, Qt::RoundCap));
+    p.setBrush(Qt::NoBrush);
+    p.drawPath(strokePath(s));
+    p.drawText(toWidget(s.points.back()) + QPointF(6, -6), QString::fromStdString(s.id));
+  }
 }
 
 void SketchCanvas::paintProblems(QPainter& p) {

@@ -55,6 +55,9 @@ class SketchCanvas : public QWidget {
   };
   void setProblems(const Diagnostics& diag);
   const std::vector<Problem>& problems() const { return problems_; }
+  // Suggested seams not yet accepted, drawn dashed with their ids (Run > Suggest seams).
+  void setProposals(std::vector<Stroke> proposals);
+  const std::vector<Stroke>& proposals() const { return proposals_; }
 
  signals:
   void cursorMoved(View view, QPointF mm);
@@ -86,6 +89,7 @@ class SketchCanvas : public QWidget {
   void zoomAt(const QPointF& px, double factor);
   void moved();  // repaints and emits viewMoved
   void paintProblems(QPainter& p);
+  void paintProposals(QPainter& p);
   QPainterPath strokePath(const Stroke& s) const;  // widget pixels; s has at least one point
   const QImage* backgroundImage();
 
@@ -103,6 +107,7 @@ class SketchCanvas : public QWidget {
   QString image_path_;
   QImage image_;
   std::vector<Problem> problems_;
+  std::vector<Stroke> proposals_;
 };
 
 }  // namespace sf::gui

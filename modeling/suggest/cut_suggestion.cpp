@@ -95,9 +95,10 @@ void simplify(const std::vector<Eigen::Vector2d>& in, size_t a, size_t b, double
   simplify(in, at, b, tolerance, keep);
 }
 
-// The stroke that lays the cut back in `view`: the path's projection, simplified within a tenth
-// of a millimetre, its edge end drawn 3 mm on past the panel's edge so that the laid seam
-// reaches it.
+// The stroke that lays the cut back in `view`: the path's projection, simplified within 1.5 mm
+// (a cut along mesh edges zigzags; a pattern maker draws it straight, and the run with it
+// meshes the surface anew anyway), its edge end drawn 3 mm on past the panel's edge so that the
+// laid seam reaches it.
 std::vector<Eigen::Vector2d> strokeOf(const std::vector<Eigen::Vector3d>& path, View view) {
   const ViewFrame f = ViewFrame::of(view);
   std::vector<Eigen::Vector2d> canvas;
@@ -108,7 +109,7 @@ std::vector<Eigen::Vector2d> strokeOf(const std::vector<Eigen::Vector3d>& path, 
   if (canvas.size() < 2) return canvas;
   std::vector<char> keep(canvas.size(), 0);
   keep.front() = keep.back() = 1;
-  simplify(canvas, 0, canvas.size() - 1, 0.1, keep);
+  simplify(canvas, 0, canvas.size() - 1, 1.5, keep);
   std::vector<Eigen::Vector2d> out;
   for (size_t i = 0; i < canvas.size(); ++i)
     if (keep[i]) out.push_back(canvas[i]);
@@ -199,7 +200,10 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
     ModelMesh cut_model = s.model;
     cutAlong(cut_model, cut.path, StrokeRef{cut.view, static_cast<int>(sketch_with.view(cut.view).strokes.size()) - 1});
     UnfoldResult pieces = unfoldModel(cut_model, defect, &sketch_with);
-    if (!pieces.diag.ok() || totalExcess(pieces) >= 0.99 * totalExcess(s.pieces)) continue;
+    if (!pieces.diag.ok() || totalExcess(pieces) >= 0.99 * totalExcess(s.pieces)) {
+      --counter;  // its id is free again
+      continue;
+    }
     const double before_area = s.pieces.worst_area_error, before_edges = s.pieces.worst_edge_error_p95;
     cut.kind = pieces.patterns.size() > s.pieces.patterns.size() ? SuggestedCut::Kind::Seam : SuggestedCut::Kind::Dart;
     char where[160];

@@ -1,6 +1,6 @@
 // GUI tests under xvfb-run: the boot and the doctor bag drawn from scratch through real input
 // events, and the single editing actions (undo/redo, snapping and pairing, eraser,
-// background art, cancel).
+// background art, cancel, suggested seams).
 #include "app/gui/opengl_format.h"
 #include "app/gui/sketch_commands.h"
 #include "gui/replay_player.h"
@@ -9,6 +9,7 @@
 #include "support/time_scale.h"
 
 #include <QApplication>
+#include <QMenu>
 #include <QProcess>
 #include <QtTest/QtTest>
 
@@ -34,6 +35,15 @@ nlohmann::json cliReport(const QString& project, const QString& out) {
   p.waitForFinished(test::waitMs(300000));
   std::ifstream in((out + "/report.json").toStdString());
   return nlohmann::json::parse(in);
+}
+
+// Opens the window's Run menu with Alt+R and picks the entry with mnemonic `key`; false if the
+// menu did not open.
+bool runMenu(QWidget* window, Qt::Key key) {
+  QTest::keyClick(window, Qt::Key_R, Qt::AltModifier);
+  if (!QTest::qWaitFor([] { return qobject_cast<QMenu*>(QApplication::activePopupWidget()) != nullptr; })) return false;
+  QTest::keyClick(QApplication::activePopupWidget(), key);
+  return true;
 }
 
 }  // namespace
@@ -119,6 +129,57 @@ class TestReplay : public QObject {
     QCOMPARE(cli["constraints"]["silhouette_max_protrusion_mm"].get<double>(), gui->constraints.silhouette_max_protrusion_mm);
     QCOMPARE(cli["developability"]["percent_developable"].get<double>(), gui->developability.percent_developable);
     QCOMPARE(cli["stretch"]["l2"].get<double>(), gui->unfolding.l2_stretch);
+  }
+
+  void suggestedSeamsAreAcceptedAsOneEdit() {
+    // Run > Suggest seams on the open tray shows its darts dashed on the canvases; Run > Accept
+    // adds them as seam strokes, one undoable edit, and the saved project has them.
+    QString error;
+    QVERIFY2(window_->openProject(QString::fromStdString(test::examplePath("box")), error), qPrintable(error));
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    QVERIFY(player.runAndWait());
+    auto seams = [&] {
+      size_t n = 0;
+      for (View v : kAllViews)
+        for (const Stroke& st : window_->document()->sketch().view(v).strokes) n += st.type == StrokeType::Seam ? 1 : 0;
+      return n;
+    };
+    auto shown = [&] {
+      size_t n = 0;
+      for (View v : kAllViews) n += window_->canvas(v)->proposals().size();
+      return n;
+    };
+    const size_t before = seams();
+    QVERIFY(runMenu(window_.get(), Qt::Key_S));  // Suggest seams
+    QVERIFY(window_->proposals()->current().has_value());
+    const size_t proposed = window_->proposals()->current()->cuts.size();
+    QVERIFY(proposed > 0);
+    QCOMPARE(shown(), proposed);
+    QCOMPARE(seams(), before);  // proposals are not yet part of the drawing
+    QVERIFY(runMenu(window_.get(), Qt::Key_A));  // Accept suggested seams
+    QVERIFY(!window_->proposals()->current().has_value());
+    QCOMPARE(shown(), size_t(0));
+    QCOMPARE(seams(), before + proposed);
+    window_->document()->undoStack()->undo();
+    QCOMPARE(seams(), before);
+    window_->document()->undoStack()->redo();
+    QCOMPARE(seams(), before + proposed);
+    const QString saved = dir_.filePath("box-with-seams.sfold");
+    QVERIFY2(window_->saveProject(saved, error), qPrintable(error));
+    const io::LoadResult loaded = io::readProject(saved.toStdString());
+    QVERIFY(loaded.project);
+    size_t auto_seams = 0;
+    for (View v : kAllViews)
+      for (const Stroke& st : loaded.project->sketch.view(v).strokes) auto_seams += st.id.rfind("auto-seam-", 0) == 0 ? 1 : 0;
+    QCOMPARE(auto_seams, proposed);
+    // Suggest again, then Reject: nothing is added.
+    QVERIFY(player.runAndWait());
+    QVERIFY(runMenu(window_.get(), Qt::Key_S));
+    if (window_->proposals()->current()) {
+      QVERIFY(runMenu(window_.get(), Qt::Key_J));  // Reject suggested seams
+      QVERIFY(!window_->proposals()->current().has_value());
+    }
+    QCOMPARE(seams(), before + proposed);
   }
 
   void importModelShowsItsPatterns() {

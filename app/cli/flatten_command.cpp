@@ -5,6 +5,7 @@
 #include "io/write_report.h"
 #include "pipeline/flatten_model.h"
 
+#include <algorithm>
 #include <iostream>
 
 namespace sf::cli {
@@ -24,12 +25,38 @@ int flattenCommand(const FlattenArgs& args) {
   options.optimize = args.optimize;
   options.threshold_deg_per_m2 = kThreshold;
   if (!args.quiet) options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
-  const FlattenResult result = flattenModel(*imported, options);
+  FlattenResult result = flattenModel(*imported, options);
   diag.append(result.diag);
+  // Suggested seams; --auto-seams cuts the model along them (no sketch to draw them in: the
+  // model file's panels are what the designer has).
+  std::optional<CutSuggestions> suggestions;
+  nlohmann::ordered_json auto_seams;
+  Sketch sketch = imported->sketch;
+  if (result.ok && (args.suggest_seams || args.auto_seams)) {
+    suggestions = suggestCuts(result.model, result.unfolding, imported->sketch, result.developability.defect_deg_per_m2);
+    if (args.auto_seams) {
+      auto_seams = {{"suggested", suggestions->cuts.size()}, {"added", suggestions->cuts.size()},
+                    {"before", {{"pieces", result.unfolding.patterns.size()}, {"worst_area_error", result.unfolding.worst_area_error},
+                                {"worst_edge_length_error_p95", result.unfolding.worst_edge_error_p95}}}};
+      result.model = suggestions->model;
+      result.unfolding = suggestions->pieces;
+      sketch = suggestions->sketch;
+      // The warnings are about the pieces now.
+      auto& w = diag.warnings;
+      w.erase(std::remove_if(w.begin(), w.end(), [](const Diagnostic& d) { return d.code == Code::PatternDistorted; }), w.end());
+      for (const Diagnostic& d : suggestions->pieces.diag.warnings)
+        if (d.code == Code::PatternDistorted) w.push_back(d);
+      auto_seams["after"] = {{"pieces", result.unfolding.patterns.size()}, {"worst_area_error", result.unfolding.worst_area_error},
+                             {"worst_edge_length_error_p95", result.unfolding.worst_edge_error_p95}};
+    }
+  }
   printDiagnostics(diag);
   if (result.ok)
-    writeModelOutputs(result.model, imported->sketch, result.developability.defect_deg_per_m2, result.unfolding, kThreshold, args.out_dir, diag);
-  return finishWithReport(io::flattenReportJson(diag, &*imported, &result, kThreshold), *report_path, exitStatus(diag, result.ok));
+    writeModelOutputs(result.model, sketch, result.developability.defect_deg_per_m2, result.unfolding, kThreshold, args.out_dir, diag);
+  nlohmann::ordered_json report = io::flattenReportJson(diag, &*imported, &result, kThreshold);
+  if (suggestions) io::addSuggestionsJson(*suggestions, report);
+  if (!auto_seams.is_null()) report["auto_seams"] = auto_seams;
+  return finishWithReport(report, *report_path, exitStatus(diag, result.ok));
 }
 
 }  // namespace sf::cli

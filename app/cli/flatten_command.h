@@ -10,6 +10,8 @@ struct FlattenArgs {
   std::string model;
   std::string out_dir;
   bool optimize = false;
+  bool suggest_seams = false;  // the report's suggested_seams
+  bool auto_seams = false;     // cut the model along them: its patterns are the pieces they give
   bool quiet = false;
 };
 

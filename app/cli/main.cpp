@@ -18,7 +18,7 @@ const char* kUsage =
     "                    [--time-limit SECONDS] [--memory-limit MB] [--polish]\n"
     "                    [--suggest-seams | --auto-seams] [--quiet]\n"
     "  sketchfold-cli validate PROJECT.sfold\n"
-    "  sketchfold-cli flatten MODEL.(obj|ply|off|stl) -o OUTDIR [--optimize] [--quiet]\n"
+    "  sketchfold-cli flatten MODEL.(obj|ply|off|stl) -o OUTDIR [--optimize] [--suggest-seams | --auto-seams] [--quiet]\n"
     "  sketchfold-cli --help | --version\n";
 
 int usageError(const std::string& message) {
@@ -80,9 +80,10 @@ int flatten(int argc, char** argv, const std::vector<std::string>& args) {
   sf::cli::FlattenArgs flatten;
   FileCommandArgs common;
   const std::string error = parseFileCommand(args, "model", common, [&](size_t& i, std::string&) {
-    if (args[i] != "--optimize") return false;
-    flatten.optimize = true;
-    return true;
+    if (args[i] == "--optimize") return flatten.optimize = true;
+    if (args[i] == "--suggest-seams") return flatten.suggest_seams = true;
+    if (args[i] == "--auto-seams") return flatten.auto_seams = true;
+    return false;
   });
   if (!error.empty()) return usageError(error);
   flatten.model = common.input;

@@ -29,8 +29,10 @@ double totalExcess(const UnfoldResult& u) {
 }
 
 // The shortest way from `start` to the panel's boundary over its edges (panel vertex ids,
-// boundary end first). An edge costs its length, up to four times more where the surface turns
-// away from the viewer, so the cut stays on surface its view sees and its stroke lays back there.
+// boundary end first). An edge costs its length, up to four times more where the surface is
+// seen edge-on or from behind in the cut's view (normal within 15 deg of the view plane or
+// facing away), so the cut stays on surface its view sees and its stroke lays back there; any
+// surface seen at a fair angle costs the same, so a cut runs straight along a crease.
 std::vector<int> pathToBoundary(const PanelMesh& panel, int start, const Eigen::Vector3d& toward_viewer) {
   const size_t n = static_cast<size_t>(panel.V.rows());
   std::vector<Eigen::Vector3d> normal(n, Eigen::Vector3d::Zero());
@@ -48,7 +50,7 @@ std::vector<int> pathToBoundary(const PanelMesh& panel, int start, const Eigen::
   std::vector<char> on_boundary(n, 0);
   for (const auto& loop : panel.boundary_loops)
     for (int v : loop) on_boundary[static_cast<size_t>(v)] = 1;
-  auto facing = [&](int v) { return std::max(0.0, normal[static_cast<size_t>(v)].normalized().dot(toward_viewer)); };
+  auto seen = [&](int v) { return std::clamp(normal[static_cast<size_t>(v)].normalized().dot(toward_viewer) / 0.25, 0.0, 1.0); };
   std::vector<double> distance(n, std::numeric_limits<double>::infinity());
   std::vector<int> previous(n, -1);
   using Item = std::pair<double, int>;
@@ -65,7 +67,7 @@ std::vector<int> pathToBoundary(const PanelMesh& panel, int start, const Eigen::
       break;
     }
     for (int w : adjacent[static_cast<size_t>(v)]) {
-      const double cost = (panel.V.row(v) - panel.V.row(w)).norm() * (1 + 3 * (1 - 0.5 * (facing(v) + facing(w))));
+      const double cost = (panel.V.row(v) - panel.V.row(w)).norm() * (1 + 3 * (1 - 0.5 * (seen(v) + seen(w))));
       if (d + cost < distance[static_cast<size_t>(w)]) {
         distance[static_cast<size_t>(w)] = d + cost;
         previous[static_cast<size_t>(w)] = v;

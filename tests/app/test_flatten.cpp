@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <functional>
 #include <sstream>
 
@@ -137,6 +138,36 @@ std::string binaryPly(const Cylinder& c, bool big_endian) {
   return s.str() + body;
 }
 
+// An open tray [-60, 60] x [-40, 40] x [0, 60] mm as an OBJ of five gridded rectangles sharing
+// their edges' vertices, facing out: one panel whose bottom corners hold 90 deg each.
+std::string trayObj() {
+  std::ostringstream vertices, faces;
+  vertices.precision(17);
+  std::map<std::array<long long, 3>, int> index;
+  auto vertex = [&](const Eigen::Vector3d& p) {
+    const std::array<long long, 3> key{std::llround(p.x() * 1e6), std::llround(p.y() * 1e6), std::llround(p.z() * 1e6)};
+    auto [it, added] = index.emplace(key, static_cast<int>(index.size()) + 1);
+    if (added) vertices << "v " << p.transpose() << "\n";
+    return it->second;
+  };
+  auto quad = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int n, int m, bool flip) {
+    auto at = [&](int i, int j) { return vertex(o + a * (double(i) / n) + b * (double(j) / m)); };
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int v00 = at(i, j), v10 = at(i + 1, j), v01 = at(i, j + 1), v11 = at(i + 1, j + 1);
+        if (flip) faces << "f " << v00 << " " << v11 << " " << v10 << "\nf " << v00 << " " << v01 << " " << v11 << "\n";
+        else faces << "f " << v00 << " " << v10 << " " << v11 << "\nf " << v00 << " " << v11 << " " << v01 << "\n";
+      }
+  };
+  const Eigen::Vector3d o(-60, -40, 0);
+  quad(o, {120, 0, 0}, {0, 80, 0}, 20, 14, true);
+  quad(o, {120, 0, 0}, {0, 0, 60}, 20, 10, false);
+  quad(o + Eigen::Vector3d(0, 80, 0), {120, 0, 0}, {0, 0, 60}, 20, 10, true);
+  quad(o, {0, 80, 0}, {0, 0, 60}, 14, 10, true);
+  quad(o + Eigen::Vector3d(120, 0, 0), {0, 80, 0}, {0, 0, 60}, 14, 10, false);
+  return vertices.str() + faces.str();
+}
+
 // The file through the library, as the CLI runs it.
 FlattenResult flattenFile(const QString& path, bool optimize = false, ImportedModel* imported_out = nullptr) {
   Diagnostics diag;
@@ -194,6 +225,35 @@ class TestFlatten : public QObject {
     QVERIFY(std::abs(r.unfolding.seams[0].length_a_mm - kHeight) <= 1e-3 * kHeight);
     QVERIFY(std::abs(r.unfolding.seams[0].length_b_mm - kHeight) <= 1e-3 * kHeight);
     QCOMPARE(r.developability.percent_developable, 100.0);
+  }
+
+  void trayIsWarnedAboutAndCutFlat() {
+    // An imported tray cannot lie flat: pattern-distorted names its panel; --suggest-seams lists
+    // a dart into each corner; --auto-seams cuts the model so and its one piece unfolds exactly.
+    QTemporaryDir dir;
+    const QString tray = writeFile(dir, "tray.obj", trayObj());
+    QCOMPARE(runCli({"flatten", tray, "-o", dir.filePath("plain"), "--quiet"}), 0);
+    const Json plain = readJson(dir.filePath("plain/report.json"));
+    bool warned = false;
+    for (const auto& w : plain["warnings"]) warned = warned || (w["code"] == "pattern-distorted" && w["panel"] == 0);
+    QVERIFY(warned);
+    QVERIFY(!plain.contains("suggested_seams"));
+    QCOMPARE(runCli({"flatten", tray, "-o", dir.filePath("cut"), "--quiet", "--auto-seams"}), 0);
+    const Json r = readJson(dir.filePath("cut/report.json"));
+    QCOMPARE(r["suggested_seams"].size(), size_t(4));
+    for (const auto& c : r["suggested_seams"]) QCOMPARE(c["kind"].get<std::string>(), std::string("dart"));
+    QCOMPARE(r["auto_seams"]["added"].get<int>(), 4);
+    QVERIFY2(r["fidelity"]["worst_area_error"].get<double>() < 1e-3, r["fidelity"].dump().c_str());
+    QVERIFY2(r["fidelity"]["worst_edge_length_error_p95"].get<double>() < 1e-3, r["fidelity"].dump().c_str());
+    for (const auto& w : r["warnings"]) QVERIFY2(w["code"] != "pattern-distorted", w.dump().c_str());
+    // The darts are sewn: each is a seam of the piece with itself, both sides 60 mm.
+    int darts = 0;
+    for (const auto& seam : r["seams"])
+      if (seam["id"].get<std::string>().rfind("auto-seam-", 0) == 0) {
+        ++darts;
+        for (const char* side : {"length_a_mm", "length_b_mm"}) QVERIFY2(std::abs(seam[side].get<double>() - 60) < 0.06, seam.dump().c_str());
+      }
+    QCOMPARE(darts, 4);
   }
 
   void plyWithPanelPropertyGivesTheSameResult() {

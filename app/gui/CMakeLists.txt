@@ -7,6 +7,7 @@ add_library(sketchfold_gui STATIC
   model_view.cpp
   pattern_view.cpp
   pipeline_runner.cpp
+  live_preview.cpp
   seam_proposals.cpp
   main_window.cpp
 )

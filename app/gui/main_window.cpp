@@ -107,6 +107,7 @@ MainWindow::MainWindow() {
     else if (line.startsWith("initialize") || line.startsWith("unfold")) progress_->setValue(progress_->value() + 1);
   });
   connect(&runner_, &PipelineRunner::finished, this, &MainWindow::onFinished);
+  connect(&preview_, &LivePreview::ready, this, &MainWindow::onPreview);
   auto* timer = new QTimer(this);
   connect(timer, &QTimer::timeout, this, &MainWindow::autosave);
   timer->start(kAutosaveMs);
@@ -199,6 +200,10 @@ void MainWindow::buildMenus() {
   running->addAction(cancel_);
 
   QMenu* view = menuBar()->addMenu("&View");
+  QAction* live = view->addAction("&Live preview");
+  live->setCheckable(true);
+  live->setChecked(preview_.enabled());
+  connect(live, &QAction::toggled, &preview_, &LivePreview::setEnabled);
   QAction* edges = view->addAction("Selected silhouette edges");
   edges->setCheckable(true);
   edges->setChecked(true);
@@ -285,7 +290,23 @@ void MainWindow::runModel() {
   progress_->setVisible(true);
   run_->setEnabled(false);
   cancel_->setEnabled(true);
+  preview_.stop();
   runner_.start(doc_.sketch());
+}
+
+void MainWindow::onPreview(std::shared_ptr<const PipelineResult> result) {
+  if (runner_.isRunning()) return;  // the full run of this drawing will show
+  const Sketch& sketch = doc_.sketch();
+  const double threshold = sketch.settings.developable_threshold_deg_per_m2;
+  showOutputs(result->ok ? &result->model : nullptr, sketch, result->developability.defect_deg_per_m2, threshold, result->loop.selection,
+              result->ok ? &result->unfolding : nullptr, io::reportJson(result->diag, result.get(), threshold));
+  for (SketchCanvas* canvas : canvases_) canvas->setProblems(result->diag);
+  statusBar()->showMessage(result->ok ? QString("Preview (%1 vertices, %2 ms): %3 - Run model for the full model")
+                                            .arg(result->model.mesh.n_vertices())
+                                            .arg(std::lround(1e3 * result->times.total_s))
+                                            .arg(fidelitySummary(result->unfolding, result->developability.percent_developable))
+                                      : QString("Preview: ") + QString::fromStdString(result->diag.errors.empty() ? "no model" : result->diag.errors.front().message));
+  emit previewFinished();
 }
 
 void MainWindow::onFinished(std::shared_ptr<const PipelineResult> result) {
@@ -301,7 +322,7 @@ void MainWindow::onFinished(std::shared_ptr<const PipelineResult> result) {
   const double threshold = sketch.settings.developable_threshold_deg_per_m2;
   showOutputs(result_->ok ? &result_->model : nullptr, sketch, result_->developability.defect_deg_per_m2, threshold, result_->loop.selection,
               result_->ok ? &result_->unfolding : nullptr, io::reportJson(result_->diag, result_.get(), threshold));
-  QString message = result_->ok ? "Model: " + fidelitySummary(result_->unfolding, result_->developability.percent_developable)
+  QString message = result_->ok ? "Full model: " + fidelitySummary(result_->unfolding, result_->developability.percent_developable)
                                 : QString("The run stopped");
   for (SketchCanvas* canvas : canvases_) canvas->setProblems(result_->diag);
   if (!result_->diag.errors.empty()) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "app/gui/document.h"
+#include "app/gui/live_preview.h"
 #include "app/gui/pipeline_runner.h"
 #include "app/gui/seam_proposals.h"
 #include "app/gui/sketch_canvas.h"
@@ -37,6 +38,10 @@ class MainWindow : public QMainWindow {
   SketchCanvas* canvas(View v) { return canvases_[static_cast<size_t>(v)]; }
   PipelineRunner* runner() { return &runner_; }
   const PipelineResult* lastResult() const { return result_.get(); }
+  // The live preview: after each edit of the drawing (pen up, an undo, a drag let go) the model
+  // is rebuilt in the background at a preview resolution and shown; a newer edit cancels the
+  // run of an older one. Run model gives the full result. On by default (View > Live preview).
+  LivePreview* preview() { return &preview_; }
   // The imported model's flattening on show (File > Import model), or null.
   const FlattenResult* lastFlattening() const { return flattened_.get(); }
   // Without dialogs (scripts, tests): open, save, set a background, pick a tool.
@@ -61,6 +66,7 @@ class MainWindow : public QMainWindow {
 
  signals:
   void runFinished();
+  void previewFinished();  // a preview of the drawing as it is now is on show
 
  protected:
   void closeEvent(QCloseEvent*) override;
@@ -82,10 +88,12 @@ class MainWindow : public QMainWindow {
                    const std::vector<StrokeSelection>& selection, const UnfoldResult* unfolding, const nlohmann::ordered_json& report);
 
   void showProposals();
+  void onPreview(std::shared_ptr<const PipelineResult> result);
 
   Document doc_;
   PipelineRunner runner_;
   SeamProposals proposals_{&doc_};
+  LivePreview preview_{&doc_};
   std::shared_ptr<const PipelineResult> result_;
   std::shared_ptr<const ImportedModel> imported_;  // with flattened_: the imported model on show
   std::shared_ptr<const FlattenResult> flattened_;

@@ -11,12 +11,12 @@ PipelineRunner::~PipelineRunner() {
   wait();
 }
 
-void PipelineRunner::start(const Sketch& sketch) {
+void PipelineRunner::start(const Sketch& sketch, const PipelineOptions& base) {
   if (isRunning()) return;
   wait();
   cancelled_ = false;
-  thread_ = QThread::create([this, sketch] {
-    PipelineOptions options;
+  thread_ = QThread::create([this, sketch, base] {
+    PipelineOptions options = base;
     options.progress = [this](const std::string& line) { emit progress(QString::fromStdString(line)); };
     options.cancelled = [this] { return cancelled_.load(); };
     auto result = std::make_shared<const PipelineResult>(runPipeline(sketch, options));

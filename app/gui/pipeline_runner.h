@@ -19,7 +19,9 @@ class PipelineRunner : public QObject {
   ~PipelineRunner() override;
 
   bool isRunning() const { return thread_ && thread_->isRunning(); }
-  void start(const Sketch& sketch);  // ignored while a run is going on
+  // Runs `sketch` with `options` (their progress and cancelled are the runner's); ignored while
+  // a run is going on.
+  void start(const Sketch& sketch, const PipelineOptions& options = {});
   void cancel() { cancelled_ = true; }
   // Blocks until the current run, if any, has ended (tests, closing the window).
   void wait();

@@ -182,6 +182,46 @@ class TestReplay : public QObject {
     QCOMPARE(seams(), before + proposed);
   }
 
+  void livePreviewFollowsThePen() {
+    // A tray (240 x 160 x 120 mm, so that a preview runs long enough to be overtaken) drawn with
+    // the pen: a drawing that cannot be modelled yet gets no preview; each
+    // edit after that brings a preview of the drawing as it then is, and an edit while one runs
+    // cancels it and previews the newer drawing. Previews are not the full result.
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    gui::LivePreview* preview = window_->preview();
+    QSignalSpy shown(window_.get(), &gui::MainWindow::previewFinished);
+    auto settled = [&] { return QTest::qWaitFor([&] { return !preview->busy(); }, test::waitMs(60000)); };
+    player.clickTool(gui::Tool::Silhouette);
+    player.drawStroke(View::Front, test::rectangle(-120, 0, 120, 120));
+    QVERIFY(settled());
+    QCOMPARE(shown.count(), 0);  // one view: nothing to model
+    player.drawStroke(View::Side, test::rectangle(-80, 0, 80, 120));
+    QVERIFY(settled());
+    QCOMPARE(shown.count(), 1);
+    QVERIFY(preview->last() && preview->last()->ok);
+    QCOMPARE(boundaryLoopCount(preview->last()->model.mesh), 0);  // a closed box
+    qInfo("preview: %zu vertices in %.0f ms", preview->last()->model.mesh.n_vertices(), 1e3 * preview->last()->times.total_s);
+    QVERIFY(preview->last()->target_edge_mm == gui::LivePreview::kCoarser * window_->document()->sketch().settings.target_edge_mm);
+    QVERIFY(preview->last()->loop.iterations <= gui::LivePreview::kIterations);
+    // The open top, then Ctrl+Z while its preview runs: that run is superseded, and the preview
+    // on show is the closed box again.
+    const int superseded = preview->runsSuperseded(), started = preview->runsStarted();
+    player.clickTool(gui::Tool::Border);
+    player.drawStroke(View::Front, {{-120, 120}, {120, 120}});
+    QVERIFY(QTest::qWaitFor([&] { return preview->running(); }, test::waitMs(10000)));
+    player.keys(QKeySequence::Undo);
+    QVERIFY(settled());
+    QCOMPARE(preview->runsSuperseded(), superseded + 1);
+    QCOMPARE(preview->runsStarted(), started + 2);
+    QCOMPARE(boundaryLoopCount(preview->last()->model.mesh), 0);
+    player.keys(QKeySequence::Redo);
+    QVERIFY(settled());
+    QCOMPARE(boundaryLoopCount(preview->last()->model.mesh), 1);  // the tray, open at the top
+    QVERIFY(!window_->lastResult());
+    QVERIFY(player.runAndWait());
+    QVERIFY(window_->lastResult() && window_->lastResult()->model.mesh.n_vertices() > 0);
+  }
+
   void importModelShowsItsPatterns() {
     // File > Import model: a cylinder cut along one seam (radius 40 mm, height 100 mm, 24-gon).
     std::ofstream obj(dir_.filePath("tube.obj").toStdString());

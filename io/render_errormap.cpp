@@ -36,6 +36,7 @@ bool renderErrorMap(const ModelMesh& model, const Sketch& sketch, const std::vec
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(1200, 900);
+  window->SetMultiSamples(0);  // Mesa's software rasterizer renders 8x multisampling slowly
   window->AddRenderer(renderer);
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
@@ -44,6 +45,7 @@ bool renderErrorMap(const ModelMesh& model, const Sketch& sketch, const std::vec
   const std::string tmp = path + ".saving.png";
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(tmp.c_str());
+  writer->SetCompressionLevel(1);  // zlib's fastest: 2x the bytes of level 5 and a tenth of its time
   writer->SetInputConnection(grab->GetOutputPort());
   writer->Write();
   std::error_code ec;

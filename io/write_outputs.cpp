@@ -7,29 +7,34 @@
 #include "io/write_vtp.h"
 
 #include <filesystem>
+#include <future>
 
 namespace sf::io {
 
 bool writeRunOutputs(const RunOutputs& run, const std::string& out_dir, Diagnostics& diag) {
   const std::filesystem::path out(out_dir);
   auto file = [&](const char* name) { return (out / name).string(); };
+  // The files are written on a second thread while the error map renders on this one (VTK's
+  // OpenGL context and X connection stay on the thread that opened them): the render is half
+  // of the outputs' time.
   std::string error;
-  const PatternSheet sheet = buildPatternSheet(*run.unfolding, *run.defect, run.threshold);
-  const bool written = writeObj(*run.model, *run.sketch, file("model.obj"), error) &&
-                       writePly(*run.model, *run.sketch, *run.defect, file("model.ply"), error) &&
-                       writeVtp(*run.model, *run.sketch, *run.defect, file("model.vtp"), error) &&
-                       writePatternsSvg(sheet, file("patterns.svg"), error) &&
-                       writePatternsPdf(sheet, file("patterns.pdf"), error) &&
-                       writePatternsDxf(*run.unfolding, file("patterns.dxf"), error);
-  if (!written) {
+  auto files = std::async(std::launch::async, [&] {
+    const PatternSheet sheet = buildPatternSheet(*run.unfolding, *run.defect, run.threshold);
+    return writeObj(*run.model, *run.sketch, file("model.obj"), error) &&
+           writePly(*run.model, *run.sketch, *run.defect, file("model.ply"), error) &&
+           writeVtp(*run.model, *run.sketch, *run.defect, file("model.vtp"), error) &&
+           writePatternsSvg(sheet, file("patterns.svg"), error) && writePatternsPdf(sheet, file("patterns.pdf"), error) &&
+           writePatternsDxf(*run.unfolding, file("patterns.dxf"), error);
+  });
+  std::string render_error;
+  const bool rendered = run.render_errormap &&
+                        renderErrorMap(*run.model, *run.sketch, *run.defect, run.threshold, file("errormap.png"), render_error);
+  if (!files.get()) {
     diag.error(Code::Io, error);
     return false;
   }
-  if (!run.render_errormap) {
-    diag.warning(Code::ErrorMapNotRendered, "errormap.png not written: " + run.no_render_reason);
-  } else if (!renderErrorMap(*run.model, *run.sketch, *run.defect, run.threshold, file("errormap.png"), error)) {
-    diag.warning(Code::ErrorMapNotRendered, error);
-  }
+  if (!run.render_errormap) diag.warning(Code::ErrorMapNotRendered, "errormap.png not written: " + run.no_render_reason);
+  else if (!rendered) diag.warning(Code::ErrorMapNotRendered, render_error);
   return true;
 }
 

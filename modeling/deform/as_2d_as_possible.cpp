@@ -3,6 +3,7 @@
 #include <Eigen/CholmodSupport>
 
 #include <algorithm>
+#include <future>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/Sparse>
@@ -90,7 +91,7 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
     const auto& q = rest.point(v);
     out[static_cast<size_t>(v.idx())] = {q[0], q[1], q[2]};
   }
-  for (int k = 0; k < 3; ++k) {
+  auto solveCoordinate = [&](int k) {
     Coordinate& c = *coordinate_[static_cast<size_t>(k)];
     std::vector<char> mask(static_cast<size_t>(n));
     for (int v = 0; v < n; ++v) mask[static_cast<size_t>(v)] = fixed.fixed[static_cast<size_t>(v)][static_cast<size_t>(k)];
@@ -104,7 +105,7 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
     }
     for (int v = 0; v < n; ++v)
       if (mask[static_cast<size_t>(v)]) out[static_cast<size_t>(v)][k] = fixed.value[static_cast<size_t>(v)][k];
-    if (c.free_count == 0) continue;
+    if (c.free_count == 0) return true;
 
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(tris.size() * 9);
@@ -144,15 +145,23 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
     c.llt.factorize(N);
     if (c.llt.info() != Eigen::Success) {
       c.analysed = false;
-      return std::nullopt;
+      return false;
     }
     const Eigen::VectorXd x = c.llt.solve(rhs);
-    if (c.llt.info() != Eigen::Success || !x.allFinite()) return std::nullopt;
+    if (c.llt.info() != Eigen::Success || !x.allFinite()) return false;
     for (int v = 0; v < n; ++v) {
       const int i = c.free_index[static_cast<size_t>(v)];
       if (i >= 0) out[static_cast<size_t>(v)][k] = x[i];
     }
-  }
+    return true;
+  };
+  // The three coordinates' systems are independent (each its own factorization and its own
+  // component of `out`): solved side by side.
+  auto y = std::async(std::launch::async, solveCoordinate, 1);
+  auto z = std::async(std::launch::async, solveCoordinate, 2);
+  const bool x_ok = solveCoordinate(0);
+  const bool y_ok = y.get(), z_ok = z.get();
+  if (!x_ok || !y_ok || !z_ok) return std::nullopt;
   return out;
 }
 

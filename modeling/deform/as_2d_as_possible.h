@@ -14,6 +14,7 @@
 // simplicial: at these sizes it is twice as fast as the supernodal one, whose BLAS calls on
 // small fronts cost more in thread hand-offs than they save); the
 // symbolic factorization is kept while a coordinate's set of fixed vertices does not change.
+// The three coordinates are solved on three threads; a solver serves one call at a time.
 //
 // All positions are world millimetres.
 #pragma once
@@ -23,6 +24,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -57,12 +59,12 @@ class As2DAsPossibleSolver {
                                                     const FixedCoordinates& fixed);
 
   // Times a system had to be analysed anew (the rest of the solves reused the analysis).
-  int symbolicAnalyses() const { return analyses_; }
+  int symbolicAnalyses() const { return analyses_.load(); }
 
  private:
   struct Coordinate;
   std::array<std::unique_ptr<Coordinate>, 3> coordinate_;
-  int analyses_ = 0;
+  std::atomic<int> analyses_{0};
 };
 
 }  // namespace sf

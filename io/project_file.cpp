@@ -1,5 +1,7 @@
 #include "io/project_file.h"
 
+#include "sketch/conditioning.h"
+
 #include "io/atomic_file.h"
 #include "sketch/validate_sketch.h"
 
@@ -379,11 +381,13 @@ LoadResult parseProject(const std::string& text, SketchCheck check) {
   r.keepUnknown(p.unknown.root);
   checkUniqueIds(p.sketch, diag);
   if (!diag.ok()) return result;
+  // The geometry is judged as it will be modelled (conditioned: sketch/conditioning.h); the
+  // project keeps the strokes as drawn.
   if (check == SketchCheck::Reject) {
-    if (!validateSketch(p.sketch, diag)) return result;
+    if (!validateSketch(asModelled(p.sketch), diag)) return result;
   } else {
     Diagnostics geometry;
-    validateSketch(p.sketch, geometry);
+    validateSketch(asModelled(p.sketch), geometry);
     diag.warnings.insert(diag.warnings.end(), geometry.errors.begin(), geometry.errors.end());
     diag.warnings.insert(diag.warnings.end(), geometry.warnings.begin(), geometry.warnings.end());
   }

@@ -114,9 +114,28 @@ void addUnfoldingJson(const UnfoldResult& u, Json& r) {
   r["sheet_mm"] = {u.sheet_width_mm, u.sheet_height_mm};
 }
 
+namespace {
+
+Json conditioningJson(const ConditioningReport& c) {
+  Json a = Json::array();
+  for (const StrokeConditioning& s : c.strokes) {
+    Json changes = Json::array();
+    if (s.smoothed) changes.push_back("smoothed");
+    if (s.extent_snapped) changes.push_back("extent-snapped");
+    if (s.vertices_snapped) changes.push_back("vertices-snapped");
+    if (s.onto_outline) changes.push_back("onto-outline");
+    a.push_back({{"stroke", s.stroke}, {"changes", changes}, {"points_before", s.points_before}, {"points_after", s.points_after},
+                 {"moved_mm", s.moved_mm}});
+  }
+  return a;
+}
+
+}  // namespace
+
 Json reportJson(const Diagnostics& diag, const PipelineResult* result, double threshold) {
   // A panel that is not a disk: outputs, but "error".
   Json r = reportHead(diag, result && result->ok);
+  if (result) r["conditioning"] = conditioningJson(result->conditioning);
   if (!result || !result->ok) return r;
   const TriMesh& m = result->model.mesh;
   r["mesh"] = meshJson(result->model);

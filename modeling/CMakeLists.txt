@@ -6,6 +6,7 @@ add_library(sketchfold_modeling STATIC
   sketch/outline.cpp
   sketch/validate_sketch.cpp
   sketch/freehand.cpp
+  sketch/conditioning.cpp
   sketch/stroke_snapping.cpp
   mesh/model_mesh.cpp
   hull/view_region.cpp

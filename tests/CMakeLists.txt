@@ -18,6 +18,7 @@ sketchfold_test(test_write_patterns io/test_write_patterns.cpp)
 target_link_libraries(test_write_patterns PRIVATE Qt6::Gui)
 sketchfold_test(test_view_frame modeling/sketch/test_view_frame.cpp)
 sketchfold_test(test_stroke_snapping modeling/sketch/test_stroke_snapping.cpp)
+sketchfold_test(test_conditioning modeling/sketch/test_conditioning.cpp)
 sketchfold_test(test_visual_hull modeling/hull/test_visual_hull.cpp)
 sketchfold_test(test_border_trim modeling/hull/test_border_trim.cpp)
 sketchfold_test(test_curve_reconstruction modeling/tessellate/test_curve_reconstruction.cpp)
@@ -52,6 +53,12 @@ add_dependencies(bench_pipeline sketchfold-cli)
 add_test(NAME bench_pipeline COMMAND bench_pipeline --quick)
 sketchfold_benchmark(bench_flatten benchmarks/bench_flatten.cpp)
 add_test(NAME bench_flatten COMMAND bench_flatten)
+
+# The generated corpus (tests/corpus): 20 designs drawn by a fixed seed, none may crash, hang
+# or name a stroke it does not have (bench_corpus.py runs the whole corpus by hand).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME corpus_subset COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/bench_corpus.py
+         $<TARGET_FILE:sketchfold-cli> --subset 20 --check)
 
 # GUI tests: the application driven through Qt input events (under xvfb-run, see .ci/run).
 sketchfold_test(test_replay gui/test_replay.cpp gui/replay_player.cpp)

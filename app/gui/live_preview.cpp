@@ -1,5 +1,6 @@
 #include "app/gui/live_preview.h"
 
+#include "sketch/conditioning.h"
 #include "sketch/validate_sketch.h"
 
 namespace sf::gui {
@@ -38,7 +39,7 @@ void LivePreview::start() {
     return;
   }
   Diagnostics diag;
-  if (!validateSketch(withoutRepeatedPoints(doc_->sketch()), diag)) return;  // not a drawing to model yet
+  if (!validateSketch(asModelled(doc_->sketch()), diag)) return;  // not a drawing to model yet
   Sketch coarse = doc_->sketch();
   coarse.settings.target_edge_mm *= kCoarser;
   coarse.settings.max_iterations = std::min(kIterations, coarse.settings.max_iterations);

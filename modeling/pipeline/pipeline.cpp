@@ -2,6 +2,7 @@
 
 #include "pipeline/memory_use.h"
 #include "smooth/taubin_smoothing.h"
+#include "sketch/conditioning.h"
 #include "sketch/validate_sketch.h"
 
 #include <cmath>
@@ -52,8 +53,8 @@ std::optional<Tessellation> tessellate(const Sketch& sketch, const ModelMesh& hu
 }  // namespace
 
 PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) {
-  const Sketch sketch = withoutRepeatedPoints(drawn);
   PipelineResult result;
+  const Sketch sketch = conditionSketch(withoutRepeatedPoints(drawn), result.conditioning, result.diag);
   const auto t0 = std::chrono::steady_clock::now();
   auto say = [&](const std::string& line) {
     if (options.progress) options.progress(line);

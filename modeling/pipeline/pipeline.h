@@ -14,6 +14,7 @@
 #include "suggest/cut_suggestion.h"
 #include "unfold/unfolding.h"
 #include "mesh/model_mesh.h"
+#include "sketch/conditioning.h"
 #include "sketch/sketch.h"
 
 #include <functional>
@@ -50,6 +51,7 @@ struct StageTimes {
 struct PipelineResult {
   bool ok = false;
   Diagnostics diag;
+  ConditioningReport conditioning;  // what input conditioning changed in the drawn strokes
   ModelMesh model;  // the current model M (world mm): the draft model after initialization
   HullStats hull;
   Tessellation tessellation;  // H, the per-vertex constraints and the features as laid
@@ -66,7 +68,8 @@ struct PipelineResult {
   StageTimes times;
 };
 
-// Validates the sketch (its repeated points dropped: withoutRepeatedPoints), then runs every
+// Conditions the sketch (its repeated points dropped: withoutRepeatedPoints; traced strokes
+// smoothed, nearly agreeing views made to agree: conditionSketch), validates it, then runs every
 // stage. Never throws: failures become diag errors.
 PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options);
 

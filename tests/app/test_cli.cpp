@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <set>
 
 using namespace sf;
 using namespace sf::test;
@@ -237,13 +238,27 @@ class TestCli : public QObject {
     QTest::addColumn<QString>("file");
     QTest::newRow("jittered fold") << "boot-jittered-fold.sfold";
     QTest::newRow("perturbed 2") << "boot-perturbed-2.sfold";
+    // The doctor bag drawn through the application before its strokes were simplified: CGAL's
+    // mesher used to cascade on one side-view piece (190,000 vertices, or a segfault in
+    // star_hole), then stopped at its vertex limit (tessellation-failed); with input conditioning
+    // (its side and top views made to span the front's extent) it is modelled.
+    QTest::newRow("crowded replayed bag") << "crowded-replayed-bag.sfold";
   }
   void perturbedSketchesDoNotCrash() {
     QFETCH(QString, file);
     QTemporaryDir out;
     const int rc = runCli({"run", QString(SKETCHFOLD_TEST_DATA) + "/regression/" + file, "-o", out.path(), "--max-iterations", "1", "--quiet"});
     QVERIFY2(rc == 0 || rc == 2, qPrintable(QString("exit status %1").arg(rc)));
-    QVERIFY(QFile::exists(out.filePath("report.json")));
+    const Json r = readJson(out.filePath("report.json"));
+    QCOMPARE(r["errors"].empty(), rc == 0);  // a rejection says why
+    std::ifstream in((QString(SKETCHFOLD_TEST_DATA) + "/regression/" + file).toStdString());
+    std::set<std::string> ids;
+    const Json design = Json::parse(in);
+    for (const auto& [name, view] : design["views"].items())
+      for (const auto& s : view["strokes"]) ids.insert(s["id"].get<std::string>());
+    for (const auto* list : {&r["errors"], &r["warnings"]})
+      for (const auto& d : *list)
+        if (d.contains("stroke")) QVERIFY2(ids.count(d["stroke"].get<std::string>()), d.dump().c_str());
   }
 
   void badInputCatalogue_data() {

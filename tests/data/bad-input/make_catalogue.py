@@ -103,11 +103,6 @@ def dense_silhouette(p):
 
 case("hundred-thousand-points", "too-many-points", "f-sil", json.dumps(boot(dense_silhouette), separators=(",", ":")))
 
-# The doctor bag drawn through the application before its strokes were simplified: CGAL's mesher
-# used to cascade on one side-view piece (190,000 vertices, then minutes in the later stages, or a
-# segfault in star_hole); now it stops at its vertex limit, also with the relaxed angle bound.
-# This one is a recorded file, not written here.
-cases.append({"file": "crowded-replayed-bag.sfold", "code": "tessellation-failed", "stroke": "s-sil-1"})
 
 with open(os.path.join(HERE, "catalogue.json"), "w") as f:
     json.dump(cases, f, indent=1)

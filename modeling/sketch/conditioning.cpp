@@ -1,0 +1,190 @@
+#include "sketch/conditioning.h"
+
+#include "sketch/freehand.h"
+#include "sketch/outline.h"
+#include "sketch/stroke_snapping.h"
+#include "sketch/validate_sketch.h"
+#include "sketch/view_frame.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+namespace sf {
+namespace {
+
+constexpr size_t kMaxPoints = 10000;  // validate_sketch refuses strokes longer than this
+
+std::string mm(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f mm", x);
+  return text;
+}
+
+// Whether a stroke is sampled as densely as a tablet traces: the median of its segment lengths
+// under kTracedSpacing_mm, with enough points for smoothing to mean something. (The app's own
+// traces, resampled every 2 mm at its usual zoom, are smoothed again, by a few hundredths.)
+bool traced(const Stroke& s) {
+  if (s.points.size() < 8) return false;
+  std::vector<double> lengths;
+  for (int i = 0; i < s.segmentCount(); ++i) lengths.push_back((s.segmentEnd(i) - s.segmentStart(i)).norm());
+  std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+  return lengths[lengths.size() / 2] < kTracedSpacing_mm;
+}
+
+// The farthest an original point lies from the new polyline.
+double moved(const std::vector<Eigen::Vector2d>& before, const std::vector<Eigen::Vector2d>& after, bool closed) {
+  double worst = 0;
+  for (const Eigen::Vector2d& p : before) worst = std::max(worst, distanceToPolyline(after, closed, p));
+  return worst;
+}
+
+StrokeConditioning& entry(std::map<std::string, StrokeConditioning>& log, const Stroke& s) {
+  StrokeConditioning& e = log[s.id];
+  if (e.stroke.empty()) e.stroke = s.id, e.points_before = static_cast<int>(s.points.size());
+  return e;
+}
+
+void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag) {
+  for (View v : kAllViews)
+    for (Stroke& s : sketch.view(v).strokes) {
+      if (s.points.size() > kMaxPoints || !traced(s)) continue;
+      std::vector<Eigen::Vector2d> smooth = smoothFreehand(s.points, s.closed, kTracedSpacing_mm);
+      if (smooth.size() < 2) continue;
+      if (!s.closed) smooth.front() = s.points.front(), smooth.back() = s.points.back();  // its ends are where it was aimed
+      const double d = moved(s.points, smooth, s.closed);
+      if (d > kMaxMove_mm) {
+        diag.warning(Code::ConditioningSkipped, "Stroke '" + s.id + "' is traced densely, but smoothing it would move it by " + mm(d) +
+                                                    " (more than " + mm(kMaxMove_mm) + "); it is modelled as drawn. Redraw it more smoothly.",
+                     s.id);
+        continue;
+      }
+      StrokeConditioning& e = entry(log, s);
+      s.points = std::move(smooth);
+      e.smoothed = true;
+      e.moved_mm = std::max(e.moved_mm, d);
+    }
+}
+
+// A border drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that run
+// of the outline (stroke_snapping's followOutline), as the app's border pen makes it: the hull
+// is trimmed along the outline only where the border lies on it.
+void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
+  for (View v : kAllViews) {
+    std::vector<const Stroke*> outlines;
+    for (const Stroke& s : sketch.view(v).strokes)
+      if (s.type == StrokeType::Silhouette && s.closed && s.points.size() >= 3) outlines.push_back(&s);
+    for (Stroke& s : sketch.view(v).strokes) {
+      if (s.type != StrokeType::Border || s.closed || s.points.size() < 2 || s.points.size() > kMaxPoints) continue;
+      for (const Stroke* o : outlines) {
+        auto along = followOutline(s.points, o->points, kMaxMove_mm);
+        if (!along || along->size() < 2) continue;
+        const double d = moved(s.points, *along, false);
+        if (d <= 1e-9) break;
+        StrokeConditioning& e = entry(log, s);
+        s.points = std::move(*along);
+        e.onto_outline = true;
+        e.moved_mm = std::max(e.moved_mm, d);
+        break;
+      }
+    }
+  }
+}
+
+// The later view of each pair mapped along their shared axis onto the earlier's extent.
+void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag) {
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b) {
+      const View va = kAllViews[static_cast<size_t>(a)], vb = kAllViews[static_cast<size_t>(b)];
+      const int axis = sharedAxis(va, vb);
+      double alo, ahi, blo, bhi;
+      if (!silhouetteExtent(sketch, va, axis, alo, ahi) || !silhouetteExtent(sketch, vb, axis, blo, bhi)) continue;
+      const double diff = std::max(std::abs(alo - blo), std::abs(ahi - bhi));
+      const double tol = std::max(kSharedAxisTolerance_mm, kSharedAxisRelativeTolerance * std::max(ahi - alo, bhi - blo));
+      if (diff <= 1e-9 || diff > tol || bhi <= blo) continue;
+      const ViewFrame f = ViewFrame::of(vb);
+      const int c = f.u_axis == axis ? 0 : 1;
+      auto map = [&](double x) { return alo + (x - blo) * (ahi - alo) / (bhi - blo); };
+      double worst = 0;
+      for (const Stroke& s : sketch.view(vb).strokes)
+        for (const Eigen::Vector2d& p : s.points) worst = std::max(worst, std::abs(map(p[c]) - p[c]));
+      if (worst > kMaxMove_mm) {
+        diag.warning(Code::ConditioningSkipped, std::string("The ") + viewName(vb) + " view's strokes nearly span the " + viewName(va) +
+                                                    " view's extent, but matching it would move them by " + mm(worst) + "; they are modelled as drawn.");
+        continue;
+      }
+      for (Stroke& s : sketch.view(vb).strokes) {
+        if (s.points.size() > kMaxPoints) continue;
+        StrokeConditioning& e = entry(log, s);
+        double d = 0;
+        for (Eigen::Vector2d& p : s.points) {
+          const double x = map(p[c]);
+          d = std::max(d, std::abs(x - p[c]));
+          p[c] = x;
+        }
+        e.extent_snapped = true;
+        e.moved_mm = std::max(e.moved_mm, d);
+      }
+    }
+}
+
+// Silhouette points of a later view within kVertexSnap_mm of an earlier view's silhouette
+// vertex coordinate on the axis they share go exactly there (stroke_snapping's
+// snapToCoordinates, as the app does): outline corners at almost the same height in two views
+// leave hull faces a hundredth of a millimetre wide, which the mesher cannot mesh.
+void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
+  // Only traces: a designed outline (a polygon, a sampled circle) is where it was meant to be.
+  auto smoothed = [&](const Stroke& s) {
+    const auto it = log.find(s.id);
+    return it != log.end() && it->second.smoothed;
+  };
+  constexpr double kVertexSnap_mm = 0.25;  // half a pixel at the app's usual zoom
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b) {
+      const View va = kAllViews[static_cast<size_t>(a)], vb = kAllViews[static_cast<size_t>(b)];
+      const int axis = sharedAxis(va, vb);
+      const ViewFrame fa = ViewFrame::of(va), fb = ViewFrame::of(vb);
+      const int ca = fa.u_axis == axis ? 0 : 1, cb = fb.u_axis == axis ? 0 : 1;
+      std::vector<double> coordinates;
+      for (const Stroke& s : sketch.view(va).strokes)
+        if (s.type == StrokeType::Silhouette)
+          for (const Eigen::Vector2d& p : s.points) coordinates.push_back(p[ca]);
+      if (coordinates.empty()) continue;
+      for (Stroke& s : sketch.view(vb).strokes) {
+        if (s.type != StrokeType::Silhouette || !smoothed(s)) continue;
+        const std::vector<Eigen::Vector2d> before = s.points;
+        if (snapToCoordinates(s.points, cb, coordinates, kVertexSnap_mm) == 0) continue;
+        StrokeConditioning& e = entry(log, s);
+        e.vertices_snapped = true;
+        e.moved_mm = std::max(e.moved_mm, moved(before, s.points, s.closed));
+      }
+    }
+}
+
+}  // namespace
+
+Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& diag) {
+  std::map<std::string, StrokeConditioning> log;
+  smoothTraces(sketch, log, diag);
+  snapExtents(sketch, log, diag);
+  snapVertexCoordinates(sketch, log);
+  bordersOntoOutlines(sketch, log);
+  report.strokes.clear();
+  for (View v : kAllViews)
+    for (const Stroke& s : sketch.view(v).strokes) {
+      auto it = log.find(s.id);
+      if (it == log.end()) continue;
+      it->second.points_after = static_cast<int>(s.points.size());
+      report.strokes.push_back(it->second);
+      log.erase(it);  // a duplicate id (refused by the loader) is reported once
+    }
+  return sketch;
+}
+
+Sketch asModelled(const Sketch& drawn) {
+  ConditioningReport report;
+  Diagnostics said;
+  return conditionSketch(withoutRepeatedPoints(drawn), report, said);
+}
+
+}  // namespace sf

@@ -1,0 +1,56 @@
+// Input conditioning: what the application does to a pen trace, done to every sketch whatever
+// wrote it (a project file from another tool, a vectorized scan, a tablet trace), before it is
+// validated and modelled. Canvas millimetres.
+//
+// - A traced stroke (its points closer than kTracedSpacing_mm apart, as a tablet samples) is
+//   smoothed and resampled as the app's freehand pen does (sketch/freehand: the corners drawn
+//   kept), at kTracedSpacing_mm.
+// - Views whose silhouettes nearly agree on the axis they share (within the validation's
+//   tolerance) are made to agree exactly: the later view's strokes are mapped linearly along
+//   that axis onto the earlier view's silhouette extent (front before side before top), as the
+//   app's snapping does while drawing.
+// - A traced silhouette's points within a quarter millimetre of an earlier view's outline vertex
+//   coordinate on the shared axis go exactly there, as the app puts them.
+// - A border drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that
+//   run of the outline, as the app's border pen makes it.
+// Nothing is moved more than kMaxMove_mm: a change that would move a stroke farther is not
+// made, and a warning names the stroke.
+#pragma once
+
+#include "diagnostics/diagnostic.h"
+#include "sketch/sketch.h"
+
+#include <string>
+#include <vector>
+
+namespace sf {
+
+inline constexpr double kTracedSpacing_mm = 2.0;  // a stroke sampled closer (median) is a trace
+inline constexpr double kMaxMove_mm = 1.0;
+
+// What conditioning changed in one stroke.
+struct StrokeConditioning {
+  std::string stroke;
+  bool smoothed = false;        // smoothed and resampled as a freehand trace
+  bool extent_snapped = false;  // its view mapped onto another view's extent
+  bool vertices_snapped = false;  // points put at another view's outline vertex coordinates
+  bool onto_outline = false;    // a border drawn along a silhouette made that run of the outline
+  int points_before = 0, points_after = 0;
+  double moved_mm = 0;          // the farthest any of its points moved (to the new polyline)
+};
+
+struct ConditioningReport {
+  std::vector<StrokeConditioning> strokes;  // the strokes changed, in view and stroke order
+};
+
+// `sketch` conditioned; warnings (Code::ConditioningSkipped) for changes not made because they
+// would move a stroke more than kMaxMove_mm. Strokes with more points than validation accepts
+// are left for validation to refuse.
+Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& diag);
+
+// The sketch as the pipeline models it (repeated points dropped, conditioned), for the checks
+// made before a run (the project loader's validation, the live preview's), which must judge
+// what will be modelled; what conditioning says is left to the run's report.
+Sketch asModelled(const Sketch& drawn);
+
+}  // namespace sf

@@ -1,0 +1,136 @@
+// Input conditioning: a traced stroke is smoothed with its corners kept and never moved more
+// than 1 mm (else it is left as drawn, with a warning naming it); views that nearly agree are
+// made to agree exactly; a border traced along an outline becomes its run; a designed sketch is
+// left exactly as it is.
+#include "sketch/conditioning.h"
+#include "sketch/outline.h"
+#include "sketch/validate_sketch.h"
+#include "support/examples.h"
+
+#include <QtTest/QtTest>
+
+#include <random>
+
+using namespace sf;
+using namespace sf::test;
+
+namespace {
+
+// A polyline traced as a tablet does: a point every `spacing` mm, `jitter` mm of noise.
+std::vector<Eigen::Vector2d> trace(const std::vector<Eigen::Vector2d>& corners, bool closed, double spacing, double jitter, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0, jitter);
+  std::vector<Eigen::Vector2d> out;
+  const size_t n = corners.size();
+  for (size_t i = 0; i + (closed ? 0 : 1) < n; ++i) {
+    const Eigen::Vector2d a = corners[i], b = corners[(i + 1) % n];
+    const int steps = std::max(1, static_cast<int>((b - a).norm() / spacing));
+    for (int k = 0; k < steps; ++k) out.push_back(a + (b - a) * (double(k) / steps) + Eigen::Vector2d(noise(rng), noise(rng)));
+  }
+  if (!closed) out.push_back(corners.back());
+  return out;
+}
+
+const StrokeConditioning* entryFor(const ConditioningReport& r, const std::string& id) {
+  for (const StrokeConditioning& s : r.strokes)
+    if (s.stroke == id) return &s;
+  return nullptr;
+}
+
+}  // namespace
+
+class TestConditioning : public QObject {
+  Q_OBJECT
+ private slots:
+  void designedSketchesAreLeftAsTheyAre() {
+    for (const std::string& name : exampleNames()) {
+      const Sketch drawn = loadExample(name);
+      ConditioningReport report;
+      Diagnostics diag;
+      const Sketch out = conditionSketch(drawn, report, diag);
+      QVERIFY2(report.strokes.empty(), name.c_str());
+      QVERIFY(diag.warnings.empty());
+      for (View v : kAllViews)
+        for (size_t i = 0; i < drawn.view(v).strokes.size(); ++i) QVERIFY(out.view(v).strokes[i].points == drawn.view(v).strokes[i].points);
+    }
+  }
+
+  void tracedOutlineIsSmoothedWithItsCorners() {
+    Sketch s = boxSketch(60, 40, 60);
+    const std::vector<Eigen::Vector2d> corners = rectangle(-60, 0, 60, 60);
+    s.view(View::Front).strokes[0].points = trace(corners, true, 0.7, 0.25, 1);
+    const size_t before = s.view(View::Front).strokes[0].points.size();
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    const StrokeConditioning* e = entryFor(report, "f-sil");
+    QVERIFY(e && e->smoothed);
+    QCOMPARE(e->points_before, static_cast<int>(before));
+    QVERIFY2(e->points_after < e->points_before / 2, qPrintable(QString::number(e->points_after)));
+    QVERIFY2(e->moved_mm <= kMaxMove_mm, qPrintable(QString::number(e->moved_mm)));
+    // The corners drawn stay corners: a point of the smoothed outline within 0.75 mm of each.
+    const auto& points = out.view(View::Front).strokes[0].points;
+    for (const Eigen::Vector2d& c : corners) {
+      double nearest = 1e9;
+      for (const Eigen::Vector2d& p : points) nearest = std::min(nearest, (p - c).norm());
+      QVERIFY2(nearest < 0.75, qPrintable(QString("corner (%1, %2): %3 mm").arg(c.x()).arg(c.y()).arg(nearest)));
+    }
+    QVERIFY(diag.warnings.empty());
+  }
+
+  void smoothingThatWouldMoveTooFarIsNotMade() {
+    // A square wave (2.5 mm each side, a 4 mm period) sampled every half millimetre, as a tablet
+    // would trace it: smoothing would flatten it by more than 1 mm.
+    Sketch s = boxSketch(60, 40, 60);
+    std::vector<Eigen::Vector2d> zigzag;
+    for (int k = 0; k <= 200; ++k) zigzag.push_back({-50.0 + 0.5 * k, 30 + ((k / 4) % 2 ? 2.5 : -2.5)});
+    s.view(View::Front).strokes.push_back(makeStroke("f-zigzag", StrokeType::Seam, zigzag, false));
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    QVERIFY(!entryFor(report, "f-zigzag"));
+    QVERIFY(out.view(View::Front).strokes.back().points == zigzag);
+    QCOMPARE(diag.warnings.size(), size_t(1));
+    QCOMPARE(diag.warnings[0].code, Code::ConditioningSkipped);
+    QCOMPARE(diag.warnings[0].stroke, std::string("f-zigzag"));
+  }
+
+  void nearlyAgreeingViewsAgreeExactly() {
+    // The side view drawn 0.6 mm taller than the front: mapped onto the front's extent.
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Side).strokes[0].points = rectangle(-40, 0, 40, 60.6);
+    Diagnostics before;
+    QVERIFY(validateSketch(s, before));
+    QVERIFY(!before.warnings.empty());  // views-disagree
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    const StrokeConditioning* e = entryFor(report, "s-sil");
+    QVERIFY(e && e->extent_snapped);
+    QVERIFY(std::abs(e->moved_mm - 0.6) < 1e-9);
+    double lo, hi;
+    QVERIFY(silhouetteExtent(out, View::Side, 2, lo, hi));
+    QCOMPARE(lo, 0.0);
+    QCOMPARE(hi, 60.0);
+    Diagnostics after;
+    QVERIFY(validateSketch(out, after));
+    QVERIFY(after.warnings.empty());
+  }
+
+  void borderTracedAlongTheOutlineBecomesIt() {
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes.push_back(makeStroke("f-top", StrokeType::Border, trace({{-60, 60.3}, {60, 59.8}}, false, 0.8, 0.15, 3), false));
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    const StrokeConditioning* e = entryFor(report, "f-top");
+    QVERIFY(e && e->onto_outline);
+    QVERIFY(e->moved_mm <= kMaxMove_mm);
+    const Stroke& sil = out.view(View::Front).strokes[0];
+    for (const Eigen::Vector2d& p : out.view(View::Front).strokes.back().points)
+      QVERIFY2(distanceToPolyline(sil.points, true, p) < 1e-9, qPrintable(QString("%1 %2").arg(p.x()).arg(p.y())));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestConditioning)
+#include "test_conditioning.moc"

@@ -4,8 +4,10 @@
 #include "develop/angle_defect.h"
 #include "develop/cone_fitting.h"
 #include "develop/local_flattening.h"
+#include "silhouette/constraint_figures.h"
 #include "silhouette/silhouette_matching.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -51,6 +53,13 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
   As2DAsPossibleSolver solver;
   std::vector<Eigen::Vector3d> best;
   double best_percent = -1;
+  // Every iteration's result, for the pull-back's second choice (below).
+  struct Iterate {
+    double percent;
+    std::vector<Eigen::Vector3d> positions;
+    std::vector<StrokeSelection> selection;
+  };
+  std::vector<Iterate> iterates;
   for (int it = 0; it < options.max_iterations; ++it) {
     if (options.cancelled && options.cancelled()) return result;  // ok stays false; the caller says why
     const auto t0 = std::chrono::steady_clock::now();
@@ -103,6 +112,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       std::snprintf(line, sizeof line, "iteration %d: %.2f %% developable (%.3f s)", it + 1, percent, result.seconds.back());
       options.progress(line);
     }
+    iterates.push_back({percent, *matched, selection});
     if (percent <= best_percent) break;  // stopped improving: keep the best iteration
     best_percent = percent;
     best = *matched;
@@ -112,6 +122,25 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
   if (!result.selection.empty())
     result.protrusion_rounds = pullBackProtrusions(solver, M.mesh, H, sketch, result.selection, tess.constraints,
                                                    kPullBackTolerance_mm, kProtrusionRounds);
+  // Where the best iteration cannot be pulled back within the report's tolerance (a small
+  // triangle at an s-edge turns over whichever way it is pulled: the doctor bag's tenth
+  // iteration), the next most developable iteration that can be is kept instead.
+  if (!result.selection.empty() && measureConstraints(sketch, M, result.selection).silhouette_max_protrusion_mm > kProtrusionTolerance_mm) {
+    std::sort(iterates.begin(), iterates.end(), [](const Iterate& a, const Iterate& b) { return a.percent > b.percent; });
+    for (const Iterate& it : iterates) {
+      if (it.positions == best) continue;
+      ModelMesh trial = M;
+      setPositions(trial.mesh, it.positions);
+      const int rounds = pullBackProtrusions(solver, trial.mesh, H, sketch, it.selection, tess.constraints, kPullBackTolerance_mm,
+                                             kProtrusionRounds);
+      if (measureConstraints(sketch, trial, it.selection).silhouette_max_protrusion_mm > kProtrusionTolerance_mm) continue;
+      M = std::move(trial);
+      result.selection = it.selection;
+      result.protrusion_rounds += rounds;
+      result.kept_iteration_for_outlines = true;
+      break;
+    }
+  }
   result.ok = true;
   return result;
 }

@@ -1,7 +1,9 @@
 // Stage 3 (paper §3.3, step 2): the optimization loop. While developability improves (and at
 // most max_iterations times): (a) optimize developability (cone fitting + one deformation, then
 // local flattening), (b) select the silhouette edges by zippering and match the silhouettes.
-// Every iteration ends with all constraints met; the best iteration is kept.
+// Every iteration ends with all constraints met; the best iteration is kept, its vertices beyond
+// an outline pulled back onto it (or, if that leaves one more than kProtrusionTolerance_mm out,
+// the most developable iteration for which it does not).
 #pragma once
 
 #include "diagnostics/diagnostic.h"
@@ -42,6 +44,8 @@ struct LoopResult {
   LoopStageTimes stages;
   std::vector<StrokeSelection> selection; // the s-edges of the kept iteration
   int protrusion_rounds = 0;              // pull-back rounds after the loop
+  bool kept_iteration_for_outlines = false;  // the best iteration stayed outside an outline: a less
+                                             // developable one that could be pulled back was kept
 };
 
 // M starts as the draft model and ends as the kept iteration's mesh (world mm). Fold triangles

@@ -111,7 +111,11 @@ class TestCli : public QObject {
     for (const char* array : {"Name=\"defect_deg_per_m2\"", "Name=\"panel\"", "Name=\"feature\""})
       QVERIFY2(xml.find(array) != std::string::npos, array);
     QVERIFY(r["developability"]["percent_developable"].get<double>() >= 0);
-    QVERIFY(checkConstraints(r).reported);
+    // The loop alone meets every constraint on every example (the Ceres polish is off).
+    const ConstraintCheck constraints = checkConstraints(r);
+    QVERIFY(constraints.reported);
+    QVERIFY2(constraints.met, r["constraints"].dump().c_str());
+    QVERIFY(!r["polish"]["ran"].get<bool>());
     // Patterns and the error map.
     for (const char* file : {"patterns.svg", "patterns.pdf", "patterns.dxf", "errormap.png"})
       QVERIFY2(QFileInfo(out.filePath(file)).size() > 0, file);

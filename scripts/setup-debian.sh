@@ -10,6 +10,7 @@ packages=(
   libvtk9-dev nlohmann-json3-dev
   xvfb xauth libgl1-mesa-dri
   poppler-utils  # pdftoppm: the tests rasterize the PDF patterns to measure their scale bar
+  python3        # the corpus generator and its benchmark (tests/corpus)
 )
 
 if [ "$(id -u)" -ne 0 ]; then

@@ -38,7 +38,7 @@ struct CutSuggestions {
 };
 
 struct SuggestionOptions {
-  int max_cuts = 12;  // over the whole model
+  int max_cuts = 20;  // over the whole model
 };
 
 // model: the final mesh with its panels; unfolding: its patterns; defect: per model vertex D(V)

@@ -1,6 +1,6 @@
 // Suggested seams and darts against analytic oracles: an open tray (four corners of 90 deg)
 // gets a dart into each corner and then unfolds exactly; an open cylinder gets none; a dome gets
-// gores that bring its pieces closer to tolerance; every cut is a seam stroke in its view that
+// gores that bring its pieces within tolerance; every cut is a seam stroke in its view that
 // projects onto the cut.
 #include "develop/angle_defect.h"
 #include "sketch/view_frame.h"
@@ -140,15 +140,17 @@ class TestCutSuggestion : public QObject {
 
   void domeGetsGores() {
     // A spherical cap cannot lie flat as one piece: cuts from its rim toward its crown (gores)
-    // shrink what is left out of tolerance, and no cut leaves a piece turned over.
+    // bring it within tolerance (1 % area, 2 % edge p95), and no cut leaves a piece turned over.
     const Suggested s = suggest(fromGrid(test::sphereCap(100, 60, 24)));
     QVERIFY(patternDistorted(s.before.patterns.at(0).figures));
     qInfo("dome: %zu cut(s); area error %.3f %% -> %.3f %%, edge p95 %.2f %% -> %.2f %%", s.after.cuts.size(),
           100 * s.before.worst_area_error, 100 * s.after.pieces.worst_area_error, 100 * s.before.worst_edge_error_p95,
           100 * s.after.pieces.worst_edge_error_p95);
     QVERIFY(s.after.cuts.size() >= 2);
-    QVERIFY(s.after.pieces.worst_edge_error_p95 < 0.5 * s.before.worst_edge_error_p95);
-    for (const Pattern& p : s.after.pieces.patterns) QCOMPARE(p.figures.flipped_triangles, 0);
+    for (const Pattern& p : s.after.pieces.patterns) {
+      QCOMPARE(p.figures.flipped_triangles, 0);
+      QVERIFY2(!patternDistorted(p.figures), qPrintable(QString("%1: area %2, p95 %3").arg(p.name.c_str()).arg(p.figures.area_error).arg(p.figures.edge_error_p95)));
+    }
   }
 };
 

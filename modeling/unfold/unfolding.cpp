@@ -9,6 +9,8 @@
 #include "unfold/seam_suggestion.h"
 
 #include <array>
+#include <atomic>
+#include <future>
 #include <chrono>
 #include <map>
 #include <sstream>
@@ -110,26 +112,43 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
   UnfoldResult result;
   std::vector<int> pattern_of_panel;
   std::vector<std::map<int, int>> slot_of_face;  // per pattern: model face -> panel face
-  for (PanelMesh& panel : cutPanels(model)) {
+  // Each disk is flattened on its own; two workers share them (the machine's two cores), and
+  // the results are gathered in panel order, so the patterns do not depend on the schedule.
+  struct Job {
     Pattern pattern;
+    std::vector<std::array<int, 2>> sewn;
+    Diagnostics diag;
+    bool flat = false;
+  };
+  std::vector<Job> jobs;
+  for (PanelMesh& panel : cutPanels(model)) {
+    Job job;
     const bool named = panel_names && static_cast<size_t>(panel.panel) < panel_names->size();
-    pattern.name = named ? (*panel_names)[static_cast<size_t>(panel.panel)] : "panel " + std::to_string(panel.panel);
-    if (!panel.isDisk()) {
-      result.diag.error(Code::PanelNotDisk, describeNonDiskPanel(panel, defect, pattern.name));
-      pattern_of_panel.push_back(-1);
-      continue;
-    }
-    const auto sewn = sewnOutlineEdges(model, panel, sketch);
-    pattern.panel = std::move(panel);
-    if (!flatten(pattern, sewn, result.diag)) {
+    job.pattern.name = named ? (*panel_names)[static_cast<size_t>(panel.panel)] : "panel " + std::to_string(panel.panel);
+    if (!panel.isDisk()) job.diag.error(Code::PanelNotDisk, describeNonDiskPanel(panel, defect, job.pattern.name));
+    else job.sewn = sewnOutlineEdges(model, panel, sketch);
+    job.pattern.panel = std::move(panel);
+    jobs.push_back(std::move(job));
+  }
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t j = next++; j < jobs.size(); j = next++)
+      if (jobs[j].diag.ok()) jobs[j].flat = flatten(jobs[j].pattern, jobs[j].sewn, jobs[j].diag);
+  };
+  auto helper = std::async(std::launch::async, work);
+  work();
+  helper.get();
+  for (Job& job : jobs) {
+    result.diag.append(job.diag);
+    if (!job.flat) {
       pattern_of_panel.push_back(-1);
       continue;
     }
     pattern_of_panel.push_back(static_cast<int>(result.patterns.size()));
     std::map<int, int> slots;
-    for (size_t s = 0; s < pattern.panel.model_face.size(); ++s) slots[pattern.panel.model_face[s]] = static_cast<int>(s);
+    for (size_t s = 0; s < job.pattern.panel.model_face.size(); ++s) slots[job.pattern.panel.model_face[s]] = static_cast<int>(s);
     slot_of_face.push_back(std::move(slots));
-    result.patterns.push_back(std::move(pattern));
+    result.patterns.push_back(std::move(job.pattern));
   }
 
   // Lines on the patterns and the seams' lengths, edge by edge, on each side.

@@ -51,9 +51,8 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
   LoopResult result;
   const TriMesh& H = tess.mesh.mesh;
   As2DAsPossibleSolver solver;
-  std::vector<Eigen::Vector3d> best;
   double best_percent = -1;
-  // Every iteration's result, for the pull-back's second choice (below).
+  // Every iteration's result: the most developable is kept (below).
   struct Iterate {
     double percent;
     std::vector<Eigen::Vector3d> positions;
@@ -112,33 +111,35 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       std::snprintf(line, sizeof line, "iteration %d: %.2f %% developable (%.3f s)", it + 1, percent, result.seconds.back());
       options.progress(line);
     }
-    iterates.push_back({percent, *matched, selection});
+    iterates.push_back({percent, *matched, std::move(selection)});
     if (percent <= best_percent) break;  // stopped improving: keep the best iteration
     best_percent = percent;
-    best = *matched;
-    result.selection = std::move(selection);
   }
-  if (!best.empty()) setPositions(M.mesh, best);
-  if (!result.selection.empty())
-    result.protrusion_rounds = pullBackProtrusions(solver, M.mesh, H, sketch, result.selection, tess.constraints,
-                                                   kPullBackTolerance_mm, kProtrusionRounds);
-  // Where the best iteration cannot be pulled back within the report's tolerance (a small
-  // triangle at an s-edge turns over whichever way it is pulled: the doctor bag's tenth
-  // iteration), the next most developable iteration that can be is kept instead.
-  if (!result.selection.empty() && measureConstraints(sketch, M, result.selection).silhouette_max_protrusion_mm > kProtrusionTolerance_mm) {
-    std::sort(iterates.begin(), iterates.end(), [](const Iterate& a, const Iterate& b) { return a.percent > b.percent; });
-    for (const Iterate& it : iterates) {
-      if (it.positions == best) continue;
-      ModelMesh trial = M;
-      setPositions(trial.mesh, it.positions);
-      const int rounds = pullBackProtrusions(solver, trial.mesh, H, sketch, it.selection, tess.constraints, kPullBackTolerance_mm,
-                                             kProtrusionRounds);
-      if (measureConstraints(sketch, trial, it.selection).silhouette_max_protrusion_mm > kProtrusionTolerance_mm) continue;
-      M = std::move(trial);
-      result.selection = it.selection;
-      result.protrusion_rounds += rounds;
-      result.kept_iteration_for_outlines = true;
-      break;
+  // The most developable iteration (the earlier of equals) is kept, its vertices beyond an
+  // outline pulled back. Where that leaves one beyond the report's tolerance (a small triangle at
+  // an s-edge turns over whichever way it is pulled: the doctor bag's tenth iteration), the next
+  // most developable one that can be pulled back within it is kept instead; if none can, the best.
+  std::stable_sort(iterates.begin(), iterates.end(), [](const Iterate& a, const Iterate& b) { return a.percent > b.percent; });
+  auto pullBack = [&](const Iterate& it) {
+    setPositions(M.mesh, it.positions);
+    const int rounds = pullBackProtrusions(solver, M.mesh, H, sketch, it.selection, tess.constraints, kPullBackTolerance_mm, kProtrusionRounds);
+    return std::make_pair(rounds, measureConstraints(sketch, M, it.selection).silhouette_max_protrusion_mm <= kProtrusionTolerance_mm);
+  };
+  if (!iterates.empty()) {
+    const auto [best_rounds, best_within] = pullBack(iterates.front());
+    result.selection = iterates.front().selection;
+    result.protrusion_rounds = best_rounds;
+    if (!best_within) {
+      const std::vector<Eigen::Vector3d> best_pulled = positions(M.mesh);
+      bool kept = false;
+      for (size_t k = 1; k < iterates.size() && !kept; ++k) {
+        const auto [rounds, within] = pullBack(iterates[k]);
+        if (!within) continue;
+        kept = true;
+        result.selection = iterates[k].selection;
+        result.protrusion_rounds += rounds;
+      }
+      if (!kept) setPositions(M.mesh, best_pulled);  // none could be: the best, pulled back as far as it goes
     }
   }
   result.ok = true;

@@ -44,8 +44,6 @@ struct LoopResult {
   LoopStageTimes stages;
   std::vector<StrokeSelection> selection; // the s-edges of the kept iteration
   int protrusion_rounds = 0;              // pull-back rounds after the loop
-  bool kept_iteration_for_outlines = false;  // the best iteration stayed outside an outline: a less
-                                             // developable one that could be pulled back was kept
 };
 
 // M starts as the draft model and ends as the kept iteration's mesh (world mm). Fold triangles

@@ -180,12 +180,13 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
   return r;
 }
 
+Json piecesFidelityJson(const UnfoldResult& u) {
+  return {{"pieces", u.patterns.size()}, {"worst_area_error", u.worst_area_error}, {"worst_edge_length_error_p95", u.worst_edge_error_p95}};
+}
+
 void addSuggestionsJson(const CutSuggestions& s, Json& r) {
   r["suggested_seams"] = suggestionsJson(s);
-  if (!s.cuts.empty())
-    r["suggested_fidelity"] = {{"pieces", s.pieces.patterns.size()},
-                               {"worst_area_error", s.pieces.worst_area_error},
-                               {"worst_edge_length_error_p95", s.pieces.worst_edge_error_p95}};
+  if (!s.cuts.empty()) r["suggested_fidelity"] = piecesFidelityJson(s.pieces);
 }
 
 Json flattenReportJson(const Diagnostics& diag, const ImportedModel* imported, const FlattenResult* result, double threshold) {

@@ -20,6 +20,9 @@ nlohmann::ordered_json flattenReportJson(const Diagnostics& diag, const Imported
                                          double threshold);
 // The pattern fields (stretch, angle_error_deg, patterns, seams, sheet_mm), added to `report`.
 void addUnfoldingJson(const UnfoldResult& unfolding, nlohmann::ordered_json& report);
+// The pieces' count, worst |area error| and worst edge p95: the figures `suggested_fidelity`
+// and `auto_seams` report before and after cutting.
+nlohmann::ordered_json piecesFidelityJson(const UnfoldResult& unfolding);
 // `suggested_seams` (the cuts, as seam strokes in their views) and, when there are any,
 // `suggested_fidelity` (the figures of the pieces they give), added to `report`.
 void addSuggestionsJson(const CutSuggestions& suggestions, nlohmann::ordered_json& report);

@@ -36,8 +36,7 @@ int flattenCommand(const FlattenArgs& args) {
     suggestions = suggestCuts(result.model, result.unfolding, imported->sketch, result.developability.defect_deg_per_m2);
     if (args.auto_seams) {
       auto_seams = {{"suggested", suggestions->cuts.size()}, {"added", suggestions->cuts.size()},
-                    {"before", {{"pieces", result.unfolding.patterns.size()}, {"worst_area_error", result.unfolding.worst_area_error},
-                                {"worst_edge_length_error_p95", result.unfolding.worst_edge_error_p95}}}};
+                    {"before", io::piecesFidelityJson(result.unfolding)}};
       result.model = suggestions->model;
       result.unfolding = suggestions->pieces;
       sketch = suggestions->sketch;
@@ -46,8 +45,7 @@ int flattenCommand(const FlattenArgs& args) {
       w.erase(std::remove_if(w.begin(), w.end(), [](const Diagnostic& d) { return d.code == Code::PatternDistorted; }), w.end());
       for (const Diagnostic& d : suggestions->pieces.diag.warnings)
         if (d.code == Code::PatternDistorted) w.push_back(d);
-      auto_seams["after"] = {{"pieces", result.unfolding.patterns.size()}, {"worst_area_error", result.unfolding.worst_area_error},
-                             {"worst_edge_length_error_p95", result.unfolding.worst_edge_error_p95}};
+      auto_seams["after"] = io::piecesFidelityJson(result.unfolding);
     }
   }
   printDiagnostics(diag);

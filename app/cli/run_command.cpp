@@ -14,12 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-nlohmann::ordered_json fidelityJson(const UnfoldResult& u) {
-  return {{"pieces", u.patterns.size()},
-          {"worst_area_error", u.worst_area_error},
-          {"worst_edge_length_error_p95", u.worst_edge_error_p95}};
-}
-
 // The project with the suggested seams added, its background images found from `out_dir`.
 io::Project withSeams(const io::Project& project, const std::string& project_path, const std::string& out_dir,
                       const std::vector<SuggestedCut>& cuts) {
@@ -71,7 +65,7 @@ int runCommand(const RunArgs& args) {
   // run with them has an error this one has not, it is tried with the first half of them.
   if (args.auto_seams && result.ok && !result.suggestions.cuts.empty()) {
     const CutSuggestions suggested = result.suggestions;
-    auto_seams = {{"suggested", suggested.cuts.size()}, {"before", fidelityJson(result.unfolding)}};
+    auto_seams = {{"suggested", suggested.cuts.size()}, {"before", io::piecesFidelityJson(result.unfolding)}};
     options.suggest_seams = false;  // the runs with them report the seams added
     for (size_t count = suggested.cuts.size(); count > 0; count /= 2) {
       const std::vector<SuggestedCut> cuts(suggested.cuts.begin(), suggested.cuts.begin() + static_cast<std::ptrdiff_t>(count));
@@ -83,7 +77,7 @@ int runCommand(const RunArgs& args) {
         saving.error(Code::Io, "with-seams.sfold could not be written: " + error);
       auto_seams["added"] = count;
       auto_seams["project"] = "with-seams.sfold";
-      auto_seams["after"] = fidelityJson(again.unfolding);
+      auto_seams["after"] = io::piecesFidelityJson(again.unfolding);
       again.suggestions = suggested;
       again.suggestions.cuts = cuts;  // the report lists the seams that were added
       result = std::move(again);

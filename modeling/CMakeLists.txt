@@ -37,6 +37,7 @@ add_library(sketchfold_modeling STATIC
   folds/fold_initialization.cpp
   optimize/optimization_loop.cpp
   unfold/panel_cut.cpp
+  unfold/panel_paths.cpp
   unfold/abf_plus_plus.cpp
   unfold/angles_to_positions.cpp
   unfold/distortion_hint.cpp

@@ -3,14 +3,14 @@
 #include "sketch/view_frame.h"
 #include "tessellate/panels.h"
 #include "unfold/distortion_hint.h"
+#include "unfold/panel_paths.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <limits>
-#include <queue>
+#include <cmath>
 #include <set>
 
 namespace sf {
@@ -34,49 +34,16 @@ double totalExcess(const UnfoldResult& u) {
 // facing away), so the cut stays on surface its view sees and its stroke lays back there; any
 // surface seen at a fair angle costs the same, so a cut runs straight along a crease.
 std::vector<int> pathToBoundary(const PanelMesh& panel, int start, const Eigen::Vector3d& toward_viewer) {
-  const size_t n = static_cast<size_t>(panel.V.rows());
-  std::vector<Eigen::Vector3d> normal(n, Eigen::Vector3d::Zero());
-  std::vector<std::vector<int>> adjacent(n);
-  for (Eigen::Index f = 0; f < panel.F.rows(); ++f) {
-    const Eigen::Vector3d a = panel.V.row(panel.F(f, 0)), b = panel.V.row(panel.F(f, 1)), c = panel.V.row(panel.F(f, 2));
-    const Eigen::Vector3d area_normal = (b - a).cross(c - a);
-    for (int k = 0; k < 3; ++k) {
-      const int v = panel.F(f, k), w = panel.F(f, (k + 1) % 3);
-      normal[static_cast<size_t>(v)] += area_normal;
-      adjacent[static_cast<size_t>(v)].push_back(w);
-      adjacent[static_cast<size_t>(w)].push_back(v);
-    }
-  }
-  std::vector<char> on_boundary(n, 0);
-  for (const auto& loop : panel.boundary_loops)
-    for (int v : loop) on_boundary[static_cast<size_t>(v)] = 1;
+  const std::vector<Eigen::Vector3d> normal = areaWeightedNormals(panel);
   auto seen = [&](int v) { return std::clamp(normal[static_cast<size_t>(v)].normalized().dot(toward_viewer) / 0.25, 0.0, 1.0); };
-  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
-  std::vector<int> previous(n, -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  distance[static_cast<size_t>(start)] = 0;
-  queue.push({0, start});
-  int reached = -1;
-  while (!queue.empty()) {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (d > distance[static_cast<size_t>(v)]) continue;
-    if (on_boundary[static_cast<size_t>(v)]) {
-      reached = v;
-      break;
-    }
-    for (int w : adjacent[static_cast<size_t>(v)]) {
-      const double cost = (panel.V.row(v) - panel.V.row(w)).norm() * (1 + 3 * (1 - 0.5 * (seen(v) + seen(w))));
-      if (d + cost < distance[static_cast<size_t>(w)]) {
-        distance[static_cast<size_t>(w)] = d + cost;
-        previous[static_cast<size_t>(w)] = v;
-        queue.push({d + cost, w});
-      }
-    }
-  }
-  std::vector<int> path;
-  for (int v = reached; v >= 0; v = previous[static_cast<size_t>(v)]) path.push_back(v);
+  std::vector<int> boundary;
+  for (const auto& loop : panel.boundary_loops) boundary.insert(boundary.end(), loop.begin(), loop.end());
+  const PanelPaths paths = panelShortestPaths(panel, boundary, [&](int v, int w) {
+    return (panel.V.row(v) - panel.V.row(w)).norm() * (1 + 3 * (1 - 0.5 * (seen(v) + seen(w))));
+  });
+  if (!std::isfinite(paths.distance[static_cast<size_t>(start)])) return {};
+  std::vector<int> path = pathToSource(paths, start);
+  std::reverse(path.begin(), path.end());
   return path;  // boundary end first, `start` last; empty if the boundary cannot be reached
 }
 

@@ -13,27 +13,6 @@
 namespace sf {
 namespace {
 
-// Per panel vertex: the angle defect (radians, 0 on the boundary) and the area-weighted normal.
-void defectsAndNormals(const PanelMesh& panel, std::vector<double>& defect, std::vector<Eigen::Vector3d>& normal) {
-  const Eigen::MatrixXd V = panel.V;
-  const Eigen::MatrixX3d angles = cornerAngles(V, panel.F);
-  const size_t n = static_cast<size_t>(panel.V.rows());
-  std::vector<double> sum(n, 0.0);
-  normal.assign(n, Eigen::Vector3d::Zero());
-  for (Eigen::Index f = 0; f < panel.F.rows(); ++f) {
-    const Eigen::Vector3d a = panel.V.row(panel.F(f, 0)), b = panel.V.row(panel.F(f, 1)), c = panel.V.row(panel.F(f, 2));
-    const Eigen::Vector3d area_normal = (b - a).cross(c - a);
-    for (int k = 0; k < 3; ++k) {
-      sum[static_cast<size_t>(panel.F(f, k))] += angles(f, k);
-      normal[static_cast<size_t>(panel.F(f, k))] += area_normal;
-    }
-  }
-  for (const auto& loop : panel.boundary_loops)
-    for (int v : loop) sum[static_cast<size_t>(v)] = 2 * M_PI;
-  defect.resize(n);
-  for (size_t v = 0; v < n; ++v) defect[v] = std::abs(2 * M_PI - sum[v]);
-}
-
 std::vector<View> drawnViews(const Sketch* sketch) {
   std::vector<View> views;
   if (sketch)
@@ -52,9 +31,9 @@ std::string percent(double fraction) {
 }  // namespace
 
 std::vector<CurvatureSpot> curvatureSpots(const PanelMesh& panel, const Sketch* sketch, int max_spots, double min_share) {
-  std::vector<double> defect;
-  std::vector<Eigen::Vector3d> normal;
-  defectsAndNormals(panel, defect, normal);
+  const std::vector<double> defect = interiorAngleDefects(panel.F, cornerAngles(Eigen::MatrixXd(panel.V), panel.F), panel.V.rows(),
+                                                         panel.boundary_loops);
+  const std::vector<Eigen::Vector3d> normal = areaWeightedNormals(panel);
   const double total = std::accumulate(defect.begin(), defect.end(), 0.0);
   std::vector<CurvatureSpot> spots;
   if (total <= 0) return spots;

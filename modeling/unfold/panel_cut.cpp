@@ -3,6 +3,8 @@
 #include "mesh/union_find.h"
 #include "tessellate/panels.h"
 
+#include <Eigen/Geometry>
+
 #include <map>
 
 namespace sf {
@@ -92,6 +94,16 @@ std::vector<PanelMesh> cutPanels(const ModelMesh& model) {
   std::vector<PanelMesh> panels;
   for (int p = 0; p < count; ++p) panels.push_back(cutOne(model, p));
   return panels;
+}
+
+std::vector<Eigen::Vector3d> areaWeightedNormals(const PanelMesh& panel) {
+  std::vector<Eigen::Vector3d> normal(static_cast<size_t>(panel.V.rows()), Eigen::Vector3d::Zero());
+  for (Eigen::Index f = 0; f < panel.F.rows(); ++f) {
+    const Eigen::Vector3d a = panel.V.row(panel.F(f, 0)), b = panel.V.row(panel.F(f, 1)), c = panel.V.row(panel.F(f, 2));
+    const Eigen::Vector3d area_normal = (b - a).cross(c - a);
+    for (int k = 0; k < 3; ++k) normal[static_cast<size_t>(panel.F(f, k))] += area_normal;
+  }
+  return normal;
 }
 
 }  // namespace sf

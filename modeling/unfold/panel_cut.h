@@ -26,6 +26,10 @@ struct PanelMesh {
 // separatesPanels holds, and along the panel's boundary. Panels in label order.
 std::vector<PanelMesh> cutPanels(const ModelMesh& model);
 
+// Per panel vertex, the sum of its triangles' area normals (not normalized; zero for a vertex in
+// no triangle): the direction its surface faces.
+std::vector<Eigen::Vector3d> areaWeightedNormals(const PanelMesh& panel);
+
 // Boundary loops of a triangle mesh given by its faces (vertex ids < vertex_count).
 std::vector<std::vector<int>> boundaryLoops(const Eigen::MatrixX3i& F, int vertex_count);
 

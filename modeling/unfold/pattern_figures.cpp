@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace sf {
 namespace {
@@ -40,20 +41,19 @@ void measureEdgeLengths(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, co
   fig.edge_error_p95 = error[at];
 }
 
-// The sum of |2 pi - corner angle sum| over the vertices on no boundary loop (degrees).
-double interiorCurvatureDeg(const Eigen::MatrixX3i& F, const Eigen::MatrixX3d& angles3, Eigen::Index vertex_count,
-                            const std::vector<std::vector<int>>& loops) {
+}  // namespace
+
+std::vector<double> interiorAngleDefects(const Eigen::MatrixX3i& F, const Eigen::MatrixX3d& corner_angles, Eigen::Index vertex_count,
+                                         const std::vector<std::vector<int>>& loops) {
   std::vector<double> angle_sum(static_cast<size_t>(vertex_count), 0.0);
   for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) angle_sum[static_cast<size_t>(F(f, k))] += angles3(f, k);
+    for (int k = 0; k < 3; ++k) angle_sum[static_cast<size_t>(F(f, k))] += corner_angles(f, k);
   for (const auto& loop : loops)
     for (int v : loop) angle_sum[static_cast<size_t>(v)] = 2 * M_PI;
-  double curvature = 0;
-  for (double s : angle_sum) curvature += std::abs(2 * M_PI - s);
-  return curvature * 180.0 / M_PI;
+  std::vector<double> defect(angle_sum.size());
+  for (size_t v = 0; v < defect.size(); ++v) defect[v] = std::abs(2 * M_PI - angle_sum[v]);
+  return defect;
 }
-
-}  // namespace
 
 int flippedTriangles(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv) {
   int n = 0;
@@ -112,7 +112,8 @@ PatternFigures measurePattern(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i&
   Eigen::MatrixXd uv3 = uv;
   const Eigen::MatrixX3d angles3 = cornerAngles(V, F), angles2 = cornerAngles(uv3, F);
   const Eigen::ArrayXXd error = (angles3 - angles2).array().abs() * (180.0 / M_PI);
-  fig.curvature_deg = interiorCurvatureDeg(F, angles3, V.rows(), loops);
+  const std::vector<double> defect = interiorAngleDefects(F, angles3, V.rows(), loops);
+  fig.curvature_deg = std::accumulate(defect.begin(), defect.end(), 0.0) * 180.0 / M_PI;
   fig.corner_count = static_cast<int>(error.size());
   fig.angle_error_mean_deg = fig.corner_count > 0 ? error.mean() : 0.0;
   fig.angle_error_max_deg = fig.corner_count > 0 ? error.maxCoeff() : 0.0;

@@ -29,6 +29,11 @@ struct PatternFigures {
 PatternFigures measurePattern(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv,
                               const std::vector<std::vector<int>>& loops);
 
+// Per vertex, |2 pi - the sum of its corner angles| (radians), 0 on the boundary loops: the
+// curvature a flat piece cannot take there. corner_angles: per face, its corners' 3D angles.
+std::vector<double> interiorAngleDefects(const Eigen::MatrixX3i& F, const Eigen::MatrixX3d& corner_angles, Eigen::Index vertex_count,
+                                         const std::vector<std::vector<int>>& loops);
+
 // A pattern the cut pieces would not sew back into the drawn shape: |area_error| above 1 % or
 // edge_error_p95 above 2 % (the report's `pattern-distorted`).
 constexpr double kAreaErrorTolerance = 0.01;

@@ -130,15 +130,23 @@ Points smoothFreehand(const Points& trace, bool closed, double spacing_mm) {
     if (!loop) average(run, false);
     const Points even = resample(run, spacing_mm);
     // Straight runs need no points in between: they only crowd the tessellation's constraints.
-    std::vector<char> keep(even.size(), 0);
-    keep.front() = keep.back() = 1;
-    simplify(even, 0, even.size() - 1, 0.02 * spacing_mm, keep);
+    const Points few = simplifyPolyline(even, 0.02 * spacing_mm);
     out.insert(out.end(), even.begin() + 1, even.end());
-    for (size_t i = 1; i < even.size(); ++i)
-      if (keep[i]) kept.push_back(even[i]);
+    kept.insert(kept.end(), few.begin() + 1, few.end());
   }
   if (closed) out.pop_back(), kept.pop_back();  // the first point again
   return kept.size() >= (closed ? 3u : 2u) ? kept : out;
+}
+
+Points simplifyPolyline(const Points& points, double tolerance_mm) {
+  if (points.size() < 3) return points;
+  std::vector<char> keep(points.size(), 0);
+  keep.front() = keep.back() = 1;
+  simplify(points, 0, points.size() - 1, tolerance_mm, keep);
+  Points out;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (keep[i]) out.push_back(points[i]);
+  return out;
 }
 
 }  // namespace sf

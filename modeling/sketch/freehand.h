@@ -15,4 +15,8 @@ namespace sf {
 // distinct points: the distinct points as they are.
 std::vector<Eigen::Vector2d> smoothFreehand(const std::vector<Eigen::Vector2d>& trace, bool closed, double spacing_mm);
 
+// Douglas-Peucker: the fewest of an open polyline's points (its ends kept) that stay within
+// `tolerance_mm` of the line through each run they replace.
+std::vector<Eigen::Vector2d> simplifyPolyline(const std::vector<Eigen::Vector2d>& points, double tolerance_mm);
+
 }  // namespace sf

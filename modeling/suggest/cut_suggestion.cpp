@@ -1,5 +1,6 @@
 #include "suggest/cut_suggestion.h"
 
+#include "sketch/freehand.h"
 #include "sketch/view_frame.h"
 #include "tessellate/panels.h"
 #include "unfold/distortion_hint.h"
@@ -47,23 +48,6 @@ std::vector<int> pathToBoundary(const PanelMesh& panel, int start, const Eigen::
   return path;  // boundary end first, `start` last; empty if the boundary cannot be reached
 }
 
-// Douglas-Peucker simplification of an open polyline within `tolerance` (mm), ends kept.
-void simplify(const std::vector<Eigen::Vector2d>& in, size_t a, size_t b, double tolerance, std::vector<char>& keep) {
-  if (b <= a + 1) return;
-  double worst = -1;
-  size_t at = a;
-  const Eigen::Vector2d d = in[b] - in[a];
-  for (size_t i = a + 1; i < b; ++i) {
-    const double t = d.squaredNorm() > 0 ? std::clamp((in[i] - in[a]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-    const double off = (in[a] + t * d - in[i]).norm();
-    if (off > worst) worst = off, at = i;
-  }
-  if (worst <= tolerance) return;
-  keep[at] = 1;
-  simplify(in, a, at, tolerance, keep);
-  simplify(in, at, b, tolerance, keep);
-}
-
 // The stroke that lays the cut back in `view`: the path's projection, simplified within 1.5 mm
 // (a cut along mesh edges zigzags; a pattern maker draws it straight, and the run with it
 // meshes the surface anew anyway), its edge end drawn 3 mm on past the panel's edge so that the
@@ -76,12 +60,7 @@ std::vector<Eigen::Vector2d> strokeOf(const std::vector<Eigen::Vector3d>& path, 
     if (canvas.empty() || (q - canvas.back()).norm() > 1e-3) canvas.push_back(q);
   }
   if (canvas.size() < 2) return canvas;
-  std::vector<char> keep(canvas.size(), 0);
-  keep.front() = keep.back() = 1;
-  simplify(canvas, 0, canvas.size() - 1, 1.5, keep);
-  std::vector<Eigen::Vector2d> out;
-  for (size_t i = 0; i < canvas.size(); ++i)
-    if (keep[i]) out.push_back(canvas[i]);
+  std::vector<Eigen::Vector2d> out = simplifyPolyline(canvas, 1.5);
   const Eigen::Vector2d outward = (out[0] - out[1]).normalized();
   out.insert(out.begin(), out[0] + 3.0 * outward);
   return out;

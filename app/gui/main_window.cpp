@@ -296,11 +296,7 @@ void MainWindow::runModel() {
 
 void MainWindow::onPreview(std::shared_ptr<const PipelineResult> result) {
   if (runner_.isRunning()) return;  // the full run of this drawing will show
-  const Sketch& sketch = doc_.sketch();
-  const double threshold = sketch.settings.developable_threshold_deg_per_m2;
-  showOutputs(result->ok ? &result->model : nullptr, sketch, result->developability.defect_deg_per_m2, threshold, result->loop.selection,
-              result->ok ? &result->unfolding : nullptr, io::reportJson(result->diag, result.get(), threshold));
-  for (SketchCanvas* canvas : canvases_) canvas->setProblems(result->diag);
+  showRun(*result);
   statusBar()->showMessage(result->ok ? QString("Preview (%1 vertices, %2 ms): %3 - Run model for the full model")
                                             .arg(result->model.mesh.n_vertices())
                                             .arg(std::lround(1e3 * result->times.total_s))
@@ -318,19 +314,22 @@ void MainWindow::onFinished(std::shared_ptr<const PipelineResult> result) {
   cancel_->setEnabled(false);
   imported_.reset();
   flattened_.reset();
-  const Sketch& sketch = doc_.sketch();
-  const double threshold = sketch.settings.developable_threshold_deg_per_m2;
-  showOutputs(result_->ok ? &result_->model : nullptr, sketch, result_->developability.defect_deg_per_m2, threshold, result_->loop.selection,
-              result_->ok ? &result_->unfolding : nullptr, io::reportJson(result_->diag, result_.get(), threshold));
+  showRun(*result_);
   QString message = result_->ok ? "Full model: " + fidelitySummary(result_->unfolding, result_->developability.percent_developable)
                                 : QString("The run stopped");
-  for (SketchCanvas* canvas : canvases_) canvas->setProblems(result_->diag);
   if (!result_->diag.errors.empty()) {
     const Diagnostic& d = result_->diag.errors.front();
     message += ": " + QString::fromStdString(d.message) + (d.stroke.empty() ? "" : " [" + QString::fromStdString(d.stroke) + "]");
   }
   statusBar()->showMessage(message);
   emit runFinished();
+}
+
+void MainWindow::showRun(const PipelineResult& r) {
+  const double threshold = doc_.sketch().settings.developable_threshold_deg_per_m2;
+  showOutputs(r.ok ? &r.model : nullptr, doc_.sketch(), r.developability.defect_deg_per_m2, threshold, r.loop.selection,
+              r.ok ? &r.unfolding : nullptr, io::reportJson(r.diag, &r, threshold));
+  for (SketchCanvas* canvas : canvases_) canvas->setProblems(r.diag);
 }
 
 void MainWindow::showOutputs(const ModelMesh* model, const Sketch& sketch, const std::vector<double>& defect, double threshold,

@@ -89,6 +89,8 @@ class MainWindow : public QMainWindow {
 
   void showProposals();
   void onPreview(std::shared_ptr<const PipelineResult> result);
+  // A run of the document's sketch (full or preview) in the result views, its problems on the canvases.
+  void showRun(const PipelineResult& result);
 
   Document doc_;
   PipelineRunner runner_;

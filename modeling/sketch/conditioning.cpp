@@ -13,8 +13,6 @@
 namespace sf {
 namespace {
 
-constexpr size_t kMaxPoints = 10000;  // validate_sketch refuses strokes longer than this
-
 std::string mm(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.2f mm", x);
@@ -48,7 +46,7 @@ StrokeConditioning& entry(std::map<std::string, StrokeConditioning>& log, const 
 void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag) {
   for (View v : kAllViews)
     for (Stroke& s : sketch.view(v).strokes) {
-      if (s.points.size() > kMaxPoints || !traced(s)) continue;
+      if (s.points.size() > kMaxStrokePoints || !traced(s)) continue;
       std::vector<Eigen::Vector2d> smooth = smoothFreehand(s.points, s.closed, kTracedSpacing_mm);
       if (smooth.size() < 2) continue;
       if (!s.closed) smooth.front() = s.points.front(), smooth.back() = s.points.back();  // its ends are where it was aimed
@@ -75,7 +73,7 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
     for (const Stroke& s : sketch.view(v).strokes)
       if (s.type == StrokeType::Silhouette && s.closed && s.points.size() >= 3) outlines.push_back(&s);
     for (Stroke& s : sketch.view(v).strokes) {
-      if (s.type != StrokeType::Border || s.closed || s.points.size() < 2 || s.points.size() > kMaxPoints) continue;
+      if (s.type != StrokeType::Border || s.closed || s.points.size() < 2 || s.points.size() > kMaxStrokePoints) continue;
       for (const Stroke* o : outlines) {
         auto along = followOutline(s.points, o->points, kMaxMove_mm);
         if (!along || along->size() < 2) continue;
@@ -100,7 +98,7 @@ void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log,
       double alo, ahi, blo, bhi;
       if (!silhouetteExtent(sketch, va, axis, alo, ahi) || !silhouetteExtent(sketch, vb, axis, blo, bhi)) continue;
       const double diff = std::max(std::abs(alo - blo), std::abs(ahi - bhi));
-      const double tol = std::max(kSharedAxisTolerance_mm, kSharedAxisRelativeTolerance * std::max(ahi - alo, bhi - blo));
+      const double tol = sharedAxisTolerance(alo, ahi, blo, bhi);
       if (diff <= 1e-9 || diff > tol || bhi <= blo) continue;
       const ViewFrame f = ViewFrame::of(vb);
       const int c = f.u_axis == axis ? 0 : 1;
@@ -114,7 +112,7 @@ void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log,
         continue;
       }
       for (Stroke& s : sketch.view(vb).strokes) {
-        if (s.points.size() > kMaxPoints) continue;
+        if (s.points.size() > kMaxStrokePoints) continue;
         StrokeConditioning& e = entry(log, s);
         double d = 0;
         for (Eigen::Vector2d& p : s.points) {

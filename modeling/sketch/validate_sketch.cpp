@@ -75,7 +75,7 @@ void checkSharedAxes(const Sketch& sketch, Diagnostics& diag) {
       double alo, ahi, blo, bhi;
       if (!silhouetteExtent(sketch, va, axis, alo, ahi) || !silhouetteExtent(sketch, vb, axis, blo, bhi)) continue;
       const double diff = std::max(std::abs(alo - blo), std::abs(ahi - bhi));
-      const double tol = std::max(kSharedAxisTolerance_mm, kSharedAxisRelativeTolerance * std::max(ahi - alo, bhi - blo));
+      const double tol = sharedAxisTolerance(alo, ahi, blo, bhi);
       const std::string what = std::string("The ") + viewName(va) + " silhouettes span " + axisName(axis) + " from " +
                                mm(alo) + " to " + mm(ahi) + ", the " + viewName(vb) + " silhouettes from " + mm(blo) +
                                " to " + mm(bhi);
@@ -233,7 +233,6 @@ namespace {
 // Points a stroke may have. A freehand stroke sampled every millimetre stays far below it; a
 // 100,000-point silhouette overflowed the stack in CGAL's lazy exact arithmetic (its evaluation
 // recurses along the chain of constructions the hull builds from the outline).
-constexpr size_t kMaxStrokePoints = 10000;
 
 bool checkPointCounts(const Sketch& sketch, Diagnostics& diag) {
   bool ok = true;

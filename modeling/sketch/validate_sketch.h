@@ -7,12 +7,23 @@
 #include "diagnostics/diagnostic.h"
 #include "sketch/sketch.h"
 
+#include <algorithm>
+#include <cstddef>
+
 namespace sf {
 
 // Two views must agree on a shared axis's extent within this many mm (the snapping tolerance
 // the app shows), or within kSharedAxisRelativeTolerance of the larger extent if that is more.
 inline constexpr double kSharedAxisTolerance_mm = 1.0;
 inline constexpr double kSharedAxisRelativeTolerance = 0.01;
+
+// The tolerance for two views whose silhouettes span [alo, ahi] and [blo, bhi] on their shared axis.
+inline double sharedAxisTolerance(double alo, double ahi, double blo, double bhi) {
+  return std::max(kSharedAxisTolerance_mm, kSharedAxisRelativeTolerance * std::max(ahi - alo, bhi - blo));
+}
+
+// The most points a stroke may have (more is refused: too-many-points).
+inline constexpr size_t kMaxStrokePoints = 10000;
 
 // Appends errors and warnings; returns true when no error was found.
 bool validateSketch(const Sketch& sketch, Diagnostics& diag);

@@ -124,6 +124,7 @@ Json conditioningJson(const ConditioningReport& c) {
     if (s.extent_snapped) changes.push_back("extent-snapped");
     if (s.vertices_snapped) changes.push_back("vertices-snapped");
     if (s.onto_outline) changes.push_back("onto-outline");
+    if (s.ends_snapped) changes.push_back("ends-snapped");
     a.push_back({{"stroke", s.stroke}, {"changes", changes}, {"points_before", s.points_before}, {"points_after", s.points_after},
                  {"moved_mm", s.moved_mm}});
   }

@@ -47,9 +47,13 @@ void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log
   for (View v : kAllViews)
     for (Stroke& s : sketch.view(v).strokes) {
       if (s.points.size() > kMaxStrokePoints || !traced(s)) continue;
+      // Faired where that keeps within kMaxMove_mm, else only smoothed.
       std::vector<Eigen::Vector2d> smooth = smoothFreehand(s.points, s.closed, kTracedSpacing_mm);
       if (smooth.size() < 2) continue;
-      if (!s.closed) smooth.front() = s.points.front(), smooth.back() = s.points.back();  // its ends are where it was aimed
+      std::vector<Eigen::Vector2d> fair = fairTrace(s.points, smooth, s.closed, kTracedSpacing_mm);
+      for (auto* p : {&smooth, &fair})
+        if (!s.closed && p->size() >= 2) p->front() = s.points.front(), p->back() = s.points.back();  // its ends are where it was aimed
+      if (fair.size() >= 2 && moved(s.points, fair, s.closed) <= kMaxMove_mm) smooth = std::move(fair);
       const double d = moved(s.points, smooth, s.closed);
       if (d > kMaxMove_mm) {
         diag.warning(Code::ConditioningSkipped, "Stroke '" + s.id + "' is traced densely, but smoothing it would move it by " + mm(d) +
@@ -85,6 +89,31 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
         e.moved_mm = std::max(e.moved_mm, d);
         break;
       }
+    }
+  }
+}
+
+// Seam and border ends within kMaxMove_mm of a silhouette or another border of their view go
+// onto it (stroke_snapping's snapEnds, as the app's pens do; ends drawn past the outline
+// stay): a traced seam that stops a few
+// tenths short of the sole leaves the boot's shaft a tube, which cannot be flattened.
+void snapStrokeEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
+  for (View v : kAllViews) {
+    const std::vector<Outline> region = silhouetteOutlines(sketch, v);
+    auto& strokes = sketch.view(v).strokes;
+    for (Stroke& s : strokes) {
+      if ((s.type != StrokeType::Seam && s.type != StrokeType::Border) || s.closed || s.points.size() < 2 ||
+          s.points.size() > kMaxStrokePoints)
+        continue;
+      std::vector<SnapTarget> targets;
+      for (const Stroke& o : strokes)
+        if (&o != &s && (o.type == StrokeType::Silhouette || o.type == StrokeType::Border) && o.points.size() <= kMaxStrokePoints)
+          targets.push_back({&o.points, o.closed});
+      const double d = snapEnds(s.points, targets, region, kMaxMove_mm);
+      if (d <= 1e-9) continue;
+      StrokeConditioning& e = entry(log, s);
+      e.ends_snapped = true;
+      e.moved_mm = std::max(e.moved_mm, d);
     }
   }
 }
@@ -167,6 +196,7 @@ Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& d
   snapExtents(sketch, log, diag);
   snapVertexCoordinates(sketch, log);
   bordersOntoOutlines(sketch, log);
+  snapStrokeEnds(sketch, log);
   report.strokes.clear();
   for (View v : kAllViews)
     for (const Stroke& s : sketch.view(v).strokes) {

@@ -4,7 +4,7 @@
 //
 // - A traced stroke (its points closer than kTracedSpacing_mm apart, as a tablet samples) is
 //   smoothed and resampled as the app's freehand pen does (sketch/freehand: the corners drawn
-//   kept), at kTracedSpacing_mm.
+//   kept), at kTracedSpacing_mm, then faired (fairTrace: the jitter smoothing leaves taken out).
 // - Views whose silhouettes nearly agree on the axis they share (within the validation's
 //   tolerance) are made to agree exactly: the later view's strokes are mapped linearly along
 //   that axis onto the earlier view's silhouette extent (front before side before top), as the
@@ -13,6 +13,8 @@
 //   coordinate on the shared axis go exactly there, as the app puts them.
 // - A border drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that
 //   run of the outline, as the app's border pen makes it.
+// - A seam's or border's end within kMaxMove_mm of a silhouette or another border of its view
+//   goes onto it, as the app's pens put it.
 // Nothing is moved more than kMaxMove_mm: a change that would move a stroke farther is not
 // made, and a warning names the stroke.
 #pragma once
@@ -35,6 +37,7 @@ struct StrokeConditioning {
   bool extent_snapped = false;  // its view mapped onto another view's extent
   bool vertices_snapped = false;  // points put at another view's outline vertex coordinates
   bool onto_outline = false;    // a border drawn along a silhouette made that run of the outline
+  bool ends_snapped = false;    // a seam's or border's ends put onto the outline or border they stopped short of
   int points_before = 0, points_after = 0;
   double moved_mm = 0;          // the farthest any of its points moved (to the new polyline)
 };

@@ -138,6 +138,90 @@ Points smoothFreehand(const Points& trace, bool closed, double spacing_mm) {
   return kept.size() >= (closed ? 3u : 2u) ? kept : out;
 }
 
+namespace {
+
+// A point of the centripetal Catmull-Rom span from b to c (Barry-Goldman's pyramid; a and d its
+// outer controls) at parameter s in [0, 1]: it follows the controls without the loops and
+// overshoots of the uniform one where spans are of very different lengths, as a faired trace's are.
+Eigen::Vector2d centripetal(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d,
+                            double s) {
+  auto knot = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q) { return std::max(std::sqrt((q - p).norm()), 1e-9); };
+  const double t0 = 0, t1 = t0 + knot(a, b), t2 = t1 + knot(b, c), t3 = t2 + knot(c, d);
+  const double t = t1 + s * (t2 - t1);
+  auto lerp = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, double ta, double tb, double x) {
+    return ((tb - x) * p + (x - ta) * q) / (tb - ta);
+  };
+  const Eigen::Vector2d a1 = lerp(a, b, t0, t1, t), a2 = lerp(b, c, t1, t2, t), a3 = lerp(c, d, t2, t3, t);
+  const Eigen::Vector2d b1 = lerp(a1, a2, t0, t2, t), b2 = lerp(a2, a3, t1, t3, t);
+  return lerp(b1, b2, t1, t2, t);
+}
+
+// The curve through a run of control points, sampled about every `spacing`; its first point is
+// left out (the previous run's last). `cyclic`: the run closes on itself (first = last point).
+Points catmullRomRun(const Points& r, bool cyclic, double spacing) {
+  const size_t m = r.size() - 1;
+  Points out;
+  for (size_t i = 0; i < m; ++i) {
+    const Eigen::Vector2d a = i > 0 ? r[i - 1] : cyclic ? r[m - 1] : Eigen::Vector2d(2 * r[0] - r[1]);
+    const Eigen::Vector2d d = i + 2 <= m ? r[i + 2] : cyclic ? r[1] : Eigen::Vector2d(2 * r[m] - r[m - 1]);
+    const int samples = std::max(1, static_cast<int>(std::ceil((r[i + 1] - r[i]).norm() / spacing)));
+    for (int k = 1; k < samples; ++k) out.push_back(centripetal(a, r[i], r[i + 1], d, static_cast<double>(k) / samples));
+    out.push_back(r[i + 1]);
+  }
+  return out;
+}
+
+// Turn at vertex b between the segments a-b and b-c (radians).
+double turnAt(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  const Eigen::Vector2d in = b - a, out = c - b;
+  return std::atan2(std::abs(in.x() * out.y() - in.y() * out.x()), in.dot(out));
+}
+
+}  // namespace
+
+Points fairTrace(const Points& trace, const Points& smooth, bool closed, double spacing_mm) {
+  if (trace.empty() || smooth.size() < 3 || !(spacing_mm > 0)) return smooth;
+  double squares = 0;
+  for (const Eigen::Vector2d& p : trace) squares += std::pow(distanceToPolyline(smooth, closed, p), 2);
+  const double tolerance = std::min(3 * std::sqrt(squares / static_cast<double>(trace.size())), kMaxFairing_mm);
+  Points ring = smooth;
+  if (closed) ring.push_back(ring.front());
+  Points q = simplifyPolyline(ring, tolerance);
+  if (q.size() < (closed ? 4u : 2u)) return smooth;
+  // Corners: control points where the simplified line turns sharply; runs end there.
+  std::vector<size_t> corners;
+  const size_t n = q.size() - 1;  // closed: q[n] == q[0]
+  for (size_t i = closed ? 0 : 1; i < n; ++i)
+    if (turnAt(q[i == 0 ? n - 1 : i - 1], q[i], q[i + 1]) > kCornerTurn) corners.push_back(i);
+  if (closed && corners.empty()) {
+    Points out = catmullRomRun(q, true, spacing_mm);
+    out.pop_back();  // the first point again
+    return out;
+  }
+  if (closed) {
+    // From the first corner round to it again.
+    q.pop_back();
+    const size_t first = corners.front();
+    std::rotate(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(first), q.end());
+    for (size_t& c : corners) c -= first;
+    q.push_back(q.front());
+  } else {
+    corners.insert(corners.begin(), 0);
+  }
+  if (corners.back() != q.size() - 1) corners.push_back(q.size() - 1);
+  Points out{q.front()};
+  for (size_t k = 0; k + 1 < corners.size(); ++k) {
+    const Points run(q.begin() + static_cast<std::ptrdiff_t>(corners[k]), q.begin() + static_cast<std::ptrdiff_t>(corners[k + 1]) + 1);
+    const Points curve = catmullRomRun(run, false, spacing_mm);
+    Points with_start{run.front()};
+    with_start.insert(with_start.end(), curve.begin(), curve.end());
+    const Points few = simplifyPolyline(with_start, 0.02 * spacing_mm);
+    out.insert(out.end(), few.begin() + 1, few.end());
+  }
+  if (closed) out.pop_back();
+  return out;
+}
+
 Points simplifyPolyline(const Points& points, double tolerance_mm) {
   if (points.size() < 3) return points;
   std::vector<char> keep(points.size(), 0);

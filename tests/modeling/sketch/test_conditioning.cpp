@@ -1,7 +1,8 @@
 // Input conditioning: a traced stroke is smoothed with its corners kept and never moved more
 // than 1 mm (else it is left as drawn, with a warning naming it); views that nearly agree are
-// made to agree exactly; a border traced along an outline becomes its run; a designed sketch is
-// left exactly as it is.
+// made to agree exactly; a border traced along an outline becomes its run; traced straight edges
+// come out straight; seam ends that stop short are put on; a designed sketch is left exactly as
+// it is.
 #include "sketch/conditioning.h"
 #include "sketch/outline.h"
 #include "sketch/validate_sketch.h"
@@ -76,6 +77,56 @@ class TestConditioning : public QObject {
       QVERIFY2(nearest < 0.75, qPrintable(QString("corner (%1, %2): %3 mm").arg(c.x()).arg(c.y()).arg(nearest)));
     }
     QVERIFY(diag.warnings.empty());
+  }
+
+  void tracedEdgesComeOutStraightAndCurvesFair() {
+    // A traced outline's straight edges must come out straight (two views' bottoms that wiggle
+    // independently cross each other all along the sole) and its round parts round: a 120 x 60
+    // mm outline whose top is a half circle of radius 60, traced with 0.15 mm of jitter (sd).
+    std::vector<Eigen::Vector2d> drawn{{-60, 0}, {60, 0}};
+    for (int k = 0; k <= 60; ++k) drawn.push_back({60 * std::cos(M_PI * k / 60), 60 + 60 * std::sin(M_PI * k / 60)});
+    Sketch s = boxSketch(60, 40, 120);
+    s.view(View::Front).strokes[0].points = trace(drawn, true, 0.8, 0.15, 7);
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    const auto& points = out.view(View::Front).strokes[0].points;
+    double off_bottom = 0, off_arc = 0;
+    int on_bottom = 0;
+    for (const Eigen::Vector2d& p : points) {
+      if (p.y() < 1) off_bottom = std::max(off_bottom, std::abs(p.y())), ++on_bottom;
+      else if (p.y() > 60) off_arc = std::max(off_arc, std::abs((p - Eigen::Vector2d(0, 60)).norm() - 60));
+    }
+    qInfo("bottom: %d points, up to %.3f mm off; arc: up to %.3f mm off (jitter 0.15 mm)", on_bottom, off_bottom, off_arc);
+    QCOMPARE(on_bottom, 2);  // its two corners: the edge is one straight segment
+    QVERIFY(off_bottom < 0.3);
+    QVERIFY(off_arc < 0.3);
+    // Fair: the turn between successive segments on the arc stays near the circle's own.
+    for (size_t i = 1; i + 1 < points.size(); ++i) {
+      if (points[i].y() < 61) continue;
+      const Eigen::Vector2d a = points[i] - points[i - 1], b = points[i + 1] - points[i];
+      const double turn = std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
+      QVERIFY2(turn < 12 * M_PI / 180, qPrintable(QString("turn %1 deg at (%2, %3)").arg(turn * 180 / M_PI).arg(points[i].x()).arg(points[i].y())));
+    }
+    QVERIFY(diag.warnings.empty());
+  }
+
+  void seamEndsThatStopShortAreSnappedOn() {
+    // A seam traced down the front that stops 0.4 mm above the sole would leave the shaft a
+    // tube; one drawn 0.5 mm past the outline's top already reaches it and stays.
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes.push_back(makeStroke("f-sole", StrokeType::Border, {{-60, 0}, {60, 0}}, false));
+    s.view(View::Front).strokes.push_back(makeStroke("f-seam", StrokeType::Seam, {{0, 60.5}, {0.3, 30}, {0, 0.4}}, false));
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    const StrokeConditioning* e = entryFor(report, "f-seam");
+    QVERIFY(e && e->ends_snapped);
+    QVERIFY(std::abs(e->moved_mm - 0.4) < 1e-9);
+    const auto& seam = out.view(View::Front).strokes.back().points;
+    QVERIFY(seam.back().isApprox(Eigen::Vector2d(0, 0)));
+    QCOMPARE(seam.front(), Eigen::Vector2d(0, 60.5));
+    QVERIFY(!entryFor(report, "f-sole"));  // already on the outline, bit for bit
   }
 
   void smoothingThatWouldMoveTooFarIsNotMade() {

@@ -372,12 +372,8 @@ void SketchCanvas::finishTrace() {
         }
   // Seam and border ends snap onto this view's silhouettes and borders when they end a few pixels
   // from one: a seam that stops just short of the outline would leave a slit instead of a cut.
-  if (type == StrokeType::Seam || type == StrokeType::Border) {
-    std::vector<SnapTarget> targets;
-    for (const Stroke& other : doc_->sketch().view(view_).strokes)
-      if (other.type == StrokeType::Silhouette || other.type == StrokeType::Border) targets.push_back({&other.points, other.closed});
-    snapEnds(s.points, targets, silhouetteOutlines(doc_->sketch(), view_), kOutlineSnapPx / scale_);
-  }
+  if (type == StrokeType::Seam || type == StrokeType::Border)
+    snapEnds(s.points, doc_->sketch().view(view_).strokes, silhouetteOutlines(doc_->sketch(), view_), kOutlineSnapPx / scale_);
   s.id = doc_->newStrokeId(view_, type);
   doc_->undoStack()->push(new AddStrokeCommand(doc_, view_, s));
 }

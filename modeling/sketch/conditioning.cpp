@@ -51,10 +51,11 @@ void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log
       std::vector<Eigen::Vector2d> smooth = smoothFreehand(s.points, s.closed, kTracedSpacing_mm);
       if (smooth.size() < 2) continue;
       std::vector<Eigen::Vector2d> fair = fairTrace(s.points, smooth, s.closed, kTracedSpacing_mm);
-      for (auto* p : {&smooth, &fair})
-        if (!s.closed && p->size() >= 2) p->front() = s.points.front(), p->back() = s.points.back();  // its ends are where it was aimed
-      if (fair.size() >= 2 && moved(s.points, fair, s.closed) <= kMaxMove_mm) smooth = std::move(fair);
-      const double d = moved(s.points, smooth, s.closed);
+      if (!s.closed)  // its ends are where it was aimed
+        for (auto* p : {&smooth, &fair}) p->front() = s.points.front(), p->back() = s.points.back();
+      double d = moved(s.points, fair, s.closed);
+      if (d <= kMaxMove_mm) smooth = std::move(fair);
+      else d = moved(s.points, smooth, s.closed);
       if (d > kMaxMove_mm) {
         diag.warning(Code::ConditioningSkipped, "Stroke '" + s.id + "' is traced densely, but smoothing it would move it by " + mm(d) +
                                                     " (more than " + mm(kMaxMove_mm) + "); it is modelled as drawn. Redraw it more smoothly.",
@@ -94,9 +95,9 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
 }
 
 // Seam and border ends within kMaxMove_mm of a silhouette or another border of their view go
-// onto it (stroke_snapping's snapEnds, as the app's pens do; ends drawn past the outline
-// stay): a traced seam that stops a few
-// tenths short of the sole leaves the boot's shaft a tube, which cannot be flattened.
+// onto it (stroke_snapping's snapEnds, as the app's pens do; ends drawn past the outline stay):
+// a traced seam that stops a few tenths short of the sole leaves the boot's shaft a tube, which
+// cannot be flattened.
 void snapStrokeEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
   for (View v : kAllViews) {
     const std::vector<Outline> region = silhouetteOutlines(sketch, v);
@@ -105,11 +106,7 @@ void snapStrokeEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& l
       if ((s.type != StrokeType::Seam && s.type != StrokeType::Border) || s.closed || s.points.size() < 2 ||
           s.points.size() > kMaxStrokePoints)
         continue;
-      std::vector<SnapTarget> targets;
-      for (const Stroke& o : strokes)
-        if (&o != &s && (o.type == StrokeType::Silhouette || o.type == StrokeType::Border) && o.points.size() <= kMaxStrokePoints)
-          targets.push_back({&o.points, o.closed});
-      const double d = snapEnds(s.points, targets, region, kMaxMove_mm);
+      const double d = snapEnds(s.points, strokes, region, kMaxMove_mm);
       if (d <= 1e-9) continue;
       StrokeConditioning& e = entry(log, s);
       e.ends_snapped = true;

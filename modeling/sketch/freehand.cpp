@@ -14,6 +14,12 @@ using Points = std::vector<Eigen::Vector2d>;
 // so; a smooth curve drawn at this scale turns by a few degrees over the window.
 constexpr double kCornerTurn = 40.0 * M_PI / 180.0;
 
+// Turn at vertex b between the segments a-b and b-c (radians).
+double turnAt(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  const Eigen::Vector2d in = b - a, out = c - b;
+  return std::atan2(std::abs(in.x() * out.y() - in.y() * out.x()), in.dot(out));
+}
+
 // The trace's corners: at each point, the turn between the chords to the points `window` mm
 // before and after it; every run of points above kCornerTurn is one corner, at its sharpest
 // point. On open traces only points a window away from both ends count (a pen's lift hooks).
@@ -23,9 +29,7 @@ std::vector<size_t> sharpCorners(const Points& p, bool closed, double window) {
   std::vector<double> turn(n, 0);
   for (size_t i = 0; i < n; ++i) {
     if (!closed && (a.at(i) < window || a.at(i) > a.total() - window)) continue;
-    const Eigen::Vector2d in = p[i] - a.pointAt(a.at(i) - window);
-    const Eigen::Vector2d out = a.pointAt(a.at(i) + window) - p[i];
-    turn[i] = std::atan2(std::abs(in.x() * out.y() - in.y() * out.x()), in.dot(out));
+    turn[i] = turnAt(a.pointAt(a.at(i) - window), p[i], a.pointAt(a.at(i) + window));
   }
   // Runs start after a point below the threshold; a closed trace entirely above it has none.
   const auto below = std::find_if(turn.begin(), turn.end(), [](double t) { return t <= kCornerTurn; });
@@ -80,6 +84,35 @@ Points resample(const Points& p, double spacing) {
   return out;
 }
 
+// A polyline cut at its corners (indices into p, ascending) into runs, each holding both its
+// ends: a closed one from its first corner (or point 0) round to it again, an open one from its
+// first point to its last.
+std::vector<Points> runsBetweenCorners(Points p, bool closed, std::vector<size_t> corners) {
+  if (closed) {
+    const size_t first = corners.empty() ? 0 : corners.front();
+    for (size_t& c : corners) c -= first;
+    std::rotate(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(first), p.end());
+    p.push_back(p.front());
+    if (corners.empty()) corners.push_back(0);
+  } else {
+    corners.insert(corners.begin(), 0);
+  }
+  corners.push_back(p.size() - 1);
+  std::vector<Points> runs;
+  for (size_t k = 0; k + 1 < corners.size(); ++k)
+    runs.emplace_back(p.begin() + static_cast<std::ptrdiff_t>(corners[k]), p.begin() + static_cast<std::ptrdiff_t>(corners[k + 1]) + 1);
+  return runs;
+}
+
+// Runs end to end (each one's first point is the previous one's last); a closed polyline's
+// last point, its first again, is left out.
+Points joinRuns(const std::vector<Points>& runs, bool closed) {
+  Points out{runs.front().front()};
+  for (const Points& run : runs) out.insert(out.end(), run.begin() + 1, run.end());
+  if (closed) out.pop_back();
+  return out;
+}
+
 // Douglas-Peucker: the fewest points that stay within `tolerance` of the polyline.
 void simplify(const Points& p, size_t a, size_t b, double tolerance, std::vector<char>& keep) {
   if (b <= a + 1) return;
@@ -98,48 +131,6 @@ void simplify(const Points& p, size_t a, size_t b, double tolerance, std::vector
   simplify(p, worst, b, tolerance, keep);
 }
 
-}  // namespace
-
-Points smoothFreehand(const Points& trace, bool closed, double spacing_mm) {
-  Points p;
-  for (const Eigen::Vector2d& q : trace)
-    if (q.allFinite() && (p.empty() || (q - p.back()).norm() > 1e-9)) p.push_back(q);
-  if (closed)
-    while (p.size() > 1 && (p.back() - p.front()).norm() <= 1e-9) p.pop_back();
-  if (p.size() < 3 || !(spacing_mm > 0)) return p;
-  // The runs between corners (and ends) are smoothed and resampled each on its own, so a corner
-  // stays where it was drawn instead of being rounded off over a few pixels: the rim of a boot
-  // drawn in two views must stay level up to the corners for the views to agree.
-  std::vector<size_t> cuts = sharpCorners(p, closed, 2 * spacing_mm);
-  const bool loop = closed && cuts.empty();  // smoothed all round, before it is cut open
-  if (loop) average(p, true);
-  if (closed) {
-    // From the first corner (or the first point) round to it again.
-    const size_t first = cuts.empty() ? 0 : cuts.front();
-    for (size_t& c : cuts) c -= first;
-    std::rotate(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(first), p.end());
-    p.push_back(p.front());
-    if (cuts.empty()) cuts.push_back(0);
-  } else {
-    cuts.insert(cuts.begin(), 0);
-  }
-  cuts.push_back(p.size() - 1);
-  Points out{p.front()}, kept{p.front()};
-  for (size_t k = 0; k + 1 < cuts.size(); ++k) {
-    Points run(p.begin() + static_cast<std::ptrdiff_t>(cuts[k]), p.begin() + static_cast<std::ptrdiff_t>(cuts[k + 1]) + 1);
-    if (!loop) average(run, false);
-    const Points even = resample(run, spacing_mm);
-    // Straight runs need no points in between: they only crowd the tessellation's constraints.
-    const Points few = simplifyPolyline(even, 0.02 * spacing_mm);
-    out.insert(out.end(), even.begin() + 1, even.end());
-    kept.insert(kept.end(), few.begin() + 1, few.end());
-  }
-  if (closed) out.pop_back(), kept.pop_back();  // the first point again
-  return kept.size() >= (closed ? 3u : 2u) ? kept : out;
-}
-
-namespace {
-
 // A point of the centripetal Catmull-Rom span from b to c (Barry-Goldman's pyramid; a and d its
 // outer controls) at parameter s in [0, 1]: it follows the controls without the loops and
 // overshoots of the uniform one where spans are of very different lengths, as a faired trace's are.
@@ -156,11 +147,11 @@ Eigen::Vector2d centripetal(const Eigen::Vector2d& a, const Eigen::Vector2d& b, 
   return lerp(b1, b2, t1, t2, t);
 }
 
-// The curve through a run of control points, sampled about every `spacing`; its first point is
-// left out (the previous run's last). `cyclic`: the run closes on itself (first = last point).
+// The curve through a run of control points, from the first to the last, sampled about every
+// `spacing`. `cyclic`: the run closes on itself (first = last point).
 Points catmullRomRun(const Points& r, bool cyclic, double spacing) {
   const size_t m = r.size() - 1;
-  Points out;
+  Points out{r.front()};
   for (size_t i = 0; i < m; ++i) {
     const Eigen::Vector2d a = i > 0 ? r[i - 1] : cyclic ? r[m - 1] : Eigen::Vector2d(2 * r[0] - r[1]);
     const Eigen::Vector2d d = i + 2 <= m ? r[i + 2] : cyclic ? r[1] : Eigen::Vector2d(2 * r[m] - r[m - 1]);
@@ -171,13 +162,31 @@ Points catmullRomRun(const Points& r, bool cyclic, double spacing) {
   return out;
 }
 
-// Turn at vertex b between the segments a-b and b-c (radians).
-double turnAt(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-  const Eigen::Vector2d in = b - a, out = c - b;
-  return std::atan2(std::abs(in.x() * out.y() - in.y() * out.x()), in.dot(out));
-}
-
 }  // namespace
+
+Points smoothFreehand(const Points& trace, bool closed, double spacing_mm) {
+  Points p;
+  for (const Eigen::Vector2d& q : trace)
+    if (q.allFinite() && (p.empty() || (q - p.back()).norm() > 1e-9)) p.push_back(q);
+  if (closed)
+    while (p.size() > 1 && (p.back() - p.front()).norm() <= 1e-9) p.pop_back();
+  if (p.size() < 3 || !(spacing_mm > 0)) return p;
+  // The runs between corners (and ends) are smoothed and resampled each on its own, so a corner
+  // stays where it was drawn instead of being rounded off over a few pixels: the rim of a boot
+  // drawn in two views must stay level up to the corners for the views to agree.
+  std::vector<size_t> cuts = sharpCorners(p, closed, 2 * spacing_mm);
+  const bool loop = closed && cuts.empty();  // smoothed all round, before it is cut open
+  if (loop) average(p, true);
+  std::vector<Points> even, few;
+  for (Points& run : runsBetweenCorners(std::move(p), closed, std::move(cuts))) {
+    if (!loop) average(run, false);
+    even.push_back(resample(run, spacing_mm));
+    // Straight runs need no points in between: they only crowd the tessellation's constraints.
+    few.push_back(simplifyPolyline(even.back(), 0.02 * spacing_mm));
+  }
+  const Points out = joinRuns(even, closed), kept = joinRuns(few, closed);
+  return kept.size() >= (closed ? 3u : 2u) ? kept : out;
+}
 
 Points fairTrace(const Points& trace, const Points& smooth, bool closed, double spacing_mm) {
   if (trace.empty() || smooth.size() < 3 || !(spacing_mm > 0)) return smooth;
@@ -196,30 +205,14 @@ Points fairTrace(const Points& trace, const Points& smooth, bool closed, double 
   if (closed && corners.empty()) {
     Points out = catmullRomRun(q, true, spacing_mm);
     out.pop_back();  // the first point again
+    out.erase(out.begin());
     return out;
   }
-  if (closed) {
-    // From the first corner round to it again.
-    q.pop_back();
-    const size_t first = corners.front();
-    std::rotate(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(first), q.end());
-    for (size_t& c : corners) c -= first;
-    q.push_back(q.front());
-  } else {
-    corners.insert(corners.begin(), 0);
-  }
-  if (corners.back() != q.size() - 1) corners.push_back(q.size() - 1);
-  Points out{q.front()};
-  for (size_t k = 0; k + 1 < corners.size(); ++k) {
-    const Points run(q.begin() + static_cast<std::ptrdiff_t>(corners[k]), q.begin() + static_cast<std::ptrdiff_t>(corners[k + 1]) + 1);
-    const Points curve = catmullRomRun(run, false, spacing_mm);
-    Points with_start{run.front()};
-    with_start.insert(with_start.end(), curve.begin(), curve.end());
-    const Points few = simplifyPolyline(with_start, 0.02 * spacing_mm);
-    out.insert(out.end(), few.begin() + 1, few.end());
-  }
-  if (closed) out.pop_back();
-  return out;
+  if (closed) q.pop_back();  // the first point again
+  std::vector<Points> curves;
+  for (const Points& run : runsBetweenCorners(std::move(q), closed, std::move(corners)))
+    curves.push_back(simplifyPolyline(catmullRomRun(run, false, spacing_mm), 0.02 * spacing_mm));
+  return joinRuns(curves, closed);
 }
 
 Points simplifyPolyline(const Points& points, double tolerance_mm) {

@@ -98,7 +98,7 @@ std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eige
   return run;
 }
 
-double snapEnds(std::vector<Eigen::Vector2d>& points, const std::vector<SnapTarget>& targets, const std::vector<Outline>& region,
+double snapEnds(std::vector<Eigen::Vector2d>& points, const std::vector<Stroke>& view_strokes, const std::vector<Outline>& region,
                 double tolerance_mm) {
   if (points.size() < 2) return 0;
   double moved = 0;
@@ -106,9 +106,9 @@ double snapEnds(std::vector<Eigen::Vector2d>& points, const std::vector<SnapTarg
     if (!region.empty() && !insideOutlines(region, *end)) continue;
     double best = tolerance_mm;
     Eigen::Vector2d onto = *end;
-    for (const SnapTarget& t : targets) {
-      if (!t.points || t.points->size() < 2) continue;
-      const Eigen::Vector2d c = closestPointOnPolyline(*t.points, t.closed, *end);
+    for (const Stroke& t : view_strokes) {
+      if (&t.points == &points || (t.type != StrokeType::Silhouette && t.type != StrokeType::Border) || t.points.size() < 2) continue;
+      const Eigen::Vector2d c = closestPointOnPolyline(t.points, t.closed, *end);
       if ((c - *end).norm() <= best) best = (c - *end).norm(), onto = c;
     }
     if ((onto - *end).norm() <= 1e-9) continue;  // already on it: as drawn, bit for bit

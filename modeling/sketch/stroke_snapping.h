@@ -36,19 +36,14 @@ int snapToCoordinates(std::vector<Eigen::Vector2d>& points, int axis, const std:
 std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eigen::Vector2d>& stroke,
                                                           const std::vector<Eigen::Vector2d>& outline, double tolerance_mm);
 
-// A polyline of the view that a stroke's ends may snap onto (a silhouette or a border).
-struct SnapTarget {
-  const std::vector<Eigen::Vector2d>* points = nullptr;
-  bool closed = false;
-};
-
-// An open seam's or border's ends that stop within `tolerance_mm` of one of `targets` go onto
-// its nearest point (the nearest target's): a seam that stops just short of the outline or the
+// An open seam's or border's ends that stop within `tolerance_mm` of one of its view's
+// silhouettes or borders (`view_strokes`; the stroke itself, when among them, does not count)
+// go onto the nearest point of the nearest: a seam that stops just short of the outline or the
 // border it was aimed at leaves a slit, or leaves a tube uncut, instead of cutting the panel.
 // Only ends inside `region` (the view's silhouette outlines; empty: anywhere) move: one drawn
 // past the outline already reaches it. Returns how far an end moved (the farther of the two; 0
 // when neither did).
-double snapEnds(std::vector<Eigen::Vector2d>& points, const std::vector<SnapTarget>& targets, const std::vector<Outline>& region,
+double snapEnds(std::vector<Eigen::Vector2d>& points, const std::vector<Stroke>& view_strokes, const std::vector<Outline>& region,
                 double tolerance_mm);
 
 }  // namespace sf

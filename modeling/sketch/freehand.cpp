@@ -205,7 +205,6 @@ Points fairTrace(const Points& trace, const Points& smooth, bool closed, double 
   if (closed && corners.empty()) {
     Points out = catmullRomRun(q, true, spacing_mm);
     out.pop_back();  // the first point again
-    out.erase(out.begin());
     return out;
   }
   if (closed) q.pop_back();  // the first point again

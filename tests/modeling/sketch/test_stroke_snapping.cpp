@@ -1,4 +1,4 @@
-// The freehand drawing aids: smoothing that keeps corners, silhouette extents snapped across
+// The freehand drawing aids: smoothing that keeps corners, fairing, silhouette extents snapped across
 // views, borders following outlines.
 #include "sketch/freehand.h"
 #include "sketch/outline.h"
@@ -59,6 +59,24 @@ class TestStrokeSnapping : public QObject {
     for (size_t i = 0; i < s.size(); ++i) {
       QVERIFY(std::abs(s[i].norm() - 40) < 0.3);
       const Eigen::Vector2d in = s[i] - s[(i + s.size() - 1) % s.size()], out = s[(i + 1) % s.size()] - s[i];
+      QVERIFY(std::atan2(std::abs(in.x() * out.y() - in.y() * out.x()), in.dot(out)) < 20 * M_PI / 180);
+    }
+  }
+
+  void fairedRoundOutlineGoesRoundThroughItsStart() {
+    // A traced circle without corners is faired as one closed curve: on it within 0.3 mm, with
+    // no turn over 20 degrees, and through the smoothed outline's first point (the simplified
+    // line's first control point, where the closed curve starts and ends).
+    std::vector<Eigen::Vector2d> circle;
+    for (int k = 0; k < 64; ++k) circle.push_back(40 * Eigen::Vector2d(std::cos(k * M_PI / 32), std::sin(k * M_PI / 32)));
+    const auto traced = trace(circle, true, 1.0);
+    const auto smooth = smoothFreehand(traced, true, 2.0);
+    const auto f = fairTrace(traced, smooth, true, 2.0);
+    QVERIFY(f.size() > 100);
+    QVERIFY(std::find(f.begin(), f.end(), smooth.front()) != f.end());
+    for (size_t i = 0; i < f.size(); ++i) {
+      QVERIFY(std::abs(f[i].norm() - 40) < 0.3);
+      const Eigen::Vector2d in = f[i] - f[(i + f.size() - 1) % f.size()], out = f[(i + 1) % f.size()] - f[i];
       QVERIFY(std::atan2(std::abs(in.x() * out.y() - in.y() * out.x()), in.dot(out)) < 20 * M_PI / 180);
     }
   }

@@ -193,6 +193,10 @@ void MainWindow::buildMenus() {
   accept_->setEnabled(false);
   reject_->setEnabled(false);
   connect(&proposals_, &SeamProposals::changed, this, &MainWindow::showProposals);
+  connect(&proposals_, &SeamProposals::suggested, this, [this](bool any) {
+    suggest_->setEnabled(true);
+    if (!any) statusBar()->showMessage("No seam to suggest: every pattern is within tolerance, or no cut brings one closer");
+  });
   // Suggestions are found on the last run's model: not for a drawing edited since.
   connect(&doc_, &Document::changed, this, [this] { suggest_->setEnabled(false); });
   QToolBar* running = addToolBar("Run");
@@ -343,10 +347,13 @@ void MainWindow::showOutputs(const ModelMesh* model, const Sketch& sketch, const
 
 void MainWindow::suggestSeams() {
   if (!result_ || !result_->ok) return;
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  const bool any = proposals_.suggest(*result_);
-  QApplication::restoreOverrideCursor();
-  if (!any) statusBar()->showMessage("No seam to suggest: every pattern is within tolerance, or no cut brings one closer");
+  if (proposals_.busy()) {  // a search for an edited drawing is still ending (at its next tried cut)
+    statusBar()->showMessage("The previous search for seams is still ending; try again in a moment");
+    return;
+  }
+  suggest_->setEnabled(false);  // again when the search ends on the drawing as it is
+  statusBar()->showMessage("Suggesting seams and darts (each is tried by unfolding the model again)...");
+  proposals_.suggest(result_);
 }
 
 void MainWindow::showProposals() {

@@ -6,15 +6,40 @@ namespace sf::gui {
 
 SeamProposals::SeamProposals(Document* doc, QObject* parent) : QObject(parent), doc_(doc) {
   connect(doc_, &Document::changed, this, [this] {
-    if (!applying_) clear();
+    if (applying_) return;
+    cancelled_ = true;
+    clear();
   });
 }
 
-bool SeamProposals::suggest(const PipelineResult& result) {
-  current_ = suggestCuts(result.model, result.unfolding, doc_->sketch(), result.developability.defect_deg_per_m2);
-  if (current_->cuts.empty()) current_.reset();
+SeamProposals::~SeamProposals() {
+  cancelled_ = true;
+  if (worker_) worker_->wait();
+}
+
+void SeamProposals::suggest(std::shared_ptr<const PipelineResult> result) {
+  if (worker_ || !result) return;
+  cancelled_ = false;
+  worker_ = QThread::create([this, result, sketch = doc_->sketch()] {
+    SuggestionOptions options;
+    options.cancelled = [this] { return cancelled_.load(); };
+    auto found = std::make_shared<CutSuggestions>(
+        suggestCuts(result->model, result->unfolding, sketch, result->developability.defect_deg_per_m2, options));
+    // Handed to the window's thread; dropped there if the drawing was edited meanwhile.
+    QMetaObject::invokeMethod(this, [this, found] { finish(found); }, Qt::QueuedConnection);
+  });
+  worker_->start();
+}
+
+void SeamProposals::finish(std::shared_ptr<CutSuggestions> found) {
+  worker_->wait();
+  delete worker_;
+  worker_ = nullptr;
+  if (cancelled_) return;
+  if (!found->cuts.empty()) current_ = std::move(*found);
+  else current_.reset();
   emit changed();
-  return current_.has_value();
+  emit suggested(current_.has_value());
 }
 
 void SeamProposals::accept() {

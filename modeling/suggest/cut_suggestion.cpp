@@ -116,6 +116,7 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
   std::set<int> tried;  // model vertices a cut was tried to
   int counter = 0;
   for (int attempt = 0; static_cast<int>(s.cuts.size()) < options.max_cuts && attempt < 3 * options.max_cuts; ++attempt) {
+    if (options.cancelled && options.cancelled()) break;
     // The worst piece that still has a place to cut to.
     const Pattern* worst = nullptr;
     CurvatureSpot spot;

@@ -13,6 +13,7 @@
 #include "sketch/sketch.h"
 #include "unfold/unfolding.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,7 @@ struct CutSuggestions {
 
 struct SuggestionOptions {
   int max_cuts = 20;  // over the whole model
+  std::function<bool()> cancelled;  // polled before each cut is tried; true stops with the cuts so far
 };
 
 // model: the final mesh with its panels; unfolding: its patterns; defect: per model vertex D(V)

@@ -132,8 +132,9 @@ class TestReplay : public QObject {
   }
 
   void suggestedSeamsAreAcceptedAsOneEdit() {
-    // Run > Suggest seams on the open tray shows its darts dashed on the canvases; Run > Accept
-    // adds them as seam strokes, one undoable edit, and the saved project has them.
+    // Run > Suggest seams on the open tray looks for its darts in the background and shows them
+    // dashed on the canvases; Run > Accept adds them as seam strokes, one undoable edit, and the
+    // saved project has them. An edit during the search cancels it.
     QString error;
     QVERIFY2(window_->openProject(QString::fromStdString(test::examplePath("box")), error), qPrintable(error));
     test::ReplayPlayer player(window_.get(), dir_.path());
@@ -150,7 +151,25 @@ class TestReplay : public QObject {
       return n;
     };
     const size_t before = seams();
-    QVERIFY(runMenu(window_.get(), Qt::Key_S));  // Suggest seams
+    QSignalSpy suggested(window_->proposals(), &gui::SeamProposals::suggested);
+    // An edit while the search runs cancels it: no proposal for a drawing that is gone.
+    QVERIFY(runMenu(window_.get(), Qt::Key_S));  // Suggest seams: found in a worker thread
+    QVERIFY(window_->proposals()->busy());
+    window_->document()->undoStack()->push(
+        new gui::AddStrokeCommand(window_->document(), View::Front, {"f-fold-probe", StrokeType::Fold, false, {{-20, 30}, {20, 30}}, {}, Bulge::Out}));
+    window_->document()->undoStack()->undo();
+    QVERIFY(QTest::qWaitFor([&] { return !window_->proposals()->busy(); }, test::waitMs(60000)));
+    QTest::qWait(50);  // a late result would have arrived by now
+    QCOMPARE(suggested.count(), 0);
+    QVERIFY(!window_->proposals()->current().has_value());
+    QCOMPARE(shown(), size_t(0));
+    // Run again, and this time let the search end.
+    QVERIFY(player.runAndWait());
+    QVERIFY(runMenu(window_.get(), Qt::Key_S));
+    QVERIFY(window_->proposals()->busy());
+    QVERIFY(suggested.wait(test::waitMs(60000)));
+    QCOMPARE(suggested.count(), 1);
+    QCOMPARE(suggested.first().first().toBool(), true);
     QVERIFY(window_->proposals()->current().has_value());
     const size_t proposed = window_->proposals()->current()->cuts.size();
     QVERIFY(proposed > 0);
@@ -175,6 +194,7 @@ class TestReplay : public QObject {
     // Suggest again, then Reject: nothing is added.
     QVERIFY(player.runAndWait());
     QVERIFY(runMenu(window_.get(), Qt::Key_S));
+    if (window_->proposals()->busy()) QVERIFY(suggested.wait(test::waitMs(60000)));
     if (window_->proposals()->current()) {
       QVERIFY(runMenu(window_.get(), Qt::Key_J));  // Reject suggested seams
       QVERIFY(!window_->proposals()->current().has_value());

@@ -131,32 +131,31 @@ void simplify(const Points& p, size_t a, size_t b, double tolerance, std::vector
   simplify(p, worst, b, tolerance, keep);
 }
 
-// A point of the centripetal Catmull-Rom span from b to c (Barry-Goldman's pyramid; a and d its
-// outer controls) at parameter s in [0, 1]: it follows the controls without the loops and
-// overshoots of the uniform one where spans are of very different lengths, as a faired trace's are.
-Eigen::Vector2d centripetal(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d,
-                            double s) {
-  auto knot = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q) { return std::max(std::sqrt((q - p).norm()), 1e-9); };
-  const double t0 = 0, t1 = t0 + knot(a, b), t2 = t1 + knot(b, c), t3 = t2 + knot(c, d);
-  const double t = t1 + s * (t2 - t1);
-  auto lerp = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, double ta, double tb, double x) {
-    return ((tb - x) * p + (x - ta) * q) / (tb - ta);
-  };
-  const Eigen::Vector2d a1 = lerp(a, b, t0, t1, t), a2 = lerp(b, c, t1, t2, t), a3 = lerp(c, d, t2, t3, t);
-  const Eigen::Vector2d b1 = lerp(a1, a2, t0, t2, t), b2 = lerp(a2, a3, t1, t3, t);
-  return lerp(b1, b2, t1, t2, t);
-}
-
 // The curve through a run of control points, from the first to the last, sampled about every
-// `spacing`. `cyclic`: the run closes on itself (first = last point).
-Points catmullRomRun(const Points& r, bool cyclic, double spacing) {
+// `spacing`: cubic Hermite spans whose tangent at each point runs along the chord between its
+// two neighbours (so the longer of its segments sets it: a straight run meeting a rounded corner
+// stays straight, and the short spans of the corner take the turn; the centripetal Catmull-Rom
+// curve bowed a bag's 290 mm bottom by 2.4 mm there), of the span's own length (so no span loops
+// or overshoots). `cyclic`: the run closes on itself (first = last point); an open run's ends
+// leave along their segments.
+Points hermiteRun(const Points& r, bool cyclic, double spacing) {
   const size_t m = r.size() - 1;
+  std::vector<Eigen::Vector2d> tangent(m + 1);
+  for (size_t i = 0; i <= m; ++i) {
+    const Eigen::Vector2d before = i > 0 ? r[i - 1] : cyclic ? r[m - 1] : r[0];
+    const Eigen::Vector2d after = i < m ? r[i + 1] : cyclic ? r[1] : r[m];
+    const Eigen::Vector2d chord = after - before;
+    tangent[i] = chord.norm() > 0 ? Eigen::Vector2d(chord.normalized()) : Eigen::Vector2d::Zero();
+  }
   Points out{r.front()};
   for (size_t i = 0; i < m; ++i) {
-    const Eigen::Vector2d a = i > 0 ? r[i - 1] : cyclic ? r[m - 1] : Eigen::Vector2d(2 * r[0] - r[1]);
-    const Eigen::Vector2d d = i + 2 <= m ? r[i + 2] : cyclic ? r[1] : Eigen::Vector2d(2 * r[m] - r[m - 1]);
-    const int samples = std::max(1, static_cast<int>(std::ceil((r[i + 1] - r[i]).norm() / spacing)));
-    for (int k = 1; k < samples; ++k) out.push_back(centripetal(a, r[i], r[i + 1], d, static_cast<double>(k) / samples));
+    const double length = (r[i + 1] - r[i]).norm();
+    const Eigen::Vector2d t0 = length * tangent[i], t1 = length * tangent[i + 1];
+    const int samples = std::max(1, static_cast<int>(std::ceil(length / spacing)));
+    for (int k = 1; k < samples; ++k) {
+      const double t = static_cast<double>(k) / samples, t2 = t * t, t3 = t2 * t;
+      out.push_back((2 * t3 - 3 * t2 + 1) * r[i] + (t3 - 2 * t2 + t) * t0 + (-2 * t3 + 3 * t2) * r[i + 1] + (t3 - t2) * t1);
+    }
     out.push_back(r[i + 1]);
   }
   return out;
@@ -203,14 +202,14 @@ Points fairTrace(const Points& trace, const Points& smooth, bool closed, double 
   for (size_t i = closed ? 0 : 1; i < n; ++i)
     if (turnAt(q[i == 0 ? n - 1 : i - 1], q[i], q[i + 1]) > kCornerTurn) corners.push_back(i);
   if (closed && corners.empty()) {
-    Points out = catmullRomRun(q, true, spacing_mm);
+    Points out = hermiteRun(q, true, spacing_mm);
     out.pop_back();  // the first point again
     return out;
   }
   if (closed) q.pop_back();  // the first point again
   std::vector<Points> curves;
   for (const Points& run : runsBetweenCorners(std::move(q), closed, std::move(corners)))
-    curves.push_back(simplifyPolyline(catmullRomRun(run, false, spacing_mm), 0.02 * spacing_mm));
+    curves.push_back(simplifyPolyline(hermiteRun(run, false, spacing_mm), 0.02 * spacing_mm));
   return joinRuns(curves, closed);
 }
 

@@ -111,6 +111,43 @@ class TestConditioning : public QObject {
     QVERIFY(diag.warnings.empty());
   }
 
+  void straightEdgeBetweenRoundedCornersComesOutStraight() {
+    // A bag's front: a 330 x 200 mm outline with corners rounded at 20 mm, traced with 0.15 mm
+    // of jitter. Its 290 mm bottom meets the corners without a corner to end at; it still comes
+    // out straight (the curve through it once bowed by 2.4 mm there and the fairing was refused).
+    std::vector<Eigen::Vector2d> drawn;
+    const double w = 165, h = 200, r = 20;
+    const Eigen::Vector2d centres[4] = {{w - r, r}, {w - r, h - r}, {-w + r, h - r}, {-w + r, r}};
+    for (int c = 0; c < 4; ++c)
+      for (int k = 0; k <= 8; ++k) {
+        const double a = M_PI / 2 * (c - 1) + M_PI / 2 * k / 8;
+        drawn.push_back(centres[c] + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      }
+    Sketch s = boxSketch(w, 40, h);
+    s.view(View::Front).strokes[0].points = trace(drawn, true, 0.8, 0.15, 11);
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    QVERIFY(diag.warnings.empty());
+    // The straight part of the bottom: on the line within 0.25 mm and fair (the trace's wiggle,
+    // left by smoothing alone, turns it by several degrees from one segment to the next).
+    std::vector<Eigen::Vector2d> bottom;
+    for (const Eigen::Vector2d& p : out.view(View::Front).strokes[0].points)
+      if (std::abs(p.x()) < w - r - 6 && p.y() < h / 2) bottom.push_back(p);
+    std::sort(bottom.begin(), bottom.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x(); });
+    double off_bottom = 0, turn_max = 0;
+    for (size_t i = 0; i < bottom.size(); ++i) {
+      off_bottom = std::max(off_bottom, std::abs(bottom[i].y()));
+      if (i == 0 || i + 1 == bottom.size()) continue;
+      const Eigen::Vector2d a = bottom[i] - bottom[i - 1], b = bottom[i + 1] - bottom[i];
+      turn_max = std::max(turn_max, std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b)) * 180 / M_PI);
+    }
+    qInfo("bottom: %zu points inside its straight part, up to %.3f mm off the line, turning up to %.2f deg", bottom.size(), off_bottom,
+          turn_max);
+    QVERIFY(off_bottom < 0.25);
+    QVERIFY(turn_max < 1.0);
+  }
+
   void seamEndsThatStopShortAreSnappedOn() {
     // A seam traced down the front that stops 0.4 mm above the sole would leave the shaft a
     // tube; one drawn 0.5 mm past the outline's top already reaches it and stays.

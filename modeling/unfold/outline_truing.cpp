@@ -20,7 +20,10 @@ namespace {
 // outline's directions firmly from one iteration to the next, which a softer outline (1e3) did
 // not: its boundary buckled and turned triangles over.
 constexpr double kOutlineWeight = 1e5;
-constexpr int kMaxIterations = 100;
+// ARAP's iterations creep: by the 20th the five examples' area errors and edge p95 are within
+// 0.1 % of themselves at the 100th (the purse's 19.96 % against 19.85 %), and their seams within
+// 0.001 mm, at two thirds of the unfolding's time.
+constexpr int kMaxIterations = 20;
 // Stop when no vertex moved more than this share of the pattern's size in an iteration.
 constexpr double kStepTolerance = 1e-7;
 

@@ -101,7 +101,12 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
   FixedCoordinates base = features;
   holdSilhouetteEdges(selection, H, base, features);
   FixedCoordinates held = base;
-  std::vector<char> released(M.n_vertices(), 0);  // pulling these collapsed a triangle: left free this round
+  // How a vertex is pulled: to the nearest outline point; along one canvas axis (it collapsed a
+  // triangle when pulled to the nearest point: near an outline corner the nearest point is the
+  // corner itself for all its neighbours, an along-axis pull keeps them apart); not at all (that
+  // collapsed one too) until a round without collapse has moved the others.
+  enum Pull : char { Nearest, AlongAxis, Left };
+  std::vector<char> pull(M.n_vertices(), Nearest);
   int done = 0;
   for (; done < rounds; ++done) {
     bool outside_any = false;
@@ -112,24 +117,28 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
       if (outlines.empty()) continue;
       const ViewFrame f = ViewFrame::of(view);
       for (auto v : M.vertices()) {
-        if (released[static_cast<size_t>(v.idx())]) continue;
+        const char how = pull[static_cast<size_t>(v.idx())];
+        if (how == Left) continue;
         const Eigen::Vector2d q = f.toCanvas(toEigen(M.point(v)));
         if (insideOutlines(outlines, q)) continue;
         const PolylinePoint on = nearestOnOutlines(outlines, q).at;
         if (on.distance <= tolerance_mm) continue;
-        Eigen::Vector2d nearest = on.point;
-        outside_any = true;
         const auto& h = round.fixed[static_cast<size_t>(v.idx())];
         const bool hu = h[static_cast<size_t>(f.u_axis)], hv = h[static_cast<size_t>(f.v_axis)];
+        std::optional<Eigen::Vector2d> target;
         if (hu != hv) {
-          // One coordinate is held: slide along the other onto the outline.
-          const int fixed_c = hu ? 0 : 1;
-          if (auto onto = alongAxisOnto(outlines, q, fixed_c)) nearest = *onto;
-          else continue;
+          target = alongAxisOnto(outlines, q, hu ? 0 : 1);  // one coordinate is held: slide along the other
+        } else if (how == AlongAxis) {
+          for (int c : {0, 1})
+            if (auto onto = alongAxisOnto(outlines, q, c); onto && (!target || (*onto - q).norm() < (*target - q).norm())) target = onto;
+        } else {
+          target = on.point;
         }
+        if (!target) continue;
+        outside_any = true;
         for (int k = 0; k < 2; ++k) {
           const int axis = k == 0 ? f.u_axis : f.v_axis;
-          if (!h[static_cast<size_t>(axis)]) round.fix(v.idx(), axis, nearest[k]);
+          if (!h[static_cast<size_t>(axis)]) round.fix(v.idx(), axis, (*target)[k]);
         }
         pulled.push_back(v.idx());
       }
@@ -139,12 +148,12 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
     fixGauge(fixed, M);
     const auto out = solver.solve(M, std::vector<Eigen::Matrix3d>(M.n_faces(), Eigen::Matrix3d::Identity()), fixed);
     if (!out) break;
-    // Outline points nearest to several vertices (at a corner of the outline) would stack them
-    // up: a triangle whose area collapses (to under a hundredth) or whose normal turns over
-    // releases the vertices this round pulled, and the round is tried again without them. (At a
-    // tenth the boot's rim released vertices 0.7 mm outside whose triangles only shrank.)
+    // A triangle whose area collapses (to under a hundredth) or whose normal turns over moves
+    // the vertices this round pulled to the next way of pulling, and the round is tried again.
+    // (At a tenth the boot's rim gave up on vertices 0.7 mm outside whose triangles only shrank.)
     std::vector<char> pulled_now(M.n_vertices(), 0);
     for (int v : pulled) pulled_now[static_cast<size_t>(v)] = 1;
+    std::vector<char> demote(M.n_vertices(), 0);
     bool collapsed = false;
     for (auto face : M.faces()) {
       Eigen::Vector3d p[3], q[3];
@@ -153,11 +162,15 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
       const Eigen::Vector3d n0 = (p[1] - p[0]).cross(p[2] - p[0]), n1 = (q[1] - q[0]).cross(q[2] - q[0]);
       if (n1.dot(n0) > 0.01 * n0.squaredNorm()) continue;
       for (auto v : M.fv_range(face))
-        if (pulled_now[static_cast<size_t>(v.idx())]) released[static_cast<size_t>(v.idx())] = 1, collapsed = true;
+        if (pulled_now[static_cast<size_t>(v.idx())]) demote[static_cast<size_t>(v.idx())] = 1, collapsed = true;
     }
-    if (collapsed) continue;
-    // The others moved: the released vertices may be pulled without a collapse now.
-    std::fill(released.begin(), released.end(), 0);
+    if (collapsed) {
+      for (size_t v = 0; v < demote.size(); ++v)
+        if (demote[v]) pull[v] = pull[v] == Nearest ? AlongAxis : Left;
+      continue;
+    }
+    // The others moved: every vertex may be pulled the nearest way again.
+    std::fill(pull.begin(), pull.end(), Nearest);
     held = round;
     for (auto v : M.vertices()) M.set_point(v, {(*out)[v.idx()].x(), (*out)[v.idx()].y(), (*out)[v.idx()].z()});
   }

@@ -123,6 +123,7 @@ Json conditioningJson(const ConditioningReport& c) {
     if (s.smoothed) changes.push_back("smoothed");
     if (s.extent_snapped) changes.push_back("extent-snapped");
     if (s.vertices_snapped) changes.push_back("vertices-snapped");
+    if (s.levelled) changes.push_back("levelled");
     if (s.onto_outline) changes.push_back("onto-outline");
     if (s.ends_snapped) changes.push_back("ends-snapped");
     a.push_back({{"stroke", s.stroke}, {"changes", changes}, {"points_before", s.points_before}, {"points_after", s.points_after},

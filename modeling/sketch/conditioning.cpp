@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <tuple>
 
 namespace sf {
 namespace {
@@ -152,6 +153,54 @@ void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log,
     }
 }
 
+// A pair of strokes both drawn level along the axis their views share (a bag's opening, a
+// boot's top line or a cap's band seen from the front and the side), all of whose points lie
+// within kMaxMove_mm of one height, go to that height (the middle of their range). Such a pair
+// says where the curve runs around the model, not which point of one stroke is which of the
+// other's: drawn a few tenths apart or with a tremble, the two extrusions cut the hull at
+// different heights and the model cannot lie on both. A border pair along the outlines (a
+// bag's rim) levels the run of each outline it lies along too.
+void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
+  for (View va : kAllViews)
+    for (Stroke& a : sketch.view(va).strokes) {
+      if (a.type == StrokeType::Silhouette || a.pair.empty() || a.points.size() > kMaxStrokePoints) continue;
+      const std::optional<StrokeRef> partner = findStroke(sketch, a.pair);
+      if (!partner || static_cast<int>(partner->view) <= static_cast<int>(va)) continue;  // each pair once, from its earlier view
+      Stroke& b = sketch.view(partner->view).strokes[static_cast<size_t>(partner->stroke)];
+      if (b.pair != a.id || b.type != a.type || b.points.size() > kMaxStrokePoints) continue;
+      const int axis = sharedAxis(va, partner->view);
+      const ViewFrame fa = ViewFrame::of(va), fb = ViewFrame::of(partner->view);
+      const int ca = fa.u_axis == axis ? 0 : 1, cb = fb.u_axis == axis ? 0 : 1;
+      double lo = 1e300, hi = -1e300;
+      for (const Eigen::Vector2d& p : a.points) lo = std::min(lo, p[ca]), hi = std::max(hi, p[ca]);
+      for (const Eigen::Vector2d& p : b.points) lo = std::min(lo, p[cb]), hi = std::max(hi, p[cb]);
+      if (hi - lo <= 1e-9 || hi - lo > 2 * kMaxMove_mm) continue;
+      const double level = 0.5 * (lo + hi);
+      for (auto [s, v, c] : {std::tuple<Stroke*, View, int>{&a, va, ca}, {&b, partner->view, cb}}) {
+        // A border along its view's outline (a rim, a sole line) takes that run of the outline
+        // with it, or following the outline afterwards would undo the levelling.
+        const std::vector<Eigen::Vector2d> drawn = s->points;
+        for (Stroke& o : sketch.view(v).strokes) {
+          if (o.type != StrokeType::Silhouette || s->type != StrokeType::Border || o.points.size() > kMaxStrokePoints) continue;
+          double d = 0;
+          for (Eigen::Vector2d& p : o.points)
+            if (std::abs(p[c] - level) <= kMaxMove_mm && distanceToPolyline(drawn, false, p) <= kMaxMove_mm)
+              d = std::max(d, std::abs(p[c] - level)), p[c] = level;
+          if (d <= 1e-9) continue;
+          StrokeConditioning& e = entry(log, o);
+          e.levelled = true;
+          e.moved_mm = std::max(e.moved_mm, d);
+        }
+        double d = 0;
+        for (Eigen::Vector2d& p : s->points) d = std::max(d, std::abs(p[c] - level)), p[c] = level;
+        if (d <= 1e-9) continue;
+        StrokeConditioning& e = entry(log, *s);
+        e.levelled = true;
+        e.moved_mm = std::max(e.moved_mm, d);
+      }
+    }
+}
+
 // Silhouette points of a later view within kVertexSnap_mm of an earlier view's silhouette
 // vertex coordinate on the axis they share go exactly there (stroke_snapping's
 // snapToCoordinates, as the app does): outline corners at almost the same height in two views
@@ -192,6 +241,7 @@ Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& d
   smoothTraces(sketch, log, diag);
   snapExtents(sketch, log, diag);
   snapVertexCoordinates(sketch, log);
+  levelPairs(sketch, log);
   bordersOntoOutlines(sketch, log);
   snapStrokeEnds(sketch, log);
   report.strokes.clear();

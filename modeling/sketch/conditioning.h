@@ -11,6 +11,9 @@
 //   app's snapping does while drawing.
 // - A traced silhouette's points within a quarter millimetre of an earlier view's outline vertex
 //   coordinate on the shared axis go exactly there, as the app puts them.
+// - A pair of strokes both drawn level on their views' shared axis, within kMaxMove_mm of one
+//   height, go to that height (with the run of the outline under a border pair): the two
+//   extrusions then cut the hull along one curve.
 // - A border drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that
 //   run of the outline, as the app's border pen makes it.
 // - A seam's or border's end within kMaxMove_mm of a silhouette or another border of its view
@@ -37,6 +40,7 @@ struct StrokeConditioning {
   bool extent_snapped = false;  // its view mapped onto another view's extent
   bool vertices_snapped = false;  // points put at another view's outline vertex coordinates
   bool onto_outline = false;    // a border drawn along a silhouette made that run of the outline
+  bool levelled = false;       // a level pair (or the outline run under a border pair) put at one height
   bool ends_snapped = false;    // a seam's or border's ends put onto the outline or border they stopped short of
   int points_before = 0, points_after = 0;
   double moved_mm = 0;          // the farthest any of its points moved (to the new polyline)

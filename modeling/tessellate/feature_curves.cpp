@@ -10,6 +10,7 @@
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 
 #include <algorithm>
+#include <map>
 #include <optional>
 
 namespace sf {
@@ -223,6 +224,103 @@ class Layer {
   std::array<std::optional<Projector>, 3> projectors_;
 };
 
+// The height (on the views' shared axis) at which both strokes of a pair are drawn, when every
+// point of both is there: a level pair, as conditioning leaves one drawn level.
+std::optional<double> levelOf(const Stroke& a, View va, const Stroke& b, View vb) {
+  const int axis = sharedAxis(va, vb);
+  const int ca = ViewFrame::of(va).u_axis == axis ? 0 : 1, cb = ViewFrame::of(vb).u_axis == axis ? 0 : 1;
+  const double level = a.points.front()[ca];
+  for (const Eigen::Vector2d& p : a.points)
+    if (p[ca] != level) return std::nullopt;
+  for (const Eigen::Vector2d& p : b.points)
+    if (p[cb] != level) return std::nullopt;
+  return level;
+}
+
+// A level pair says where a curve runs around the model, not which point of one stroke is which
+// of the other's (the minimal-length mapping of two level strokes is arbitrary), and its curve
+// goes round behind as well as in front (a bag's bottom seam): it is the hull's section at that
+// height, where it lies within both strokes' extents. One curve per connected piece; a closed
+// one ends on its first point. A hull vertex exactly at the height counts as above it, so the
+// section runs along hull edges lying at that height rather than through both of their faces.
+std::vector<FeatureCurve> laySection(const TriMesh& m, StrokeRef ref, StrokeRef partner, const Sketch& sketch, double level) {
+  const int axis = sharedAxis(ref.view, partner.view);
+  auto within = [&](const Eigen::Vector3d& p) {
+    for (StrokeRef r : {ref, partner}) {
+      const ViewFrame f = ViewFrame::of(r.view);
+      const int c = f.u_axis == axis ? 1 : 0;  // the canvas coordinate that is not the height
+      double lo = 1e300, hi = -1e300;
+      for (const Eigen::Vector2d& q : strokeAt(sketch, r).points) lo = std::min(lo, q[c]), hi = std::max(hi, q[c]);
+      const double x = f.toCanvas(p)[c], tol = 1e-9 * std::max(1.0, hi - lo);
+      if (x < lo - tol || x > hi + tol) return false;
+    }
+    return true;
+  };
+  auto height = [&](TriMesh::VertexHandle v) { return m.point(v)[axis] - level; };
+  // Crossing points, keyed by hull vertex (id) or hull edge (n_vertices + id).
+  std::map<int, FeaturePoint> points;
+  auto crossing = [&](TriMesh::HalfedgeHandle h) {
+    const auto u = m.from_vertex_handle(h), w = m.to_vertex_handle(h);
+    const double du = height(u), dw = height(w);
+    if ((du >= 0) == (dw >= 0)) return -1;
+    FeaturePoint fp;
+    int key;
+    if (du == 0 || dw == 0) {
+      const auto v = du == 0 ? u : w;
+      key = v.idx(), fp.hull_vertex = v.idx(), fp.position = toEigen(m.point(v));
+    } else {
+      const auto e = m.edge_handle(h);
+      const auto h0 = m.halfedge_handle(e, 0);
+      const double d0 = height(m.from_vertex_handle(h0)), d1 = height(m.to_vertex_handle(h0));
+      const Eigen::Vector3d p0 = toEigen(m.point(m.from_vertex_handle(h0))), p1 = toEigen(m.point(m.to_vertex_handle(h0)));
+      key = static_cast<int>(m.n_vertices()) + e.idx();
+      fp.hull_edge = e.idx(), fp.edge_t = d0 / (d0 - d1), fp.position = p0 + fp.edge_t * (p1 - p0);
+    }
+    fp.target = fp.position;
+    points.emplace(key, fp);
+    return key;
+  };
+  struct Segment {
+    int a, b, face;
+  };
+  std::vector<Segment> segments;
+  std::map<int, std::vector<int>> at;  // key -> segments ending there
+  for (auto f : m.faces()) {
+    std::vector<int> keys;
+    for (auto h : m.fh_range(f))
+      if (const int k = crossing(h); k >= 0) keys.push_back(k);
+    if (keys.size() != 2 || keys[0] == keys[1]) continue;
+    if (!within(points[keys[0]].position) || !within(points[keys[1]].position)) continue;
+    const int id = static_cast<int>(segments.size());
+    segments.push_back({keys[0], keys[1], f.idx()});
+    at[keys[0]].push_back(id), at[keys[1]].push_back(id);
+  }
+  std::vector<char> used(segments.size(), 0);
+  std::vector<FeatureCurve> out;
+  auto walk = [&](int key) {
+    FeatureCurve curve{ref, partner, strokeAt(sketch, ref).type, {points[key]}, {}};
+    for (;;) {
+      const auto& here = at[key];
+      int next = -1;
+      if (here.size() <= 2)
+        for (int s : here)
+          if (!used[static_cast<size_t>(s)]) next = s;
+      if (next < 0) break;
+      used[static_cast<size_t>(next)] = 1;
+      const Segment& seg = segments[static_cast<size_t>(next)];
+      key = seg.a == key ? seg.b : seg.a;
+      curve.points.push_back(points[key]);
+      curve.segment_face.push_back(seg.face);
+    }
+    if (curve.points.size() >= 2) out.push_back(std::move(curve));
+  };
+  for (const auto& [key, list] : at)
+    if (list.size() != 2) walk(key);  // open pieces from their ends (or where pieces meet)
+  for (size_t s = 0; s < segments.size(); ++s)
+    if (!used[s]) walk(segments[s].a);  // then the closed ones
+  return out;
+}
+
 }  // namespace
 
 std::vector<FeatureCurve> layFeatureCurves(const Sketch& sketch, const ModelMesh& hull, const HullSheets& sheets,
@@ -238,7 +336,9 @@ std::vector<FeatureCurve> layFeatureCurves(const Sketch& sketch, const ModelMesh
       std::optional<StrokeRef> partner = s.pair.empty() ? std::nullopt : findStroke(sketch, s.pair);
       if (partner && static_cast<int>(partner->view) < static_cast<int>(v)) continue;  // laid with its partner
       std::vector<FeatureCurve> runs;
-      if (partner) {
+      if (partner && levelOf(s, v, strokeAt(sketch, *partner), partner->view)) {
+        runs = laySection(hull.mesh, ref, *partner, sketch, *levelOf(s, v, strokeAt(sketch, *partner), partner->view));
+      } else if (partner) {
         const Stroke& p = strokeAt(sketch, *partner);
         auto curve = reconstructPairedCurve({v, partner->view, s.points, p.points});
         if (curve) {

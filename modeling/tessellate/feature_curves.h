@@ -9,6 +9,8 @@
 // A feature paired across two views is first reconstructed as a 3D curve (curve_reconstruction.h);
 // it is laid onto the hull along its first stroke's view, with the reconstructed curve's points
 // among the breakpoints, and every laid point remembers its position on the 3D curve (target).
+// A pair drawn level in both views (every point at one height on their shared axis) is the
+// hull's section at that height instead, all the way round within both strokes' extents.
 #pragma once
 
 #include "diagnostics/diagnostic.h"

@@ -1,8 +1,9 @@
 // Input conditioning: a traced stroke is smoothed with its corners kept and never moved more
 // than 1 mm (else it is left as drawn, with a warning naming it); views that nearly agree are
 // made to agree exactly; a border traced along an outline becomes its run; traced straight edges
-// come out straight; seam ends that stop short are put on; a designed sketch is left exactly as
-// it is.
+// come out straight; seam ends that stop short are put on; a pair drawn level goes to one
+// height; a designed sketch is left exactly as it is.
+#include "pipeline/pipeline.h"
 #include "sketch/conditioning.h"
 #include "sketch/outline.h"
 #include "sketch/validate_sketch.h"
@@ -217,6 +218,74 @@ class TestConditioning : public QObject {
     const Stroke& sil = out.view(View::Front).strokes[0];
     for (const Eigen::Vector2d& p : out.view(View::Front).strokes.back().points)
       QVERIFY2(distanceToPolyline(sil.points, true, p) < 1e-9, qPrintable(QString("%1 %2").arg(p.x()).arg(p.y())));
+  }
+  void levelPairTracedApartIsLevelledAndTheModelLiesOnBoth() {
+    // A band around a box traced in the front and the side views, 0.4 mm apart and trembling:
+    // both go to one height, and the model's rim lies on both strokes (without levelling the two
+    // extrusions cut the walls at different heights, 0.4 mm off one of them).
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes.push_back(makeStroke("f-band", StrokeType::Border, trace({{-66, 40.3}, {66, 40.3}}, false, 0.8, 0.1, 5), false));
+    s.view(View::Side).strokes.push_back(makeStroke("s-band", StrokeType::Border, trace({{-46, 39.9}, {46, 39.9}}, false, 0.8, 0.1, 6), false));
+    s.view(View::Front).strokes.back().pair = "s-band";
+    s.view(View::Side).strokes.back().pair = "f-band";
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    double level = 0;
+    for (const char* id : {"f-band", "s-band"}) {
+      const StrokeConditioning* e = entryFor(report, id);
+      QVERIFY2(e && e->levelled, id);
+      QVERIFY(e->moved_mm <= kMaxMove_mm);
+      for (const Eigen::Vector2d& p : strokeAt(out, *findStroke(out, id)).points) {
+        if (level == 0) level = p.y();
+        QCOMPARE(p.y(), level);
+      }
+    }
+    QVERIFY(std::abs(level - 40.1) < 0.4);
+    const PipelineResult r = runPipeline(s, {});
+    QVERIFY(r.ok);
+    QVERIFY2(r.constraints.feature_max_dev_mm <= 1e-6, qPrintable(QString::number(r.constraints.feature_max_dev_mm)));
+  }
+
+  void rimPairLevelsTheOutlinesItRunsAlong() {
+    // An open box whose front and side outlines were traced with their tops a few tenths off
+    // level and apart, and its rim drawn along them in both views: rim and the outlines' top
+    // runs go to one height, and the model's rim lies on both strokes.
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes[0].points = {{-60, 0}, {60, 0}, {60, 60.3}, {20, 60.1}, {-20, 60.35}, {-60, 60.2}};
+    s.view(View::Side).strokes[0].points = {{-40, 0}, {40, 0}, {40, 59.8}, {0, 59.95}, {-40, 59.85}};
+    s.view(View::Front).strokes.push_back(makeStroke("f-top", StrokeType::Border, {{-60, 60.2}, {-20, 60.35}, {20, 60.1}, {60, 60.3}}, false));
+    s.view(View::Side).strokes.push_back(makeStroke("s-top", StrokeType::Border, {{-40, 59.85}, {0, 59.95}, {40, 59.8}}, false));
+    s.view(View::Front).strokes.back().pair = "s-top";
+    s.view(View::Side).strokes.back().pair = "f-top";
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    for (const char* id : {"f-top", "s-top", "f-sil", "s-sil"}) {
+      const StrokeConditioning* e = entryFor(report, id);
+      QVERIFY2(e && e->levelled && e->moved_mm <= kMaxMove_mm, id);
+    }
+    const double level = strokeAt(out, *findStroke(out, "f-top")).points.front().y();
+    for (const char* id : {"f-top", "s-top", "f-sil", "s-sil"})
+      for (const Eigen::Vector2d& p : strokeAt(out, *findStroke(out, id)).points)
+        if (p.y() > 1) QVERIFY2(p.y() == level, qPrintable(QString("%1: %2 against %3").arg(id).arg(p.y()).arg(level)));
+    const PipelineResult r = runPipeline(s, {});
+    QVERIFY(r.ok);
+    QVERIFY2(r.constraints.feature_max_dev_mm <= 1e-6, qPrintable(QString::number(r.constraints.feature_max_dev_mm)));
+  }
+
+  void pairDrawnAtTwoHeightsIsLeftAsDrawn() {
+    // 3 mm apart is a disagreement for the designer to settle, not a tremble.
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes.push_back(makeStroke("f-band", StrokeType::Border, {{-66, 41.5}, {66, 41.5}}, false));
+    s.view(View::Side).strokes.push_back(makeStroke("s-band", StrokeType::Border, {{-46, 38.5}, {46, 38.5}}, false));
+    s.view(View::Front).strokes.back().pair = "s-band";
+    s.view(View::Side).strokes.back().pair = "f-band";
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    QVERIFY(!entryFor(report, "f-band") && !entryFor(report, "s-band"));
+    QCOMPARE(strokeAt(out, *findStroke(out, "s-band")).points.front().y(), 38.5);
   }
 };
 

@@ -182,6 +182,26 @@ class TestTessellation : public QObject {
     QVERIFY(cutPanels(bag).at(0).isDisk());
   }
 
+  void levelPairedSeamGoesRoundTheModel() {
+    // A seam drawn level in the front and the side views (past the outline, as a pattern maker
+    // draws a line) is the box's section at that height, behind as well as in front: it cuts the
+    // box into a lid and a tray, 2 (120 + 80) = 400 mm round, on both strokes and within the hull.
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes.push_back(makeStroke("f-seam", StrokeType::Seam, {{-66, 30}, {66, 30}}, false));
+    s.view(View::Side).strokes.push_back(makeStroke("s-seam", StrokeType::Seam, {{-46, 30}, {46, 30}}, false));
+    s.view(View::Front).strokes.back().pair = "s-seam";
+    s.view(View::Side).strokes.back().pair = "f-seam";
+    const PipelineResult r = runPipeline(s, {});
+    QVERIFY(r.ok);
+    QVERIFY2(r.constraints.feature_max_dev_mm <= 1e-6, qPrintable(QString::number(r.constraints.feature_max_dev_mm)));
+    QVERIFY2(r.constraints.silhouette_max_protrusion_mm <= 0.05, qPrintable(QString::number(r.constraints.silhouette_max_protrusion_mm)));
+    const std::vector<PanelMesh> panels = cutPanels(r.model);
+    QCOMPARE(panels.size(), size_t(2));
+    for (const PanelMesh& p : panels) QVERIFY(p.isDisk());
+    QCOMPARE(r.unfolding.seams.size(), size_t(1));
+    QVERIFY2(std::abs(r.unfolding.seams[0].length_3d_mm - 400) <= 1e-6, qPrintable(QString::number(r.unfolding.seams[0].length_3d_mm)));
+  }
+
   void smoothingKeepsConstraints_data() { examplesData(); }
   void smoothingKeepsConstraints() {
     QFETCH(QString, name);

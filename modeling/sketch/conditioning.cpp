@@ -187,6 +187,15 @@ void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) 
             if (std::abs(p[c] - level) <= kMaxMove_mm && distanceToPolyline(drawn, false, p) <= kMaxMove_mm)
               d = std::max(d, std::abs(p[c] - level)), p[c] = level;
           if (d <= 1e-9) continue;
+          // The run's inner points, now on one line, go: the hull's exact Booleans slow down
+          // five-fold on a traced run of a hundred collinear points.
+          std::vector<Eigen::Vector2d> kept;
+          const size_t n = o.points.size();
+          for (size_t i = 0; i < n; ++i) {
+            const Eigen::Vector2d &prev = o.points[(i + n - 1) % n], &p = o.points[i], &next = o.points[(i + 1) % n];
+            if (!(prev[c] == level && p[c] == level && next[c] == level)) kept.push_back(p);
+          }
+          if (kept.size() >= 3) o.points = std::move(kept);
           StrokeConditioning& e = entry(log, o);
           e.levelled = true;
           e.moved_mm = std::max(e.moved_mm, d);

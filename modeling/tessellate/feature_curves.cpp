@@ -150,6 +150,14 @@ class Layer {
         seg.push_back({std::clamp(sigma, 0.0, 1.0), fp, true});
       }
       std::stable_sort(seg.begin(), seg.end(), [](const Breakpoint& x, const Breakpoint& y) { return x.sigma < y.sigma; });
+      // A ray that misses where a hull edge crossing was found grazes the hull's boundary (a
+      // seam ending exactly on a sole that is level in both views): the crossing stands, or the
+      // miss would end the run one breakpoint early and leave the seam short of the boundary.
+      std::vector<Breakpoint> kept;
+      for (const Breakpoint& bp : seg)
+        if (bp.hit || std::none_of(seg.begin(), seg.end(), [&](const Breakpoint& o) { return o.hit && std::abs(o.sigma - bp.sigma) <= 1e-12; }))
+          kept.push_back(bp);
+      seg = std::move(kept);
       // Merge coincident breakpoints, preferring points on hull edges/vertices over ray hits.
       // Points at the same place along the stroke but different depths (a ray grazing a rim sees
       // through an opening): the viewer sees the nearest.

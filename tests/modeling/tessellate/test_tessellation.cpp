@@ -182,6 +182,23 @@ class TestTessellation : public QObject {
     QVERIFY(cutPanels(bag).at(0).isDisk());
   }
 
+  void seamEndingOnALevelSoleReachesIt() {
+    // A traced knee-high boot (the corpus's knee-high-boot-1-traced): conditioning levels its
+    // sole in both views, so the hull's sole is one plane and the side view's ray at the seam's
+    // last point, on the sole, grazes the hull. The seam must still reach the sole and open the
+    // shaft into one disk (before, the grazing miss ended it at its last crease crossing, 8 mm
+    // up: a slit, and a panel that is not a disk).
+    const io::LoadResult loaded = io::readProject(std::string(SKETCHFOLD_TEST_DATA) + "/regression/knee-high-traced-level-sole.sfold");
+    QVERIFY(loaded.project);
+    PipelineOptions o;
+    o.initialize_only = true;
+    const PipelineResult r = runPipeline(loaded.project->sketch, o);
+    QVERIFY2(r.ok, r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
+    const std::vector<PanelMesh> panels = cutPanels(r.model);
+    QCOMPARE(panels.size(), size_t(1));
+    QVERIFY(panels[0].isDisk());
+  }
+
   void levelPairedSeamGoesRoundTheModel() {
     // A seam drawn level in the front and the side views (past the outline, as a pattern maker
     // draws a line) is the box's section at that height, behind as well as in front: it cuts the

@@ -23,6 +23,15 @@ namespace {
 // This suite checks the tessellation and the draft model.
 const PipelineResult& resultFor(const std::string& name) { return exampleResult(name, true); }
 
+// The draft model of a project in tests/data/regression (a failed run if it cannot be read).
+PipelineResult draftOf(const std::string& file) {
+  const io::LoadResult loaded = io::readProject(std::string(SKETCHFOLD_TEST_DATA) + "/regression/" + file);
+  if (!loaded.project) return {};
+  PipelineOptions o;
+  o.initialize_only = true;
+  return runPipeline(loaded.project->sketch, o);
+}
+
 double strokeLength(const Stroke& s) {
   double l = 0;
   for (int k = 0; k < s.segmentCount(); ++k) l += (s.segmentEnd(k) - s.segmentStart(k)).norm();
@@ -188,11 +197,7 @@ class TestTessellation : public QObject {
     // last point, on the sole, grazes the hull. The seam must still reach the sole and open the
     // shaft into one disk (before, the grazing miss ended it at its last crease crossing, 8 mm
     // up: a slit, and a panel that is not a disk).
-    const io::LoadResult loaded = io::readProject(std::string(SKETCHFOLD_TEST_DATA) + "/regression/knee-high-traced-level-sole.sfold");
-    QVERIFY(loaded.project);
-    PipelineOptions o;
-    o.initialize_only = true;
-    const PipelineResult r = runPipeline(loaded.project->sketch, o);
+    const PipelineResult r = draftOf("knee-high-traced-level-sole.sfold");
     QVERIFY2(r.ok, r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
     const std::vector<PanelMesh> panels = cutPanels(r.model);
     QCOMPARE(panels.size(), size_t(1));
@@ -342,11 +347,7 @@ class TestTessellation : public QObject {
     // views make one view's outline just touch another's flat run. The exact hull then had pairs
     // of vertices 4e-13 mm apart, whose zero-width faces stopped the mesher on t-sil-1, and the
     // front's flat top only touched the side's ridge, so the top opening stopped short in two loops.
-    const io::LoadResult loaded = io::readProject(std::string(SKETCHFOLD_TEST_DATA) + "/regression/doctor-bag-freehand.sfold");
-    QVERIFY(loaded.project);
-    PipelineOptions o;
-    o.initialize_only = true;
-    const PipelineResult r = runPipeline(loaded.project->sketch, o);
+    const PipelineResult r = draftOf("doctor-bag-freehand.sfold");
     QVERIFY2(r.ok, r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
     const TriMesh& m = r.model.mesh;
     double shortest = std::numeric_limits<double>::infinity();

@@ -128,7 +128,7 @@ void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log,
       const double tol = sharedAxisTolerance(alo, ahi, blo, bhi);
       if (diff <= 1e-9 || diff > tol || bhi <= blo) continue;
       const ViewFrame f = ViewFrame::of(vb);
-      const int c = f.u_axis == axis ? 0 : 1;
+      const int c = f.canvasCoordinate(axis);
       auto map = [&](double x) { return alo + (x - blo) * (ahi - alo) / (bhi - blo); };
       double worst = 0;
       for (const Stroke& s : sketch.view(vb).strokes)
@@ -169,8 +169,7 @@ void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) 
       Stroke& b = sketch.view(partner->view).strokes[static_cast<size_t>(partner->stroke)];
       if (b.pair != a.id || b.type != a.type || b.points.size() > kMaxStrokePoints) continue;
       const int axis = sharedAxis(va, partner->view);
-      const ViewFrame fa = ViewFrame::of(va), fb = ViewFrame::of(partner->view);
-      const int ca = fa.u_axis == axis ? 0 : 1, cb = fb.u_axis == axis ? 0 : 1;
+      const int ca = ViewFrame::of(va).canvasCoordinate(axis), cb = ViewFrame::of(partner->view).canvasCoordinate(axis);
       double lo = 1e300, hi = -1e300;
       for (const Eigen::Vector2d& p : a.points) lo = std::min(lo, p[ca]), hi = std::max(hi, p[ca]);
       for (const Eigen::Vector2d& p : b.points) lo = std::min(lo, p[cb]), hi = std::max(hi, p[cb]);
@@ -226,7 +225,7 @@ void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeCondition
       const View va = kAllViews[static_cast<size_t>(a)], vb = kAllViews[static_cast<size_t>(b)];
       const int axis = sharedAxis(va, vb);
       const ViewFrame fa = ViewFrame::of(va), fb = ViewFrame::of(vb);
-      const int ca = fa.u_axis == axis ? 0 : 1, cb = fb.u_axis == axis ? 0 : 1;
+      const int ca = fa.canvasCoordinate(axis), cb = fb.canvasCoordinate(axis);
       std::vector<double> coordinates;
       for (const Stroke& s : sketch.view(va).strokes)
         if (s.type == StrokeType::Silhouette)

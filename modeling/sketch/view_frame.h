@@ -35,6 +35,8 @@ struct ViewFrame {
   // Canvas (u, v) of a world point: the orthographic projection.
   Eigen::Vector2d toCanvas(const Eigen::Vector3d& p) const { return {p[u_axis], p[v_axis]}; }
   double depthOf(const Eigen::Vector3d& p) const { return p[depth_axis]; }
+  // The canvas coordinate (0 = u, 1 = v) showing world axis `axis`, or -1 for the depth axis.
+  int canvasCoordinate(int axis) const { return axis == u_axis ? 0 : axis == v_axis ? 1 : -1; }
   // Unit world vector pointing from the model toward this view's viewer.
   Eigen::Vector3d towardViewer() const;
 };

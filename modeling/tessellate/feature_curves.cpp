@@ -236,7 +236,7 @@ class Layer {
 // point of both is there: a level pair, as conditioning leaves one drawn level.
 std::optional<double> levelOf(const Stroke& a, View va, const Stroke& b, View vb) {
   const int axis = sharedAxis(va, vb);
-  const int ca = ViewFrame::of(va).u_axis == axis ? 0 : 1, cb = ViewFrame::of(vb).u_axis == axis ? 0 : 1;
+  const int ca = ViewFrame::of(va).canvasCoordinate(axis), cb = ViewFrame::of(vb).canvasCoordinate(axis);
   const double level = a.points.front()[ca];
   for (const Eigen::Vector2d& p : a.points)
     if (p[ca] != level) return std::nullopt;
@@ -253,14 +253,22 @@ std::optional<double> levelOf(const Stroke& a, View va, const Stroke& b, View vb
 // section runs along hull edges lying at that height rather than through both of their faces.
 std::vector<FeatureCurve> laySection(const TriMesh& m, StrokeRef ref, StrokeRef partner, const Sketch& sketch, double level) {
   const int axis = sharedAxis(ref.view, partner.view);
+  // Per stroke, the extent of the canvas coordinate that is not the height.
+  struct Extent {
+    ViewFrame frame;
+    int c;
+    double lo = 1e300, hi = -1e300;
+  };
+  std::vector<Extent> extents;
+  for (StrokeRef r : {ref, partner}) {
+    Extent x{ViewFrame::of(r.view), 1 - ViewFrame::of(r.view).canvasCoordinate(axis)};
+    for (const Eigen::Vector2d& q : strokeAt(sketch, r).points) x.lo = std::min(x.lo, q[x.c]), x.hi = std::max(x.hi, q[x.c]);
+    extents.push_back(x);
+  }
   auto within = [&](const Eigen::Vector3d& p) {
-    for (StrokeRef r : {ref, partner}) {
-      const ViewFrame f = ViewFrame::of(r.view);
-      const int c = f.u_axis == axis ? 1 : 0;  // the canvas coordinate that is not the height
-      double lo = 1e300, hi = -1e300;
-      for (const Eigen::Vector2d& q : strokeAt(sketch, r).points) lo = std::min(lo, q[c]), hi = std::max(hi, q[c]);
-      const double x = f.toCanvas(p)[c], tol = 1e-9 * std::max(1.0, hi - lo);
-      if (x < lo - tol || x > hi + tol) return false;
+    for (const Extent& x : extents) {
+      const double u = x.frame.toCanvas(p)[x.c], tol = 1e-9 * std::max(1.0, x.hi - x.lo);
+      if (u < x.lo - tol || u > x.hi + tol) return false;
     }
     return true;
   };
@@ -344,8 +352,9 @@ std::vector<FeatureCurve> layFeatureCurves(const Sketch& sketch, const ModelMesh
       std::optional<StrokeRef> partner = s.pair.empty() ? std::nullopt : findStroke(sketch, s.pair);
       if (partner && static_cast<int>(partner->view) < static_cast<int>(v)) continue;  // laid with its partner
       std::vector<FeatureCurve> runs;
-      if (partner && levelOf(s, v, strokeAt(sketch, *partner), partner->view)) {
-        runs = laySection(hull.mesh, ref, *partner, sketch, *levelOf(s, v, strokeAt(sketch, *partner), partner->view));
+      const std::optional<double> level = partner ? levelOf(s, v, strokeAt(sketch, *partner), partner->view) : std::nullopt;
+      if (level) {
+        runs = laySection(hull.mesh, ref, *partner, sketch, *level);
       } else if (partner) {
         const Stroke& p = strokeAt(sketch, *partner);
         auto curve = reconstructPairedCurve({v, partner->view, s.points, p.points});

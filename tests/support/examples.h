@@ -79,6 +79,15 @@ inline std::vector<Eigen::Vector2d> rectangle(double u0, double v0, double u1, d
   return {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
 }
 
+// Adds open strokes "f-<name>" (front view) and "s-<name>" (side view) of `type`, paired.
+inline void addFrontSidePair(Sketch& s, StrokeType type, const std::string& name, std::vector<Eigen::Vector2d> front,
+                             std::vector<Eigen::Vector2d> side) {
+  s.view(View::Front).strokes.push_back(makeStroke("f-" + name, type, std::move(front), false));
+  s.view(View::Side).strokes.push_back(makeStroke("s-" + name, type, std::move(side), false));
+  s.view(View::Front).strokes.back().pair = "s-" + name;
+  s.view(View::Side).strokes.back().pair = "f-" + name;
+}
+
 // An axis-aligned box [-w, w] x [-d, d] x [0, h] drawn in all three views.
 inline Sketch boxSketch(double w, double d, double h) {
   Sketch s;

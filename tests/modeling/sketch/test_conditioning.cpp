@@ -224,10 +224,8 @@ class TestConditioning : public QObject {
     // both go to one height, and the model's rim lies on both strokes (without levelling the two
     // extrusions cut the walls at different heights, 0.4 mm off one of them).
     Sketch s = boxSketch(60, 40, 60);
-    s.view(View::Front).strokes.push_back(makeStroke("f-band", StrokeType::Border, trace({{-66, 40.3}, {66, 40.3}}, false, 0.8, 0.1, 5), false));
-    s.view(View::Side).strokes.push_back(makeStroke("s-band", StrokeType::Border, trace({{-46, 39.9}, {46, 39.9}}, false, 0.8, 0.1, 6), false));
-    s.view(View::Front).strokes.back().pair = "s-band";
-    s.view(View::Side).strokes.back().pair = "f-band";
+    addFrontSidePair(s, StrokeType::Border, "band", trace({{-66, 40.3}, {66, 40.3}}, false, 0.8, 0.1, 5),
+                     trace({{-46, 39.9}, {46, 39.9}}, false, 0.8, 0.1, 6));
     ConditioningReport report;
     Diagnostics diag;
     const Sketch out = conditionSketch(s, report, diag);
@@ -254,10 +252,8 @@ class TestConditioning : public QObject {
     Sketch s = boxSketch(60, 40, 60);
     s.view(View::Front).strokes[0].points = {{-60, 0}, {60, 0}, {60, 60.3}, {20, 60.1}, {-20, 60.35}, {-60, 60.2}};
     s.view(View::Side).strokes[0].points = {{-40, 0}, {40, 0}, {40, 59.8}, {0, 59.95}, {-40, 59.85}};
-    s.view(View::Front).strokes.push_back(makeStroke("f-top", StrokeType::Border, {{-60, 60.2}, {-20, 60.35}, {20, 60.1}, {60, 60.3}}, false));
-    s.view(View::Side).strokes.push_back(makeStroke("s-top", StrokeType::Border, {{-40, 59.85}, {0, 59.95}, {40, 59.8}}, false));
-    s.view(View::Front).strokes.back().pair = "s-top";
-    s.view(View::Side).strokes.back().pair = "f-top";
+    addFrontSidePair(s, StrokeType::Border, "top", {{-60, 60.2}, {-20, 60.35}, {20, 60.1}, {60, 60.3}},
+                     {{-40, 59.85}, {0, 59.95}, {40, 59.8}});
     ConditioningReport report;
     Diagnostics diag;
     const Sketch out = conditionSketch(s, report, diag);
@@ -277,10 +273,8 @@ class TestConditioning : public QObject {
   void pairDrawnAtTwoHeightsIsLeftAsDrawn() {
     // 3 mm apart is a disagreement for the designer to settle, not a tremble.
     Sketch s = boxSketch(60, 40, 60);
-    s.view(View::Front).strokes.push_back(makeStroke("f-band", StrokeType::Border, {{-66, 41.5}, {66, 41.5}}, false));
-    s.view(View::Side).strokes.push_back(makeStroke("s-band", StrokeType::Border, {{-46, 38.5}, {46, 38.5}}, false));
-    s.view(View::Front).strokes.back().pair = "s-band";
-    s.view(View::Side).strokes.back().pair = "f-band";
+    addFrontSidePair(s, StrokeType::Border, "band", {{-66, 41.5}, {66, 41.5}},
+                     {{-46, 38.5}, {46, 38.5}});
     ConditioningReport report;
     Diagnostics diag;
     const Sketch out = conditionSketch(s, report, diag);

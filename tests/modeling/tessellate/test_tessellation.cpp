@@ -209,10 +209,8 @@ class TestTessellation : public QObject {
     // draws a line) is the box's section at that height, behind as well as in front: it cuts the
     // box into a lid and a tray, 2 (120 + 80) = 400 mm round, on both strokes and within the hull.
     Sketch s = boxSketch(60, 40, 60);
-    s.view(View::Front).strokes.push_back(makeStroke("f-seam", StrokeType::Seam, {{-66, 30}, {66, 30}}, false));
-    s.view(View::Side).strokes.push_back(makeStroke("s-seam", StrokeType::Seam, {{-46, 30}, {46, 30}}, false));
-    s.view(View::Front).strokes.back().pair = "s-seam";
-    s.view(View::Side).strokes.back().pair = "f-seam";
+    addFrontSidePair(s, StrokeType::Seam, "seam", {{-66, 30}, {66, 30}},
+                     {{-46, 30}, {46, 30}});
     const PipelineResult r = runPipeline(s, {});
     QVERIFY(r.ok);
     QVERIFY2(r.constraints.feature_max_dev_mm <= 1e-6, qPrintable(QString::number(r.constraints.feature_max_dev_mm)));

@@ -83,7 +83,9 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
       for (const Stroke* o : outlines) {
         auto along = followOutline(s.points, o->points, kMaxMove_mm);
         if (!along || along->size() < 2) continue;
-        const double d = moved(s.points, *along, false);
+        // Both ways: an end carried on to the outline's corner (followOutline) leaves every drawn
+        // point on the run.
+        const double d = std::max(moved(s.points, *along, false), moved(*along, s.points, false));
         if (d <= 1e-9) break;
         StrokeConditioning& e = entry(log, s);
         s.points = std::move(*along);

@@ -1,7 +1,8 @@
 // Input conditioning: a traced stroke is smoothed with its corners kept and never moved more
 // than 1 mm (else it is left as drawn, with a warning naming it); views that nearly agree are
 // made to agree exactly; a border traced along an outline becomes its run; traced straight edges
-// come out straight; seam ends that stop short are put on; a pair drawn level goes to one
+// come out straight; a border along an outline that stops short of its corner reaches it; seam
+// ends that stop short are put on; a pair drawn level goes to one
 // height; a designed sketch is left exactly as it is.
 #include "pipeline/pipeline.h"
 #include "sketch/conditioning.h"
@@ -219,6 +220,27 @@ class TestConditioning : public QObject {
     for (const Eigen::Vector2d& p : out.view(View::Front).strokes.back().points)
       QVERIFY2(distanceToPolyline(sil.points, true, p) < 1e-9, qPrintable(QString("%1 %2").arg(p.x()).arg(p.y())));
   }
+  void borderStoppingShortOfTheOutlinesCornerReachesIt() {
+    // A rim drawn along the top of the outlines that stops 0.3 mm short of their corners in both
+    // views: the opening runs the outline's whole top segment, so the ends go on to the corners
+    // (left there, the model's rim lay 0.3 mm past each end of the stroke).
+    Sketch s = boxSketch(60, 40, 60);
+    addFrontSidePair(s, StrokeType::Border, "top", {{-59.7, 60}, {59.7, 60}}, {{-39.7, 60}, {39.7, 60}});
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    for (const char* id : {"f-top", "s-top"}) {
+      const StrokeConditioning* e = entryFor(report, id);
+      QVERIFY2(e && e->onto_outline, id);
+      QVERIFY(std::abs(e->moved_mm - 0.3) < 1e-9);
+    }
+    QCOMPARE(strokeAt(out, *findStroke(out, "f-top")).points.front().x(), -60.0);
+    QCOMPARE(strokeAt(out, *findStroke(out, "s-top")).points.back().x(), 40.0);
+    const PipelineResult r = runPipeline(s, {});
+    QVERIFY(r.ok);
+    QVERIFY2(r.constraints.feature_max_dev_mm <= 1e-6, qPrintable(QString::number(r.constraints.feature_max_dev_mm)));
+  }
+
   void levelPairTracedApartIsLevelledAndTheModelLiesOnBoth() {
     // A band around a box traced in the front and the side views, 0.4 mm apart and trembling:
     // both go to one height, and the model's rim lies on both strokes (without levelling the two

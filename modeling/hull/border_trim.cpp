@@ -27,8 +27,12 @@ Where locateInRegion(const ViewRegion& region, const EK::Point_2& q) {
   return inside % 2 == 1 ? Where::Inside : Where::Outside;
 }
 
-// Outline segments (as stroke segments) that the border runs along for at least half their length.
-void collectCoveredSegments(const Stroke& border, const ViewRegion& region, BorderCuts& cuts) {
+// Outline segments (as stroke segments) that the border runs along for at least half their
+// length, each with the part the border covers: up to each of the border's ends that stops on the
+// segment more than kBorderOnOutline_mm short of its corner (a clutch's zip ending before the
+// top edge does). `clips` gets those ends, on the segment, with the segment.
+using Clip = std::pair<EK::Point_2, EK::Segment_2>;
+void collectCoveredSegments(const Stroke& border, const ViewRegion& region, BorderCuts& cuts, std::vector<Clip>& clips) {
   for (const RegionOutline& r : region.outlines) {
     const int n = r.outline.size();
     for (int k = 0; k < n; ++k) {
@@ -40,8 +44,23 @@ void collectCoveredSegments(const Stroke& border, const ViewRegion& region, Bord
         if (distanceToPolyline(border.points, border.closed, q) <= kBorderOnOutline_mm) ++near;
       }
       if (2 * near < samples) continue;
-      cuts.covered_segments.push_back({region.view, r.stroke, r.outline.source_segment[static_cast<size_t>(k)]});
-      cuts.covered_lines.push_back({region.view, EK::Segment_2(EK::Point_2(a.x(), a.y()), EK::Point_2(b.x(), b.y()))});
+      const EK::Segment_2 whole(EK::Point_2(a.x(), a.y()), EK::Point_2(b.x(), b.y()));
+      EK::Segment_2 part = whole;
+      const double length = (b - a).norm();
+      auto along = [&](const Eigen::Vector2d& q) { return (q - a).dot(b - a) / length; };
+      for (int end = 0; end < 2 && !border.closed; ++end) {
+        const size_t i = end == 0 ? 0 : border.points.size() - 1, inner = end == 0 ? 1 : border.points.size() - 2;
+        const Eigen::Vector2d q = border.points[i];
+        const double t = along(q);
+        if (t <= kBorderOnOutline_mm || t >= length - kBorderOnOutline_mm ||
+            distanceToPolyline({a, b}, false, q) > kBorderOnOutline_mm)
+          continue;
+        const EK::Point_2 clip = whole.supporting_line().projection(EK::Point_2(q.x(), q.y()));
+        // The border goes on from its end toward the segment's target or toward its source.
+        part = along(border.points[inner]) > t ? EK::Segment_2(clip, part.target()) : EK::Segment_2(part.source(), clip);
+        clips.emplace_back(clip, whole);
+      }
+      cuts.covered.push_back({{region.view, r.stroke, r.outline.source_segment[static_cast<size_t>(k)]}, region.view, part});
     }
   }
 }
@@ -126,17 +145,8 @@ EK::FT absArea(const ExactPolygon& p) {
   return a < 0 ? -a : a;
 }
 
-// The extrusion of a canvas polyline over the depth range, as an open triangulated strip,
-// reaching a little beyond the outline at both ends so it cuts the hull walls cleanly.
-ExactMesh fence(const std::vector<EK::Point_2>& run, const ViewFrame& frame, double d0, double d1, double reach_mm) {
-  std::vector<EK::Point_2> pts = run;
-  auto extend = [&](const EK::Point_2& end, const EK::Point_2& inner) {
-    const double dx = CGAL::to_double(end.x() - inner.x()), dy = CGAL::to_double(end.y() - inner.y());
-    const double len = std::hypot(dx, dy);
-    return EK::Point_2(end.x() + dx / len * reach_mm, end.y() + dy / len * reach_mm);
-  };
-  pts.insert(pts.begin(), extend(run.front(), run[1]));
-  pts.push_back(extend(run.back(), run[run.size() - 2]));
+// The extrusion of a canvas polyline over the depth range [d0, d1], as an open triangulated strip.
+ExactMesh strip(const std::vector<EK::Point_2>& pts, const ViewFrame& frame, double d0, double d1) {
   ExactMesh m;
   std::vector<ExactMesh::Vertex_index> lo, hi;
   for (const auto& p : pts) {
@@ -148,6 +158,34 @@ ExactMesh fence(const std::vector<EK::Point_2>& run, const ViewFrame& frame, dou
     m.add_face(lo[k], hi[k + 1], hi[k]);
   }
   return m;
+}
+
+EK::Point_2 reachingOut(const EK::Point_2& from, double dx, double dy, double reach_mm) {
+  const double len = std::hypot(dx, dy);
+  return EK::Point_2(from.x() + dx / len * reach_mm, from.y() + dy / len * reach_mm);
+}
+
+// The extrusion of a run, reaching a little beyond the outline at both ends so it cuts the hull
+// walls cleanly.
+ExactMesh fence(const std::vector<EK::Point_2>& run, const ViewFrame& frame, double d0, double d1, double reach_mm) {
+  auto extend = [&](const EK::Point_2& end, const EK::Point_2& inner) {
+    return reachingOut(end, CGAL::to_double(end.x() - inner.x()), CGAL::to_double(end.y() - inner.y()), reach_mm);
+  };
+  std::vector<EK::Point_2> pts = run;
+  pts.insert(pts.begin(), extend(run.front(), run[1]));
+  pts.push_back(extend(run.back(), run[run.size() - 2]));
+  return strip(pts, frame, d0, d1);
+}
+
+// A strip from a point on an outline segment outward, off the hull but for its inner edge: cut
+// along it, the segment's wall ends where the border does, and the hull is not touched elsewhere.
+ExactMesh endFence(const EK::Point_2& at, const EK::Segment_2& segment, const ViewRegion& region, const ViewFrame& frame,
+                   double d0, double d1, double reach_mm) {
+  const double dx = CGAL::to_double(segment.target().x() - segment.source().x()),
+               dy = CGAL::to_double(segment.target().y() - segment.source().y());
+  EK::Point_2 out = reachingOut(at, -dy, dx, reach_mm);
+  if (locateInRegion(region, out) != Where::Outside) out = reachingOut(at, dy, -dx, reach_mm);
+  return strip({at, out}, frame, d0, d1);
 }
 
 }  // namespace
@@ -168,8 +206,14 @@ BorderCuts cutAlongBorders(ExactMesh& hull, const Sketch& sketch, const std::arr
                      border.id);
         continue;
       }
-      const size_t covered_before = cuts.covered_segments.size(), sides_before = cuts.removed_sides.size();
-      collectCoveredSegments(border, region, cuts);
+      const size_t covered_before = cuts.covered.size(), sides_before = cuts.removed_sides.size();
+      std::vector<Clip> clips;
+      collectCoveredSegments(border, region, cuts, clips);
+      const double reach = 1e-3 + 1e-6 * (d1 - d0);
+      for (const auto& [at, segment] : clips) {
+        ExactMesh f = endFence(at, segment, region, frame, d0, d1, reach);
+        PMP::corefine(hull, f);
+      }
 
       // Runs of the border strictly inside the silhouette, from outline to outline.
       const auto pts = splitAtOutline(border, region);
@@ -182,7 +226,7 @@ BorderCuts cutAlongBorders(ExactMesh& hull, const Sketch& sketch, const std::arr
             auto sides = splitRegion(r, run);
             const EK::FT a0 = absArea(sides[0]), a1 = absArea(sides[1]);
             cuts.removed_sides.push_back({v, a0 <= a1 ? sides[0] : sides[1], border.id});
-            auto f = fence(run, frame, d0, d1, 1e-3 + 1e-6 * (d1 - d0));
+            auto f = fence(run, frame, d0, d1, reach);
             PMP::corefine(hull, f);
             break;
           }
@@ -199,7 +243,7 @@ BorderCuts cutAlongBorders(ExactMesh& hull, const Sketch& sketch, const std::arr
         }
       }
       finishRun();
-      if (cuts.covered_segments.size() == covered_before && cuts.removed_sides.size() == sides_before)
+      if (cuts.covered.size() == covered_before && cuts.removed_sides.size() == sides_before)
         diag.warning(Code::BorderEnclosesNothing,
                      std::string("Border '") + border.id + "' in the " + viewName(v) +
                          " view neither runs along the silhouette nor crosses it from edge to edge, so it removes no "
@@ -211,13 +255,13 @@ BorderCuts cutAlongBorders(ExactMesh& hull, const Sketch& sketch, const std::arr
 }
 
 bool isTrimmed(const ExactMesh& hull, ExactMesh::Face_index f, const HullSource& source, const BorderCuts& cuts) {
-  for (const SegmentRef& s : cuts.covered_segments)
-    if (source.contains(s)) return true;
-  if (cuts.removed_sides.empty()) return false;
   std::array<EK::Point_3, 3> p;
   int i = 0;
   for (auto v : CGAL::vertices_around_face(hull.halfedge(f), hull)) p[static_cast<size_t>(i++)] = hull.point(v);
   const EK::Point_3 c = CGAL::centroid(p[0], p[1], p[2]);
+  // A face on a covered segment's wall projects on the segment, its centroid too.
+  for (const BorderCuts::Covered& s : cuts.covered)
+    if (source.contains(s.segment) && s.part.has_on(toCanvas(ViewFrame::of(s.view), c))) return true;
   for (const auto& side : cuts.removed_sides) {
     const EK::Point_2 q = toCanvas(ViewFrame::of(side.view), c);
     if (CGAL::bounded_side_2(side.polygon.begin(), side.polygon.end(), q, EK()) != CGAL::ON_UNBOUNDED_SIDE) return true;
@@ -227,10 +271,10 @@ bool isTrimmed(const ExactMesh& hull, ExactMesh::Face_index f, const HullSource&
 
 bool isCutAlong(const ExactMesh& hull, ExactMesh::Edge_index e, const BorderCuts& cuts) {
   const auto h = hull.halfedge(e);
-  for (const auto& line : cuts.covered_lines) {
-    const ViewFrame frame = ViewFrame::of(line.view);
+  for (const BorderCuts::Covered& s : cuts.covered) {
+    const ViewFrame frame = ViewFrame::of(s.view);
     const EK::Point_2 a = toCanvas(frame, hull.point(hull.source(h))), b = toCanvas(frame, hull.point(hull.target(h)));
-    if (a != b && line.segment.has_on(a) && line.segment.has_on(b)) return true;
+    if (a != b && s.part.has_on(a) && s.part.has_on(b)) return true;
   }
   return false;
 }

@@ -10,12 +10,13 @@
 namespace sf::hull {
 
 struct BorderCuts {
-  std::vector<SegmentRef> covered_segments;  // outline segments a border runs along: their walls go
-  struct Line {
+  struct Covered {
+    SegmentRef segment;     // an outline segment a border runs along: its wall goes...
     View view;
-    EK::Segment_2 segment;  // a covered outline segment, exact, in the view's canvas
+    EK::Segment_2 part;     // ...where it projects on this part of it, the border's extent along
+                            // the segment (exact, in the view's canvas)
   };
-  std::vector<Line> covered_lines;
+  std::vector<Covered> covered;
   struct Side {
     View view;
     ExactPolygon polygon;  // the smaller side of a crossing border, in the view's canvas

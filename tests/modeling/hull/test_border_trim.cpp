@@ -19,6 +19,13 @@ HullResult trimmedHull(const Sketch& sketch) {
   return h;
 }
 
+// The area of the hull before trimming (mm^2).
+double untrimmedArea(const Sketch& sketch) {
+  Diagnostics diag;
+  const HullResult closed = buildVisualHull(sketch, HullOptions{false}, diag);
+  return closed.ok ? surfaceArea(closed.mesh.mesh) : -1;
+}
+
 void addBorder(Sketch& s, View v, const std::string& id, std::vector<Eigen::Vector2d> pts) {
   s.view(v).strokes.push_back(makeStroke(id, StrokeType::Border, std::move(pts), false));
 }
@@ -80,17 +87,15 @@ class TestBorderTrim : public QObject {
 
   void bootLosesTopAndSole() {
     const Sketch s = loadExample("boot");
-    Diagnostics closed_diag;
-    const HullResult closed = buildVisualHull(s, HullOptions{false}, closed_diag);
+    const double closed = untrimmedArea(s);
     const HullResult hull = trimmedHull(s);
-    QVERIFY(hull.ok && closed.ok);
+    QVERIFY(hull.ok && closed > 0);
     const TriMesh& m = hull.mesh.mesh;
     QVERIFY(isEdgeManifold(m));
     QVERIFY(!hasFaceInPlaneZ(m, 0) && !hasFaceInPlaneZ(m, 200));
     // The caps are the hull's sections at the sole and the top: front width x side depth there.
     const double sole = 96.0 * 260.0, top = 88.0 * 100.0;
-    QVERIFY2(relativelyEqual(surfaceArea(m), surfaceArea(closed.mesh.mesh) - sole - top, 1e-9),
-             qPrintable(QString::number(surfaceArea(closed.mesh.mesh) - surfaceArea(m), 'g', 12)));
+    QVERIFY2(relativelyEqual(surfaceArea(m), closed - sole - top, 1e-9), qPrintable(QString::number(closed - surfaceArea(m), 'g', 12)));
     const auto loops = boundaryLoops(m);
     QCOMPARE(loops.size(), size_t(2));
     QCOMPARE(loops[0].zmin, 0.0);
@@ -154,6 +159,27 @@ class TestBorderTrim : public QObject {
     const HullResult hull = trimmedHull(s);
     QVERIFY(hull.ok);
     QVERIFY(!hasFaceInPlaneZ(hull.mesh.mesh, 60));
+  }
+
+  void openingAlongPartOfASegmentStopsWhereTheBorderDoes() {
+    // A zip along the box's top edge from x = -50 to 45 of the edge's -60 to 60: the opening is
+    // that part of the lid, 95 x 80 mm, its rim 2 x (95 + 80) long, and the rest of the lid stays.
+    Sketch s = boxSketch(60, 40, 60);
+    addBorder(s, View::Front, "f-zip", {{-50, 60}, {45, 60}});
+    const double closed = untrimmedArea(s);
+    const HullResult hull = trimmedHull(s);
+    QVERIFY(hull.ok && closed > 0);
+    const TriMesh& m = hull.mesh.mesh;
+    QVERIFY(isEdgeManifold(m));
+    QVERIFY2(relativelyEqual(surfaceArea(m), closed - 95.0 * 80, 1e-9), qPrintable(QString::number(closed - surfaceArea(m), 'g', 12)));
+    const auto loops = boundaryLoops(m);
+    QCOMPARE(loops.size(), size_t(1));
+    QVERIFY2(relativelyEqual(loops[0].length, 2 * (95.0 + 80), 1e-9), qPrintable(QString::number(loops[0].length, 'g', 12)));
+    double xmin = 1e300, xmax = -1e300;
+    for (auto v : m.vertices())
+      if (m.is_boundary(v)) xmin = std::min(xmin, m.point(v)[0]), xmax = std::max(xmax, m.point(v)[0]);
+    QCOMPARE(xmin, -50.0);
+    QCOMPARE(xmax, 45.0);
   }
 
   void openingGoesOnWhereTheHullOnlyTouchesItsWall() {

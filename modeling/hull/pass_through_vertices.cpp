@@ -30,15 +30,15 @@ bool onSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::
 
 class Simplifier {
  public:
-  Simplifier(ModelMesh& hull, double tol) : model_(hull), m_(hull.mesh), tol_(tol) {}
+  Simplifier(ModelMesh& hull, double tol, double merge) : model_(hull), m_(hull.mesh), tol_(tol), merge_(merge) {}
 
   bool tryRemove(TriMesh::VertexHandle v) {
     if (m_.is_isolated(v)) return false;
-    // A neighbour at the same point (up to the rounding): the faces on the edge between them are
-    // slivers of zero width, which no tessellation can mesh.
+    // A neighbour at (almost) the same point: the faces on the edge between them are slivers,
+    // which no tessellation can mesh.
     for (auto h : m_.voh_range(v)) {
       const auto w = m_.to_vertex_handle(h);
-      if ((m_.point(w) - m_.point(v)).norm() <= tol_ && m_.is_collapse_ok(h) && fanStaysValid(v, w)) {
+      if ((m_.point(w) - m_.point(v)).norm() <= merge_ && m_.is_collapse_ok(h) && fanStaysValid(v, w)) {
         m_.collapse(h);
         return true;
       }
@@ -121,13 +121,13 @@ class Simplifier {
 
   ModelMesh& model_;
   TriMesh& m_;
-  double tol_;
+  double tol_, merge_;
 };
 
 }  // namespace
 
-int removePassThroughVertices(ModelMesh& hull, double tolerance_mm) {
-  Simplifier simplifier(hull, tolerance_mm);
+int removePassThroughVertices(ModelMesh& hull, double tolerance_mm, double merge_mm) {
+  Simplifier simplifier(hull, tolerance_mm, merge_mm);
   int removed = 0;
   for (bool changed = true; changed;) {
     changed = false;

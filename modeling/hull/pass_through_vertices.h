@@ -7,7 +7,8 @@
 // collapsed onto a neighbour along its line (or, inside a facet, onto any neighbour) when every
 // face it leaves keeps its plane, its silhouette source and its orientation. A vertex at the same
 // point as a neighbour (where a crease of one prism just touches a facet of another, the exact
-// intersection leaves two) is merged into it, and the zero-width faces between them go. World mm.
+// intersection leaves two, or where three views' creases meet a fraction of a micrometre apart)
+// is merged into it, and the faces between them, too thin to mesh, go. World mm.
 #pragma once
 
 #include "mesh/model_mesh.h"
@@ -15,7 +16,8 @@
 namespace sf::hull {
 
 // Returns the number of vertices removed. `tolerance_mm` bounds how far a removed vertex may lie
-// off the line or plane it is removed from (its position is rounded from exact coordinates).
-int removePassThroughVertices(ModelMesh& hull, double tolerance_mm);
+// off the line or plane it is removed from (its position is rounded from exact coordinates);
+// `merge_mm` how close a neighbour must be to be merged into.
+int removePassThroughVertices(ModelMesh& hull, double tolerance_mm, double merge_mm);
 
 }  // namespace sf::hull

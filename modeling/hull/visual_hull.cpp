@@ -22,6 +22,17 @@ using hull::ExactMesh;
 // How far off its line a vertex removed as a pass-through may lie: well above the rounding of
 // exact coordinates to double, well below the 1e-6 mm the constraints are held to.
 constexpr double kPassThroughTolerance_mm = 1e-8;
+// Hull vertices closer than this share of the hull's size (its bounding box diagonal) are one:
+// where three views' creases cross almost at one point (a bucket bag's rounded bottom corner
+// under its elliptic top: two vertices 1.5e-4 mm apart on a 400 mm bag, merged within 2e-3 mm),
+// the sliver between them cannot be meshed. The loop puts the model back on the outlines.
+constexpr double kMergeShare = 5e-6;
+
+double diagonal(const TriMesh& m) {
+  Eigen::AlignedBox3d box;
+  for (auto v : m.vertices()) box.extend(toEigen(m.point(v)));
+  return box.isEmpty() ? 0 : box.diagonal().norm();
+}
 
 // Extent of the model along each world axis, from the silhouettes of the views showing it,
 // widened so that prism caps lie strictly outside the other views' prisms.
@@ -141,7 +152,8 @@ HullResult buildVisualHull(const Sketch& sketch, const HullOptions& options, Dia
     }
   closedHullFigures(*hull, result.stats);
   result.mesh = hull::toModelMesh(*hull, sources, keep, cut);
-  result.stats.removed_vertices = hull::removePassThroughVertices(result.mesh, kPassThroughTolerance_mm);
+  result.stats.removed_vertices = hull::removePassThroughVertices(result.mesh, kPassThroughTolerance_mm,
+                                                                   std::max(kPassThroughTolerance_mm, kMergeShare * diagonal(result.mesh.mesh)));
   result.ok = true;
   return result;
 }

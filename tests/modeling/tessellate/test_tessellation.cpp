@@ -32,6 +32,12 @@ PipelineResult draftOf(const std::string& file) {
   return runPipeline(loaded.project->sketch, o);
 }
 
+double shortestEdge(const TriMesh& m) {
+  double shortest = std::numeric_limits<double>::infinity();
+  for (auto e : m.edges()) shortest = std::min(shortest, static_cast<double>(m.calc_edge_length(e)));
+  return shortest;
+}
+
 double strokeLength(const Stroke& s) {
   double l = 0;
   for (int k = 0; k < s.segmentCount(); ++k) l += (s.segmentEnd(k) - s.segmentStart(k)).norm();
@@ -340,17 +346,26 @@ class TestTessellation : public QObject {
     QVERIFY(!fine.refinement_stopped && !fine.shape_relaxed && !fine.triangles.empty());
   }
 
-  void freehandTangenciesTessellate() {
+  void hullsWithSliversTessellate_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<double>("shortest");  // no model edge shorter (mm)
     // The doctor bag drawn freehand (test_replay's saved project): extents snapped equal across
     // views make one view's outline just touch another's flat run. The exact hull then had pairs
     // of vertices 4e-13 mm apart, whose zero-width faces stopped the mesher on t-sil-1, and the
     // front's flat top only touched the side's ridge, so the top opening stopped short in two loops.
-    const PipelineResult r = draftOf("doctor-bag-freehand.sfold");
+    QTest::newRow("freehand doctor bag") << "doctor-bag-freehand.sfold" << 1e-6;
+    // A bucket bag (the corpus's bucket-bag-8): its front and side outlines' rounded bottom
+    // corners and its elliptic top view cross almost at one point, and the exact hull had two
+    // vertices 1.5e-4 mm apart there, whose sliver the mesher could not separate.
+    QTest::newRow("three views crossing almost at one point") << "bucket-bag-three-view-corner.sfold" << 1e-3;
+  }
+  void hullsWithSliversTessellate() {
+    QFETCH(QString, file);
+    QFETCH(double, shortest);
+    const PipelineResult r = draftOf(file.toStdString());
     QVERIFY2(r.ok, r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
     const TriMesh& m = r.model.mesh;
-    double shortest = std::numeric_limits<double>::infinity();
-    for (auto e : m.edges()) shortest = std::min(shortest, static_cast<double>(m.calc_edge_length(e)));
-    QVERIFY2(shortest > 1e-6, qPrintable(QString::number(shortest)));
+    QVERIFY2(shortestEdge(m) > shortest, qPrintable(QString::number(shortestEdge(m))));
     QCOMPARE(boundaryLoopCount(m), 1);
   }
 

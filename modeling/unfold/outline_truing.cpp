@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace sf {
 namespace {
@@ -26,6 +27,9 @@ constexpr double kOutlineWeight = 1e5;
 constexpr int kMaxIterations = 20;
 // Stop when no vertex moved more than this share of the pattern's size in an iteration.
 constexpr double kStepTolerance = 1e-7;
+// A global step that would turn a triangle over or close the outline over itself is halved
+// until it does neither, at most this many times (to 1/1024 of it); failing that, truing stops.
+constexpr int kMaxHalvings = 10;
 
 struct Edge {
   int i, j;
@@ -111,18 +115,9 @@ OutlineTruing trueOutline(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
   if (llt.info() != Eigen::Success) return result;
 
   const Eigen::RowVector2d anchor = uv.row(0);
-  const double size = (uv.colwise().maxCoeff() - uv.colwise().minCoeff()).norm();
-  const int flips_before = flippedTriangles(F, uv);
-  const bool crossed_before = outlinesCross(uv, loops);
-  // A slit's sides trued shorter may close over each other (the doctor bag's did), and the stiff
-  // outline can turn a triangle over on the way: the iterate that stands is the last one that did
-  // neither. Every iterate is checked: the freehand bag's were valid only from the 4th to the 7th
-  // (seams then within 0.21 % of their 3D lengths), which checks every 10th missed.
-  auto valid = [&](const Eigen::MatrixX2d& x) { return flippedTriangles(F, x) <= flips_before && (crossed_before || !outlinesCross(x, loops)); };
-  Eigen::MatrixX2d x = uv, best = uv;
-  int best_iterations = 0;
-  for (int it = 0; it < kMaxIterations; ++it) {
-    // Local step: each triangle's nearest rotation, each outline edge's current direction.
+  // One local/global iteration from x: each triangle's nearest rotation and each outline edge's
+  // current direction, then the positions for them (NaN where the solve failed).
+  auto globalStep = [&](const Eigen::MatrixX2d& x) -> Eigen::MatrixX2d {
     Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
     for (Eigen::Index t = 0; t < F.rows(); ++t) {
       const auto& p = rest[static_cast<size_t>(t)];
@@ -148,18 +143,45 @@ OutlineTruing trueOutline(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
       rhs.row(e.j) -= target;
     }
     rhs.row(0) += anchor;
-    // Global step.
-    const Eigen::MatrixX2d next = llt.solve(rhs);
-    if (llt.info() != Eigen::Success || !next.allFinite()) break;
-    const double step = (next - x).rowwise().norm().maxCoeff();
-    x = next;
-    const bool last = step <= kStepTolerance * size || it + 1 == kMaxIterations;
-    if (valid(x)) best = x, best_iterations = it + 1;
-    if (last) break;
-  }
-  if (best_iterations == 0) return result;
+    Eigen::MatrixX2d next = llt.solve(rhs);
+    if (llt.info() != Eigen::Success) next.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return next;
+  };
+  const double size = (uv.colwise().maxCoeff() - uv.colwise().minCoeff()).norm();
+  const int flips_before = flippedTriangles(F, uv);
+  const bool crossed_before = outlinesCross(uv, loops);
+  // A slit's sides trued shorter may close over each other (the doctor bag's did), and the stiff
+  // outline can turn a triangle over on the way. Full steps go on through such iterates, and the
+  // last valid one stands: every iterate is checked, the freehand bag's were valid only from the
+  // 4th to the 7th. Where none is (a distorted piece whose first step turns a triangle: 15
+  // generated designs), the refinement runs again with each step shortened until it is valid,
+  // and stops where it can go no further. For fixed rotations the energy is a convex quadratic
+  // minimized by the full step, so a shortened one still lowers it.
+  auto valid = [&](const Eigen::MatrixX2d& x) { return flippedTriangles(F, x) <= flips_before && (crossed_before || !outlinesCross(x, loops)); };
+  auto refine = [&](bool shorten, Eigen::MatrixX2d& best) {
+    Eigen::MatrixX2d x = uv;
+    int best_iterations = 0;
+    for (int it = 0; it < kMaxIterations; ++it) {
+      const Eigen::MatrixX2d next = globalStep(x);
+      if (!next.allFinite()) break;
+      Eigen::MatrixX2d trial = next;
+      bool ok = valid(trial);
+      double share = 1;
+      for (int h = 0; shorten && h < kMaxHalvings && !ok; ++h) share /= 2, trial = x + share * (next - x), ok = valid(trial);
+      if (shorten && !ok) break;
+      const double step = (trial - x).rowwise().norm().maxCoeff();
+      x = trial;
+      if (ok) best = x, best_iterations = it + 1;
+      if (step <= kStepTolerance * size) break;
+    }
+    return best_iterations;
+  };
+  Eigen::MatrixX2d best = uv;
+  int iterations = refine(false, best);
+  if (iterations == 0) iterations = refine(true, best);
+  if (iterations == 0) return result;
   uv = best;
-  result.iterations = best_iterations;
+  result.iterations = iterations;
   result.length_error_after = lengthError(outline, uv);
   result.kept = true;
   return result;

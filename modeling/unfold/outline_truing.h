@@ -20,12 +20,12 @@ namespace sf {
 
 struct OutlineTruing {
   int edges = 0;                   // the outline edges trued (those sewn to another edge)
-  int iterations = 0;              // of the iterate that stands
+  int iterations = 0;              // steps taken
   double length_error_before = 0;  // max over those edges of |2D length / 3D length - 1|
   double length_error_after = 0;
-  bool kept = false;  // the refinement (its last iterate that turned no triangle over and kept the
-                      // outline from crossing itself) stands; false with edges > 0: no such
-                      // iterate, and uv is unchanged
+  bool kept = false;  // the refinement stands (each step shortened until it turned no triangle over
+                      // and kept the outline from crossing itself); false with edges > 0: even
+                      // the first step could not be, and uv is unchanged
 };
 
 // V: the panel's 3D positions (mm); F: its triangles (a disk); loops: its boundary loops (vertex

@@ -1,5 +1,6 @@
 // Unfolding: ABF++ and its layout against analytic oracles, CGAL's LSCM as the reference,
 // and the figures of every example's patterns.
+#include "io/project_file.h"
 #include "pipeline/pipeline.h"
 #include "support/examples.h"
 #include "support/grid_meshes.h"
@@ -192,6 +193,29 @@ class TestUnfolding : public QObject {
     // Without sewn edges nothing runs.
     const OutlineTruing none = trueOutline(g.V, g.F, loops, {}, uv);
     QVERIFY(!none.kept && none.edges == 0 && none.iterations == 0);
+  }
+
+  void distortedPieceIsTruedAsFarAsItGoes() {
+    // A traced knee-high boot (tests/data/regression): ABF++ leaves its shaft's seam edges up to
+    // 8 % off their 3D lengths, and the first full truing step already turns a triangle over, so
+    // no full-step iterate could stand (outline-not-trued, the seam's sides left apart). Steps
+    // shortened until valid true it as far as it goes: no flips, no overlap, the seam's two sides
+    // within 1 mm of each other.
+    const io::LoadResult loaded = io::readProject(std::string(SKETCHFOLD_TEST_DATA) + "/regression/knee-high-traced-level-sole.sfold");
+    QVERIFY(loaded.project);
+    const PipelineResult r = runPipeline(loaded.project->sketch, {});
+    QVERIFY2(r.ok, r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
+    for (const Diagnostic& d : r.unfolding.diag.warnings) QVERIFY2(d.code != Code::OutlineNotTrued, d.message.c_str());
+    for (const Pattern& p : r.unfolding.patterns) {
+      qInfo("%s: sewn edges off by up to %.2f %% before truing, %.2f %% after %d steps", p.name.c_str(), 100 * p.truing.length_error_before,
+            100 * p.truing.length_error_after, p.truing.iterations);
+      QVERIFY(p.truing.kept);
+      QVERIFY(p.truing.length_error_after < 0.5 * p.truing.length_error_before);
+      QCOMPARE(p.figures.flipped_triangles, 0);
+      QVERIFY(!p.figures.self_overlap);
+    }
+    for (const SeamFigures& s : r.unfolding.seams)
+      QVERIFY2(std::abs(s.length_a_mm - s.length_b_mm) <= 1, qPrintable(QString("%1: %2 against %3 mm").arg(s.id.c_str()).arg(s.length_a_mm).arg(s.length_b_mm)));
   }
 
   void examplesGiveCleanPatterns() {

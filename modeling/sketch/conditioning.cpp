@@ -155,6 +155,26 @@ void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log,
     }
 }
 
+// The points of an outline within kMaxMove_mm of `level` (canvas coordinate c) and of the
+// border `drawn` along it go to that height, and the run's inner points, then on one line, are
+// dropped: the hull's exact Booleans slow down five-fold on a traced run of a hundred collinear
+// points. Returns how far a point moved (0: the outline is unchanged).
+double levelRunUnder(Stroke& outline, const std::vector<Eigen::Vector2d>& drawn, int c, double level) {
+  double d = 0;
+  for (Eigen::Vector2d& p : outline.points)
+    if (std::abs(p[c] - level) <= kMaxMove_mm && distanceToPolyline(drawn, false, p) <= kMaxMove_mm)
+      d = std::max(d, std::abs(p[c] - level)), p[c] = level;
+  if (d <= 1e-9) return 0;
+  std::vector<Eigen::Vector2d> kept;
+  const size_t n = outline.points.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d &prev = outline.points[(i + n - 1) % n], &p = outline.points[i], &next = outline.points[(i + 1) % n];
+    if (!(prev[c] == level && p[c] == level && next[c] == level)) kept.push_back(p);
+  }
+  if (kept.size() >= 3) outline.points = std::move(kept);
+  return d;
+}
+
 // A pair of strokes both drawn level along the axis their views share (a bag's opening, a
 // boot's top line or a cap's band seen from the front and the side), all of whose points lie
 // within kMaxMove_mm of one height, go to that height (the middle of their range). Such a pair
@@ -163,6 +183,11 @@ void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log,
 // different heights and the model cannot lie on both. A border pair along the outlines (a
 // bag's rim) levels the run of each outline it lies along too.
 void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
+  auto logLevelled = [&](const Stroke& s, double d) {
+    StrokeConditioning& e = entry(log, s);
+    e.levelled = true;
+    e.moved_mm = std::max(e.moved_mm, d);
+  };
   for (View va : kAllViews)
     for (Stroke& a : sketch.view(va).strokes) {
       if (a.type == StrokeType::Silhouette || a.pair.empty() || a.points.size() > kMaxStrokePoints) continue;
@@ -180,33 +205,13 @@ void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) 
       for (auto [s, v, c] : {std::tuple<Stroke*, View, int>{&a, va, ca}, {&b, partner->view, cb}}) {
         // A border along its view's outline (a rim, a sole line) takes that run of the outline
         // with it, or following the outline afterwards would undo the levelling.
-        const std::vector<Eigen::Vector2d> drawn = s->points;
         for (Stroke& o : sketch.view(v).strokes) {
           if (o.type != StrokeType::Silhouette || s->type != StrokeType::Border || o.points.size() > kMaxStrokePoints) continue;
-          double d = 0;
-          for (Eigen::Vector2d& p : o.points)
-            if (std::abs(p[c] - level) <= kMaxMove_mm && distanceToPolyline(drawn, false, p) <= kMaxMove_mm)
-              d = std::max(d, std::abs(p[c] - level)), p[c] = level;
-          if (d <= 1e-9) continue;
-          // The run's inner points, now on one line, go: the hull's exact Booleans slow down
-          // five-fold on a traced run of a hundred collinear points.
-          std::vector<Eigen::Vector2d> kept;
-          const size_t n = o.points.size();
-          for (size_t i = 0; i < n; ++i) {
-            const Eigen::Vector2d &prev = o.points[(i + n - 1) % n], &p = o.points[i], &next = o.points[(i + 1) % n];
-            if (!(prev[c] == level && p[c] == level && next[c] == level)) kept.push_back(p);
-          }
-          if (kept.size() >= 3) o.points = std::move(kept);
-          StrokeConditioning& e = entry(log, o);
-          e.levelled = true;
-          e.moved_mm = std::max(e.moved_mm, d);
+          if (const double d = levelRunUnder(o, s->points, c, level); d > 0) logLevelled(o, d);
         }
         double d = 0;
         for (Eigen::Vector2d& p : s->points) d = std::max(d, std::abs(p[c] - level)), p[c] = level;
-        if (d <= 1e-9) continue;
-        StrokeConditioning& e = entry(log, *s);
-        e.levelled = true;
-        e.moved_mm = std::max(e.moved_mm, d);
+        if (d > 1e-9) logLevelled(*s, d);
       }
     }
 }

@@ -73,7 +73,7 @@ void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log
 // A border drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that run
 // of the outline (stroke_snapping's followOutline), as the app's border pen makes it: the hull
 // is trimmed along the outline only where the border lies on it.
-void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
+void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag) {
   for (View v : kAllViews) {
     std::vector<const Stroke*> outlines;
     for (const Stroke& s : sketch.view(v).strokes)
@@ -87,6 +87,12 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
         // point on the run.
         const double d = std::max(moved(s.points, *along, false), moved(*along, s.points, false));
         if (d <= 1e-9) break;
+        if (d > kMaxMove_mm) {  // the run bulges away from a chord the border cuts
+          diag.warning(Code::ConditioningSkipped, "Border '" + s.id + "' runs along silhouette '" + o->id + "', but following it would move it by " +
+                                                      mm(d) + " (more than " + mm(kMaxMove_mm) + "); it is modelled as drawn.",
+                       s.id);
+          break;
+        }
         StrokeConditioning& e = entry(log, s);
         s.points = std::move(*along);
         e.onto_outline = true;
@@ -257,7 +263,7 @@ Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& d
   snapExtents(sketch, log, diag);
   snapVertexCoordinates(sketch, log);
   levelPairs(sketch, log);
-  bordersOntoOutlines(sketch, log);
+  bordersOntoOutlines(sketch, log, diag);
   snapStrokeEnds(sketch, log);
   report.strokes.clear();
   for (View v : kAllViews)

@@ -1,5 +1,6 @@
 // Input conditioning: a traced stroke is smoothed with its corners kept and never moved more
-// than 1 mm (else it is left as drawn, with a warning naming it); views that nearly agree are
+// than 1 mm (else it is left as drawn, with a warning naming it: smoothing, a border following
+// its outline); views that nearly agree are
 // made to agree exactly; a border traced along an outline becomes its run; traced straight edges
 // come out straight; a border along an outline that stops short of its corner reaches it; seam
 // ends that stop short are put on; a pair drawn level goes to one
@@ -239,6 +240,23 @@ class TestConditioning : public QObject {
     const PipelineResult r = runPipeline(s, {});
     QVERIFY(r.ok);
     QVERIFY2(r.constraints.feature_max_dev_mm <= 1e-6, qPrintable(QString::number(r.constraints.feature_max_dev_mm)));
+  }
+
+  void borderWhoseOutlineBulgesAwayIsLeftAsDrawn() {
+    // The outline's top has a 1.5 mm bump the straight border cuts across (every point of the
+    // border within 1 mm of the outline): following the outline would move it 1.5 mm there, so
+    // it stays as drawn, and a warning names it.
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes[0].points = {{-60, 0}, {60, 0}, {60, 60}, {1, 60}, {0, 61.5}, {-1, 60}, {-60, 60}};
+    s.view(View::Front).strokes.push_back(makeStroke("f-top", StrokeType::Border, {{-60, 60}, {60, 60}}, false));
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    QVERIFY(!entryFor(report, "f-top"));
+    QVERIFY(strokeAt(out, *findStroke(out, "f-top")).points == s.view(View::Front).strokes.back().points);
+    QCOMPARE(diag.warnings.size(), size_t(1));
+    QCOMPARE(diag.warnings[0].code, Code::ConditioningSkipped);
+    QCOMPARE(diag.warnings[0].stroke, std::string("f-top"));
   }
 
   void levelPairTracedApartIsLevelledAndTheModelLiesOnBoth() {

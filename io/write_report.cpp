@@ -127,7 +127,7 @@ Json conditioningJson(const ConditioningReport& c) {
     if (s.onto_outline) changes.push_back("onto-outline");
     if (s.ends_snapped) changes.push_back("ends-snapped");
     a.push_back({{"stroke", s.stroke}, {"changes", changes}, {"points_before", s.points_before}, {"points_after", s.points_after},
-                 {"moved_mm", s.moved_mm}});
+                 {"moved_mm", s.moved_mm}, {"clipped_mm", s.clipped_mm}});
   }
   return a;
 }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <tuple>
 
 namespace sf {
@@ -70,9 +71,32 @@ void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log
     }
 }
 
-// A border drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that run
-// of the outline (stroke_snapping's followOutline), as the app's border pen makes it: the hull
-// is trimmed along the outline only where the border lies on it.
+// Length (mm) of the polyline within `tolerance_mm` of the closed polygon, sampled every tenth
+// of the tolerance.
+double lengthNear(const std::vector<Eigen::Vector2d>& polyline, const std::vector<Eigen::Vector2d>& polygon, double tolerance_mm) {
+  double length = 0;
+  for (size_t i = 0; i + 1 < polyline.size(); ++i) {
+    const Eigen::Vector2d a = polyline[i], b = polyline[i + 1];
+    const int steps = std::max(1, static_cast<int>(std::ceil(10 * (b - a).norm() / tolerance_mm)));
+    for (int k = 0; k < steps; ++k)
+      if (distanceToPolyline(polygon, true, a + (b - a) * ((k + 0.5) / steps)) <= tolerance_mm) length += (b - a).norm() / steps;
+  }
+  return length;
+}
+
+// Whether the part of a border on a silhouette's region is most of its stretch along the outline:
+// what clipping drops within kMaxMove_mm of the outline (a corner's first millimetres) is at most
+// a quarter of what it keeps. A border traced just outside the outline, touching it once, is not
+// cut down to that touch.
+bool mostlyOn(const std::vector<Eigen::Vector2d>& drawn, const std::vector<Eigen::Vector2d>& inner,
+              const std::vector<Eigen::Vector2d>& outline) {
+  const double kept = PolylineArclength(inner, false).total();
+  return lengthNear(drawn, outline, kMaxMove_mm) - lengthNear(inner, outline, kMaxMove_mm) <= 0.25 * kept;
+}
+
+// A border drawn along a silhouette of its view (within kMaxMove_mm all along, or drawn on past
+// it at an end) becomes that run of the outline (stroke_snapping's followOutline), as the app's
+// border pen makes it: the hull is trimmed along the outline only where the border lies on it.
 void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag) {
   for (View v : kAllViews) {
     std::vector<const Stroke*> outlines;
@@ -81,12 +105,24 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
     for (Stroke& s : sketch.view(v).strokes) {
       if (s.type != StrokeType::Border || s.closed || s.points.size() < 2 || s.points.size() > kMaxStrokePoints) continue;
       for (const Stroke* o : outlines) {
+        // Drawn on past the outline: the part on the silhouette follows it, and the rest, which
+        // trims nothing, goes; else the rounded corner's first facets, a few tenths under the
+        // border, would be opened too, and the rim would leave the border and the other views'
+        // outlines there.
+        const std::vector<Eigen::Vector2d>* drawn = &s.points;
+        std::optional<std::vector<Eigen::Vector2d>> inner;
         auto along = followOutline(s.points, o->points, kMaxMove_mm);
+        if (!along && (locate(o->points, s.points.front()) == Side::Outside || locate(o->points, s.points.back()) == Side::Outside)) {
+          inner = clipToRegion(s.points, o->points);
+          if (!inner || !mostlyOn(s.points, *inner, o->points)) continue;
+          drawn = &*inner;
+          along = followOutline(*drawn, o->points, kMaxMove_mm);
+        }
         if (!along || along->size() < 2) continue;
         // Both ways: an end carried on to the outline's corner (followOutline) leaves every drawn
         // point on the run.
-        const double d = std::max(moved(s.points, *along, false), moved(*along, s.points, false));
-        if (d <= 1e-9) break;
+        const double d = std::max(moved(*drawn, *along, false), moved(*along, *drawn, false));
+        if (d <= 1e-9 && !inner) break;
         if (d > kMaxMove_mm) {  // the run bulges away from a chord the border cuts
           diag.warning(Code::ConditioningSkipped, "Border '" + s.id + "' runs along silhouette '" + o->id + "', but following it would move it by " +
                                                       mm(d) + " (more than " + mm(kMaxMove_mm) + "); it is modelled as drawn.",
@@ -94,6 +130,7 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
           break;
         }
         StrokeConditioning& e = entry(log, s);
+        if (inner) e.clipped_mm = PolylineArclength(s.points, false).total() - PolylineArclength(*inner, false).total();
         s.points = std::move(*along);
         e.onto_outline = true;
         e.moved_mm = std::max(e.moved_mm, d);

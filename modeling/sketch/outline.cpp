@@ -2,6 +2,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/intersections.h>
 
 #include <algorithm>
 #include <cmath>
@@ -90,6 +91,49 @@ bool polylineMeetsRegion(const std::vector<Eigen::Vector2d>& polyline, bool clos
     }
   }
   return false;
+}
+
+std::optional<std::vector<Eigen::Vector2d>> clipToRegion(const std::vector<Eigen::Vector2d>& polyline,
+                                                         const std::vector<Eigen::Vector2d>& polygon) {
+  if (polyline.size() < 2 || polygon.size() < 3) return std::nullopt;
+  const auto poly = toCgal(polygon);
+  // Within rounding of the outline counts as on it: a piece's midpoint, constructed, may fall a
+  // hair to either side of an edge the piece runs along.
+  auto on = [&](const Eigen::Vector2d& q) {
+    return CGAL::bounded_side_2(poly.begin(), poly.end(), K::Point_2(q.x(), q.y()), K()) != CGAL::ON_UNBOUNDED_SIDE ||
+           distanceToPolyline(polygon, true, q) <= 1e-9;
+  };
+  // The polyline split at every crossing with (or overlap's end on) an edge.
+  std::vector<Eigen::Vector2d> split{polyline.front()};
+  for (size_t i = 0; i + 1 < polyline.size(); ++i) {
+    const Eigen::Vector2d a = polyline[i], b = polyline[i + 1];
+    const K::Segment_2 s(K::Point_2(a.x(), a.y()), K::Point_2(b.x(), b.y()));
+    std::vector<double> at;
+    for (size_t j = 0; j < poly.size(); ++j) {
+      const K::Segment_2 e(poly[j], poly[(j + 1) % poly.size()]);
+      if (!CGAL::do_overlap(s.bbox(), e.bbox()) || !CGAL::do_intersect(s, e)) continue;
+      const auto x = CGAL::intersection(s, e);
+      auto param = [&](const K::Point_2& p) {
+        const Eigen::Vector2d q(p.x(), p.y());
+        return std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      };
+      if (const K::Point_2* p = boost::get<K::Point_2>(&*x)) at.push_back(param(*p));
+      else if (const K::Segment_2* o = boost::get<K::Segment_2>(&*x)) at.push_back(param(o->source())), at.push_back(param(o->target()));
+    }
+    std::sort(at.begin(), at.end());
+    for (double t : at)
+      if (t > 0 && t < 1) split.push_back(a + t * (b - a));
+    split.push_back(b);
+  }
+  split.erase(std::unique(split.begin(), split.end(), [](const auto& x, const auto& y) { return (x - y).norm() <= 1e-12; }), split.end());
+  int first = -1, last = -1;  // pieces [i, i + 1] on or inside
+  for (size_t i = 0; i + 1 < split.size(); ++i)
+    if (on(0.5 * (split[i] + split[i + 1]))) {
+      if (first < 0) first = static_cast<int>(i);
+      last = static_cast<int>(i);
+    }
+  if (first < 0) return std::nullopt;
+  return std::vector<Eigen::Vector2d>(split.begin() + first, split.begin() + last + 2);
 }
 
 StrokePosition locateOnStroke(const Stroke& s, const Eigen::Vector2d& q) {

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace sf {
@@ -42,6 +43,13 @@ struct StrokePosition {
   double distance_mm;
 };
 StrokePosition locateOnStroke(const Stroke& stroke, const Eigen::Vector2d& q);
+
+// The part of an open polyline from where it first meets the closed region of a simple polygon
+// to where it last leaves it, with a point at every crossing: a border drawn on past the outline
+// (across a rounded corner) ends where it leaves the silhouette. nullopt when the polyline never
+// meets the region.
+std::optional<std::vector<Eigen::Vector2d>> clipToRegion(const std::vector<Eigen::Vector2d>& polyline,
+                                                         const std::vector<Eigen::Vector2d>& polygon);
 
 // The closest point of a polyline to q (canvas mm), the segment holding it (segment i runs from
 // point i to point i + 1, the last one back to point 0 when closed) and its distance to q.

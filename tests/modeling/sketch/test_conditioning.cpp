@@ -242,6 +242,47 @@ class TestConditioning : public QObject {
     QVERIFY2(r.constraints.feature_max_dev_mm <= 1e-6, qPrintable(QString::number(r.constraints.feature_max_dev_mm)));
   }
 
+  void borderDrawnOnPastARoundedCornerEndsWhereTheOutlineDoes() {
+    // The front outline's top corners are rounded (radius 15 mm, a point every 10 degrees, the
+    // first 0.23 mm under the top line) and the opening is a straight line across the top drawn
+    // 20 mm past the outline at both ends. The border becomes the top segment, tangent point to
+    // tangent point: the rim lies on it and at the side view's top (left as drawn, the corner's
+    // first facets were opened too, and the rim's ends sank 0.23 mm below both outlines).
+    Sketch s = boxSketch(60, 40, 60);
+    std::vector<Eigen::Vector2d> front{{-60, 0}, {60, 0}};
+    for (int deg = 0; deg <= 90; deg += 10) front.emplace_back(45 + 15 * std::cos(deg * M_PI / 180), 45 + 15 * std::sin(deg * M_PI / 180));
+    for (int deg = 90; deg <= 180; deg += 10) front.emplace_back(-45 + 15 * std::cos(deg * M_PI / 180), 45 + 15 * std::sin(deg * M_PI / 180));
+    s.view(View::Front).strokes[0].points = front;
+    s.view(View::Front).strokes.push_back(makeStroke("f-top", StrokeType::Border, {{-80, 60}, {80, 60}}, false));
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    const StrokeConditioning* e = entryFor(report, "f-top");
+    QVERIFY(e && e->onto_outline);
+    QVERIFY(e->moved_mm <= 1e-9);
+    QVERIFY(std::abs(e->clipped_mm - 70) < 1e-9);
+    const auto& top = strokeAt(out, *findStroke(out, "f-top")).points;
+    QCOMPARE(top.size(), size_t(2));
+    QVERIFY((top.front() - Eigen::Vector2d(-45, 60)).norm() < 1e-9 && (top.back() - Eigen::Vector2d(45, 60)).norm() < 1e-9);
+    const PipelineResult r = runPipeline(s, {});
+    QVERIFY(r.ok);
+    QVERIFY2(r.constraints.feature_max_dev_mm <= 1e-6, qPrintable(QString::number(r.constraints.feature_max_dev_mm)));
+    QVERIFY2(r.constraints.silhouette_coverage >= 1 - 1e-9, qPrintable(QString::number(r.constraints.silhouette_coverage)));
+  }
+
+  void borderTracedJustOutsideTheOutlineIsNotCutDownToWhereItTouches() {
+    // A straight sole 0.3 mm below the outline's bottom, drawn past it at both ends and dipping
+    // onto the outline only over its last 5 mm: the part on the silhouette is not the border's
+    // stretch along it, so it is not cut down to that (trimming takes it within its tolerance).
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes.push_back(makeStroke("f-sole", StrokeType::Border, {{-70, -0.3}, {50, -0.3}, {55, 0.2}, {70, 0.2}}, false));
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    QVERIFY(!entryFor(report, "f-sole"));
+    QVERIFY(strokeAt(out, *findStroke(out, "f-sole")).points == s.view(View::Front).strokes.back().points);
+  }
+
   void borderWhoseOutlineBulgesAwayIsLeftAsDrawn() {
     // The outline's top has a 1.5 mm bump the straight border cuts across (every point of the
     // border within 1 mm of the outline): following the outline would move it 1.5 mm there, so

@@ -38,6 +38,7 @@ add_library(sketchfold_modeling STATIC
   optimize/optimization_loop.cpp
   unfold/panel_cut.cpp
   unfold/panel_paths.cpp
+  unfold/disk_cut.cpp
   unfold/abf_plus_plus.cpp
   unfold/angles_to_positions.cpp
   unfold/distortion_hint.cpp

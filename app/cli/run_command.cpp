@@ -6,6 +6,7 @@
 #include "pipeline/memory_use.h"
 #include "pipeline/pipeline.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -71,7 +72,11 @@ int runCommand(const RunArgs& args) {
       const std::vector<SuggestedCut> cuts(suggested.cuts.begin(), suggested.cuts.begin() + static_cast<std::ptrdiff_t>(count));
       const io::Project with = withSeams(*load.project, args.project, args.out_dir, cuts);
       PipelineResult again = run(with.sketch);
-      if (!again.ok || again.diag.errors.size() > result.diag.errors.size()) continue;
+      // A panel cut on to a disk (panel-cut) is such a miss too: the seam stops short.
+      auto cuts_on = [](const PipelineResult& r) {
+        return std::count_if(r.diag.warnings.begin(), r.diag.warnings.end(), [](const Diagnostic& d) { return d.code == Code::PanelCut; });
+      };
+      if (!again.ok || again.diag.errors.size() > result.diag.errors.size() || cuts_on(again) > cuts_on(result)) continue;
       std::string error;
       if (!io::writeProject(with, (fs::path(args.out_dir) / "with-seams.sfold").string(), error))
         saving.error(Code::Io, "with-seams.sfold could not be written: " + error);

@@ -39,6 +39,7 @@ const char* codeName(Code code) {
     case Code::MeshQualityRelaxed: return "mesh-quality-relaxed";
     case Code::TrimRemovedEverything: return "trim-removed-everything";
     case Code::PanelNotDisk: return "panel-not-disk";
+    case Code::PanelCut: return "panel-cut";
     case Code::UnfoldFallback: return "unfold-fallback";
     case Code::OutlineNotTrued: return "outline-not-trued";
     case Code::UnfoldFailed: return "unfold-failed";

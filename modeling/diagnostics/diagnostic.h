@@ -47,6 +47,7 @@ enum class Code {
   MeshQualityRelaxed,  // warning
   TrimRemovedEverything,
   PanelNotDisk,
+  PanelCut,  // warning: a panel with several boundary loops cut on to one, so it flattens
   UnfoldFallback,  // warning
   OutlineNotTrued,  // warning
   UnfoldFailed,

@@ -5,11 +5,11 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <map>
 
 namespace sf {
 namespace {
-
 
 int cornerOf(const TriMesh& m, TriMesh::FaceHandle f, TriMesh::VertexHandle v, int face_slot) {
   int k = 0;
@@ -20,7 +20,10 @@ int cornerOf(const TriMesh& m, TriMesh::FaceHandle f, TriMesh::VertexHandle v, i
   return -1;
 }
 
-PanelMesh cutOne(const ModelMesh& model, int panel) {
+}  // namespace
+
+PanelMesh cutPanel(const ModelMesh& model, int panel, std::vector<int> also_cut) {
+  std::sort(also_cut.begin(), also_cut.end());
   const TriMesh& m = model.mesh;
   PanelMesh out;
   out.panel = panel;
@@ -37,7 +40,7 @@ PanelMesh cutOne(const ModelMesh& model, int panel) {
     const auto f0 = m.face_handle(h0), f1 = m.face_handle(h1);
     const bool in0 = f0.is_valid() && model.panel(f0) == panel, in1 = f1.is_valid() && model.panel(f1) == panel;
     if (!in0 && !in1) continue;
-    if (!(in0 && in1) || separatesPanels(model, e)) {
+    if (!(in0 && in1) || separatesPanels(model, e) || std::binary_search(also_cut.begin(), also_cut.end(), e.idx())) {
       edges += (in0 ? 1 : 0) + (in1 ? 1 : 0);  // each side of a cut is its own edge
       continue;
     }
@@ -63,8 +66,6 @@ PanelMesh cutOne(const ModelMesh& model, int panel) {
   out.boundary_loops = boundaryLoops(out.F, static_cast<int>(out.V.rows()));
   return out;
 }
-
-}  // namespace
 
 std::vector<std::vector<int>> boundaryLoops(const Eigen::MatrixX3i& F, int vertex_count) {
   // A directed edge without its reverse is on the boundary; follow them head to tail.
@@ -92,7 +93,7 @@ std::vector<PanelMesh> cutPanels(const ModelMesh& model) {
   int count = 0;
   for (auto f : model.mesh.faces()) count = std::max(count, model.panel(f) + 1);
   std::vector<PanelMesh> panels;
-  for (int p = 0; p < count; ++p) panels.push_back(cutOne(model, p));
+  for (int p = 0; p < count; ++p) panels.push_back(cutPanel(model, p));
   return panels;
 }
 

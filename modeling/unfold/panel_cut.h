@@ -26,6 +26,9 @@ struct PanelMesh {
 // separatesPanels holds, and along the panel's boundary. Panels in label order.
 std::vector<PanelMesh> cutPanels(const ModelMesh& model);
 
+// One panel cut out so, and also along the model edges `also_cut` (edge ids; see disk_cut).
+PanelMesh cutPanel(const ModelMesh& model, int panel, std::vector<int> also_cut = {});
+
 // Per panel vertex, the sum of its triangles' area normals (not normalized; zero for a vertex in
 // no triangle): the direction its surface faces.
 std::vector<Eigen::Vector3d> areaWeightedNormals(const PanelMesh& panel);

@@ -2,16 +2,36 @@
 
 #include "unfold/panel_paths.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 namespace sf {
 namespace {
 
-std::string point(const PanelMesh& panel, int v) {
+std::string point(const Eigen::Vector3d& p) {
   char text[96];
-  std::snprintf(text, sizeof text, "(%.1f, %.1f, %.1f) mm", panel.V(v, 0), panel.V(v, 1), panel.V(v, 2));
+  std::snprintf(text, sizeof text, "(%.1f, %.1f, %.1f) mm", p.x(), p.y(), p.z());
   return text;
+}
+
+std::string point(const PanelMesh& panel, int v) { return point(Eigen::Vector3d(panel.V.row(v).transpose())); }
+
+// The strokes (id, type) whose model edges make up a boundary loop of the panel, in loop order.
+std::vector<std::pair<std::string, StrokeType>> strokesAlong(const ModelMesh& model, const PanelMesh& panel, const std::vector<int>& loop,
+                                                             const Sketch* sketch) {
+  const TriMesh& m = model.mesh;
+  std::vector<std::pair<std::string, StrokeType>> ids;
+  for (size_t k = 0; k < loop.size() && sketch; ++k) {
+    const auto h = m.find_halfedge(TriMesh::VertexHandle(panel.model_vertex[static_cast<size_t>(loop[k])]),
+                                   TriMesh::VertexHandle(panel.model_vertex[static_cast<size_t>(loop[(k + 1) % loop.size()])]));
+    if (!h.is_valid()) continue;
+    const FeatureTag& tag = model.feature(m.edge_handle(h));
+    if (!tag.valid()) continue;
+    const std::pair<std::string, StrokeType> id{strokeAt(*sketch, tag.stroke).id, tag.type};
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  }
+  return ids;
 }
 
 }  // namespace
@@ -48,6 +68,27 @@ std::string describeNonDiskPanel(const PanelMesh& panel, const std::vector<doubl
            ", along the shortest path between them.";
   }
   return text + ": add a seam across each handle, through the highest-error point " + point(panel, worst) + ".";
+}
+
+std::string describeDiskCut(const ModelMesh& model, const PanelMesh& panel, const DiskCut& cut, const std::string& name,
+                            const Sketch* sketch, std::string& stroke) {
+  std::vector<std::string> ids;  // along every loop, seams (which stop short) first
+  for (bool seams : {true, false})
+    for (const auto& loop : panel.boundary_loops)
+      for (const auto& [id, type] : strokesAlong(model, panel, loop, sketch))
+        if ((type == StrokeType::Seam) == seams && std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  stroke = ids.empty() ? std::string() : ids.front();
+  std::string named;
+  for (size_t i = 0; i < ids.size(); ++i) named += (i == 0 ? "'" : i + 1 == ids.size() ? "' and '" : "', '") + ids[i];
+  std::string text = name + " is not a topological disk: its edge is " + std::to_string(panel.boundary_loops.size()) +
+                     " separate loops" + (ids.empty() ? std::string() : " (along " + named + "')") +
+                     ", as where a seam stops short of the edge or closes on itself. So that it flattens, it is cut on";
+  for (size_t i = 0; i < cut.paths.size(); ++i) {
+    char length[32];
+    std::snprintf(length, sizeof length, " (%.1f mm)", cut.paths[i].length_mm);
+    text += std::string(i == 0 ? "" : ",") + " from " + point(cut.paths[i].from) + " to " + point(cut.paths[i].to) + length;
+  }
+  return text + ", and the cut is sewn as a seam; draw a seam there to place the cut yourself.";
 }
 
 }  // namespace sf

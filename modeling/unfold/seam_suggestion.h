@@ -2,6 +2,8 @@
 #pragma once
 
 #include "mesh/model_mesh.h"
+#include "sketch/sketch.h"
+#include "unfold/disk_cut.h"
 #include "unfold/panel_cut.h"
 
 #include <string>
@@ -14,5 +16,11 @@ namespace sf {
 // on the panel through its vertex of highest D(V). Coordinates in world mm.
 // defect: per model vertex D(V) (deg/m^2).
 std::string describeNonDiskPanel(const PanelMesh& panel, const std::vector<double>& defect, const std::string& name);
+
+// What a disk cut of `panel` (before the cut) did, in a sentence naming the strokes along its
+// boundary loops (seams first; sketch may be null), the cut's ends (world mm) and lengths, and
+// how to place it oneself; `stroke` gets the first stroke named.
+std::string describeDiskCut(const ModelMesh& model, const PanelMesh& panel, const DiskCut& cut, const std::string& name,
+                            const Sketch* sketch, std::string& stroke);
 
 }  // namespace sf

@@ -2,6 +2,7 @@
 
 #include "unfold/abf_plus_plus.h"
 #include "unfold/angles_to_positions.h"
+#include "unfold/disk_cut.h"
 #include "unfold/distortion_hint.h"
 #include "unfold/lscm.h"
 #include "unfold/outline_truing.h"
@@ -13,6 +14,7 @@
 #include <future>
 #include <chrono>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace sf {
@@ -29,13 +31,16 @@ struct EdgeRole {
   std::string seam;  // for sewn edges
 };
 
-EdgeRole roleOf(const ModelMesh& model, TriMesh::EdgeHandle e, const Sketch* sketch) {
+// `disk_cuts`: the model edges panels were cut along to make them disks (diskCut), sewn to
+// themselves.
+EdgeRole roleOf(const ModelMesh& model, TriMesh::EdgeHandle e, const Sketch* sketch, const std::set<int>& disk_cuts) {
   const TriMesh& m = model.mesh;
   const FeatureTag& tag = model.feature(e);
   const auto f0 = m.face_handle(m.halfedge_handle(e, 0)), f1 = m.face_handle(m.halfedge_handle(e, 1));
   EdgeRole role;
   if (!f0.is_valid() || !f1.is_valid()) return {PatternLine::Kind::Cut, true, {}};
   const int p0 = model.panel(f0), p1 = model.panel(f1);
+  if (disk_cuts.count(e.idx())) return {PatternLine::Kind::Sew, true, "panel-" + std::to_string(p0) + "-cut"};
   const bool sewn = p0 != p1 || (tag.valid() && tag.type == StrokeType::Seam);
   if (sewn) {
     role.kind = PatternLine::Kind::Sew;
@@ -57,7 +62,8 @@ int patternVertex(const PanelMesh& panel, int slot, int model_vertex) {
 }
 
 // The panel's outline edges that are sewn (to another panel or, for a slit, to itself).
-std::vector<std::array<int, 2>> sewnOutlineEdges(const ModelMesh& model, const PanelMesh& panel, const Sketch* sketch) {
+std::vector<std::array<int, 2>> sewnOutlineEdges(const ModelMesh& model, const PanelMesh& panel, const Sketch* sketch,
+                                                 const std::set<int>& disk_cuts) {
   const TriMesh& m = model.mesh;
   std::vector<std::array<int, 2>> sewn;
   for (const auto& loop : panel.boundary_loops)
@@ -65,7 +71,7 @@ std::vector<std::array<int, 2>> sewnOutlineEdges(const ModelMesh& model, const P
       const int i = loop[k], j = loop[(k + 1) % loop.size()];
       const auto h = m.find_halfedge(TriMesh::VertexHandle(panel.model_vertex[static_cast<size_t>(i)]),
                                      TriMesh::VertexHandle(panel.model_vertex[static_cast<size_t>(j)]));
-      if (h.is_valid() && roleOf(model, m.edge_handle(h), sketch).kind == PatternLine::Kind::Sew) sewn.push_back({i, j});
+      if (h.is_valid() && roleOf(model, m.edge_handle(h), sketch, disk_cuts).kind == PatternLine::Kind::Sew) sewn.push_back({i, j});
     }
   return sewn;
 }
@@ -121,12 +127,26 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
     bool flat = false;
   };
   std::vector<Job> jobs;
+  std::set<int> disk_cuts;
   for (PanelMesh& panel : cutPanels(model)) {
     Job job;
     const bool named = panel_names && static_cast<size_t>(panel.panel) < panel_names->size();
     job.pattern.name = named ? (*panel_names)[static_cast<size_t>(panel.panel)] : "panel " + std::to_string(panel.panel);
-    if (!panel.isDisk()) job.diag.error(Code::PanelNotDisk, describeNonDiskPanel(panel, defect, job.pattern.name));
-    else job.sewn = sewnOutlineEdges(model, panel, sketch);
+    if (!panel.isDisk()) {
+      const DiskCut cut = diskCut(model, panel);
+      PanelMesh opened = cut.model_edges.empty() ? PanelMesh{} : cutPanel(model, panel.panel, cut.model_edges);
+      if (opened.isDisk()) {
+        std::string stroke;
+        const std::string why = describeDiskCut(model, panel, cut, job.pattern.name, sketch, stroke);
+        job.diag.warning(Code::PanelCut, why, stroke);
+        job.diag.warnings.back().panel = panel.panel;
+        disk_cuts.insert(cut.model_edges.begin(), cut.model_edges.end());
+        panel = std::move(opened);
+      } else {
+        job.diag.error(Code::PanelNotDisk, describeNonDiskPanel(panel, defect, job.pattern.name));
+      }
+    }
+    if (panel.isDisk()) job.sewn = sewnOutlineEdges(model, panel, sketch, disk_cuts);
     job.pattern.panel = std::move(panel);
     jobs.push_back(std::move(job));
   }
@@ -154,7 +174,7 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
   // Lines on the patterns and the seams' lengths, edge by edge, on each side.
   std::map<std::string, SeamFigures> seams;
   for (auto e : m.edges()) {
-    const EdgeRole role = roleOf(model, e, sketch);
+    const EdgeRole role = roleOf(model, e, sketch, disk_cuts);
     if (!role.drawn) continue;
     const double length3 = m.calc_edge_length(e);
     // Side a is the face in the lower-numbered panel (for a seam inside one panel: halfedge 0's).

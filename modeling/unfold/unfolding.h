@@ -1,4 +1,5 @@
-// Pipeline stage 4: every panel of the final model unfolded into a pattern (ABF++, CGAL's
+// Pipeline stage 4: every panel of the final model (one with several boundary loops first cut on
+// to a disk, with a warning: disk_cut) unfolded into a pattern (ABF++, CGAL's
 // LSCM as a reported fallback), its outline trued to the 3D lengths, measured (a pattern out of
 // the fidelity tolerances is warned about with where to cut), oriented as it sits in the front
 // view, and laid out on one sheet. Pattern coordinates are millimetres of material, y up.
@@ -49,7 +50,8 @@ struct UnfoldResult {
   double sheet_width_mm = 0, sheet_height_mm = 0;  // the layout's extent, patterns from (0, 0)
   double l2_stretch = 1, linf_stretch = 1, angle_error_mean_deg = 0, angle_error_max_deg = 0;
   double worst_area_error = 0, worst_edge_error_p95 = 0;  // over the patterns, absolute (the report's `fidelity`)
-  Diagnostics diag;                // errors: panels that are not disks; warnings: fallbacks, distorted patterns
+  Diagnostics diag;                // errors: panels that are not disks and cannot be cut to one (handles);
+                                   // warnings: panels cut to disks (disk_cut), fallbacks, distorted patterns
   double seconds = 0;
 };
 

@@ -195,15 +195,16 @@ class TestCli : public QObject {
   }
 
   void panelThatIsNotADiskIsAnError() {
-    // The cylinder without its seam: outputs are written, the report names the panel, exit 2.
+    // The cylinder without its seam and rims, closed: outputs are written, the report names the
+    // panel, exit 2.
     QTemporaryDir out;
     std::ifstream in(examplePath("cylinder"));
     Json project = Json::parse(in);
     auto& strokes = project["views"]["front"]["strokes"];
     for (auto it = strokes.begin(); it != strokes.end();)
-      it = (*it)["id"] == "f-seam" ? strokes.erase(it) : it + 1;
-    std::ofstream(out.filePath("tube.sfold").toStdString()) << project.dump();
-    QCOMPARE(runCli({"run", out.filePath("tube.sfold"), "-o", out.filePath("o"), "--quiet"}), 2);
+      it = (*it)["type"] != "silhouette" ? strokes.erase(it) : it + 1;
+    std::ofstream(out.filePath("closed.sfold").toStdString()) << project.dump();
+    QCOMPARE(runCli({"run", out.filePath("closed.sfold"), "-o", out.filePath("o"), "--quiet"}), 2);
     const Json r = readJson(out.filePath("o/report.json"));
     QCOMPARE(r["status"].get<std::string>(), std::string("error"));
     QCOMPARE(r["errors"][0]["code"].get<std::string>(), std::string("panel-not-disk"));

@@ -227,6 +227,23 @@ class TestFlatten : public QObject {
     QCOMPARE(r.developability.percent_developable, 100.0);
   }
 
+  void seamlessTubeIsCutOnAndFlattensToItsRectangle() {
+    // The same cylinder welded all round, a tube with two rims: it is cut on along the shortest
+    // way from rim to rim (a wall line), with a warning, and unfolds to the same rectangle.
+    QTemporaryDir dir;
+    Cylinder tube;
+    tube.columns = kSides;
+    const FlattenResult r = flattenFile(writeFile(dir, "tube.obj", obj(tube, false)));
+    QVERIFY(r.ok && r.diag.errors.empty());
+    QCOMPARE(r.diag.warnings.size(), size_t(1));
+    QCOMPARE(r.diag.warnings[0].code, Code::PanelCut);
+    QCOMPARE(r.unfolding.patterns.size(), size_t(1));
+    const auto [w, h] = rectangleSides(r.unfolding.patterns[0]);
+    QVERIFY2(std::abs(w - kWidth) <= 1e-3 * kWidth && std::abs(h - kHeight) <= 1e-3 * kHeight, qPrintable(QString("%1 x %2").arg(w).arg(h)));
+    QCOMPARE(r.unfolding.seams.size(), size_t(1));
+    for (double side : {r.unfolding.seams[0].length_a_mm, r.unfolding.seams[0].length_b_mm}) QVERIFY(std::abs(side - kHeight) <= 1e-3 * kHeight);
+  }
+
   void trayIsWarnedAboutAndCutFlat() {
     // An imported tray cannot lie flat: pattern-distorted names its panel; --suggest-seams lists
     // a dart into each corner; --auto-seams cuts the model so and its one piece unfolds exactly.
@@ -407,9 +424,9 @@ class TestFlatten : public QObject {
     QTest::newRow("binary stl cut short") << "b.stl" << QString(84, QChar(1)) << "model-unreadable" << "truncated";
     QTest::newRow("not an stl") << "g.stl" << "garbage\n" << "model-unreadable" << "g.stl";
     QTest::newRow("unknown format") << "m.xyz" << "1 2 3\n" << "model-unreadable" << "unknown model format";
-    Cylinder closed;
-    closed.columns = kSides;
-    QTest::newRow("closed tube, not a disk") << "tube.obj" << QString::fromStdString(obj(closed, false)) << "panel-not-disk" << "upper";
+    QTest::newRow("closed, not a disk") << "tetrahedron.obj"
+                                        << "o upper\nv 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n"
+                                        << "panel-not-disk" << "upper";
   }
   void brokenFilesAreRejectedWithTheirReason() {
     QFETCH(QString, name);

@@ -87,8 +87,8 @@ case("fold-under-the-top", "fold-no-room", "f-fold",
      boot(lambda p: [pt.__setitem__(1, pt[1] + 42) for pt in stroke(p, "f-fold")["points"]]))
 case("thick-leather-fold", "fold-no-room", "f-fold", boot(lambda p: p["material"].update(thickness_mm=8)))
 # The pipeline.
-case("tube-without-seam", "panel-not-disk", "",
-     variant(CYLINDER, lambda p: p["views"]["front"].update(strokes=[s for s in p["views"]["front"]["strokes"] if s["id"] != "f-seam"])))
+case("cylinder-closed", "panel-not-disk", "",
+     variant(CYLINDER, lambda p: p["views"]["front"].update(strokes=[s for s in p["views"]["front"]["strokes"] if s["type"] == "silhouette"])))
 
 def dense_silhouette(p):
     # The front silhouette resampled to over 100,000 points along its own segments.

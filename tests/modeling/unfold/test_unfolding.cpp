@@ -295,18 +295,51 @@ class TestUnfolding : public QObject {
     QVERIFY(u.l2_stretch <= 1.001);
   }
 
-  void nonDiskPanelIsNamed() {
-    // The cylinder without its seam is a tube: reported with the seam to add, and no pattern.
+  void tubeIsCutOnAlongItsShortestLine() {
+    // The cylinder without its seam is a tube, two rims and no cut: it is cut on along the
+    // shortest way from rim to rim, a line of the cylinder as long as its height, and unfolds to
+    // the same rectangle as with the seam, the cut's two sides each the height (tolerances as in
+    // cylinderExampleIsItsRectangle). A warning names the rims and the cut.
     Sketch tube = test::loadExample("cylinder");
     auto& strokes = tube.view(View::Front).strokes;
     strokes.erase(std::remove_if(strokes.begin(), strokes.end(), [](const Stroke& s) { return s.id == "f-seam"; }), strokes.end());
     const PipelineResult r = runPipeline(tube, {});
+    QVERIFY(r.ok);
+    QVERIFY(r.diag.errors.empty());
+    QCOMPARE(r.unfolding.patterns.size(), size_t(1));
+    const Pattern& p = r.unfolding.patterns[0];
+    QVERIFY(p.panel.isDisk());
+    double rims = 0;
+    for (const PatternLine& l : p.lines)
+      if (l.kind == PatternLine::Kind::Cut) rims += (p.uv.row(l.a) - p.uv.row(l.b)).norm();
+    const double perimeter = 96 * 2 * 40 * std::sin(M_PI / 96);
+    QVERIFY2(std::abs(rims / (2 * perimeter) - 1) < 5e-3, qPrintable(QString("rims %1 vs 2 x %2").arg(rims).arg(perimeter)));
+    QCOMPARE(r.unfolding.seams.size(), size_t(1));
+    const SeamFigures& cut = r.unfolding.seams[0];
+    QCOMPARE(cut.id, std::string("panel-0-cut"));
+    for (double length : {cut.length_3d_mm, cut.length_a_mm, cut.length_b_mm})
+      QVERIFY2(std::abs(length / 100 - 1) < 5e-3, qPrintable(QString("cut %1").arg(length)));
+    QVERIFY(r.unfolding.l2_stretch <= 1.001);
+    const auto w = std::find_if(r.diag.warnings.begin(), r.diag.warnings.end(), [](const Diagnostic& d) { return d.code == Code::PanelCut; });
+    QVERIFY(w != r.diag.warnings.end());
+    QCOMPARE(w->panel, 0);
+    for (const char* part : {"2 separate loops", "'f-top'", "'f-bottom'", "(100.0 mm)"})
+      QVERIFY2(w->message.find(part) != std::string::npos, w->message.c_str());
+  }
+
+  void closedPanelIsNamedWithTheSeamToAdd() {
+    // Without its rims too, the cylinder is closed: no cut from an edge can open it, so it is
+    // reported with the seam to add, and no pattern.
+    Sketch closed = test::loadExample("cylinder");
+    auto& strokes = closed.view(View::Front).strokes;
+    strokes.erase(std::remove_if(strokes.begin(), strokes.end(), [](const Stroke& s) { return s.type != StrokeType::Silhouette; }), strokes.end());
+    const PipelineResult r = runPipeline(closed, {});
     QVERIFY(r.ok);  // the model is still a result
     QVERIFY(r.unfolding.patterns.empty());
     QCOMPARE(r.diag.errors.size(), size_t(1));
     const Diagnostic& d = r.diag.errors[0];
     QCOMPARE(d.code, Code::PanelNotDisk);
-    QVERIFY2(d.message.find("2 boundary loop(s)") != std::string::npos, d.message.c_str());
+    QVERIFY2(d.message.find("0 boundary loop(s)") != std::string::npos, d.message.c_str());
     QVERIFY2(d.message.find("add a seam from") != std::string::npos, d.message.c_str());
   }
 };

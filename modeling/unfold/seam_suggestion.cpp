@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace sf {
 namespace {
@@ -68,6 +69,19 @@ std::string describeNonDiskPanel(const PanelMesh& panel, const std::vector<doubl
            ", along the shortest path between them.";
   }
   return text + ": add a seam across each handle, through the highest-error point " + point(panel, worst) + ".";
+}
+
+std::optional<FragmentedOpening> fragmentedOpening(const ModelMesh& model, const PanelMesh& panel, const Sketch* sketch) {
+  std::map<std::string, int> holes;  // per border: the loops along borders only that it runs along
+  for (const auto& loop : panel.boundary_loops) {
+    const auto along = strokesAlong(model, panel, loop, sketch);
+    if (along.empty() || std::any_of(along.begin(), along.end(), [](const auto& s) { return s.second != StrokeType::Border; })) continue;
+    for (const auto& s : along) ++holes[s.first];
+  }
+  std::optional<FragmentedOpening> worst;
+  for (const auto& [border, count] : holes)
+    if (count >= 2 && (!worst || count > worst->holes)) worst = FragmentedOpening{border, count};
+  return worst;
 }
 
 std::string describeDiskCut(const ModelMesh& model, const PanelMesh& panel, const DiskCut& cut, const std::string& name,

@@ -6,6 +6,7 @@
 #include "unfold/disk_cut.h"
 #include "unfold/panel_cut.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,15 @@ namespace sf {
 // on the panel through its vertex of highest D(V). Coordinates in world mm.
 // defect: per model vertex D(V) (deg/m^2).
 std::string describeNonDiskPanel(const PanelMesh& panel, const std::vector<double>& defect, const std::string& name);
+
+// A border stroke two or more of the panel's boundary loops run along, loops along borders
+// only: the opening it draws came out in pieces (the hull trimmed in patches along it), which a
+// disk cut would join with bridges across the opening. Its id and the number of such holes.
+struct FragmentedOpening {
+  std::string border;
+  int holes = 0;
+};
+std::optional<FragmentedOpening> fragmentedOpening(const ModelMesh& model, const PanelMesh& panel, const Sketch* sketch);
 
 // What a disk cut of `panel` (before the cut) did, in a sentence naming the strokes along its
 // boundary loops (seams first; sketch may be null), the cut's ends (world mm) and lengths, and

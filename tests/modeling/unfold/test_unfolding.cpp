@@ -327,6 +327,23 @@ class TestUnfolding : public QObject {
       QVERIFY2(w->message.find(part) != std::string::npos, w->message.c_str());
   }
 
+  void openingInPiecesIsRefusedNamingItsBorder() {
+    // A traced clutch (from the corpus) whose zip opening comes out as 9 holes along the top: a
+    // disk cut would join them with bridges across the opening, so the panel is refused, and the
+    // error names the zip.
+    const io::LoadResult loaded = io::readProject(std::string(SKETCHFOLD_TEST_DATA) + "/regression/clutch-traced-zip-in-patches.sfold");
+    QVERIFY(loaded.project);
+    const PipelineResult r = runPipeline(loaded.project->sketch, {});
+    QVERIFY(r.ok);
+    QVERIFY(r.unfolding.patterns.empty());
+    QCOMPARE(r.diag.errors.size(), size_t(1));
+    const Diagnostic& d = r.diag.errors[0];
+    QCOMPARE(d.code, Code::PanelNotDisk);
+    QCOMPARE(d.stroke, std::string("f-zip"));
+    QVERIFY2(d.message.find("9 separate holes") != std::string::npos, d.message.c_str());
+    for (const Diagnostic& w : r.diag.warnings) QVERIFY(w.code != Code::PanelCut);
+  }
+
   void closedPanelIsNamedWithTheSeamToAdd() {
     // Without its rims too, the cylinder is closed: no cut from an edge can open it, so it is
     // reported with the seam to add, and no pattern.

@@ -9,8 +9,7 @@ namespace sf {
 DiskCut diskCut(const ModelMesh& model, const PanelMesh& panel) {
   DiskCut cut;
   const auto& loops = panel.boundary_loops;
-  const int genus = (2 - panel.euler_characteristic - static_cast<int>(loops.size())) / 2;
-  if (genus != 0 || loops.size() < 2) return cut;
+  if (panel.handles() != 0 || loops.size() < 2) return cut;
   std::vector<int> loop_of(static_cast<size_t>(panel.V.rows()), -1);
   for (size_t l = 0; l < loops.size(); ++l)
     for (int v : loops[l]) loop_of[static_cast<size_t>(v)] = static_cast<int>(l);

@@ -20,6 +20,8 @@ struct PanelMesh {
 
   // Only a topological disk can be flattened without a further cut.
   bool isDisk() const { return euler_characteristic == 1 && boundary_loops.size() == 1; }
+  // Its genus, from the Euler characteristic of a surface with that many boundary loops.
+  int handles() const { return (2 - euler_characteristic - static_cast<int>(boundary_loops.size())) / 2; }
 };
 
 // Cuts every panel (ModelMesh::panel labels, see labelPanels) along the edges where

@@ -39,9 +39,8 @@ std::vector<std::pair<std::string, StrokeType>> strokesAlong(const ModelMesh& mo
 
 std::string describeNonDiskPanel(const PanelMesh& panel, const std::vector<double>& defect, const std::string& name) {
   const size_t loops = panel.boundary_loops.size();
-  const int genus = (2 - panel.euler_characteristic - static_cast<int>(loops)) / 2;
   std::string text = name + " is not a topological disk (" + std::to_string(loops) + " boundary loop(s), " +
-                     std::to_string(genus) + " handle(s)) and cannot be flattened without a cut";
+                     std::to_string(panel.handles()) + " handle(s)) and cannot be flattened without a cut";
   if (panel.V.rows() == 0) return text;
   int worst = 0;
   for (Eigen::Index v = 0; v < panel.V.rows(); ++v)
@@ -82,6 +81,13 @@ std::optional<FragmentedOpening> fragmentedOpening(const ModelMesh& model, const
   for (const auto& [border, count] : holes)
     if (count >= 2 && (!worst || count > worst->holes)) worst = FragmentedOpening{border, count};
   return worst;
+}
+
+std::string describeFragmentedOpening(const FragmentedOpening& fragments, const std::string& name) {
+  return name + " is not a topological disk: the opening along border '" + fragments.border + "' comes out as " +
+         std::to_string(fragments.holes) +
+         " separate holes (the surface is trimmed in patches along it, where the outline it runs along crosses another "
+         "view's), so it cannot be flattened as drawn; draw the border, and the outline under it, straighter.";
 }
 
 std::string describeDiskCut(const ModelMesh& model, const PanelMesh& panel, const DiskCut& cut, const std::string& name,

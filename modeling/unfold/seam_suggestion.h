@@ -26,6 +26,8 @@ struct FragmentedOpening {
   int holes = 0;
 };
 std::optional<FragmentedOpening> fragmentedOpening(const ModelMesh& model, const PanelMesh& panel, const Sketch* sketch);
+// The sentence for it, naming the panel and the border.
+std::string describeFragmentedOpening(const FragmentedOpening& fragments, const std::string& name);
 
 // What a disk cut of `panel` (before the cut) did, in a sentence naming the strokes along its
 // boundary loops (seams first; sketch may be null), the cut's ends (world mm) and lengths, and

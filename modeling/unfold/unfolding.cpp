@@ -136,20 +136,15 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
       const std::optional<FragmentedOpening> fragments = fragmentedOpening(model, panel, sketch);
       const DiskCut cut = fragments ? DiskCut{} : diskCut(model, panel);
       PanelMesh opened = cut.model_edges.empty() ? PanelMesh{} : cutPanel(model, panel.panel, cut.model_edges);
-      if (opened.isDisk()) {
+      if (fragments) {
+        job.diag.error(Code::PanelNotDisk, describeFragmentedOpening(*fragments, job.pattern.name), fragments->border);
+      } else if (opened.isDisk()) {
         std::string stroke;
         const std::string why = describeDiskCut(model, panel, cut, job.pattern.name, sketch, stroke);
         job.diag.warning(Code::PanelCut, why, stroke);
         job.diag.warnings.back().panel = panel.panel;
         disk_cuts.insert(cut.model_edges.begin(), cut.model_edges.end());
         panel = std::move(opened);
-      } else if (fragments) {
-        job.diag.error(Code::PanelNotDisk,
-                       job.pattern.name + " is not a topological disk: the opening along border '" + fragments->border + "' comes out as " +
-                           std::to_string(fragments->holes) +
-                           " separate holes (the surface is trimmed in patches along it, where the outline it runs along crosses "
-                           "another view's), so it cannot be flattened as drawn; draw the border, and the outline under it, straighter.",
-                       fragments->border);
       } else {
         job.diag.error(Code::PanelNotDisk, describeNonDiskPanel(panel, defect, job.pattern.name));
       }

@@ -207,10 +207,25 @@ Json readJson(const QString& path) {
 class TestFlatten : public QObject {
   Q_OBJECT
  private slots:
+  void cutCylinderFlattensToItsRectangle_data() {
+    // Cut along a wall line (its first and last columns apart), or welded all round, a tube with
+    // two rims, which is cut on along the shortest way from rim to rim (a wall line) with the
+    // warning panel-cut: the same rectangle either way.
+    QTest::addColumn<int>("columns");
+    QTest::addColumn<bool>("cut_on");
+    QTest::newRow("cut along a seam") << kSides + 1 << false;
+    QTest::newRow("seamless tube, cut on") << kSides << true;
+  }
   void cutCylinderFlattensToItsRectangle() {
+    QFETCH(int, columns);
+    QFETCH(bool, cut_on);
     QTemporaryDir dir;
-    const FlattenResult r = flattenFile(writeFile(dir, "cylinder.obj", obj(Cylinder{}, false)));
-    QVERIFY(r.ok && r.diag.ok());
+    Cylinder cylinder;
+    cylinder.columns = columns;
+    const FlattenResult r = flattenFile(writeFile(dir, "cylinder.obj", obj(cylinder, false)));
+    QVERIFY(r.ok && r.diag.errors.empty());
+    QCOMPARE(r.diag.warnings.size(), size_t(cut_on ? 1 : 0));
+    if (cut_on) QCOMPARE(r.diag.warnings[0].code, Code::PanelCut);
     QCOMPARE(r.unfolding.patterns.size(), size_t(1));
     const Pattern& p = r.unfolding.patterns[0];
     QCOMPARE(p.name, std::string("upper"));
@@ -225,23 +240,6 @@ class TestFlatten : public QObject {
     QVERIFY(std::abs(r.unfolding.seams[0].length_a_mm - kHeight) <= 1e-3 * kHeight);
     QVERIFY(std::abs(r.unfolding.seams[0].length_b_mm - kHeight) <= 1e-3 * kHeight);
     QCOMPARE(r.developability.percent_developable, 100.0);
-  }
-
-  void seamlessTubeIsCutOnAndFlattensToItsRectangle() {
-    // The same cylinder welded all round, a tube with two rims: it is cut on along the shortest
-    // way from rim to rim (a wall line), with a warning, and unfolds to the same rectangle.
-    QTemporaryDir dir;
-    Cylinder tube;
-    tube.columns = kSides;
-    const FlattenResult r = flattenFile(writeFile(dir, "tube.obj", obj(tube, false)));
-    QVERIFY(r.ok && r.diag.errors.empty());
-    QCOMPARE(r.diag.warnings.size(), size_t(1));
-    QCOMPARE(r.diag.warnings[0].code, Code::PanelCut);
-    QCOMPARE(r.unfolding.patterns.size(), size_t(1));
-    const auto [w, h] = rectangleSides(r.unfolding.patterns[0]);
-    QVERIFY2(std::abs(w - kWidth) <= 1e-3 * kWidth && std::abs(h - kHeight) <= 1e-3 * kHeight, qPrintable(QString("%1 x %2").arg(w).arg(h)));
-    QCOMPARE(r.unfolding.seams.size(), size_t(1));
-    for (double side : {r.unfolding.seams[0].length_a_mm, r.unfolding.seams[0].length_b_mm}) QVERIFY(std::abs(side - kHeight) <= 1e-3 * kHeight);
   }
 
   void trayIsWarnedAboutAndCutFlat() {

@@ -29,6 +29,17 @@ PatternFigures figures(const test::GridMesh& g, const Eigen::MatrixX2d& uv) {
   return measurePattern(g.V, g.F, uv, boundaryLoops(g.F, static_cast<int>(g.V.rows())));
 }
 
+// The example cylinder's rim: the top view's 96-gon of radius 40 mm.
+const double kExamplePerimeter_mm = 96 * 2 * 40 * std::sin(M_PI / 96);
+
+// The length (mm) of a pattern's unsewn outline, its rims.
+double rimLength(const Pattern& p) {
+  double rims = 0;
+  for (const PatternLine& l : p.lines)
+    if (l.kind == PatternLine::Kind::Cut) rims += (p.uv.row(l.a) - p.uv.row(l.b)).norm();
+  return rims;
+}
+
 // Every outline edge of the mesh, as trueOutline takes them.
 std::vector<std::array<int, 2>> outlineEdges(const test::GridMesh& g) {
   std::vector<std::array<int, 2>> edges;
@@ -284,11 +295,9 @@ class TestUnfolding : public QObject {
     const UnfoldResult& u = test::exampleResult("cylinder").unfolding;
     QCOMPARE(u.patterns.size(), size_t(1));
     const Pattern& p = u.patterns[0];
-    double rims = 0;
-    for (const PatternLine& l : p.lines)
-      if (l.kind == PatternLine::Kind::Cut) rims += (p.uv.row(l.a) - p.uv.row(l.b)).norm();
-    const double perimeter = 96 * 2 * 40 * std::sin(M_PI / 96);
-    QVERIFY2(std::abs(rims / (2 * perimeter) - 1) < 5e-3, qPrintable(QString("rims %1 vs 2 x %2").arg(rims).arg(perimeter)));
+    const double rims = rimLength(p);
+    QVERIFY2(std::abs(rims / (2 * kExamplePerimeter_mm) - 1) < 5e-3,
+             qPrintable(QString("rims %1 vs 2 x %2").arg(rims).arg(kExamplePerimeter_mm)));
     QCOMPARE(u.seams.size(), size_t(1));
     for (double side : {u.seams[0].length_a_mm, u.seams[0].length_b_mm})
       QVERIFY2(std::abs(side / 100 - 1) < 5e-3, qPrintable(QString("seam side %1").arg(side)));
@@ -309,11 +318,9 @@ class TestUnfolding : public QObject {
     QCOMPARE(r.unfolding.patterns.size(), size_t(1));
     const Pattern& p = r.unfolding.patterns[0];
     QVERIFY(p.panel.isDisk());
-    double rims = 0;
-    for (const PatternLine& l : p.lines)
-      if (l.kind == PatternLine::Kind::Cut) rims += (p.uv.row(l.a) - p.uv.row(l.b)).norm();
-    const double perimeter = 96 * 2 * 40 * std::sin(M_PI / 96);
-    QVERIFY2(std::abs(rims / (2 * perimeter) - 1) < 5e-3, qPrintable(QString("rims %1 vs 2 x %2").arg(rims).arg(perimeter)));
+    const double rims = rimLength(p);
+    QVERIFY2(std::abs(rims / (2 * kExamplePerimeter_mm) - 1) < 5e-3,
+             qPrintable(QString("rims %1 vs 2 x %2").arg(rims).arg(kExamplePerimeter_mm)));
     QCOMPARE(r.unfolding.seams.size(), size_t(1));
     const SeamFigures& cut = r.unfolding.seams[0];
     QCOMPARE(cut.id, std::string("panel-0-cut"));

@@ -79,6 +79,9 @@ std::optional<std::vector<Eigen::Vector3d>> matchSilhouettes(As2DAsPossibleSolve
 
 namespace {
 
+// How much farther than the nearest outline point a vertex may slide to keep a pulled coordinate.
+constexpr double kSlideReach = 3;
+
 // The outline point with the same canvas coordinate `c` as q, nearest to q along the other one.
 std::optional<Eigen::Vector2d> alongAxisOnto(const std::vector<Outline>& outlines, const Eigen::Vector2d& q, int c) {
   std::optional<Eigen::Vector2d> best;
@@ -89,6 +92,14 @@ std::optional<Eigen::Vector2d> alongAxisOnto(const std::vector<Outline>& outline
       const Eigen::Vector2d x = a + (b - a) * ((q[c] - a[c]) / (b[c] - a[c]));
       if (!best || (x - q).norm() < (*best - q).norm()) best = x;
     }
+  return best;
+}
+
+// The nearer of the two along-axis outline points.
+std::optional<Eigen::Vector2d> nearestAlongAnAxis(const std::vector<Outline>& outlines, const Eigen::Vector2d& q) {
+  std::optional<Eigen::Vector2d> best;
+  for (int c : {0, 1})
+    if (auto onto = alongAxisOnto(outlines, q, c); onto && (!best || (*onto - q).norm() < (*best - q).norm())) best = onto;
   return best;
 }
 
@@ -107,41 +118,70 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
   // collapsed one too) until a round without collapse has moved the others.
   enum Pull : char { Nearest, AlongAxis, Left };
   std::vector<char> pull(M.n_vertices(), Nearest);
+  struct ViewOutlines {
+    ViewFrame frame;
+    std::vector<Outline> outlines;
+  };
+  std::vector<ViewOutlines> views;
+  for (View view : kAllViews)
+    if (auto outlines = silhouetteOutlines(sketch, view); !outlines.empty()) views.push_back({ViewFrame::of(view), std::move(outlines)});
+  // Where vertex v, now at p, is to be held: projected onto each view's silhouettes in turn, in
+  // the coordinates the features and s-edges leave free, until it is inside them all. A coordinate
+  // an earlier view or round pulled is kept where it can be (the vertex slides along it, as it
+  // does along a held one), but not at any price: above a flat front top and beside the side
+  // view's rounded one, sliding at the front's height would send a whole row of vertices to the
+  // side view's apex, so the vertex goes to the nearest point and the shared height moves.
+  auto projectInside = [&](int v, Eigen::Vector3d p, std::array<bool, 3>& moved) {
+    const auto& hard = base.fixed[static_cast<size_t>(v)];
+    const auto& earlier = held.fixed[static_cast<size_t>(v)];
+    for (int pass = 0; pass < 3; ++pass) {
+      bool outside = false;
+      for (const ViewOutlines& w : views) {
+        const Eigen::Vector2d q = w.frame.toCanvas(p);
+        if (insideOutlines(w.outlines, q)) continue;
+        const PolylinePoint on = nearestOnOutlines(w.outlines, q).at;
+        if (on.distance <= tolerance_mm) continue;
+        const bool hu = hard[static_cast<size_t>(w.frame.u_axis)], hv = hard[static_cast<size_t>(w.frame.v_axis)];
+        if (hu && hv) continue;
+        const char how = pull[static_cast<size_t>(v)];
+        auto pulledAlready = [&](int axis) { return earlier[static_cast<size_t>(axis)] || moved[static_cast<size_t>(axis)]; };
+        const bool pu = pulledAlready(w.frame.u_axis), pv = pulledAlready(w.frame.v_axis);
+        std::optional<Eigen::Vector2d> target;
+        if (hu != hv) {
+          target = alongAxisOnto(w.outlines, q, hu ? 0 : 1);  // one coordinate is held: slide along the other
+        } else {
+          // One coordinate pulled already: slide along the other if that is not far (after a
+          // collapse, at any distance).
+          if (pu != pv)
+            if (auto onto = alongAxisOnto(w.outlines, q, pu ? 0 : 1); onto && (how == AlongAxis || (*onto - q).norm() <= kSlideReach * on.distance))
+              target = onto;
+          if (!target) target = how == AlongAxis ? nearestAlongAnAxis(w.outlines, q) : on.point;
+        }
+        if (!target) continue;
+        outside = true;
+        for (int k = 0; k < 2; ++k) {
+          const int axis = k == 0 ? w.frame.u_axis : w.frame.v_axis;
+          if (!hard[static_cast<size_t>(axis)]) p[axis] = (*target)[k], moved[static_cast<size_t>(axis)] = true;
+        }
+      }
+      if (!outside) break;
+    }
+    return p;
+  };
   int done = 0;
   for (; done < rounds; ++done) {
     bool outside_any = false;
     FixedCoordinates round = held;
     std::vector<int> pulled;
-    for (View view : kAllViews) {
-      const std::vector<Outline> outlines = silhouetteOutlines(sketch, view);
-      if (outlines.empty()) continue;
-      const ViewFrame f = ViewFrame::of(view);
-      for (auto v : M.vertices()) {
-        const char how = pull[static_cast<size_t>(v.idx())];
-        if (how == Left) continue;
-        const Eigen::Vector2d q = f.toCanvas(toEigen(M.point(v)));
-        if (insideOutlines(outlines, q)) continue;
-        const PolylinePoint on = nearestOnOutlines(outlines, q).at;
-        if (on.distance <= tolerance_mm) continue;
-        const auto& h = round.fixed[static_cast<size_t>(v.idx())];
-        const bool hu = h[static_cast<size_t>(f.u_axis)], hv = h[static_cast<size_t>(f.v_axis)];
-        std::optional<Eigen::Vector2d> target;
-        if (hu != hv) {
-          target = alongAxisOnto(outlines, q, hu ? 0 : 1);  // one coordinate is held: slide along the other
-        } else if (how == AlongAxis) {
-          for (int c : {0, 1})
-            if (auto onto = alongAxisOnto(outlines, q, c); onto && (!target || (*onto - q).norm() < (*target - q).norm())) target = onto;
-        } else {
-          target = on.point;
-        }
-        if (!target) continue;
-        outside_any = true;
-        for (int k = 0; k < 2; ++k) {
-          const int axis = k == 0 ? f.u_axis : f.v_axis;
-          if (!h[static_cast<size_t>(axis)]) round.fix(v.idx(), axis, (*target)[k]);
-        }
-        pulled.push_back(v.idx());
-      }
+    for (auto v : M.vertices()) {
+      if (pull[static_cast<size_t>(v.idx())] == Left) continue;
+      std::array<bool, 3> moved{false, false, false};
+      const Eigen::Vector3d target = projectInside(v.idx(), toEigen(M.point(v)), moved);
+      if (!moved[0] && !moved[1] && !moved[2]) continue;
+      outside_any = true;
+      for (int axis = 0; axis < 3; ++axis)
+        if (moved[static_cast<size_t>(axis)]) round.fix(v.idx(), axis, target[axis]);
+      pulled.push_back(v.idx());
     }
     if (!outside_any) break;
     FixedCoordinates fixed = round;

@@ -30,12 +30,13 @@ std::optional<std::vector<Eigen::Vector3d>> matchSilhouettes(As2DAsPossibleSolve
                                                              const std::vector<VertexConstraint>& constraints);
 
 // After matching, parts of the model may still reach beyond an outline. Each round holds every
-// vertex found outside a view's silhouettes at the nearest outline point (that view's two
-// coordinates, unless a feature or an s-edge already holds them) with the features and s-edges, and solves
-// again with identity targets. A vertex whose pull collapsed a triangle is pulled along one
-// canvas axis instead, and if that collapses one too it is left free, until a round without
-// collapse has moved the others. Stops when nothing reaches beyond `tolerance_mm` or after `rounds`.
-// Returns the rounds run.
+// vertex found outside a view's silhouettes where it is projected inside all of them (each view
+// moves that view's two coordinates, unless a feature or an s-edge holds them; a coordinate
+// already pulled is kept where sliding along the other reaches the outline nearby) with the
+// features and s-edges, and solves again with identity targets. A vertex whose pull collapsed a
+// triangle is pulled along canvas axes only, and if that collapses one too it is left free, until a
+// round without collapse has moved the others. Stops when nothing reaches beyond `tolerance_mm`
+// or after `rounds`. Returns the rounds run.
 int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh& H, const Sketch& sketch,
                         const std::vector<StrokeSelection>& selection, const std::vector<VertexConstraint>& constraints,
                         double tolerance_mm, int rounds);

@@ -94,6 +94,21 @@ class TestOptimizationLoop : public QObject {
     QCOMPARE(none.loop.iterations, 0);
   }
 
+  void aVertexBeyondTwoOutlinesIsPulledInsideBoth() {
+    // A pouch (from the corpus) whose bottom is level in the front view and rounded in the side
+    // view: a vertex below both is pulled up onto the front's bottom first. Held at that height,
+    // the side view could only slide it to its outline's lowest point, which a whole row of
+    // vertices cannot share, so it was left 0.12 mm outside. It goes to the nearest point of both.
+    const PipelineResult r = runPipeline(loadRegression("pouch-level-bottom-rounded-side.sfold"), {});
+    QVERIFY(r.ok);
+    const ConstraintFigures& c = r.constraints;
+    qInfo("protrusion %.3f mm after %d pull-back rounds", c.silhouette_max_protrusion_mm, r.loop.protrusion_rounds);
+    QVERIFY2(c.silhouette_max_protrusion_mm <= kProtrusionTolerance_mm, qPrintable(QString::number(c.silhouette_max_protrusion_mm)));
+    QVERIFY2(c.silhouette_max_dev_mm <= kExactMatch_mm, qPrintable(QString::number(c.silhouette_max_dev_mm)));
+    QCOMPARE(c.silhouette_coverage, 1.0);
+    QVERIFY2(c.feature_max_dev_mm <= kExactMatch_mm, qPrintable(QString::number(c.feature_max_dev_mm)));
+  }
+
   void aSystemThatCannotBeSolvedEndsTheLoopNotTheRun() {
     // Fold targets that are not numbers make the first developability solve fail: the loop
     // stops with loop-stopped, ok, and the model exactly as it came in.

@@ -1,6 +1,5 @@
 // The feature-aware tessellation and the draft model, over every example.
 #include "develop/angle_defect.h"
-#include "io/project_file.h"
 #include "pipeline/pipeline.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
@@ -23,13 +22,11 @@ namespace {
 // This suite checks the tessellation and the draft model.
 const PipelineResult& resultFor(const std::string& name) { return exampleResult(name, true); }
 
-// The draft model of a project in tests/data/regression (a failed run if it cannot be read).
+// The draft model of a project in tests/data/regression.
 PipelineResult draftOf(const std::string& file) {
-  const io::LoadResult loaded = io::readProject(std::string(SKETCHFOLD_TEST_DATA) + "/regression/" + file);
-  if (!loaded.project) return {};
   PipelineOptions o;
   o.initialize_only = true;
-  return runPipeline(loaded.project->sketch, o);
+  return runPipeline(loadRegression(file), o);
 }
 
 double shortestEdge(const TriMesh& m) {

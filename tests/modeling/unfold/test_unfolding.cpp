@@ -1,6 +1,5 @@
 // Unfolding: ABF++ and its layout against analytic oracles, CGAL's LSCM as the reference,
 // and the figures of every example's patterns.
-#include "io/project_file.h"
 #include "pipeline/pipeline.h"
 #include "support/examples.h"
 #include "support/grid_meshes.h"
@@ -212,9 +211,7 @@ class TestUnfolding : public QObject {
     // no full-step iterate could stand (outline-not-trued, the seam's sides left apart). Steps
     // shortened until valid true it as far as it goes: no flips, no overlap, the seam's two sides
     // within 1 mm of each other.
-    const io::LoadResult loaded = io::readProject(std::string(SKETCHFOLD_TEST_DATA) + "/regression/knee-high-traced-level-sole.sfold");
-    QVERIFY(loaded.project);
-    const PipelineResult r = runPipeline(loaded.project->sketch, {});
+    const PipelineResult r = runPipeline(test::loadRegression("knee-high-traced-level-sole.sfold"), {});
     QVERIFY2(r.ok, r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
     for (const Diagnostic& d : r.unfolding.diag.warnings) QVERIFY2(d.code != Code::OutlineNotTrued, d.message.c_str());
     for (const Pattern& p : r.unfolding.patterns) {
@@ -338,9 +335,7 @@ class TestUnfolding : public QObject {
     // A traced clutch (from the corpus) whose zip opening comes out as 9 holes along the top: a
     // disk cut would join them with bridges across the opening, so the panel is refused, and the
     // error names the zip.
-    const io::LoadResult loaded = io::readProject(std::string(SKETCHFOLD_TEST_DATA) + "/regression/clutch-traced-zip-in-patches.sfold");
-    QVERIFY(loaded.project);
-    const PipelineResult r = runPipeline(loaded.project->sketch, {});
+    const PipelineResult r = runPipeline(test::loadRegression("clutch-traced-zip-in-patches.sfold"), {});
     QVERIFY(r.ok);
     QVERIFY(r.unfolding.patterns.empty());
     QCOMPARE(r.diag.errors.size(), size_t(1));

@@ -49,15 +49,20 @@ void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log
   for (View v : kAllViews)
     for (Stroke& s : sketch.view(v).strokes) {
       if (s.points.size() > kMaxStrokePoints || !traced(s)) continue;
-      // Faired where that keeps within kMaxMove_mm, else only smoothed.
-      std::vector<Eigen::Vector2d> smooth = smoothFreehand(s.points, s.closed, kTracedSpacing_mm);
+      // Faired where that keeps within kMaxMove_mm (closer to the smoothed trace if need be: a
+      // point of a noisy trace can lie 0.8 mm off it, and the fairing's own half millimetre comes
+      // on top), else only smoothed.
+      const std::vector<Eigen::Vector2d> smooth = smoothFreehand(s.points, s.closed, kTracedSpacing_mm);
       if (smooth.size() < 2) continue;
-      std::vector<Eigen::Vector2d> fair = fairTrace(s.points, smooth, s.closed, kTracedSpacing_mm);
-      if (!s.closed)  // its ends are where it was aimed
-        for (auto* p : {&smooth, &fair}) p->front() = s.points.front(), p->back() = s.points.back();
-      double d = moved(s.points, fair, s.closed);
-      if (d <= kMaxMove_mm) smooth = std::move(fair);
-      else d = moved(s.points, smooth, s.closed);
+      auto aimed = [&](std::vector<Eigen::Vector2d> p) {  // an open stroke's ends are where it was aimed
+        if (!s.closed) p.front() = s.points.front(), p.back() = s.points.back();
+        return p;
+      };
+      std::vector<Eigen::Vector2d> kept;
+      double d = kMaxMove_mm + 1;
+      for (double tolerance = kMaxFairing_mm; tolerance >= kMaxFairing_mm / 4 && d > kMaxMove_mm; tolerance /= 2)
+        d = moved(s.points, kept = aimed(fairTrace(s.points, smooth, s.closed, kTracedSpacing_mm, tolerance)), s.closed);
+      if (d > kMaxMove_mm) d = moved(s.points, kept = aimed(smooth), s.closed);
       if (d > kMaxMove_mm) {
         diag.warning(Code::ConditioningSkipped, "Stroke '" + s.id + "' is traced densely, but smoothing it would move it by " + mm(d) +
                                                     " (more than " + mm(kMaxMove_mm) + "); it is modelled as drawn. Redraw it more smoothly.",
@@ -65,7 +70,7 @@ void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log
         continue;
       }
       StrokeConditioning& e = entry(log, s);
-      s.points = std::move(smooth);
+      s.points = std::move(kept);
       e.smoothed = true;
       e.moved_mm = std::max(e.moved_mm, d);
     }
@@ -198,16 +203,9 @@ void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log,
     }
 }
 
-// The points of an outline within kMaxMove_mm of `level` (canvas coordinate c) and of the
-// border `drawn` along it go to that height, and the run's inner points, then on one line, are
-// dropped: the hull's exact Booleans slow down five-fold on a traced run of a hundred collinear
-// points. Returns how far a point moved (0: the outline is unchanged).
-double levelRunUnder(Stroke& outline, const std::vector<Eigen::Vector2d>& drawn, int c, double level) {
-  double d = 0;
-  for (Eigen::Vector2d& p : outline.points)
-    if (std::abs(p[c] - level) <= kMaxMove_mm && distanceToPolyline(drawn, false, p) <= kMaxMove_mm)
-      d = std::max(d, std::abs(p[c] - level)), p[c] = level;
-  if (d <= 1e-9) return 0;
+// The inner points of an outline's runs at `level` (canvas coordinate c): the hull's exact
+// Booleans slow down five-fold on a traced run of a hundred collinear points.
+void dropInnerLevelPoints(Stroke& outline, int c, double level) {
   std::vector<Eigen::Vector2d> kept;
   const size_t n = outline.points.size();
   for (size_t i = 0; i < n; ++i) {
@@ -215,6 +213,18 @@ double levelRunUnder(Stroke& outline, const std::vector<Eigen::Vector2d>& drawn,
     if (!(prev[c] == level && p[c] == level && next[c] == level)) kept.push_back(p);
   }
   if (kept.size() >= 3) outline.points = std::move(kept);
+}
+
+// The points of an outline within kMaxMove_mm of `level` (canvas coordinate c) and of the
+// border `drawn` along it go to that height, and the run's inner points, then on one line, are
+// dropped. Returns how far a point moved (0: the outline is unchanged).
+double levelRunUnder(Stroke& outline, const std::vector<Eigen::Vector2d>& drawn, int c, double level) {
+  double d = 0;
+  for (Eigen::Vector2d& p : outline.points)
+    if (std::abs(p[c] - level) <= kMaxMove_mm && distanceToPolyline(drawn, false, p) <= kMaxMove_mm)
+      d = std::max(d, std::abs(p[c] - level)), p[c] = level;
+  if (d <= 1e-9) return 0;
+  dropInnerLevelPoints(outline, c, level);
   return d;
 }
 
@@ -292,6 +302,38 @@ void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeCondition
     }
 }
 
+// A traced silhouette's points within kLevelBand_mm of its extent on an axis its view shares
+// with another silhouetted view go to that extent (a clutch's bottom, a box's side). Traced, such
+// a run wobbles a tenth or two about the extent: where the other view reaches the extent at a
+// point (a clutch's bottom seen from the side comes to a V), the hull's bottom is then
+// this run's face along a strip a hundredth of a millimetre wide, and its triangles of hundredths
+// of a degree make the deformation systems singular. After snapExtents, so both views agree.
+void levelExtentRuns(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
+  constexpr double kLevelBand_mm = 0.25;  // as snapVertexCoordinates: half a pixel at the usual zoom
+  for (View v : kAllViews)
+    for (View other : kAllViews) {
+      if (other == v || silhouetteOutlines(sketch, other).empty()) continue;
+      const int c = ViewFrame::of(v).canvasCoordinate(sharedAxis(v, other));
+      for (Stroke& s : sketch.view(v).strokes) {
+        const auto it = log.find(s.id);
+        if (s.type != StrokeType::Silhouette || !s.closed || it == log.end() || !it->second.smoothed) continue;
+        double lo = 1e300, hi = -1e300;
+        for (const Eigen::Vector2d& p : s.points) lo = std::min(lo, p[c]), hi = std::max(hi, p[c]);
+        for (double level : {lo, hi}) {
+          double d = 0;
+          int at = 0;
+          for (Eigen::Vector2d& p : s.points)
+            if (std::abs(p[c] - level) <= kLevelBand_mm) d = std::max(d, std::abs(p[c] - level)), p[c] = level, ++at;
+          if (at < 2) continue;  // an apex: nothing to level
+          dropInnerLevelPoints(s, c, level);
+          if (d <= 1e-9) continue;
+          it->second.levelled = true;
+          it->second.moved_mm = std::max(it->second.moved_mm, d);
+        }
+      }
+    }
+}
+
 }  // namespace
 
 Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& diag) {
@@ -299,6 +341,7 @@ Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& d
   smoothTraces(sketch, log, diag);
   snapExtents(sketch, log, diag);
   snapVertexCoordinates(sketch, log);
+  levelExtentRuns(sketch, log);
   levelPairs(sketch, log);
   bordersOntoOutlines(sketch, log, diag);
   snapStrokeEnds(sketch, log);

@@ -4,13 +4,16 @@
 //
 // - A traced stroke (its points closer than kTracedSpacing_mm apart, as a tablet samples) is
 //   smoothed and resampled as the app's freehand pen does (sketch/freehand: the corners drawn
-//   kept), at kTracedSpacing_mm, then faired (fairTrace: the jitter smoothing leaves taken out).
+//   kept), at kTracedSpacing_mm, then faired (fairTrace: the jitter smoothing leaves taken out;
+//   held closer to the smoothed trace where that is needed to stay within kMaxMove_mm).
 // - Views whose silhouettes nearly agree on the axis they share (within the validation's
 //   tolerance) are made to agree exactly: the later view's strokes are mapped linearly along
 //   that axis onto the earlier view's silhouette extent (front before side before top), as the
 //   app's snapping does while drawing.
 // - A traced silhouette's points within a quarter millimetre of an earlier view's outline vertex
 //   coordinate on the shared axis go exactly there, as the app puts them.
+// - A traced silhouette's points within a quarter millimetre of its extent on an axis its view
+//   shares with another silhouetted view go to that extent (a straight bottom is level).
 // - A pair of strokes both drawn level on their views' shared axis, within kMaxMove_mm of one
 //   height, go to that height (with the run of the outline under a border pair): the two
 //   extrusions then cut the hull along one curve.
@@ -41,7 +44,7 @@ struct StrokeConditioning {
   bool extent_snapped = false;  // its view mapped onto another view's extent
   bool vertices_snapped = false;  // points put at another view's outline vertex coordinates
   bool onto_outline = false;    // a border drawn along a silhouette made that run of the outline
-  bool levelled = false;       // a level pair (or the outline run under a border pair) put at one height
+  bool levelled = false;       // put at one height: a level pair, the outline run under a border pair, a traced run along an extent
   bool ends_snapped = false;    // a seam's or border's ends put onto the outline or border they stopped short of
   int points_before = 0, points_after = 0;
   double moved_mm = 0;          // the farthest any of its points moved (to the new polyline)

@@ -187,11 +187,11 @@ Points smoothFreehand(const Points& trace, bool closed, double spacing_mm) {
   return kept.size() >= (closed ? 3u : 2u) ? kept : out;
 }
 
-Points fairTrace(const Points& trace, const Points& smooth, bool closed, double spacing_mm) {
+Points fairTrace(const Points& trace, const Points& smooth, bool closed, double spacing_mm, double max_tolerance_mm) {
   if (trace.empty() || smooth.size() < 3 || !(spacing_mm > 0)) return smooth;
   double squares = 0;
   for (const Eigen::Vector2d& p : trace) squares += std::pow(distanceToPolyline(smooth, closed, p), 2);
-  const double tolerance = std::min(3 * std::sqrt(squares / static_cast<double>(trace.size())), kMaxFairing_mm);
+  const double tolerance = std::min(3 * std::sqrt(squares / static_cast<double>(trace.size())), max_tolerance_mm);
   Points ring = smooth;
   if (closed) ring.push_back(ring.front());
   Points q = simplifyPolyline(ring, tolerance);
@@ -201,15 +201,20 @@ Points fairTrace(const Points& trace, const Points& smooth, bool closed, double 
   const size_t n = q.size() - 1;  // closed: q[n] == q[0]
   for (size_t i = closed ? 0 : 1; i < n; ++i)
     if (turnAt(q[i == 0 ? n - 1 : i - 1], q[i], q[i + 1]) > kCornerTurn) corners.push_back(i);
+  // The curve is known only to within the noise: points that resolve less than a quarter of it
+  // resolve the hand's wobble, and every one of them becomes a crease vertex of the hull and a
+  // constraint of the tessellation (a traced clutch kept 324 points where 38 were drawn, and its
+  // mesh had triangles of 0.07 degrees).
+  const double keep = std::max(0.02 * spacing_mm, tolerance / 4);
   if (closed && corners.empty()) {
-    Points out = hermiteRun(q, true, spacing_mm);
+    Points out = simplifyPolyline(hermiteRun(q, true, spacing_mm), keep);
     out.pop_back();  // the first point again
-    return out;
+    return out.size() >= 3 ? out : smooth;
   }
   if (closed) q.pop_back();  // the first point again
   std::vector<Points> curves;
   for (const Points& run : runsBetweenCorners(std::move(q), closed, std::move(corners)))
-    curves.push_back(simplifyPolyline(hermiteRun(run, false, spacing_mm), 0.02 * spacing_mm));
+    curves.push_back(simplifyPolyline(hermiteRun(run, false, spacing_mm), keep));
   return joinRuns(curves, closed);
 }
 

@@ -19,13 +19,14 @@ std::vector<Eigen::Vector2d> smoothFreehand(const std::vector<Eigen::Vector2d>& 
 // (0.1-0.2 mm over a few mm), enough for two views' outlines that should meet in one 3D curve to
 // cross each other all along it. `smooth` (smoothFreehand of `trace`) is simplified to within
 // three times the trace's noise (the RMS distance of its points from `smooth`; at most
-// kMaxFairing_mm), so a straight run becomes straight, and a smooth curve through what is left
+// `max_tolerance_mm`), so a straight run becomes straight, and a smooth curve through what is left
 // (cubic Hermite spans, tangents along the neighbours' chords) is sampled about every
-// `spacing_mm`, corners (turns over 40°) kept sharp.
+// `spacing_mm`, corners (turns over 40°) kept sharp, and only the samples needed to stay within
+// a quarter of that noise (at least 2 % of the spacing) are kept.
 // Canvas millimetres; the ends of an open stroke stay.
 inline constexpr double kMaxFairing_mm = 0.6;
 std::vector<Eigen::Vector2d> fairTrace(const std::vector<Eigen::Vector2d>& trace, const std::vector<Eigen::Vector2d>& smooth, bool closed,
-                                       double spacing_mm);
+                                       double spacing_mm, double max_tolerance_mm = kMaxFairing_mm);
 
 // Douglas-Peucker: the fewest of an open polyline's points (its ends kept) that stay within
 // `tolerance_mm` of the line through each run they replace.

@@ -109,6 +109,21 @@ class TestOptimizationLoop : public QObject {
     QVERIFY2(c.feature_max_dev_mm <= kExactMatch_mm, qPrintable(QString::number(c.feature_max_dev_mm)));
   }
 
+  void aTracedClutchIsMeshedWithoutSliversAndItsSystemsSolve() {
+    // A traced clutch (from the corpus): its front's bottom wobbled a tenth about the side
+    // view's V-shaped bottom, and the hull's bottom was a strip a hundredth of a millimetre wide.
+    // Its triangles of 0.004 degrees made the first developability system singular: the loop
+    // stopped before its first iteration and left the draft 2.2 mm outside the side outline.
+    const PipelineResult r = runPipeline(loadRegression("clutch-traced-v-bottom.sfold"), {});
+    QVERIFY(r.ok);
+    qInfo("smallest angle %.3f deg, %d iterations, protrusion %.3f mm", r.tessellation.stats.min_angle_deg, r.loop.iterations,
+          r.constraints.silhouette_max_protrusion_mm);
+    QVERIFY(r.tessellation.stats.min_angle_deg >= 0.5);
+    for (const Diagnostic& d : r.diag.warnings) QVERIFY2(d.code != Code::LoopStopped, d.message.c_str());
+    QVERIFY(r.loop.iterations >= 1);
+    QVERIFY2(r.constraints.silhouette_max_protrusion_mm <= kProtrusionTolerance_mm, qPrintable(QString::number(r.constraints.silhouette_max_protrusion_mm)));
+  }
+
   void aSystemThatCannotBeSolvedEndsTheLoopNotTheRun() {
     // Fold targets that are not numbers make the first developability solve fail: the loop
     // stops with loop-stopped, ok, and the model exactly as it came in.

@@ -4,7 +4,8 @@
 // made to agree exactly; a border traced along an outline becomes its run; traced straight edges
 // come out straight; a border along an outline that stops short of its corner reaches it; seam
 // ends that stop short are put on; a pair drawn level goes to one
-// height; a designed sketch is left exactly as it is.
+// height, and so does a traced outline's run along its views' shared extent; a designed sketch is
+// left exactly as it is.
 #include "pipeline/pipeline.h"
 #include "sketch/conditioning.h"
 #include "sketch/outline.h"
@@ -32,6 +33,18 @@ std::vector<Eigen::Vector2d> trace(const std::vector<Eigen::Vector2d>& corners, 
     for (int k = 0; k < steps; ++k) out.push_back(a + (b - a) * (double(k) / steps) + Eigen::Vector2d(noise(rng), noise(rng)));
   }
   if (!closed) out.push_back(corners.back());
+  return out;
+}
+
+// An outline [-w, w] x [0, h] with its corners rounded at radius r (9 points per quarter).
+std::vector<Eigen::Vector2d> roundedRectangle(double w, double h, double r) {
+  std::vector<Eigen::Vector2d> out;
+  const Eigen::Vector2d centres[4] = {{w - r, r}, {w - r, h - r}, {-w + r, h - r}, {-w + r, r}};
+  for (int c = 0; c < 4; ++c)
+    for (int k = 0; k <= 8; ++k) {
+      const double a = M_PI / 2 * (c - 1) + M_PI / 2 * k / 8;
+      out.push_back(centres[c] + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    }
   return out;
 }
 
@@ -95,15 +108,18 @@ class TestConditioning : public QObject {
     const Sketch out = conditionSketch(s, report, diag);
     const auto& points = out.view(View::Front).strokes[0].points;
     double off_bottom = 0, off_arc = 0;
-    int on_bottom = 0;
+    int on_bottom = 0, on_arc = 0;
     for (const Eigen::Vector2d& p : points) {
       if (p.y() < 1) off_bottom = std::max(off_bottom, std::abs(p.y())), ++on_bottom;
-      else if (p.y() > 60) off_arc = std::max(off_arc, std::abs((p - Eigen::Vector2d(0, 60)).norm() - 60));
+      else if (p.y() > 60) off_arc = std::max(off_arc, std::abs((p - Eigen::Vector2d(0, 60)).norm() - 60)), ++on_arc;
     }
-    qInfo("bottom: %d points, up to %.3f mm off; arc: up to %.3f mm off (jitter 0.15 mm)", on_bottom, off_bottom, off_arc);
+    qInfo("bottom: %d points, up to %.3f mm off; arc: %d points, up to %.3f mm off (jitter 0.15 mm)", on_bottom, off_bottom, on_arc, off_arc);
     QCOMPARE(on_bottom, 2);  // its two corners: the edge is one straight segment
     QVERIFY(off_bottom < 0.3);
     QVERIFY(off_arc < 0.3);
+    // Sparse: a point about every 5 mm of the 188 mm arc. Each one becomes a crease vertex of
+    // the hull; kept to 2 % of the spacing, the wobble of the curve kept 57.
+    QVERIFY2(on_arc <= 45, qPrintable(QString::number(on_arc)));
     // Fair: the turn between successive segments on the arc stays near the circle's own.
     for (size_t i = 1; i + 1 < points.size(); ++i) {
       if (points[i].y() < 61) continue;
@@ -118,14 +134,8 @@ class TestConditioning : public QObject {
     // A bag's front: a 330 x 200 mm outline with corners rounded at 20 mm, traced with 0.15 mm
     // of jitter. Its 290 mm bottom meets the corners without a corner to end at; it still comes
     // out straight (the curve through it once bowed by 2.4 mm there and the fairing was refused).
-    std::vector<Eigen::Vector2d> drawn;
     const double w = 165, h = 200, r = 20;
-    const Eigen::Vector2d centres[4] = {{w - r, r}, {w - r, h - r}, {-w + r, h - r}, {-w + r, r}};
-    for (int c = 0; c < 4; ++c)
-      for (int k = 0; k <= 8; ++k) {
-        const double a = M_PI / 2 * (c - 1) + M_PI / 2 * k / 8;
-        drawn.push_back(centres[c] + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
-      }
+    const std::vector<Eigen::Vector2d> drawn = roundedRectangle(w, h, r);
     Sketch s = boxSketch(w, 40, h);
     s.view(View::Front).strokes[0].points = trace(drawn, true, 0.8, 0.15, 11);
     ConditioningReport report;
@@ -149,6 +159,24 @@ class TestConditioning : public QObject {
           turn_max);
     QVERIFY(off_bottom < 0.25);
     QVERIFY(turn_max < 1.0);
+  }
+
+  void aNoisyTraceIsFairedCloserRatherThanOnlySmoothed() {
+    // A backpack's front, 300 x 420 mm with corners rounded at 40 mm, traced densely with 0.2 mm
+    // of jitter: some of its 3,000 points lie 0.7 mm off the smoothed line, and fairing to its
+    // usual tolerance on top of that moves them past 1 mm. Held closer to the smoothed trace, it
+    // is still faired (a few dozen points, not the smoothing's hundreds) within 1 mm.
+    Sketch s = boxSketch(150, 60, 420);
+    s.view(View::Front).strokes[0].points = trace(roundedRectangle(150, 420, 40), true, 0.5, 0.2, 31);
+    ConditioningReport report;
+    Diagnostics diag;
+    conditionSketch(s, report, diag);
+    QVERIFY(diag.warnings.empty());
+    const StrokeConditioning* e = entryFor(report, "f-sil");
+    QVERIFY(e && e->smoothed);
+    qInfo("%d points -> %d, moved up to %.3f mm", e->points_before, e->points_after, e->moved_mm);
+    QVERIFY(e->moved_mm <= kMaxMove_mm);
+    QVERIFY2(e->points_after <= 120, qPrintable(QString::number(e->points_after)));
   }
 
   void seamEndsThatStopShortAreSnappedOn() {
@@ -298,6 +326,35 @@ class TestConditioning : public QObject {
     QCOMPARE(diag.warnings.size(), size_t(1));
     QCOMPARE(diag.warnings[0].code, Code::ConditioningSkipped);
     QCOMPARE(diag.warnings[0].stroke, std::string("f-top"));
+  }
+
+  void tracedRunAlongTheSharedExtentIsLevelledOntoIt() {
+    // A clutch traced with 0.15 mm of jitter: the front's bottom is straight, the side view's
+    // comes to a V. The faired front bottom wobbles a tenth or two about the V's apex height, so
+    // the hull's bottom was the front's face along a strip a hundredth of a millimetre wide.
+    Sketch s;
+    s.view(View::Front).present = s.view(View::Side).present = true;
+    s.view(View::Front).strokes.push_back(
+        makeStroke("f-sil", StrokeType::Silhouette, trace({{-110, 0}, {110, 0}, {110, 130}, {-110, 130}}, true, 0.8, 0.15, 21), true));
+    s.view(View::Side).strokes.push_back(
+        makeStroke("s-sil", StrokeType::Silhouette, trace({{0, 0}, {15, 20}, {15, 130}, {-15, 130}, {-15, 20}}, true, 0.8, 0.15, 22), true));
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    QVERIFY(diag.warnings.empty());
+    const std::vector<Eigen::Vector2d>& front = out.view(View::Front).strokes[0].points;
+    double lo = 1e300, side_lo = 1e300;
+    for (const Eigen::Vector2d& p : front) lo = std::min(lo, p.y());
+    for (const Eigen::Vector2d& p : out.view(View::Side).strokes[0].points) side_lo = std::min(side_lo, p.y());
+    QCOMPARE(lo, side_lo);  // the views agree on the extent (snapExtents)
+    int at = 0;
+    for (const Eigen::Vector2d& p : front) {
+      QVERIFY2(p.y() == lo || p.y() - lo > 0.25, qPrintable(QString("a point %1 mm above the bottom").arg(p.y() - lo)));
+      at += p.y() == lo;
+    }
+    QCOMPARE(at, 2);  // the bottom run is one segment, its inner points dropped
+    const StrokeConditioning* e = entryFor(report, "f-sil");
+    QVERIFY(e && e->levelled && e->moved_mm <= kMaxMove_mm);
   }
 
   void levelPairTracedApartIsLevelledAndTheModelLiesOnBoth() {

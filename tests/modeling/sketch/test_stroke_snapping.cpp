@@ -72,7 +72,7 @@ class TestStrokeSnapping : public QObject {
     const auto traced = trace(circle, true, 1.0);
     const auto smooth = smoothFreehand(traced, true, 2.0);
     const auto f = fairTrace(traced, smooth, true, 2.0);
-    QVERIFY(f.size() > 100);
+    QVERIFY(f.size() >= 60);  // a curve as fine as the 64-gon traced, not a few control points
     QVERIFY(std::find(f.begin(), f.end(), smooth.front()) != f.end());
     for (size_t i = 0; i < f.size(); ++i) {
       QVERIFY(std::abs(f[i].norm() - 40) < 0.3);

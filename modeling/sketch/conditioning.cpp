@@ -114,15 +114,19 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
         // trims nothing, goes; else the rounded corner's first facets, a few tenths under the
         // border, would be opened too, and the rim would leave the border and the other views'
         // outlines there.
+        // Straight along a bottom and a few millimetres on past where its rounded corners begin,
+        // the border lies within the band of the corner too, and following all of it opened the
+        // corners' first facets: the rim along the sides sat 0.45 mm up, above the side view's
+        // bottom. So an end outside is cut first, and the whole border followed only if that fails.
         const std::vector<Eigen::Vector2d>* drawn = &s.points;
-        std::optional<std::vector<Eigen::Vector2d>> inner;
-        auto along = followOutline(s.points, o->points, kMaxMove_mm);
-        if (!along && (locate(o->points, s.points.front()) == Side::Outside || locate(o->points, s.points.back()) == Side::Outside)) {
+        std::optional<std::vector<Eigen::Vector2d>> inner, along;
+        if (locate(o->points, s.points.front()) == Side::Outside || locate(o->points, s.points.back()) == Side::Outside) {
           inner = clipToRegion(s.points, o->points);
-          if (!inner || !mostlyOn(s.points, *inner, o->points)) continue;
-          drawn = &*inner;
-          along = followOutline(*drawn, o->points, kMaxMove_mm);
+          if (inner && mostlyOn(s.points, *inner, o->points)) along = followOutline(*inner, o->points, kMaxMove_mm);
+          if (along) drawn = &*inner;
+          else inner.reset();
         }
+        if (!along) along = followOutline(s.points, o->points, kMaxMove_mm);
         if (!along || along->size() < 2) continue;
         // Both ways: an end carried on to the outline's corner (followOutline) leaves every drawn
         // point on the run.

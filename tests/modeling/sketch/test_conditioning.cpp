@@ -298,6 +298,28 @@ class TestConditioning : public QObject {
     QVERIFY2(r.constraints.silhouette_coverage >= 1 - 1e-9, qPrintable(QString::number(r.constraints.silhouette_coverage)));
   }
 
+  void borderDrawnOnPastWhereTheCornersBeginEndsThere() {
+    // A backpack's bottom opening drawn straight along the bottom and 4.5 mm on past where the
+    // 20 mm corners begin, 0.5 mm under them there. Followed all along, it took the corners'
+    // first facets with it, and the open bottom's rim along the sides sat 0.45 mm up, above the
+    // side view's bottom (which the model then did not cover). It ends where the corners begin.
+    const double w = 150, h = 420, r = 20;
+    Sketch s = boxSketch(w, 60, h);
+    s.view(View::Front).strokes[0].points = roundedRectangle(w, h, r);
+    s.view(View::Front).strokes.push_back(makeStroke("f-bottom", StrokeType::Border, {{-(w - r) - 4.5, 0}, {w - r + 4.5, 0}}, false));
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    QVERIFY(diag.warnings.empty());
+    for (const Eigen::Vector2d& p : out.view(View::Front).strokes[1].points) {
+      QVERIFY2(std::abs(p.y()) <= 1e-9, qPrintable(QString("(%1, %2)").arg(p.x()).arg(p.y())));
+      QVERIFY(std::abs(p.x()) <= w - r + 1e-6);
+    }
+    const StrokeConditioning* e = entryFor(report, "f-bottom");
+    QVERIFY(e && e->onto_outline);
+    QVERIFY(std::abs(e->clipped_mm - 9) < 1e-6);
+  }
+
   void borderTracedJustOutsideTheOutlineIsNotCutDownToWhereItTouches() {
     // A straight sole 0.3 mm below the outline's bottom, drawn past it at both ends and dipping
     // onto the outline only over its last 5 mm: the part on the silhouette is not the border's

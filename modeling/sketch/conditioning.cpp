@@ -45,6 +45,17 @@ StrokeConditioning& entry(std::map<std::string, StrokeConditioning>& log, const 
   return e;
 }
 
+// Whether the stroke is a trace conditioning smoothed: a designed outline (a polygon, a sampled
+// circle) is where it was meant to be, and is not snapped or levelled.
+bool smoothedTrace(const std::map<std::string, StrokeConditioning>& log, const Stroke& s) {
+  const auto it = log.find(s.id);
+  return it != log.end() && it->second.smoothed;
+}
+
+// How near a traced silhouette point must lie to a coordinate to be put on it: half a pixel at
+// the app's usual zoom.
+constexpr double kHalfPixel_mm = 0.25;
+
 void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag) {
   for (View v : kAllViews)
     for (Stroke& s : sketch.view(v).strokes) {
@@ -113,11 +124,9 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
         // Drawn on past the outline: the part on the silhouette follows it, and the rest, which
         // trims nothing, goes; else the rounded corner's first facets, a few tenths under the
         // border, would be opened too, and the rim would leave the border and the other views'
-        // outlines there.
-        // Straight along a bottom and a few millimetres on past where its rounded corners begin,
-        // the border lies within the band of the corner too, and following all of it opened the
-        // corners' first facets: the rim along the sides sat 0.45 mm up, above the side view's
-        // bottom. So an end outside is cut first, and the whole border followed only if that fails.
+        // outlines there. That is so even where the whole border lies within the band (a bottom
+        // drawn 4.5 mm on past where its corners begin: the rim along the sides sat 0.45 mm up),
+        // so an end outside is cut first, and the whole border followed only if that fails.
         const std::vector<Eigen::Vector2d>* drawn = &s.points;
         std::optional<std::vector<Eigen::Vector2d>> inner, along;
         if (locate(o->points, s.points.front()) == Side::Outside || locate(o->points, s.points.back()) == Side::Outside) {
@@ -273,17 +282,11 @@ void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) 
     }
 }
 
-// Silhouette points of a later view within kVertexSnap_mm of an earlier view's silhouette
+// Silhouette points of a later view within kHalfPixel_mm of an earlier view's silhouette
 // vertex coordinate on the axis they share go exactly there (stroke_snapping's
 // snapToCoordinates, as the app does): outline corners at almost the same height in two views
 // leave hull faces a hundredth of a millimetre wide, which the mesher cannot mesh.
 void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
-  // Only traces: a designed outline (a polygon, a sampled circle) is where it was meant to be.
-  auto smoothed = [&](const Stroke& s) {
-    const auto it = log.find(s.id);
-    return it != log.end() && it->second.smoothed;
-  };
-  constexpr double kVertexSnap_mm = 0.25;  // half a pixel at the app's usual zoom
   for (int a = 0; a < 3; ++a)
     for (int b = a + 1; b < 3; ++b) {
       const View va = kAllViews[static_cast<size_t>(a)], vb = kAllViews[static_cast<size_t>(b)];
@@ -296,9 +299,9 @@ void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeCondition
           for (const Eigen::Vector2d& p : s.points) coordinates.push_back(p[ca]);
       if (coordinates.empty()) continue;
       for (Stroke& s : sketch.view(vb).strokes) {
-        if (s.type != StrokeType::Silhouette || !smoothed(s)) continue;
+        if (s.type != StrokeType::Silhouette || !smoothedTrace(log, s)) continue;
         const std::vector<Eigen::Vector2d> before = s.points;
-        if (snapToCoordinates(s.points, cb, coordinates, kVertexSnap_mm) == 0) continue;
+        if (snapToCoordinates(s.points, cb, coordinates, kHalfPixel_mm) == 0) continue;
         StrokeConditioning& e = entry(log, s);
         e.vertices_snapped = true;
         e.moved_mm = std::max(e.moved_mm, moved(before, s.points, s.closed));
@@ -306,33 +309,32 @@ void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeCondition
     }
 }
 
-// A traced silhouette's points within kLevelBand_mm of its extent on an axis its view shares
+// A traced silhouette's points within kHalfPixel_mm of its extent on an axis its view shares
 // with another silhouetted view go to that extent (a clutch's bottom, a box's side). Traced, such
 // a run wobbles a tenth or two about the extent: where the other view reaches the extent at a
 // point (a clutch's bottom seen from the side comes to a V), the hull's bottom is then
 // this run's face along a strip a hundredth of a millimetre wide, and its triangles of hundredths
 // of a degree make the deformation systems singular. After snapExtents, so both views agree.
 void levelExtentRuns(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
-  constexpr double kLevelBand_mm = 0.25;  // as snapVertexCoordinates: half a pixel at the usual zoom
   for (View v : kAllViews)
     for (View other : kAllViews) {
       if (other == v || silhouetteOutlines(sketch, other).empty()) continue;
       const int c = ViewFrame::of(v).canvasCoordinate(sharedAxis(v, other));
       for (Stroke& s : sketch.view(v).strokes) {
-        const auto it = log.find(s.id);
-        if (s.type != StrokeType::Silhouette || !s.closed || it == log.end() || !it->second.smoothed) continue;
+        if (s.type != StrokeType::Silhouette || !s.closed || !smoothedTrace(log, s)) continue;
         double lo = 1e300, hi = -1e300;
         for (const Eigen::Vector2d& p : s.points) lo = std::min(lo, p[c]), hi = std::max(hi, p[c]);
         for (double level : {lo, hi}) {
           double d = 0;
           int at = 0;
           for (Eigen::Vector2d& p : s.points)
-            if (std::abs(p[c] - level) <= kLevelBand_mm) d = std::max(d, std::abs(p[c] - level)), p[c] = level, ++at;
+            if (std::abs(p[c] - level) <= kHalfPixel_mm) d = std::max(d, std::abs(p[c] - level)), p[c] = level, ++at;
           if (at < 2) continue;  // an apex: nothing to level
           dropInnerLevelPoints(s, c, level);
           if (d <= 1e-9) continue;
-          it->second.levelled = true;
-          it->second.moved_mm = std::max(it->second.moved_mm, d);
+          StrokeConditioning& e = entry(log, s);
+          e.levelled = true;
+          e.moved_mm = std::max(e.moved_mm, d);
         }
       }
     }

@@ -3,6 +3,7 @@
 #include "unfold/panel_paths.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sf {
 

@@ -179,7 +179,42 @@ void snapStrokeEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& l
   }
 }
 
-// The later view of each pair mapped along their shared axis onto the earlier's extent.
+// A view's strokes mapped linearly along canvas coordinate c from extent [lo, hi] onto
+// [to_lo, to_hi].
+struct ExtentMap {
+  View view;
+  int c;
+  double lo, hi, to_lo, to_hi;
+  double operator()(double x) const { return to_lo + (x - lo) * (to_hi - to_lo) / (hi - lo); }
+  // The farthest it moves a point, and the stroke that point is on.
+  double worst(const Sketch& sketch, std::string& stroke) const {
+    double d = 0;
+    for (const Stroke& s : sketch.view(view).strokes)
+      for (const Eigen::Vector2d& p : s.points)
+        if (std::abs((*this)(p[c]) - p[c]) > d) d = std::abs((*this)(p[c]) - p[c]), stroke = s.id;
+    return d;
+  }
+  void apply(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) const {
+    for (Stroke& s : sketch.view(view).strokes) {
+      if (s.points.size() > kMaxStrokePoints) continue;
+      double d = 0;
+      for (Eigen::Vector2d& p : s.points) {
+        const double x = (*this)(p[c]);
+        d = std::max(d, std::abs(x - p[c]));
+        p[c] = x;
+      }
+      if (d <= 1e-9) continue;
+      StrokeConditioning& e = entry(log, s);
+      e.extent_snapped = true;
+      e.moved_mm = std::max(e.moved_mm, d);
+    }
+  }
+};
+
+// The later view of each pair mapped along their shared axis onto the earlier's extent, as the
+// app snaps while drawing; where that would move a stroke more than kMaxMove_mm, both views
+// mapped onto the extent halfway between (a trace's extents can disagree by a millimetre and
+// its tremble comes on top).
 void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag) {
   for (int a = 0; a < 3; ++a)
     for (int b = a + 1; b < 3; ++b) {
@@ -189,30 +224,29 @@ void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log,
       if (!silhouetteExtent(sketch, va, axis, alo, ahi) || !silhouetteExtent(sketch, vb, axis, blo, bhi)) continue;
       const double diff = std::max(std::abs(alo - blo), std::abs(ahi - bhi));
       const double tol = sharedAxisTolerance(alo, ahi, blo, bhi);
-      if (diff <= 1e-9 || diff > tol || bhi <= blo) continue;
-      const ViewFrame f = ViewFrame::of(vb);
-      const int c = f.canvasCoordinate(axis);
-      auto map = [&](double x) { return alo + (x - blo) * (ahi - alo) / (bhi - blo); };
-      double worst = 0;
-      for (const Stroke& s : sketch.view(vb).strokes)
-        for (const Eigen::Vector2d& p : s.points) worst = std::max(worst, std::abs(map(p[c]) - p[c]));
-      if (worst > kMaxMove_mm) {
-        diag.warning(Code::ConditioningSkipped, std::string("The ") + viewName(vb) + " view's strokes nearly span the " + viewName(va) +
-                                                    " view's extent, but matching it would move them by " + mm(worst) + "; they are modelled as drawn.");
+      if (diff <= 1e-9 || diff > tol || bhi <= blo || ahi <= alo) continue;
+      const int ca = ViewFrame::of(va).canvasCoordinate(axis), cb = ViewFrame::of(vb).canvasCoordinate(axis);
+      const ExtentMap onto_a{vb, cb, blo, bhi, alo, ahi};
+      std::string stroke;
+      if (onto_a.worst(sketch, stroke) <= kMaxMove_mm) {
+        onto_a.apply(sketch, log);
         continue;
       }
-      for (Stroke& s : sketch.view(vb).strokes) {
-        if (s.points.size() > kMaxStrokePoints) continue;
-        StrokeConditioning& e = entry(log, s);
-        double d = 0;
-        for (Eigen::Vector2d& p : s.points) {
-          const double x = map(p[c]);
-          d = std::max(d, std::abs(x - p[c]));
-          p[c] = x;
-        }
-        e.extent_snapped = true;
-        e.moved_mm = std::max(e.moved_mm, d);
+      const double mid_lo = (alo + blo) / 2, mid_hi = (ahi + bhi) / 2;
+      const ExtentMap a_halfway{va, ca, alo, ahi, mid_lo, mid_hi}, b_halfway{vb, cb, blo, bhi, mid_lo, mid_hi};
+      std::string stroke_a, stroke_b;
+      const double worst_a = a_halfway.worst(sketch, stroke_a), worst_b = b_halfway.worst(sketch, stroke_b);
+      if (std::max(worst_a, worst_b) <= kMaxMove_mm) {
+        a_halfway.apply(sketch, log);
+        b_halfway.apply(sketch, log);
+        continue;
       }
+      stroke = worst_a > worst_b ? stroke_a : stroke_b;
+      diag.warning(Code::ConditioningSkipped,
+                   std::string("The ") + viewName(va) + " and " + viewName(vb) + " views' strokes nearly agree on their extent, but meeting halfway would move '" +
+                       stroke + "' by " + mm(std::max(worst_a, worst_b)) + "; they are modelled as drawn. Redraw '" + stroke +
+                       "' to the other view's extent.",
+                   stroke);
     }
 }
 
@@ -309,12 +343,40 @@ void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeCondition
     }
 }
 
-// A traced silhouette's points within kHalfPixel_mm of its extent on an axis its view shares
-// with another silhouetted view go to that extent (a clutch's bottom, a box's side). Traced, such
-// a run wobbles a tenth or two about the extent: where the other view reaches the extent at a
-// point (a clutch's bottom seen from the side comes to a V), the hull's bottom is then
-// this run's face along a strip a hundredth of a millimetre wide, and its triangles of hundredths
-// of a degree make the deformation systems singular. After snapExtents, so both views agree.
+// How steep a traced outline's segment may run and still belong to a level run: 3 degrees, far
+// steeper than the tenths a tablet's tremble leaves over a faired straight edge, and flatter than
+// the first facet of any rounded corner.
+constexpr double kLevelSlope = 0.05;
+
+// The run of a closed outline that lies level at `level` (canvas coordinate c) through point
+// `seed`: the points on either side reached by segments no steeper than kLevelSlope, within
+// kMaxMove_mm of the level. Indices in order, cyclically, seed included.
+std::vector<size_t> levelRunThrough(const std::vector<Eigen::Vector2d>& points, int c, double level, size_t seed) {
+  const size_t n = points.size();
+  auto flat = [&](size_t from, size_t to) {
+    const Eigen::Vector2d d = points[to] - points[from];
+    return std::abs(d[c]) <= kLevelSlope * std::abs(d[1 - c]) && std::abs(points[to][c] - level) <= kMaxMove_mm;
+  };
+  size_t first = seed, last = seed, count = 1;
+  while (count < n && flat(first, (first + n - 1) % n)) first = (first + n - 1) % n, ++count;
+  while (count < n && flat(last, (last + 1) % n)) last = (last + 1) % n, ++count;
+  std::vector<size_t> run;
+  for (size_t i = first;; i = (i + 1) % n) {
+    run.push_back(i);
+    if (i == last) break;
+  }
+  return run;
+}
+
+// A traced silhouette's run along its extent on an axis its view shares with another silhouetted
+// view goes onto that extent (a clutch's bottom, a tote's top, a box's side): the points within
+// kHalfPixel_mm of the extent and the nearly level run through each. Traced, such a run wobbles a
+// few tenths about the extent, and its corners keep their own tremble. Where the other view
+// reaches the extent at a point (a clutch's bottom seen from the side comes to a V), the hull's
+// bottom was this run's face along a strip a hundredth of a millimetre wide, whose slivers make
+// the deformation systems singular; where the other view is level there too (a tote's top seen
+// from the side), the model could touch that outline only where this one reached its extent.
+// After snapExtents, so both views agree.
 void levelExtentRuns(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
   for (View v : kAllViews)
     for (View other : kAllViews) {
@@ -325,11 +387,14 @@ void levelExtentRuns(Sketch& sketch, std::map<std::string, StrokeConditioning>& 
         double lo = 1e300, hi = -1e300;
         for (const Eigen::Vector2d& p : s.points) lo = std::min(lo, p[c]), hi = std::max(hi, p[c]);
         for (double level : {lo, hi}) {
+          std::vector<bool> on(s.points.size(), false);
+          for (size_t i = 0; i < s.points.size(); ++i)
+            if (std::abs(s.points[i][c] - level) <= kHalfPixel_mm && !on[i])
+              for (size_t k : levelRunThrough(s.points, c, level, i)) on[k] = true;
+          if (std::count(on.begin(), on.end(), true) < 2) continue;  // an apex: nothing to level
           double d = 0;
-          int at = 0;
-          for (Eigen::Vector2d& p : s.points)
-            if (std::abs(p[c] - level) <= kHalfPixel_mm) d = std::max(d, std::abs(p[c] - level)), p[c] = level, ++at;
-          if (at < 2) continue;  // an apex: nothing to level
+          for (size_t i = 0; i < s.points.size(); ++i)
+            if (on[i]) d = std::max(d, std::abs(s.points[i][c] - level)), s.points[i][c] = level;
           dropInnerLevelPoints(s, c, level);
           if (d <= 1e-9) continue;
           StrokeConditioning& e = entry(log, s);

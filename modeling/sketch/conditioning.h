@@ -9,11 +9,13 @@
 // - Views whose silhouettes nearly agree on the axis they share (within the validation's
 //   tolerance) are made to agree exactly: the later view's strokes are mapped linearly along
 //   that axis onto the earlier view's silhouette extent (front before side before top), as the
-//   app's snapping does while drawing.
+//   app's snapping does while drawing; where that would move a stroke more than kMaxMove_mm,
+//   both views are mapped onto the extent halfway between theirs.
 // - A traced silhouette's points within a quarter millimetre of an earlier view's outline vertex
 //   coordinate on the shared axis go exactly there, as the app puts them.
 // - A traced silhouette's points within a quarter millimetre of its extent on an axis its view
-//   shares with another silhouetted view go to that extent (a straight bottom is level).
+//   shares with another silhouetted view, and the nearly level run through them (segments
+//   within 3 degrees, points within kMaxMove_mm), go to that extent (a straight bottom is level).
 // - A pair of strokes both drawn level on their views' shared axis, within kMaxMove_mm of one
 //   height, go to that height (with the run of the outline under a border pair): the two
 //   extrusions then cut the hull along one curve.

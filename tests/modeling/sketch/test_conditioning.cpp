@@ -236,6 +236,43 @@ class TestConditioning : public QObject {
     QVERIFY(after.warnings.empty());
   }
 
+  void viewsTooFarApartForOneToMoveMeetHalfway() {
+    // A 200 mm tall bag whose side view was traced 1.6 mm taller than its front (within the 1 %
+    // the views may disagree): mapping the side onto the front would move its top 1.6 mm, so
+    // both go to the height halfway, each moved 0.8 mm; the model can then meet both outlines.
+    Sketch s = boxSketch(60, 40, 200);
+    s.view(View::Side).strokes[0].points = rectangle(-40, 0, 40, 201.6);
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    QVERIFY(diag.warnings.empty());
+    for (const char* id : {"f-sil", "s-sil"}) {
+      const StrokeConditioning* e = entryFor(report, id);
+      QVERIFY2(e && e->extent_snapped, id);
+      QVERIFY(std::abs(e->moved_mm - 0.8) < 1e-9);
+    }
+    for (View v : {View::Front, View::Side}) {
+      double lo, hi;
+      QVERIFY(silhouetteExtent(out, v, 2, lo, hi));
+      QCOMPARE(lo, 0.0);
+      QCOMPARE(hi, 200.8);
+    }
+    Diagnostics after;
+    QVERIFY(validateSketch(out, after));
+    QVERIFY(after.warnings.empty());
+    // A 300 mm bag 2.4 mm apart: even halfway is 1.2 mm, so it is left as drawn, and the
+    // warning names the stroke.
+    Sketch tall = boxSketch(60, 40, 300);
+    tall.view(View::Side).strokes[0].points = rectangle(-40, 0, 40, 302.4);
+    ConditioningReport far_report;
+    Diagnostics far;
+    QVERIFY(conditionSketch(tall, far_report, far).view(View::Side).strokes[0].points == tall.view(View::Side).strokes[0].points);
+    QCOMPARE(far.warnings.size(), size_t(1));
+    QCOMPARE(far.warnings[0].code, Code::ConditioningSkipped);
+    QVERIFY(!far.warnings[0].stroke.empty());
+    QVERIFY(far.warnings[0].message.find("'" + far.warnings[0].stroke + "'") != std::string::npos);
+  }
+
   void borderTracedAlongTheOutlineBecomesIt() {
     Sketch s = boxSketch(60, 40, 60);
     s.view(View::Front).strokes.push_back(makeStroke("f-top", StrokeType::Border, trace({{-60, 60.3}, {60, 59.8}}, false, 0.8, 0.15, 3), false));
@@ -377,6 +414,38 @@ class TestConditioning : public QObject {
     QCOMPARE(at, 2);  // the bottom run is one segment, its inner points dropped
     const StrokeConditioning* e = entryFor(report, "f-sil");
     QVERIFY(e && e->levelled && e->moved_mm <= kMaxMove_mm);
+  }
+
+  void tracedEdgeLevelButForItsCornersIsLevelledWhole() {
+    // A tote traced with its top a third of a millimetre higher in the middle than at the
+    // corners, and the side view's top level: the front's extent is the middle's height, the
+    // side's top goes there (snapExtents), and so must the front's whole top, corners included.
+    // Levelled only where within a quarter millimetre of the extent, the front's top stayed a
+    // shallow roof, and the model met the side's top only at its ridge (87 % coverage).
+    Sketch s;
+    s.view(View::Front).present = s.view(View::Side).present = true;
+    s.view(View::Front).strokes.push_back(
+        makeStroke("f-sil", StrokeType::Silhouette, trace({{-110, 0}, {110, 0}, {110, 130}, {0, 130.35}, {-110, 130}}, true, 0.8, 0.03, 23), true));
+    s.view(View::Side).strokes.push_back(
+        makeStroke("s-sil", StrokeType::Silhouette, trace({{-30, 0}, {30, 0}, {30, 130}, {-30, 130}}, true, 0.8, 0.03, 24), true));
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    QVERIFY(diag.warnings.empty());
+    const std::vector<Eigen::Vector2d>& front = out.view(View::Front).strokes[0].points;
+    double hi = -1e300;
+    for (const Eigen::Vector2d& p : front) hi = std::max(hi, p.y());
+    int at = 0;
+    for (const Eigen::Vector2d& p : front) {
+      QVERIFY2(p.y() == hi || hi - p.y() > 100, qPrintable(QString("a point %1 mm below the top").arg(hi - p.y())));
+      at += p.y() == hi;
+    }
+    QCOMPARE(at, 2);  // the corners, the run between them one segment
+    const StrokeConditioning* e = entryFor(report, "f-sil");
+    QVERIFY(e && e->levelled && e->moved_mm <= kMaxMove_mm);
+    const PipelineResult r = runPipeline(s, {});
+    QVERIFY(r.ok);
+    QVERIFY2(r.constraints.silhouette_coverage >= 1 - 1e-9, qPrintable(QString::number(r.constraints.silhouette_coverage)));
   }
 
   void levelPairTracedApartIsLevelledAndTheModelLiesOnBoth() {

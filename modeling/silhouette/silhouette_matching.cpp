@@ -82,6 +82,23 @@ namespace {
 // How much farther than the nearest outline point a vertex may slide to keep a pulled coordinate.
 constexpr double kSlideReach = 3;
 
+// A triangle under this share of the mesh's median area is a sliver (mm² per mm²).
+constexpr double kSliverShare = 1e-3;
+
+double medianArea(const TriMesh& M) {
+  std::vector<double> area;
+  area.reserve(M.n_faces());
+  for (auto f : M.faces()) {
+    Eigen::Vector3d p[3];
+    int k = 0;
+    for (auto v : M.fv_range(f)) p[k++] = toEigen(M.point(v));
+    area.push_back((p[1] - p[0]).cross(p[2] - p[0]).norm() / 2);
+  }
+  if (area.empty()) return 0;
+  std::nth_element(area.begin(), area.begin() + static_cast<std::ptrdiff_t>(area.size() / 2), area.end());
+  return area[area.size() / 2];
+}
+
 // The outline point with the same canvas coordinate `c` as q, nearest to q along the other one.
 std::optional<Eigen::Vector2d> alongAxisOnto(const std::vector<Outline>& outlines, const Eigen::Vector2d& q, int c) {
   std::optional<Eigen::Vector2d> best;
@@ -168,6 +185,7 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
     }
     return p;
   };
+  const double sliver_doubled = 2 * kSliverShare * medianArea(M);
   int done = 0;
   for (; done < rounds; ++done) {
     bool outside_any = false;
@@ -191,6 +209,9 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
     // A triangle whose area collapses (to under a hundredth) or whose normal turns over moves
     // the vertices this round pulled to the next way of pulling, and the round is tried again.
     // (At a tenth the boot's rim gave up on vertices 0.7 mm outside whose triangles only shrank.)
+    // A sliver (under kSliverShare of the median area) does not count: it turns over at a
+    // hundredth of a millimetre, and on a traced bag a thousand of them used every round up,
+    // leaving thousands of vertices outside.
     std::vector<char> pulled_now(M.n_vertices(), 0);
     for (int v : pulled) pulled_now[static_cast<size_t>(v)] = 1;
     std::vector<char> demote(M.n_vertices(), 0);
@@ -200,7 +221,7 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
       int k = 0;
       for (auto v : M.fv_range(face)) p[k] = toEigen(M.point(v)), q[k++] = (*out)[v.idx()];
       const Eigen::Vector3d n0 = (p[1] - p[0]).cross(p[2] - p[0]), n1 = (q[1] - q[0]).cross(q[2] - q[0]);
-      if (n1.dot(n0) > 0.01 * n0.squaredNorm()) continue;
+      if (n1.dot(n0) > 0.01 * n0.squaredNorm() || n0.norm() < sliver_doubled) continue;
       for (auto v : M.fv_range(face))
         if (pulled_now[static_cast<size_t>(v.idx())]) demote[static_cast<size_t>(v.idx())] = 1, collapsed = true;
     }

@@ -12,6 +12,23 @@
 using namespace sf;
 using namespace sf::test;
 
+namespace {
+
+// A regression design's model meets its outlines: exactly, all along, and nowhere beyond them by
+// more than the report's tolerance.
+void checkOutlinesMet(const char* file) {
+  const PipelineResult r = runPipeline(loadRegression(file), {});
+  QVERIFY(r.ok);
+  const ConstraintFigures& c = r.constraints;
+  qInfo("protrusion %.3f mm after %d pull-back rounds", c.silhouette_max_protrusion_mm, r.loop.protrusion_rounds);
+  QVERIFY2(c.silhouette_max_protrusion_mm <= kProtrusionTolerance_mm, qPrintable(QString::number(c.silhouette_max_protrusion_mm)));
+  QVERIFY2(c.silhouette_max_dev_mm <= kExactMatch_mm, qPrintable(QString::number(c.silhouette_max_dev_mm)));
+  QCOMPARE(c.silhouette_coverage, 1.0);
+  QVERIFY2(c.feature_max_dev_mm <= kExactMatch_mm, qPrintable(QString::number(c.feature_max_dev_mm)));
+}
+
+}  // namespace
+
 class TestOptimizationLoop : public QObject {
   Q_OBJECT
  private slots:
@@ -99,14 +116,15 @@ class TestOptimizationLoop : public QObject {
     // view: a vertex below both is pulled up onto the front's bottom first. Held at that height,
     // the side view could only slide it to its outline's lowest point, which a whole row of
     // vertices cannot share, so it was left 0.12 mm outside. It goes to the nearest point of both.
-    const PipelineResult r = runPipeline(loadRegression("pouch-level-bottom-rounded-side.sfold"), {});
-    QVERIFY(r.ok);
-    const ConstraintFigures& c = r.constraints;
-    qInfo("protrusion %.3f mm after %d pull-back rounds", c.silhouette_max_protrusion_mm, r.loop.protrusion_rounds);
-    QVERIFY2(c.silhouette_max_protrusion_mm <= kProtrusionTolerance_mm, qPrintable(QString::number(c.silhouette_max_protrusion_mm)));
-    QVERIFY2(c.silhouette_max_dev_mm <= kExactMatch_mm, qPrintable(QString::number(c.silhouette_max_dev_mm)));
-    QCOMPARE(c.silhouette_coverage, 1.0);
-    QVERIFY2(c.feature_max_dev_mm <= kExactMatch_mm, qPrintable(QString::number(c.feature_max_dev_mm)));
+    checkOutlinesMet("pouch-level-bottom-rounded-side.sfold");
+  }
+
+  void sliversTurningOverDoNotHoldThePullBackUp() {
+    // A traced bucket bag (from the corpus) that the loop leaves thousands of vertices outside
+    // its outlines: every pull-back round turned slivers of a few hundredths of a square millimetre
+    // over, was tried again with their vertices pulled another way, and the rounds ran out with
+    // the model 0.56 mm outside. A sliver's turning over is not the surface folding.
+    checkOutlinesMet("bucket-bag-traced-slivers.sfold");
   }
 
   void aTracedClutchIsMeshedWithoutSliversAndItsSystemsSolve() {

@@ -110,6 +110,31 @@ bool mostlyOn(const std::vector<Eigen::Vector2d>& drawn, const std::vector<Eigen
   return lengthNear(drawn, outline, kMaxMove_mm) - lengthNear(inner, outline, kMaxMove_mm) <= 0.25 * kept;
 }
 
+// A border following an outline that ends past the end of one of the outline's level runs at its
+// extent, on a stretch within kMaxMove_mm of that level (the foot of a rounded corner), ends where
+// the run ends, as it does when drawn exactly along it. A bag's bottom opening traced straight
+// along a bottom that conditioning levelled a few tenths lower left the outline that far up the
+// corners, and the rim across the bag's ends sat above the side view's bottom, which the model
+// then did not reach.
+void endOnLevelRuns(std::vector<Eigen::Vector2d>& along, const std::vector<Eigen::Vector2d>& outline) {
+  auto trimBack = [&](int c, double level) {
+    for (size_t k = along.size() - 1; k >= 2 && std::abs(along[k][c] - level) <= kMaxMove_mm; --k)
+      if (along[k - 1][c] == level && along[k - 2][c] == level) {
+        along.resize(k);
+        return;
+      }
+  };
+  for (int c : {0, 1}) {
+    double lo = 1e300, hi = -1e300;
+    for (const Eigen::Vector2d& p : outline) lo = std::min(lo, p[c]), hi = std::max(hi, p[c]);
+    for (double level : {lo, hi})
+      for (int end = 0; end < 2; ++end) {
+        if (along.size() >= 3 && along.back()[c] != level) trimBack(c, level);
+        std::reverse(along.begin(), along.end());
+      }
+  }
+}
+
 // A border drawn along a silhouette of its view (within kMaxMove_mm all along, or drawn on past
 // it at an end) becomes that run of the outline (stroke_snapping's followOutline), as the app's
 // border pen makes it: the hull is trimmed along the outline only where the border lies on it.
@@ -140,7 +165,10 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
         // Both ways: an end carried on to the outline's corner (followOutline) leaves every drawn
         // point on the run.
         const double d = std::max(moved(*drawn, *along, false), moved(*along, *drawn, false));
-        if (d <= 1e-9 && !inner) break;
+        const size_t followed = along->size();
+        endOnLevelRuns(*along, o->points);
+        const bool cut = inner || along->size() < followed;
+        if (d <= 1e-9 && !cut) break;
         if (d > kMaxMove_mm) {  // the run bulges away from a chord the border cuts
           diag.warning(Code::ConditioningSkipped, "Border '" + s.id + "' runs along silhouette '" + o->id + "', but following it would move it by " +
                                                       mm(d) + " (more than " + mm(kMaxMove_mm) + "); it is modelled as drawn.",
@@ -148,7 +176,7 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
           break;
         }
         StrokeConditioning& e = entry(log, s);
-        if (inner) e.clipped_mm = PolylineArclength(s.points, false).total() - PolylineArclength(*inner, false).total();
+        if (cut) e.clipped_mm = std::max(0.0, PolylineArclength(s.points, false).total() - PolylineArclength(*along, false).total());
         s.points = std::move(*along);
         e.onto_outline = true;
         e.moved_mm = std::max(e.moved_mm, d);

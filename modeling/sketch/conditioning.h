@@ -21,7 +21,8 @@
 //   extrusions then cut the hull along one curve.
 // - A border drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that
 //   run of the outline, as the app's border pen makes it; one drawn on past the outline at an
-//   end is first cut where it leaves the silhouette (what lies outside trims nothing).
+//   end is first cut where it leaves the silhouette (what lies outside trims nothing), and where
+//   that is the foot of a rounded corner, within kMaxMove_mm of a level run, where the run ends.
 // - A seam's or border's end within kMaxMove_mm of a silhouette or another border of its view
 //   goes onto it, as the app's pens put it.
 // Nothing is moved more than kMaxMove_mm: a change that would move a stroke farther is not
@@ -50,7 +51,7 @@ struct StrokeConditioning {
   bool ends_snapped = false;    // a seam's or border's ends put onto the outline or border they stopped short of
   int points_before = 0, points_after = 0;
   double moved_mm = 0;          // the farthest any of its points moved (to the new polyline)
-  double clipped_mm = 0;        // length of a border drawn on past its outline, dropped there
+  double clipped_mm = 0;        // how much shorter a border drawn on past its outline came out
 };
 
 struct ConditioningReport {

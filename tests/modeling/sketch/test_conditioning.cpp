@@ -335,26 +335,34 @@ class TestConditioning : public QObject {
     QVERIFY2(r.constraints.silhouette_coverage >= 1 - 1e-9, qPrintable(QString::number(r.constraints.silhouette_coverage)));
   }
 
+  void borderDrawnOnPastWhereTheCornersBeginEndsThere_data() {
+    QTest::addColumn<double>("height");
+    QTest::newRow("along the bottom") << 0.0;
+    QTest::newRow("0.3 mm above it") << 0.3;
+  }
   void borderDrawnOnPastWhereTheCornersBeginEndsThere() {
     // A backpack's bottom opening drawn straight along the bottom and 4.5 mm on past where the
-    // 20 mm corners begin, 0.5 mm under them there. Followed all along, it took the corners'
-    // first facets with it, and the open bottom's rim along the sides sat 0.45 mm up, above the
-    // side view's bottom (which the model then did not cover). It ends where the corners begin.
+    // 20 mm corners begin. Along the bottom, 0.5 mm under the corners there: followed all along,
+    // it took the corners' first facets with it, and the open bottom's rim along the sides sat
+    // 0.45 mm up, above the side view's bottom (which the model then did not cover). 0.3 mm
+    // above (a trace whose bottom conditioning levelled lower): it left the silhouette 3.5 mm
+    // past where the corners begin, and the rim across the bag's ends sat 0.3 mm up (a traced
+    // backpack's side view was met along 87 % of its length). It ends where the corners begin.
+    QFETCH(double, height);
     const double w = 150, h = 420, r = 20;
     Sketch s = boxSketch(w, 60, h);
     s.view(View::Front).strokes[0].points = roundedRectangle(w, h, r);
-    s.view(View::Front).strokes.push_back(makeStroke("f-bottom", StrokeType::Border, {{-(w - r) - 4.5, 0}, {w - r + 4.5, 0}}, false));
+    s.view(View::Front).strokes.push_back(makeStroke("f-bottom", StrokeType::Border, {{-(w - r) - 4.5, height}, {w - r + 4.5, height}}, false));
     ConditioningReport report;
     Diagnostics diag;
     const Sketch out = conditionSketch(s, report, diag);
     QVERIFY(diag.warnings.empty());
-    for (const Eigen::Vector2d& p : out.view(View::Front).strokes[1].points) {
-      QVERIFY2(std::abs(p.y()) <= 1e-9, qPrintable(QString("(%1, %2)").arg(p.x()).arg(p.y())));
-      QVERIFY(std::abs(p.x()) <= w - r + 1e-6);
-    }
+    const std::vector<Eigen::Vector2d>& border = out.view(View::Front).strokes[1].points;
+    for (const Eigen::Vector2d& p : border) QVERIFY2(std::abs(p.y()) <= 1e-9, qPrintable(QString("(%1, %2)").arg(p.x()).arg(p.y())));
+    QVERIFY(std::abs(border.front().x() + (w - r)) <= 1e-6 && std::abs(border.back().x() - (w - r)) <= 1e-6);
     const StrokeConditioning* e = entryFor(report, "f-bottom");
-    QVERIFY(e && e->onto_outline);
-    QVERIFY(std::abs(e->clipped_mm - 9) < 1e-6);
+    QVERIFY(e && e->onto_outline && e->moved_mm <= kMaxMove_mm);
+    QVERIFY2(std::abs(e->clipped_mm - 9) < 1e-6, qPrintable(QString::number(e->clipped_mm)));
   }
 
   void borderTracedJustOutsideTheOutlineIsNotCutDownToWhereItTouches() {

@@ -332,9 +332,9 @@ class TestUnfolding : public QObject {
   }
 
   void openingInPiecesIsRefusedNamingItsBorder() {
-    // A traced clutch (from the corpus) whose zip opening comes out as 3 holes along the top: a
-    // disk cut would join them with bridges across the opening, so the panel is refused, and the
-    // error names the zip.
+    // A traced clutch (from a corpus seeded apart) whose zip opening comes out as 21 holes along
+    // the top: a disk cut would join them with bridges across the opening, so the panel is
+    // refused, and the error names the zip.
     const PipelineResult r = runPipeline(test::loadRegression("clutch-traced-zip-in-patches.sfold"), {});
     QVERIFY(r.ok);
     QVERIFY(r.unfolding.patterns.empty());
@@ -342,7 +342,7 @@ class TestUnfolding : public QObject {
     const Diagnostic& d = r.diag.errors[0];
     QCOMPARE(d.code, Code::PanelNotDisk);
     QCOMPARE(d.stroke, std::string("f-zip"));
-    QVERIFY2(d.message.find("3 separate holes") != std::string::npos, d.message.c_str());
+    QVERIFY2(d.message.find("21 separate holes") != std::string::npos, d.message.c_str());
     for (const Diagnostic& w : r.diag.warnings) QVERIFY(w.code != Code::PanelCut);
   }
 

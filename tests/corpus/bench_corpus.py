@@ -4,9 +4,10 @@ happened: designs, clean runs (exit 0, every constraint met, no warning but patt
 warnings and errors by code, median and worst time, median and worst area error; then the
 tuning and validation halves and the clean and traced variants apart.
 
-    bench_corpus.py CLI [--out DIR] [--subset N] [--check] [--jobs J]
+    bench_corpus.py CLI [--out DIR] [--subset N] [--check] [--jobs J] [--seed S --per-family K]
 
---subset N runs N designs drawn by a fixed seed from the whole corpus (CI: 20). --check fails (exit 1)
+--subset N runs N designs drawn by a fixed seed from the whole corpus (CI: 20). --seed and
+--per-family generate another corpus (make_corpus.py's; another seed is a second held-aside set). --check fails (exit 1)
 when a run crashes, hangs past 60 s or exits 1, when an exit 2 has no error, or when a message
 names a stroke the design does not have.
 """
@@ -101,10 +102,16 @@ def main():
     ap.add_argument("--subset", type=int, default=0)
     ap.add_argument("--check", action="store_true")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--seed", type=int)
+    ap.add_argument("--per-family", type=int)
     args = ap.parse_args()
     work = args.out or tempfile.mkdtemp(prefix="sketchfold-corpus-")
     corpus = os.path.join(work, "designs")
-    subprocess.run([sys.executable, os.path.join(HERE, "make_corpus.py"), corpus], check=True, stdout=subprocess.DEVNULL)
+    generate = [sys.executable, os.path.join(HERE, "make_corpus.py"), corpus]
+    for flag, value in (("--seed", args.seed), ("--per-family", args.per_family)):
+        if value is not None:
+            generate += [flag, str(value)]
+    subprocess.run(generate, check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(corpus, "index.json")) as f:
         index = json.load(f)
     if args.subset:

@@ -110,19 +110,27 @@ bool mostlyOn(const std::vector<Eigen::Vector2d>& drawn, const std::vector<Eigen
   return lengthNear(drawn, outline, kMaxMove_mm) - lengthNear(inner, outline, kMaxMove_mm) <= 0.25 * kept;
 }
 
-// A border following an outline that ends past the end of one of the outline's level runs at its
-// extent, on a stretch within kMaxMove_mm of that level (the foot of a rounded corner), ends where
-// the run ends, as it does when drawn exactly along it. A bag's bottom opening traced straight
+// How much of a traced border's end endOnLevelRuns may take off: the foot of a rounded corner
+// where a trace's few tenths of tremble leave it.
+constexpr double kMaxLevelTrim_mm = 5.0;
+
+// A traced border following an outline that ends past the end of one of the outline's level runs
+// at its extent, on a stretch within kMaxMove_mm of that level and kMaxLevelTrim_mm long at most
+// (the foot of a rounded corner), ends where the run ends. A bag's bottom opening traced straight
 // along a bottom that conditioning levelled a few tenths lower left the outline that far up the
 // corners, and the rim across the bag's ends sat above the side view's bottom, which the model
-// then did not reach.
+// then did not reach. What it takes off counts in clipped_mm, not as a move.
 void endOnLevelRuns(std::vector<Eigen::Vector2d>& along, const std::vector<Eigen::Vector2d>& outline) {
   auto trimBack = [&](int c, double level) {
-    for (size_t k = along.size() - 1; k >= 2 && std::abs(along[k][c] - level) <= kMaxMove_mm; --k)
+    double taken = 0;
+    for (size_t k = along.size() - 1; k >= 2 && std::abs(along[k][c] - level) <= kMaxMove_mm; --k) {
+      taken += (along[k] - along[k - 1]).norm();
+      if (taken > kMaxLevelTrim_mm) return;
       if (along[k - 1][c] == level && along[k - 2][c] == level) {
         along.resize(k);
         return;
       }
+    }
   };
   for (int c : {0, 1}) {
     double lo = 1e300, hi = -1e300;
@@ -151,7 +159,8 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
         // border, would be opened too, and the rim would leave the border and the other views'
         // outlines there. That is so even where the whole border lies within the band (a bottom
         // drawn 4.5 mm on past where its corners begin: the rim along the sides sat 0.45 mm up),
-        // so an end outside is cut first, and the whole border followed only if that fails.
+        // so an end outside is cut first, and the whole border followed only if that fails. A
+        // trace that leaves the outline at the foot of a corner ends where the level run ends.
         const std::vector<Eigen::Vector2d>* drawn = &s.points;
         std::optional<std::vector<Eigen::Vector2d>> inner, along;
         if (locate(o->points, s.points.front()) == Side::Outside || locate(o->points, s.points.back()) == Side::Outside) {
@@ -166,7 +175,7 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
         // point on the run.
         const double d = std::max(moved(*drawn, *along, false), moved(*along, *drawn, false));
         const size_t followed = along->size();
-        endOnLevelRuns(*along, o->points);
+        if (smoothedTrace(log, s)) endOnLevelRuns(*along, o->points);
         const bool cut = inner || along->size() < followed;
         if (d <= 1e-9 && !cut) break;
         if (d > kMaxMove_mm) {  // the run bulges away from a chord the border cuts
@@ -373,7 +382,8 @@ void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeCondition
 
 // How steep a traced outline's segment may run and still belong to a level run: 3 degrees, far
 // steeper than the tenths a tablet's tremble leaves over a faired straight edge, and flatter than
-// the first facet of any rounded corner.
+// the first facet of a corner rounded tighter than about 20 mm (a larger one's foot within
+// kMaxMove_mm of the level is levelled with it).
 constexpr double kLevelSlope = 0.05;
 
 // The run of a closed outline that lies level at `level` (canvas coordinate c) through point

@@ -21,8 +21,9 @@
 //   extrusions then cut the hull along one curve.
 // - A border drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that
 //   run of the outline, as the app's border pen makes it; one drawn on past the outline at an
-//   end is first cut where it leaves the silhouette (what lies outside trims nothing), and where
-//   that is the foot of a rounded corner, within kMaxMove_mm of a level run, where the run ends.
+//   end is first cut where it leaves the silhouette (what lies outside trims nothing); a traced
+//   one that leaves it at the foot of a rounded corner (within kMaxMove_mm of a level run, a few
+//   millimetres on) ends where the run ends. What is cut is reported as clipped, not moved.
 // - A seam's or border's end within kMaxMove_mm of a silhouette or another border of its view
 //   goes onto it, as the app's pens put it.
 // Nothing is moved more than kMaxMove_mm: a change that would move a stroke farther is not
@@ -44,7 +45,7 @@ inline constexpr double kMaxMove_mm = 1.0;
 struct StrokeConditioning {
   std::string stroke;
   bool smoothed = false;        // smoothed and resampled as a freehand trace
-  bool extent_snapped = false;  // its view mapped onto another view's extent
+  bool extent_snapped = false;  // its view mapped onto another view's extent, or both onto the one halfway
   bool vertices_snapped = false;  // points put at another view's outline vertex coordinates
   bool onto_outline = false;    // a border drawn along a silhouette made that run of the outline
   bool levelled = false;       // put at one height: a level pair, the outline run under a border pair, a traced run along an extent

@@ -121,9 +121,9 @@ class TestOptimizationLoop : public QObject {
 
   void sliversTurningOverDoNotHoldThePullBackUp() {
     // A traced bucket bag (from the corpus) that the loop leaves thousands of vertices outside
-    // its outlines: every pull-back round turned slivers of a few hundredths of a square millimetre
-    // over, was tried again with their vertices pulled another way, and the rounds ran out with
-    // the model 0.56 mm outside. A sliver's turning over is not the surface folding.
+    // its outlines: every pull-back round turned slivers over (median 0.0006 mm²), was tried
+    // again with their vertices pulled another way, and the rounds ran out with the model
+    // 0.56 mm outside. A sliver's turning over is not the surface folding.
     checkOutlinesMet("bucket-bag-traced-slivers.sfold");
   }
 

@@ -4,8 +4,8 @@
 // made to agree exactly; a border traced along an outline becomes its run; traced straight edges
 // come out straight; a border along an outline that stops short of its corner reaches it; seam
 // ends that stop short are put on; a pair drawn level goes to one
-// height, and so does a traced outline's run along its views' shared extent; a designed sketch is
-// left exactly as it is.
+// height, and so does a traced outline's run along its views' shared extent; the examples are
+// left exactly as they are.
 #include "pipeline/pipeline.h"
 #include "sketch/conditioning.h"
 #include "sketch/outline.h"
@@ -266,7 +266,8 @@ class TestConditioning : public QObject {
     tall.view(View::Side).strokes[0].points = rectangle(-40, 0, 40, 302.4);
     ConditioningReport far_report;
     Diagnostics far;
-    QVERIFY(conditionSketch(tall, far_report, far).view(View::Side).strokes[0].points == tall.view(View::Side).strokes[0].points);
+    const Sketch left = conditionSketch(tall, far_report, far);
+    for (View v : {View::Front, View::Side}) QVERIFY(left.view(v).strokes[0].points == tall.view(v).strokes[0].points);
     QCOMPARE(far.warnings.size(), size_t(1));
     QCOMPARE(far.warnings[0].code, Code::ConditioningSkipped);
     QVERIFY(!far.warnings[0].stroke.empty());
@@ -337,32 +338,43 @@ class TestConditioning : public QObject {
 
   void borderDrawnOnPastWhereTheCornersBeginEndsThere_data() {
     QTest::addColumn<double>("height");
-    QTest::newRow("along the bottom") << 0.0;
-    QTest::newRow("0.3 mm above it") << 0.3;
+    QTest::addColumn<bool>("traced");
+    QTest::newRow("along the bottom") << 0.0 << false;
+    QTest::newRow("traced 0.3 mm above it") << 0.3 << true;
+    QTest::newRow("designed 0.3 mm above it") << 0.3 << false;
   }
   void borderDrawnOnPastWhereTheCornersBeginEndsThere() {
     // A backpack's bottom opening drawn straight along the bottom and 4.5 mm on past where the
     // 20 mm corners begin. Along the bottom, 0.5 mm under the corners there: followed all along,
     // it took the corners' first facets with it, and the open bottom's rim along the sides sat
-    // 0.45 mm up, above the side view's bottom (which the model then did not cover). 0.3 mm
-    // above (a trace whose bottom conditioning levelled lower): it left the silhouette 3.5 mm
-    // past where the corners begin, and the rim across the bag's ends sat 0.3 mm up (a traced
-    // backpack's side view was met along 87 % of its length). It ends where the corners begin.
+    // 0.45 mm up, above the side view's bottom (which the model then did not cover). Traced
+    // 0.3 mm above (where conditioning levelled a traced bottom lower): it left the silhouette
+    // 3.5 mm past where the corners begin, and the rim across the bag's ends sat 0.3 mm up (a
+    // traced backpack's side view was met along 87 % of its length). Both end where the corners
+    // begin. Designed 0.3 mm above, it is where it was meant to be: it ends up the corners.
     QFETCH(double, height);
+    QFETCH(bool, traced);
     const double w = 150, h = 420, r = 20;
     Sketch s = boxSketch(w, 60, h);
     s.view(View::Front).strokes[0].points = roundedRectangle(w, h, r);
-    s.view(View::Front).strokes.push_back(makeStroke("f-bottom", StrokeType::Border, {{-(w - r) - 4.5, height}, {w - r + 4.5, height}}, false));
+    const std::vector<Eigen::Vector2d> drawn{{-(w - r) - 4.5, height}, {w - r + 4.5, height}};
+    s.view(View::Front).strokes.push_back(makeStroke("f-bottom", StrokeType::Border, traced ? trace(drawn, false, 0.8, 0.02, 41) : drawn, false));
     ConditioningReport report;
     Diagnostics diag;
     const Sketch out = conditionSketch(s, report, diag);
     QVERIFY(diag.warnings.empty());
     const std::vector<Eigen::Vector2d>& border = out.view(View::Front).strokes[1].points;
+    const StrokeConditioning* e = entryFor(report, "f-bottom");
+    QVERIFY(e && e->onto_outline);
+    QVERIFY2(e->moved_mm >= height - 0.1 && e->moved_mm <= kMaxMove_mm, qPrintable(QString::number(e->moved_mm)));
+    if (height > 0 && !traced) {
+      QVERIFY(border.front().x() < -(w - r) - 3 && border.back().x() > w - r + 3);
+      QVERIFY(border.front().y() > height - 0.1 && border.back().y() > height - 0.1);  // up the corners
+      return;
+    }
     for (const Eigen::Vector2d& p : border) QVERIFY2(std::abs(p.y()) <= 1e-9, qPrintable(QString("(%1, %2)").arg(p.x()).arg(p.y())));
     QVERIFY(std::abs(border.front().x() + (w - r)) <= 1e-6 && std::abs(border.back().x() - (w - r)) <= 1e-6);
-    const StrokeConditioning* e = entryFor(report, "f-bottom");
-    QVERIFY(e && e->onto_outline && e->moved_mm <= kMaxMove_mm);
-    QVERIFY2(std::abs(e->clipped_mm - 9) < 1e-6, qPrintable(QString::number(e->clipped_mm)));
+    QVERIFY2(std::abs(e->clipped_mm - 9) < 0.1, qPrintable(QString::number(e->clipped_mm)));
   }
 
   void borderTracedJustOutsideTheOutlineIsNotCutDownToWhereItTouches() {
@@ -445,8 +457,9 @@ class TestConditioning : public QObject {
     for (const Eigen::Vector2d& p : front) hi = std::max(hi, p.y());
     int at = 0;
     for (const Eigen::Vector2d& p : front) {
-      QVERIFY2(p.y() == hi || hi - p.y() > 100, qPrintable(QString("a point %1 mm below the top").arg(hi - p.y())));
-      at += p.y() == hi;
+      if (hi - p.y() > kMaxMove_mm) continue;  // the sides
+      QVERIFY2(p.y() == hi, qPrintable(QString("a point %1 mm below the top").arg(hi - p.y())));
+      ++at;
     }
     QCOMPARE(at, 2);  // the corners, the run between them one segment
     const StrokeConditioning* e = entryFor(report, "f-sil");

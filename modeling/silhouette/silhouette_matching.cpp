@@ -88,12 +88,7 @@ constexpr double kSliverShare = 1e-3;
 double medianArea(const TriMesh& M) {
   std::vector<double> area;
   area.reserve(M.n_faces());
-  for (auto f : M.faces()) {
-    Eigen::Vector3d p[3];
-    int k = 0;
-    for (auto v : M.fv_range(f)) p[k++] = toEigen(M.point(v));
-    area.push_back((p[1] - p[0]).cross(p[2] - p[0]).norm() / 2);
-  }
+  for (auto f : M.faces()) area.push_back(M.calc_face_area(f));
   if (area.empty()) return 0;
   std::nth_element(area.begin(), area.begin() + static_cast<std::ptrdiff_t>(area.size() / 2), area.end());
   return area[area.size() / 2];

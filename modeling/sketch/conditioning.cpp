@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <tuple>
+#include <utility>
 
 namespace sf {
 namespace {
@@ -55,6 +56,13 @@ bool smoothedTrace(const std::map<std::string, StrokeConditioning>& log, const S
 // How near a traced silhouette point must lie to a coordinate to be put on it: half a pixel at
 // the app's usual zoom.
 constexpr double kHalfPixel_mm = 0.25;
+
+// The span of canvas coordinate c over some points: {lowest, highest}.
+std::pair<double, double> span(const std::vector<Eigen::Vector2d>& points, int c) {
+  double lo = 1e300, hi = -1e300;
+  for (const Eigen::Vector2d& p : points) lo = std::min(lo, p[c]), hi = std::max(hi, p[c]);
+  return {lo, hi};
+}
 
 void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag) {
   for (View v : kAllViews)
@@ -133,8 +141,7 @@ void endOnLevelRuns(std::vector<Eigen::Vector2d>& along, const std::vector<Eigen
     }
   };
   for (int c : {0, 1}) {
-    double lo = 1e300, hi = -1e300;
-    for (const Eigen::Vector2d& p : outline) lo = std::min(lo, p[c]), hi = std::max(hi, p[c]);
+    const auto [lo, hi] = span(outline, c);
     for (double level : {lo, hi})
       for (int end = 0; end < 2; ++end) {
         if (along.size() >= 3 && along.back()[c] != level) trimBack(c, level);
@@ -334,9 +341,9 @@ void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) 
       if (b.pair != a.id || b.type != a.type || b.points.size() > kMaxStrokePoints) continue;
       const int axis = sharedAxis(va, partner->view);
       const int ca = ViewFrame::of(va).canvasCoordinate(axis), cb = ViewFrame::of(partner->view).canvasCoordinate(axis);
-      double lo = 1e300, hi = -1e300;
-      for (const Eigen::Vector2d& p : a.points) lo = std::min(lo, p[ca]), hi = std::max(hi, p[ca]);
-      for (const Eigen::Vector2d& p : b.points) lo = std::min(lo, p[cb]), hi = std::max(hi, p[cb]);
+      const auto [alo, ahi] = span(a.points, ca);
+      const auto [blo, bhi] = span(b.points, cb);
+      const double lo = std::min(alo, blo), hi = std::max(ahi, bhi);
       if (hi - lo <= 1e-9 || hi - lo > 2 * kMaxMove_mm) continue;
       const double level = 0.5 * (lo + hi);
       for (auto [s, v, c] : {std::tuple<Stroke*, View, int>{&a, va, ca}, {&b, partner->view, cb}}) {
@@ -386,24 +393,26 @@ void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeCondition
 // kMaxMove_mm of the level is levelled with it).
 constexpr double kLevelSlope = 0.05;
 
-// The run of a closed outline that lies level at `level` (canvas coordinate c) through point
-// `seed`: the points on either side reached by segments no steeper than kLevelSlope, within
-// kMaxMove_mm of the level. Indices in order, cyclically, seed included.
-std::vector<size_t> levelRunThrough(const std::vector<Eigen::Vector2d>& points, int c, double level, size_t seed) {
+// Marks in `on` the run of a closed outline that lies level at `level` (canvas coordinate c)
+// through point `seed`: the seed, and the points on either side reached by segments no steeper
+// than kLevelSlope, within kMaxMove_mm of the level.
+void markLevelRun(const std::vector<Eigen::Vector2d>& points, int c, double level, size_t seed, std::vector<bool>& on) {
   const size_t n = points.size();
   auto flat = [&](size_t from, size_t to) {
     const Eigen::Vector2d d = points[to] - points[from];
     return std::abs(d[c]) <= kLevelSlope * std::abs(d[1 - c]) && std::abs(points[to][c] - level) <= kMaxMove_mm;
   };
-  size_t first = seed, last = seed, count = 1;
-  while (count < n && flat(first, (first + n - 1) % n)) first = (first + n - 1) % n, ++count;
-  while (count < n && flat(last, (last + 1) % n)) last = (last + 1) % n, ++count;
-  std::vector<size_t> run;
-  for (size_t i = first;; i = (i + 1) % n) {
-    run.push_back(i);
-    if (i == last) break;
-  }
-  return run;
+  on[seed] = true;
+  size_t count = 1;  // points in the run: a whole level outline stops when every point is in
+  auto walk = [&](size_t step) {  // n - 1: backwards, 1: forwards
+    for (size_t i = seed; count < n; ++count) {
+      const size_t next = (i + step) % n;
+      if (!flat(i, next)) return;
+      on[i = next] = true;
+    }
+  };
+  walk(n - 1);
+  walk(1);
 }
 
 // A traced silhouette's run along its extent on an axis its view shares with another silhouetted
@@ -422,13 +431,11 @@ void levelExtentRuns(Sketch& sketch, std::map<std::string, StrokeConditioning>& 
       const int c = ViewFrame::of(v).canvasCoordinate(sharedAxis(v, other));
       for (Stroke& s : sketch.view(v).strokes) {
         if (s.type != StrokeType::Silhouette || !s.closed || !smoothedTrace(log, s)) continue;
-        double lo = 1e300, hi = -1e300;
-        for (const Eigen::Vector2d& p : s.points) lo = std::min(lo, p[c]), hi = std::max(hi, p[c]);
+        const auto [lo, hi] = span(s.points, c);
         for (double level : {lo, hi}) {
           std::vector<bool> on(s.points.size(), false);
           for (size_t i = 0; i < s.points.size(); ++i)
-            if (std::abs(s.points[i][c] - level) <= kHalfPixel_mm && !on[i])
-              for (size_t k : levelRunThrough(s.points, c, level, i)) on[k] = true;
+            if (std::abs(s.points[i][c] - level) <= kHalfPixel_mm && !on[i]) markLevelRun(s.points, c, level, i, on);
           if (std::count(on.begin(), on.end(), true) < 2) continue;  // an apex: nothing to level
           double d = 0;
           for (size_t i = 0; i < s.points.size(); ++i)

@@ -29,7 +29,9 @@ void setPositions(TriMesh& m, const std::vector<Eigen::Vector3d>& p) {
 // After the loop, vertices beyond an outline by more than this are pulled back (a margin under
 // the report's kProtrusionTolerance_mm).
 constexpr double kPullBackTolerance_mm = 0.02;
-constexpr int kProtrusionRounds = 12;
+// Each way of pulling a vertex that turns a triangle over costs a round (four before it is left
+// free), and a traced bag's first rounds go to a few dozen such vertices among thousands pulled.
+constexpr int kProtrusionRounds = 24;
 
 // Adds the seconds since the last call to `into`.
 class StageClock {

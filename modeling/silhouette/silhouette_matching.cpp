@@ -115,6 +115,62 @@ std::optional<Eigen::Vector2d> nearestAlongAnAxis(const std::vector<Outline>& ou
   return best;
 }
 
+// A vertex pulled with the mesh around it: by `move`, or (toward_hull) to its hull position.
+struct Carrier {
+  int vertex;
+  Eigen::Vector3d move;
+  bool toward_hull;
+};
+
+// Spreads each carrier's move over the vertices around it, so that it is not a point handle: a
+// vertex at distance d from the carrier (through the mesh) moves by (1 - d/r) times the move m,
+// with r = 2|m|. That map's Jacobian I + m (grad of the weight)^T has determinant at least 1/2,
+// so no triangle of the carried disk turns over. Toward the hull, each vertex of the disk moves
+// that share of the way to its own hull position H instead: the disk blends from the hull's
+// triangles, which fit the s-edges held at their hull positions, into the current ones.
+// Coordinates a feature or an s-edge holds, and vertices pulled themselves, keep theirs; a
+// vertex in two disks takes the larger move. Holds the carried coordinates in `round` and
+// returns, per vertex, the carrier it moved with (or -1).
+std::vector<int> carryAlong(const TriMesh& M, const TriMesh& H, const std::vector<Carrier>& carriers, const FixedCoordinates& hard,
+                            const std::vector<char>& pulled, FixedCoordinates& round) {
+  std::vector<int> by(M.n_vertices(), -1);
+  std::vector<double> weight(M.n_vertices(), 0);
+  std::vector<Eigen::Vector3d> move(M.n_vertices(), Eigen::Vector3d::Zero());
+  for (const Carrier& c : carriers) {
+    const double r = 2 * c.move.norm();
+    const Eigen::Vector3d pc = toEigen(M.point(TriMesh::VertexHandle(c.vertex)));
+    // Dijkstra would be exact; a breadth-first walk with straight-line distances is the same
+    // disk wherever the surface does not fold back within 2|m|.
+    std::vector<int> stack{c.vertex};
+    std::map<int, bool> seen{{c.vertex, true}};
+    while (!stack.empty()) {
+      const auto v = TriMesh::VertexHandle(stack.back());
+      stack.pop_back();
+      for (auto w : M.vv_range(v)) {
+        if (seen.count(w.idx())) continue;
+        seen[w.idx()] = true;
+        const Eigen::Vector3d pw = toEigen(M.point(w));
+        const double d = (pw - pc).norm();
+        if (d >= r) continue;
+        stack.push_back(w.idx());
+        const double t = 1 - d / r;
+        const Eigen::Vector3d m = c.toward_hull ? Eigen::Vector3d(t * (toEigen(H.point(w)) - pw)) : Eigen::Vector3d(t * c.move);
+        if (pulled[static_cast<size_t>(w.idx())] || m.norm() <= weight[static_cast<size_t>(w.idx())]) continue;
+        weight[static_cast<size_t>(w.idx())] = m.norm();
+        move[static_cast<size_t>(w.idx())] = m;
+        by[static_cast<size_t>(w.idx())] = c.vertex;
+      }
+    }
+  }
+  for (auto v : M.vertices()) {
+    if (by[static_cast<size_t>(v.idx())] < 0) continue;
+    for (int axis = 0; axis < 3; ++axis)
+      if (move[static_cast<size_t>(v.idx())][axis] != 0 && !hard.fixed[static_cast<size_t>(v.idx())][static_cast<size_t>(axis)])
+        round.fix(v.idx(), axis, M.point(v)[axis] + move[static_cast<size_t>(v.idx())][axis]);
+  }
+  return by;
+}
+
 }  // namespace
 
 int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh& H, const Sketch& sketch,
@@ -126,9 +182,15 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
   FixedCoordinates held = base;
   // How a vertex is pulled: to the nearest outline point; along one canvas axis (it collapsed a
   // triangle when pulled to the nearest point: near an outline corner the nearest point is the
-  // corner itself for all its neighbours, an along-axis pull keeps them apart); not at all (that
-  // collapsed one too) until a round without collapse has moved the others.
-  enum Pull : char { Nearest, AlongAxis, Left };
+  // corner itself for all its neighbours, an along-axis pull keeps them apart); to the nearest
+  // point carrying the mesh around it along (that collapsed one too: a single held vertex is a
+  // point handle, and the solver bends the triangles next to it most, so a fan of small ones
+  // turns over however the vertex is pulled); to its hull position, inside every outline, with
+  // the mesh around it blended toward the hull's (that collapsed one too: a triangle with an
+  // s-edge vertex, held at its hull position, turned over against a vertex pulled onto the
+  // outline next to it); not at all (that collapsed one too) until a round without collapse has
+  // moved the others.
+  enum Pull : char { Nearest, AlongAxis, Carried, TowardHull, Left };
   std::vector<char> pull(M.n_vertices(), Nearest);
   struct ViewOutlines {
     ViewFrame frame;
@@ -186,17 +248,28 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
     bool outside_any = false;
     FixedCoordinates round = held;
     std::vector<int> pulled;
+    std::vector<char> pulled_now(M.n_vertices(), 0);
+    std::vector<Carrier> carriers;
     for (auto v : M.vertices()) {
-      if (pull[static_cast<size_t>(v.idx())] == Left) continue;
+      const char how = pull[static_cast<size_t>(v.idx())];
+      if (how == Left) continue;
       std::array<bool, 3> moved{false, false, false};
-      const Eigen::Vector3d target = projectInside(v.idx(), toEigen(M.point(v)), moved);
+      const Eigen::Vector3d p = toEigen(M.point(v));
+      Eigen::Vector3d target = projectInside(v.idx(), p, moved);
       if (!moved[0] && !moved[1] && !moved[2]) continue;
       outside_any = true;
+      if (how == TowardHull)
+        for (int axis = 0; axis < 3; ++axis)
+          if (!base.fixed[static_cast<size_t>(v.idx())][static_cast<size_t>(axis)])
+            target[axis] = H.point(v)[axis], moved[static_cast<size_t>(axis)] = true;
       for (int axis = 0; axis < 3; ++axis)
         if (moved[static_cast<size_t>(axis)]) round.fix(v.idx(), axis, target[axis]);
       pulled.push_back(v.idx());
+      pulled_now[static_cast<size_t>(v.idx())] = 1;
+      if (how == Carried || how == TowardHull) carriers.push_back({v.idx(), target - p, how == TowardHull});
     }
     if (!outside_any) break;
+    const std::vector<int> carried_by = carryAlong(M, H, carriers, base, pulled_now, round);
     FixedCoordinates fixed = round;
     fixGauge(fixed, M);
     const auto out = solver.solve(M, std::vector<Eigen::Matrix3d>(M.n_faces(), Eigen::Matrix3d::Identity()), fixed);
@@ -207,8 +280,7 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
     // A sliver (under kSliverShare of the median area) does not count: it turns over at a
     // hundredth of a millimetre, and on a traced bag a thousand of them used every round up,
     // leaving thousands of vertices outside.
-    std::vector<char> pulled_now(M.n_vertices(), 0);
-    for (int v : pulled) pulled_now[static_cast<size_t>(v)] = 1;
+    // A vertex carried along answers for the vertex that carried it.
     std::vector<char> demote(M.n_vertices(), 0);
     bool collapsed = false;
     for (auto face : M.faces()) {
@@ -217,12 +289,14 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
       for (auto v : M.fv_range(face)) p[k] = toEigen(M.point(v)), q[k++] = (*out)[v.idx()];
       const Eigen::Vector3d n0 = (p[1] - p[0]).cross(p[2] - p[0]), n1 = (q[1] - q[0]).cross(q[2] - q[0]);
       if (n1.dot(n0) > 0.01 * n0.squaredNorm() || n0.norm() < sliver_doubled) continue;
-      for (auto v : M.fv_range(face))
+      for (auto v : M.fv_range(face)) {
         if (pulled_now[static_cast<size_t>(v.idx())]) demote[static_cast<size_t>(v.idx())] = 1, collapsed = true;
+        if (const int by = carried_by[static_cast<size_t>(v.idx())]; by >= 0) demote[static_cast<size_t>(by)] = 1, collapsed = true;
+      }
     }
     if (collapsed) {
       for (size_t v = 0; v < demote.size(); ++v)
-        if (demote[v]) pull[v] = pull[v] == Nearest ? AlongAxis : Left;
+        if (demote[v]) pull[v] = static_cast<char>(std::min<int>(pull[v] + 1, Left));
       continue;
     }
     // The others moved: every vertex may be pulled the nearest way again.

@@ -7,6 +7,7 @@
 #include "sketch/view_frame.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -40,6 +41,28 @@ double moved(const std::vector<Eigen::Vector2d>& before, const std::vector<Eigen
   return worst;
 }
 
+// How far smoothing moved a trace: each sample counts by the middle one of its own distance to
+// the smoothed line and its two neighbours', so that a single sample the hand's tremble threw a
+// millimetre off the line it was drawing (the tail of a tablet's jitter, a few per thousand
+// samples) does not count as the stroke moving; a stretch of the line moving does.
+double movedTrace(const std::vector<Eigen::Vector2d>& trace, const std::vector<Eigen::Vector2d>& smooth, bool closed) {
+  const size_t n = trace.size();
+  std::vector<double> d(n);
+  for (size_t i = 0; i < n; ++i) d[i] = distanceToPolyline(smooth, closed, trace[i]);
+  double worst = 0;
+  for (size_t i = 0; i < n; ++i) {
+    // An open trace's ends count by themselves: they are where the stroke was aimed.
+    if (!closed && (i == 0 || i + 1 == n)) {
+      worst = std::max(worst, d[i]);
+      continue;
+    }
+    std::array<double, 3> three{d[(i + n - 1) % n], d[i], d[(i + 1) % n]};
+    std::sort(three.begin(), three.end());
+    worst = std::max(worst, three[1]);
+  }
+  return worst;
+}
+
 StrokeConditioning& entry(std::map<std::string, StrokeConditioning>& log, const Stroke& s) {
   StrokeConditioning& e = log[s.id];
   if (e.stroke.empty()) e.stroke = s.id, e.points_before = static_cast<int>(s.points.size());
@@ -56,6 +79,12 @@ bool smoothedTrace(const std::map<std::string, StrokeConditioning>& log, const S
 // How near a traced silhouette point must lie to a coordinate to be put on it: half a pixel at
 // the app's usual zoom.
 constexpr double kHalfPixel_mm = 0.25;
+
+// The shortest a level run of a traced outline along its extent is: the smoothing resolves a
+// trace over two kTracedSpacing_mm either side of each point, so an apex it rounds off (one
+// turning less than a corner) comes out with a top up to about 4 mm across that is nearly level.
+// Twice that: a straight run drawn at the extent is longer.
+constexpr double kMinLevelRun_mm = 4 * kTracedSpacing_mm;
 
 // The span of canvas coordinate c over some points: {lowest, highest}.
 std::pair<double, double> span(const std::vector<Eigen::Vector2d>& points, int c) {
@@ -80,8 +109,8 @@ void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log
       std::vector<Eigen::Vector2d> kept;
       double d = kMaxMove_mm + 1;
       for (double tolerance = kMaxFairing_mm; tolerance >= kMaxFairing_mm / 4 && d > kMaxMove_mm; tolerance /= 2)
-        d = moved(s.points, kept = aimed(fairTrace(s.points, smooth, s.closed, kTracedSpacing_mm, tolerance)), s.closed);
-      if (d > kMaxMove_mm) d = moved(s.points, kept = aimed(smooth), s.closed);
+        d = movedTrace(s.points, kept = aimed(fairTrace(s.points, smooth, s.closed, kTracedSpacing_mm, tolerance)), s.closed);
+      if (d > kMaxMove_mm) d = movedTrace(s.points, kept = aimed(smooth), s.closed);
       if (d > kMaxMove_mm) {
         diag.warning(Code::ConditioningSkipped, "Stroke '" + s.id + "' is traced densely, but smoothing it would move it by " + mm(d) +
                                                     " (more than " + mm(kMaxMove_mm) + "); it is modelled as drawn. Redraw it more smoothly.",
@@ -360,6 +389,32 @@ void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) 
     }
 }
 
+// Points `snapped` onto an extent of their outline (canvas coordinate c) go back where they
+// were (`before`) where they would make a level run there shorter than kMinLevelRun_mm: the
+// rounded tip of an apex, which must stay a tip. Made a plateau, the hull's ridge, and a border
+// along it, can run anywhere on it, and the rest of the plateau's outline is not met.
+void unsnapTips(std::vector<Eigen::Vector2d>& snapped, const std::vector<Eigen::Vector2d>& before, int c) {
+  const size_t n = snapped.size();
+  const auto [lo, hi] = span(snapped, c);
+  for (double level : {lo, hi}) {
+    size_t start = 0;  // a point not at the level, so no run wraps past it
+    while (start < n && snapped[start][c] == level) ++start;
+    if (start == n) return;
+    for (size_t k = 1; k <= n; ++k) {
+      const size_t first = (start + k) % n;
+      if (snapped[first][c] != level || snapped[(first + n - 1) % n][c] == level) continue;
+      size_t last = first;
+      double length = 0;
+      while (snapped[(last + 1) % n][c] == level) length += (snapped[(last + 1) % n] - snapped[last]).norm(), last = (last + 1) % n;
+      if (last == first || length >= kMinLevelRun_mm) continue;
+      for (size_t i = first;; i = (i + 1) % n) {
+        if (before[i][c] != level) snapped[i] = before[i];
+        if (i == last) break;
+      }
+    }
+  }
+}
+
 // Silhouette points of a later view within kHalfPixel_mm of an earlier view's silhouette
 // vertex coordinate on the axis they share go exactly there (stroke_snapping's
 // snapToCoordinates, as the app does): outline corners at almost the same height in two views
@@ -380,6 +435,8 @@ void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeCondition
         if (s.type != StrokeType::Silhouette || !smoothedTrace(log, s)) continue;
         const std::vector<Eigen::Vector2d> before = s.points;
         if (snapToCoordinates(s.points, cb, coordinates, kHalfPixel_mm) == 0) continue;
+        unsnapTips(s.points, before, cb);
+        if (s.points == before) continue;
         StrokeConditioning& e = entry(log, s);
         e.vertices_snapped = true;
         e.moved_mm = std::max(e.moved_mm, moved(before, s.points, s.closed));
@@ -395,24 +452,29 @@ constexpr double kLevelSlope = 0.05;
 
 // Marks in `on` the run of a closed outline that lies level at `level` (canvas coordinate c)
 // through point `seed`: the seed, and the points on either side reached by segments no steeper
-// than kLevelSlope, within kMaxMove_mm of the level.
+// than kLevelSlope, within kMaxMove_mm of the level. A run shorter than kMinLevelRun_mm is the
+// rounded tip of an apex, and nothing is marked.
 void markLevelRun(const std::vector<Eigen::Vector2d>& points, int c, double level, size_t seed, std::vector<bool>& on) {
   const size_t n = points.size();
   auto flat = [&](size_t from, size_t to) {
     const Eigen::Vector2d d = points[to] - points[from];
     return std::abs(d[c]) <= kLevelSlope * std::abs(d[1 - c]) && std::abs(points[to][c] - level) <= kMaxMove_mm;
   };
-  on[seed] = true;
+  std::vector<size_t> run{seed};
+  double length = 0;
   size_t count = 1;  // points in the run: a whole level outline stops when every point is in
   auto walk = [&](size_t step) {  // n - 1: backwards, 1: forwards
     for (size_t i = seed; count < n; ++count) {
       const size_t next = (i + step) % n;
       if (!flat(i, next)) return;
-      on[i = next] = true;
+      length += (points[next] - points[i]).norm();
+      run.push_back(i = next);
     }
   };
   walk(n - 1);
   walk(1);
+  if (length < kMinLevelRun_mm) return;
+  for (size_t i : run) on[i] = true;
 }
 
 // A traced silhouette's run along its extent on an axis its view shares with another silhouetted

@@ -5,17 +5,22 @@
 // - A traced stroke (its points closer than kTracedSpacing_mm apart, as a tablet samples) is
 //   smoothed and resampled as the app's freehand pen does (sketch/freehand: the corners drawn
 //   kept), at kTracedSpacing_mm, then faired (fairTrace: the jitter smoothing leaves taken out;
-//   held closer to the smoothed trace where that is needed to stay within kMaxMove_mm).
+//   held closer to the smoothed trace where that is needed to stay within kMaxMove_mm). How far
+//   a trace moved counts each sample by the middle of its own and its two neighbours' distances
+//   to the result: one sample the tremble threw off the line is not the stroke moving.
 // - Views whose silhouettes nearly agree on the axis they share (within the validation's
 //   tolerance) are made to agree exactly: the later view's strokes are mapped linearly along
 //   that axis onto the earlier view's silhouette extent (front before side before top), as the
 //   app's snapping does while drawing; where that would move a stroke more than kMaxMove_mm,
 //   both views are mapped onto the extent halfway between theirs.
 // - A traced silhouette's points within a quarter millimetre of an earlier view's outline vertex
-//   coordinate on the shared axis go exactly there, as the app puts them.
+//   coordinate on the shared axis go exactly there, as the app puts them, except where that
+//   would make a level run along the outline's extent shorter than 8 mm (an apex the smoothing
+//   rounded keeps its tip).
 // - A traced silhouette's points within a quarter millimetre of its extent on an axis its view
 //   shares with another silhouetted view, and the nearly level run through them (segments
-//   within 3 degrees, points within kMaxMove_mm), go to that extent (a straight bottom is level).
+//   within 3 degrees, points within kMaxMove_mm, at least 8 mm long), go to that extent (a
+//   straight bottom is level).
 // - A pair of strokes both drawn level on their views' shared axis, within kMaxMove_mm of one
 //   height, go to that height (with the run of the outline under a border pair): the two
 //   extrusions then cut the hull along one curve.

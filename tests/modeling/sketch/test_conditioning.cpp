@@ -7,6 +7,7 @@
 // height, and so does a traced outline's run along its views' shared extent; the examples are
 // left exactly as they are.
 #include "pipeline/pipeline.h"
+#include "silhouette/constraint_figures.h"
 #include "sketch/conditioning.h"
 #include "sketch/outline.h"
 #include "sketch/validate_sketch.h"
@@ -212,6 +213,56 @@ class TestConditioning : public QObject {
     QCOMPARE(diag.warnings.size(), size_t(1));
     QCOMPARE(diag.warnings[0].code, Code::ConditioningSkipped);
     QCOMPARE(diag.warnings[0].stroke, std::string("f-zigzag"));
+  }
+
+  void aSampleTheTrembleThrewOffDoesNotStopTheSmoothing() {
+    // A doctor bag traced with half a millimetre of jitter (from the corpus): of its front
+    // outline's 1200 samples one lies 1.13 mm off the smoothed line, its neighbours within a
+    // few tenths; the top view's likewise. Counted by itself, it had both outlines modelled as
+    // traced, and the traces, crossing themselves, were refused.
+    const Sketch drawn = loadRegression("doctor-bag-traced-jitter-tail.sfold");
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(withoutRepeatedPoints(drawn), report, diag);
+    QVERIFY(diag.warnings.empty());
+    for (const char* id : {"f-sil", "s-sil", "t-sil"}) {
+      const StrokeConditioning* e = entryFor(report, id);
+      QVERIFY2(e && e->smoothed, id);
+      QVERIFY2(e->moved_mm <= kMaxMove_mm, qPrintable(QString::number(e->moved_mm)));
+    }
+    Diagnostics checked;
+    QVERIFY(validateSketch(out, checked));
+  }
+
+  void roundedApexIsNotMadeAPlateau_data() {
+    QTest::addColumn<QString>("file");
+    QTest::newRow("levelled") << "doctor-bag-traced-rounded-apex.sfold";
+    QTest::newRow("snapped") << "doctor-bag-traced-apex-snapped.sfold";
+  }
+  void roundedApexIsNotMadeAPlateau() {
+    // Traced doctor bags (from the corpus): the side view comes to an apex at the top (turning
+    // 38 degrees, under the corner threshold, so the smoothing rounds it), the front's top is a
+    // gentle crown. The rounded tip was levelled as a run, or its second point, within a quarter
+    // millimetre of the front's extent, was snapped onto it: a plateau 2-4 mm across, on which
+    // the opening along the front's top could lie anywhere, and 1-3 mm of the side outline's
+    // top was not met (99.6-99.9 % coverage). The tip keeps one point at the extent.
+    QFETCH(QString, file);
+    const Sketch drawn = loadRegression(file.toStdString());
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(withoutRepeatedPoints(drawn), report, diag);
+    const std::vector<Eigen::Vector2d>& side = out.view(View::Side).strokes[0].points;
+    double hi = -1e300;
+    for (const Eigen::Vector2d& p : side) hi = std::max(hi, p.y());
+    int at = 0;
+    for (const Eigen::Vector2d& p : side) at += hi - p.y() <= kCoverageTolerance_mm;
+    QCOMPARE(at, 1);
+    double front_hi = -1e300;
+    for (const Eigen::Vector2d& p : out.view(View::Front).strokes[0].points) front_hi = std::max(front_hi, p.y());
+    QCOMPARE(hi, front_hi);  // the views still agree on the extent
+    const PipelineResult r = runPipeline(drawn, {});
+    QVERIFY(r.ok);
+    QVERIFY2(r.constraints.silhouette_coverage >= 1 - 1e-9, qPrintable(QString::number(r.constraints.silhouette_coverage)));
   }
 
   void nearlyAgreeingViewsAgreeExactly() {

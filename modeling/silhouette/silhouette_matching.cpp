@@ -182,16 +182,19 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
   FixedCoordinates held = base;
   // How a vertex is pulled: to the nearest outline point; along one canvas axis (it collapsed a
   // triangle when pulled to the nearest point: near an outline corner the nearest point is the
-  // corner itself for all its neighbours, an along-axis pull keeps them apart); to the nearest
-  // point carrying the mesh around it along (that collapsed one too: a single held vertex is a
-  // point handle, and the solver bends the triangles next to it most, so a fan of small ones
-  // turns over however the vertex is pulled); to its hull position, inside every outline, with
-  // the mesh around it blended toward the hull's (that collapsed one too: a triangle with an
-  // s-edge vertex, held at its hull position, turned over against a vertex pulled onto the
-  // outline next to it); not at all (that collapsed one too) until a round without collapse has
-  // moved the others.
+  // corner itself for all its neighbours, an along-axis pull keeps them apart); not at all (that
+  // collapsed one too) until a round without collapse has moved the others. A vertex still
+  // outside after that is stuck: the others moving did not bring it in. It is pulled to the
+  // nearest point carrying the mesh around it along (a single held vertex is a point handle, and
+  // the solver bends the triangles next to it most, so a fan of small ones turns over however
+  // the vertex is pulled); then to its hull position, inside every outline, with the mesh around
+  // it blended toward the hull's (a triangle with an s-edge vertex, held at its hull position,
+  // turned over against a vertex pulled onto the outline next to it); then not at all. Only the
+  // stuck move the mesh around them: where leaving a vertex free lets the others bring it in,
+  // that disturbs the surface least (a drawn tote carried along unfolded with 302 triangles
+  // turned).
   enum Pull : char { Nearest, AlongAxis, Carried, TowardHull, Left };
-  std::vector<char> pull(M.n_vertices(), Nearest);
+  std::vector<char> pull(M.n_vertices(), Nearest), stuck(M.n_vertices(), 0);
   struct ViewOutlines {
     ViewFrame frame;
     std::vector<Outline> outlines;
@@ -296,11 +299,14 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
     }
     if (collapsed) {
       for (size_t v = 0; v < demote.size(); ++v)
-        if (demote[v]) pull[v] = static_cast<char>(std::min<int>(pull[v] + 1, Left));
+        if (demote[v]) pull[v] = pull[v] == AlongAxis ? Left : static_cast<char>(pull[v] + 1);
       continue;
     }
-    // The others moved: every vertex may be pulled the nearest way again.
-    std::fill(pull.begin(), pull.end(), Nearest);
+    // The others moved: every vertex may be pulled again, the nearest way unless it is stuck.
+    for (size_t v = 0; v < pull.size(); ++v) {
+      stuck[v] = stuck[v] || pull[v] == Left;
+      pull[v] = stuck[v] ? Carried : Nearest;
+    }
     held = round;
     for (auto v : M.vertices()) M.set_point(v, {(*out)[v.idx()].x(), (*out)[v.idx()].y(), (*out)[v.idx()].z()});
   }

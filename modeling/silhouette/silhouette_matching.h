@@ -35,10 +35,11 @@ std::optional<std::vector<Eigen::Vector3d>> matchSilhouettes(As2DAsPossibleSolve
 // already pulled is kept where sliding along the other reaches the outline nearby) with the
 // features and s-edges, and solves again with identity targets. A vertex whose pull collapsed a
 // triangle (not a sliver, under a thousandth of the median area) is pulled along canvas axes
-// only; if that collapses one too, to the nearest point with the mesh within twice the pull
-// carried along; then to its hull position H with the mesh around it blended toward H; then it
-// is left free, until a round without collapse has moved the others. Stops when nothing reaches
-// beyond `tolerance_mm` or after `rounds`. Returns the rounds run.
+// only, and if that collapses one too it is left free until a round without collapse has moved
+// the others. One still outside then is stuck, and from then on pulled to the nearest point with
+// the mesh within twice the pull carried along, then to its hull position H with the mesh around
+// it blended toward H, then left free again. Stops when nothing reaches beyond `tolerance_mm` or
+// after `rounds`. Returns the rounds run.
 int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh& H, const Sketch& sketch,
                         const std::vector<StrokeSelection>& selection, const std::vector<VertexConstraint>& constraints,
                         double tolerance_mm, int rounds);

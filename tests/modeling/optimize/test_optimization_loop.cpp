@@ -15,9 +15,11 @@ using namespace sf::test;
 namespace {
 
 // A regression design's model meets its outlines: exactly, all along, and nowhere beyond them by
-// more than the report's tolerance.
-void checkOutlinesMet(const char* file) {
-  const PipelineResult r = runPipeline(loadRegression(file), {});
+// more than the report's tolerance. The run goes to `out` when given.
+void checkOutlinesMet(const char* file, PipelineResult* out = nullptr) {
+  PipelineResult local;
+  PipelineResult& r = out ? *out : local;
+  r = runPipeline(loadRegression(file), {});
   QVERIFY(r.ok);
   const ConstraintFigures& c = r.constraints;
   qInfo("protrusion %.3f mm after %d pull-back rounds", c.silhouette_max_protrusion_mm, r.loop.protrusion_rounds);
@@ -125,6 +127,18 @@ class TestOptimizationLoop : public QObject {
     // again with their vertices pulled another way, and the rounds ran out with the model
     // 0.56 mm outside. A sliver's turning over is not the surface folding.
     checkOutlinesMet("bucket-bag-traced-slivers.sfold");
+  }
+
+  void onlyStuckVerticesMoveTheMeshAroundThem() {
+    // A drawn tote (from the corpus): a few vertices turn a triangle over each way they are
+    // pulled, and left free, the others' moving brings them in. Carried along, or sent to their
+    // hull positions, from the first, they met the outlines too, but folded the surface: ABF++
+    // failed and the pattern had 302 triangles turned.
+    PipelineResult r;
+    checkOutlinesMet("tote-left-free-comes-in.sfold", &r);
+    if (QTest::currentTestFailed()) return;
+    QVERIFY(!r.unfolding.patterns.empty());
+    for (const Pattern& p : r.unfolding.patterns) QCOMPARE(p.figures.flipped_triangles, 0);
   }
 
   void aPulledVertexCarriesTheMeshAroundIt() {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <set>
 
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
@@ -142,13 +143,12 @@ std::vector<int> carryAlong(const TriMesh& M, const TriMesh& H, const std::vecto
     // Dijkstra would be exact; a breadth-first walk with straight-line distances is the same
     // disk wherever the surface does not fold back within 2|m|.
     std::vector<int> stack{c.vertex};
-    std::map<int, bool> seen{{c.vertex, true}};
+    std::set<int> seen{c.vertex};
     while (!stack.empty()) {
       const auto v = TriMesh::VertexHandle(stack.back());
       stack.pop_back();
       for (auto w : M.vv_range(v)) {
-        if (seen.count(w.idx())) continue;
-        seen[w.idx()] = true;
+        if (!seen.insert(w.idx()).second) continue;
         const Eigen::Vector3d pw = toEigen(M.point(w));
         const double d = (pw - pc).norm();
         if (d >= r) continue;

@@ -434,7 +434,7 @@ void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeCondition
       for (Stroke& s : sketch.view(vb).strokes) {
         if (s.type != StrokeType::Silhouette || !smoothedTrace(log, s)) continue;
         const std::vector<Eigen::Vector2d> before = s.points;
-        if (snapToCoordinates(s.points, cb, coordinates, kHalfPixel_mm) == 0) continue;
+        snapToCoordinates(s.points, cb, coordinates, kHalfPixel_mm);
         unsnapTips(s.points, before, cb);
         if (s.points == before) continue;
         StrokeConditioning& e = entry(log, s);

@@ -78,8 +78,10 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
     const ViewFrame f = ViewFrame::of(s.stroke.view);
     for (const SilhouetteEdge& e : s.edges)
       for (int v : {e.a, e.b}) {
-        const double d = distanceToPolyline(stroke.points, true, f.toCanvas(toEigen(m.point(TriMesh::VertexHandle(v)))));
-        if (d > fig.silhouette_max_dev_mm) fig.silhouette_max_dev_mm = d, fig.worst_matched_stroke = stroke.id;
+        const Eigen::Vector2d q = f.toCanvas(toEigen(m.point(TriMesh::VertexHandle(v))));
+        const double d = distanceToPolyline(stroke.points, true, q);
+        if (d > fig.silhouette_max_dev_mm)
+          fig.silhouette_max_dev_mm = d, fig.worst_matched_stroke = stroke.id, fig.worst_matched_spot = {s.stroke.view, q};
       }
   }
   fig.silhouette_coverage = 1;
@@ -94,24 +96,36 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
     for (size_t oi = 0; oi < outlines.size(); ++oi) {
       const Outline& o = outlines[oi];
       int samples = 0, covered = 0;
+      std::vector<Eigen::Vector2d> missed, longest;  // the current and the longest run of missed samples
       for (int k = 0; k < o.size(); ++k) {
         const Eigen::Vector2d a = o.point(k), b = o.next(k);
         const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kSampleStep_mm)));
-        for (int i = 0; i < n; ++i, ++samples)
-          covered += projection.distance(a + (b - a) * (static_cast<double>(i) / n), kCoverageTolerance_mm) <= kCoverageTolerance_mm ? 1 : 0;
+        for (int i = 0; i < n; ++i, ++samples) {
+          const Eigen::Vector2d q = a + (b - a) * (static_cast<double>(i) / n);
+          if (projection.distance(q, kCoverageTolerance_mm) <= kCoverageTolerance_mm) {
+            ++covered;
+            missed.clear();
+          } else {
+            missed.push_back(q);
+            if (missed.size() > longest.size()) longest = missed;
+          }
+        }
       }
       const double share = samples ? static_cast<double>(covered) / samples : 1.0;
       if (fig.least_covered_stroke.empty() || share < fig.silhouette_coverage) {
         fig.silhouette_coverage = share;
         fig.least_covered_stroke = ids[oi];
+        if (!longest.empty()) fig.least_covered_spot = {v, longest[longest.size() / 2]};
       }
     }
     for (auto vh : m.vertices()) {
       const Eigen::Vector2d q = f.toCanvas(toEigen(m.point(vh)));
       if (insideOutlines(outlines, q)) continue;
       const OutlinePoint nearest = nearestOnOutlines(outlines, q);
-      if (nearest.at.distance > fig.silhouette_max_protrusion_mm)
+      if (nearest.at.distance > fig.silhouette_max_protrusion_mm) {
         fig.silhouette_max_protrusion_mm = nearest.at.distance, fig.most_protruded_stroke = ids[static_cast<size_t>(nearest.outline)];
+        fig.most_protruded_spot = {v, nearest.at.point};
+      }
     }
   }
   for (auto e : m.edges()) {
@@ -122,8 +136,9 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
       for (const StrokeRef& ref : {t.stroke, t.partner}) {
         if (!ref.valid()) continue;
         const Stroke& s = strokeAt(sketch, ref);
-        const double d = distanceToPolyline(s.points, s.closed, ViewFrame::of(ref.view).toCanvas(toEigen(m.point(v))));
-        if (d > fig.feature_max_dev_mm) fig.feature_max_dev_mm = d, fig.worst_feature_stroke = s.id;
+        const Eigen::Vector2d q = ViewFrame::of(ref.view).toCanvas(toEigen(m.point(v)));
+        const double d = distanceToPolyline(s.points, s.closed, q);
+        if (d > fig.feature_max_dev_mm) fig.feature_max_dev_mm = d, fig.worst_feature_stroke = s.id, fig.worst_feature_spot = {ref.view, q};
       }
   }
   return fig;
@@ -142,22 +157,34 @@ void warnUnmetConstraints(const ConstraintFigures& c, Diagnostics& diag) {
     std::snprintf(text, sizeof text, x < 0.01 ? "%.2g" : "%.2f", x);
     return std::string(text);
   };
+  auto near = [](const SketchSpot& s) {
+    char text[96];
+    std::snprintf(text, sizeof text, "near (%.0f, %.0f) mm in the %s view", s.at.x(), s.at.y(), viewName(s.view));
+    return std::string(text);
+  };
+  const std::string agree = "make the other views' outlines agree with it there (their extents and the heights of their corners)";
   if (c.silhouette_max_dev_mm > kExactMatch_mm)
     diag.warning(Code::ConstraintNotMet, "The model's silhouette edges lie up to " + num(c.silhouette_max_dev_mm) + " mm off silhouette '" +
-                     c.worst_matched_stroke + "' (they should lie on it).", c.worst_matched_stroke);
+                     c.worst_matched_stroke + "' " + near(c.worst_matched_spot) + " (they should lie on it): " + agree +
+                     ", or draw '" + c.worst_matched_stroke + "' smoother there.",
+                 c.worst_matched_stroke);
   if (c.silhouette_coverage < 1)
     diag.warning(Code::ConstraintNotMet, "The model matches silhouette '" + c.least_covered_stroke + "' along only " +
                      num(100 * c.silhouette_coverage) + " % of its length (within " + num(kCoverageTolerance_mm) +
-                     " mm): the model is smaller than drawn along the rest.",
+                     " mm): it stays inside the outline " + near(c.least_covered_spot) + ". Where the other views leave it no room, " +
+                     agree + "; else draw '" + c.least_covered_stroke + "' smoother there.",
                  c.least_covered_stroke);
   if (c.silhouette_max_protrusion_mm > kProtrusionTolerance_mm)
     diag.warning(Code::ConstraintNotMet, "The model reaches " + num(c.silhouette_max_protrusion_mm) + " mm outside silhouette '" +
-                     c.most_protruded_stroke + "' (at most " + num(kProtrusionTolerance_mm) +
-                     " mm is allowed): the model is larger than drawn there.",
+                     c.most_protruded_stroke + "' " + near(c.most_protruded_spot) + " (at most " + num(kProtrusionTolerance_mm) +
+                     " mm is allowed): the model is larger than drawn there. A dent or kink in '" + c.most_protruded_stroke +
+                     "' there is sharper than the surface can follow: draw it smoother there, or " + agree + ".",
                  c.most_protruded_stroke);
   if (c.feature_max_dev_mm > kExactMatch_mm)
     diag.warning(Code::ConstraintNotMet, "The model's curve for stroke '" + c.worst_feature_stroke + "' lies up to " +
-                     num(c.feature_max_dev_mm) + " mm off it (it should lie on it).", c.worst_feature_stroke);
+                     num(c.feature_max_dev_mm) + " mm off it " + near(c.worst_feature_spot) +
+                     " (it should lie on it): draw it smoother there, and where the view sees the model, not past its outline.",
+                 c.worst_feature_stroke);
 }
 
 }  // namespace sf

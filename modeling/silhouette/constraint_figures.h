@@ -12,15 +12,25 @@
 
 namespace sf {
 
+// Where on the sketch a figure is worst: a point (canvas mm) in one view.
+struct SketchSpot {
+  View view = View::Front;
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();
+};
+
 struct ConstraintFigures {
   double silhouette_max_dev_mm = 0;        // s-edge vertices to their stroke
   std::string worst_matched_stroke;        // the stroke of that maximum
+  SketchSpot worst_matched_spot;           // the vertex, projected
   double silhouette_coverage = 0;          // min over strokes of the share within 0.05 mm of the projection
   std::string least_covered_stroke;        // the stroke of that minimum
+  SketchSpot least_covered_spot;           // the middle of its longest run the model misses
   double silhouette_max_protrusion_mm = 0; // the projection beyond a view's silhouettes
   std::string most_protruded_stroke;       // the silhouette nearest to that farthest point
+  SketchSpot most_protruded_spot;          // the point of the outline nearest to it
   double feature_max_dev_mm = 0;           // border/seam/fold vertices to their strokes
   std::string worst_feature_stroke;        // the stroke of that maximum
+  SketchSpot worst_feature_spot;           // the vertex, projected into the stroke's view
 };
 
 // The report's tolerances (CLI-AND-REPORT.md, issue 4): strokes matched exactly, every point of
@@ -34,7 +44,8 @@ constexpr double kProtrusionTolerance_mm = 0.05;
 // coverage, or a protrusion past both b's and the report's 0.05 mm.
 bool worseConstraints(const ConstraintFigures& a, const ConstraintFigures& b);
 
-// A `constraint-not-met` warning for each figure outside its tolerance, naming the stroke at fault.
+// A `constraint-not-met` warning for each figure outside its tolerance, naming the stroke at
+// fault, where on it (view, mm) and what to change in the sketch.
 void warnUnmetConstraints(const ConstraintFigures& figures, Diagnostics& diag);
 
 ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& model, const std::vector<StrokeSelection>& selection);

@@ -450,10 +450,19 @@ void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeCondition
 // kMaxMove_mm of the level is levelled with it).
 constexpr double kLevelSlope = 0.05;
 
+// How far past a level run's end a straight edge drawn level turns down into its side (a bag's
+// rounded corner, up to a radius of about 55 mm) and a dome's crown does not (one of 80 mm
+// radius or more turns less than 15 degrees there): the run is a crown's top, which must stay
+// rounded. Levelled, a cap's crown became a plateau 20 mm across, and a gore seam drawn down
+// from the top of the front view started 13 mm down the plateau's side.
+constexpr double kCornerReach_mm = 20.0;
+constexpr double kCornerSteepness = 0.364;  // tan 20 degrees
+
 // Marks in `on` the run of a closed outline that lies level at `level` (canvas coordinate c)
 // through point `seed`: the seed, and the points on either side reached by segments no steeper
-// than kLevelSlope, within kMaxMove_mm of the level. A run shorter than kMinLevelRun_mm is the
-// rounded tip of an apex, and nothing is marked.
+// than kLevelSlope, within kMaxMove_mm of the level. Nothing is marked for a run shorter than
+// kMinLevelRun_mm (the rounded tip of an apex), nor for one whose outline turns less than
+// kCornerSteepness within kCornerReach_mm (or the run's length) past either end (a crown).
 void markLevelRun(const std::vector<Eigen::Vector2d>& points, int c, double level, size_t seed, std::vector<bool>& on) {
   const size_t n = points.size();
   auto flat = [&](size_t from, size_t to) {
@@ -463,17 +472,31 @@ void markLevelRun(const std::vector<Eigen::Vector2d>& points, int c, double leve
   std::vector<size_t> run{seed};
   double length = 0;
   size_t count = 1;  // points in the run: a whole level outline stops when every point is in
-  auto walk = [&](size_t step) {  // n - 1: backwards, 1: forwards
-    for (size_t i = seed; count < n; ++count) {
+  auto walk = [&](size_t step) {  // n - 1: backwards, 1: forwards; returns the run's last point
+    size_t i = seed;
+    for (; count < n; ++count) {
       const size_t next = (i + step) % n;
-      if (!flat(i, next)) return;
+      if (!flat(i, next)) break;
       length += (points[next] - points[i]).norm();
       run.push_back(i = next);
     }
+    return i;
   };
-  walk(n - 1);
-  walk(1);
+  const size_t first = walk(n - 1), last = walk(1);
   if (length < kMinLevelRun_mm) return;
+  auto turnsDown = [&](size_t end, size_t step) {
+    const double reach = std::max(kCornerReach_mm, length);
+    double along = 0;
+    for (size_t i = end, k = 0; k < n && along < reach; ++k) {
+      const size_t next = (i + step) % n;
+      const Eigen::Vector2d d = points[next] - points[i];
+      if (std::abs(d[c]) > kCornerSteepness * std::abs(d[1 - c])) return true;
+      along += d.norm();
+      i = next;
+    }
+    return false;
+  };
+  if (count < n && !turnsDown(first, n - 1) && !turnsDown(last, 1)) return;
   for (size_t i : run) on[i] = true;
 }
 
@@ -497,7 +520,7 @@ void levelExtentRuns(Sketch& sketch, std::map<std::string, StrokeConditioning>& 
         for (double level : {lo, hi}) {
           std::vector<bool> on(s.points.size(), false);
           for (size_t i = 0; i < s.points.size(); ++i)
-            if (std::abs(s.points[i][c] - level) <= kHalfPixel_mm && !on[i]) markLevelRun(s.points, c, level, i, on);
+            if (std::abs(s.points[i][c] - level) <= kMaxMove_mm && !on[i]) markLevelRun(s.points, c, level, i, on);
           if (std::count(on.begin(), on.end(), true) < 2) continue;  // an apex: nothing to level
           double d = 0;
           for (size_t i = 0; i < s.points.size(); ++i)

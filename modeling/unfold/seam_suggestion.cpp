@@ -37,8 +37,19 @@ std::vector<std::pair<std::string, StrokeType>> strokesAlong(const ModelMesh& mo
 
 }  // namespace
 
-std::string describeNonDiskPanel(const PanelMesh& panel, const std::vector<double>& defect, const std::string& name) {
+std::string describeNonDiskPanel(const ModelMesh& model, const PanelMesh& panel, const std::vector<double>& defect,
+                                 const std::string& name, const Sketch* sketch, std::string& stroke) {
   const size_t loops = panel.boundary_loops.size();
+  stroke.clear();
+  // "the edge along 'a' and 'b'" for a boundary loop, or `fallback` when no stroke runs along it.
+  auto edgeAlong = [&](size_t loop, const std::string& fallback) {
+    const auto along = strokesAlong(model, panel, panel.boundary_loops[loop], sketch);
+    if (along.empty()) return fallback;
+    std::string text = "the edge along";
+    for (size_t k = 0; k < along.size(); ++k) text += (k ? " and '" : " '") + along[k].first + "'";
+    if (stroke.empty()) stroke = along.front().first;
+    return text;
+  };
   std::string text = name + " is not a topological disk (" + std::to_string(loops) + " boundary loop(s), " +
                      std::to_string(panel.handles()) + " handle(s)) and cannot be flattened without a cut";
   if (panel.V.rows() == 0) return text;
@@ -55,8 +66,9 @@ std::string describeNonDiskPanel(const PanelMesh& panel, const std::vector<doubl
       const PanelPaths to_loop = panelShortestPaths(panel, panel.boundary_loops[static_cast<size_t>(l)]);
       ends[l] = pathToSource(to_loop, worst).back();
     }
-    return text + ": add a seam from " + point(panel, ends[0]) + " on one boundary to " + point(panel, ends[1]) +
-           " on the other, along the shortest path through the highest-error point " + point(panel, worst) + ".";
+    return text + ": add a seam from " + point(panel, ends[0]) + " on " + edgeAlong(0, "one boundary") + " to " +
+           point(panel, ends[1]) + " on " + edgeAlong(1, "the other") +
+           ", along the shortest path through the highest-error point " + point(panel, worst) + ".";
   }
   if (loops == 0) {
     int far = worst;
@@ -64,10 +76,21 @@ std::string describeNonDiskPanel(const PanelMesh& panel, const std::vector<doubl
       if (from_worst.distance[static_cast<size_t>(v)] > from_worst.distance[static_cast<size_t>(far)] &&
           std::isfinite(from_worst.distance[static_cast<size_t>(v)]))
         far = static_cast<int>(v);
-    return text + ": add a seam from its highest-error point " + point(panel, worst) + " to " + point(panel, far) +
-           ", along the shortest path between them.";
+    std::string borders;
+    for (View v : kAllViews)
+      for (const Stroke& s : sketch ? sketch->view(v).strokes : std::vector<Stroke>{})
+        if (s.type == StrokeType::Border) {
+          borders += (borders.empty() ? "'" : ", '") + s.id + "'";
+          if (stroke.empty()) stroke = s.id;
+        }
+    const std::string opening = borders.empty() ? "no border opens it: draw one where the model opens, or "
+                                                : "the border(s) " + borders + " do not open it: draw one onto the outline where "
+                                                  "the model opens (or across it from edge to edge), or ";
+    return text + ": it is closed, and " + opening + "add a seam from its highest-error point " + point(panel, worst) + " to " +
+           point(panel, far) + ", along the shortest path between them.";
   }
-  return text + ": add a seam across each handle, through the highest-error point " + point(panel, worst) + ".";
+  return text + ": add a seam across each handle, from " + edgeAlong(0, "its edge") + " through the highest-error point " +
+         point(panel, worst) + ".";
 }
 
 std::optional<FragmentedOpening> fragmentedOpening(const ModelMesh& model, const PanelMesh& panel, const Sketch* sketch) {

@@ -14,9 +14,12 @@ namespace sf {
 
 // A sentence naming the panel, its topology, and a seam to add: from one boundary to another
 // (or, on a closed panel, from its worst point to the farthest one) along the shortest path
-// on the panel through its vertex of highest D(V). Coordinates in world mm.
-// defect: per model vertex D(V) (deg/m^2).
-std::string describeNonDiskPanel(const PanelMesh& panel, const std::vector<double>& defect, const std::string& name);
+// on the panel through its vertex of highest D(V), each boundary named by the strokes it runs
+// along (sketch may be null); a closed panel also names the borders that do not open it.
+// Coordinates in world mm. defect: per model vertex D(V) (deg/m^2). `stroke` gets the first
+// stroke named (empty when none is).
+std::string describeNonDiskPanel(const ModelMesh& model, const PanelMesh& panel, const std::vector<double>& defect,
+                                 const std::string& name, const Sketch* sketch, std::string& stroke);
 
 // A border stroke two or more of the panel's boundary loops run along, loops along borders
 // only: the opening it draws came out in pieces (the hull trimmed in patches along it), which a

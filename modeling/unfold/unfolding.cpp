@@ -146,7 +146,9 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
         disk_cuts.insert(cut.model_edges.begin(), cut.model_edges.end());
         panel = std::move(opened);
       } else {
-        job.diag.error(Code::PanelNotDisk, describeNonDiskPanel(panel, defect, job.pattern.name));
+        std::string stroke;
+        const std::string why = describeNonDiskPanel(model, panel, defect, job.pattern.name, sketch, stroke);
+        job.diag.error(Code::PanelNotDisk, why, stroke);
       }
     }
     if (panel.isDisk()) job.sewn = sewnOutlineEdges(model, panel, sketch, disk_cuts);

@@ -8,8 +8,9 @@ tuning and validation halves and the clean and traced variants apart.
 
 --subset N runs N designs drawn by a fixed seed from the whole corpus (CI: 20). --seed and
 --per-family generate another corpus (make_corpus.py's; another seed is a second held-aside set). --check fails (exit 1)
-when a run crashes, hangs past 60 s or exits 1, when an exit 2 has no error, or when a message
-names a stroke the design does not have.
+when a run crashes, hangs past 60 s or exits 1, when an exit 2 has no error, when a message
+names a stroke the design does not have, or when an error or a constraint-not-met warning names
+none of its strokes.
 """
 import argparse
 import collections
@@ -61,6 +62,11 @@ def problems(r):
     for d in rep.get("errors", []) + rep.get("warnings", []):
         if "stroke" in d and d["stroke"] not in r["ids"]:
             out.append(f"{d['code']} names '{d['stroke']}', not a stroke of the design")
+    # A design that fails says which stroke to change (issue 21): every error, and every
+    # constraint-not-met warning, names one of its strokes, in its message as well.
+    for d in rep.get("errors", []) + [w for w in rep.get("warnings", []) if w["code"] == "constraint-not-met"]:
+        if d.get("stroke") not in r["ids"] or f"'{d['stroke']}'" not in d["message"]:
+            out.append(f"{d['code']} names no stroke of the design: {d['message'][:120]}")
     return out
 
 

@@ -6,6 +6,7 @@
 // ends that stop short are put on; a pair drawn level goes to one
 // height, and so does a traced outline's run along its views' shared extent; the examples are
 // left exactly as they are.
+#include "hull/visual_hull.h"
 #include "pipeline/pipeline.h"
 #include "silhouette/constraint_figures.h"
 #include "sketch/conditioning.h"
@@ -238,6 +239,7 @@ class TestConditioning : public QObject {
     QTest::addColumn<QString>("file");
     QTest::newRow("levelled") << "doctor-bag-traced-rounded-apex.sfold";
     QTest::newRow("snapped") << "doctor-bag-traced-apex-snapped.sfold";
+    QTest::newRow("crown") << "dome-cap-traced-crown.sfold";
   }
   void roundedApexIsNotMadeAPlateau() {
     // Traced doctor bags (from the corpus): the side view comes to an apex at the top (turning
@@ -245,7 +247,11 @@ class TestConditioning : public QObject {
     // gentle crown. The rounded tip was levelled as a run, or its second point, within a quarter
     // millimetre of the front's extent, was snapped onto it: a plateau 2-4 mm across, on which
     // the opening along the front's top could lie anywhere, and 1-3 mm of the side outline's
-    // top was not met (99.6-99.9 % coverage). The tip keeps one point at the extent.
+    // top was not met (99.6-99.9 % coverage). A traced dome cap's crown (radius about 150 mm in
+    // the side view) is nearly level for 20 mm, longer than any rounded tip, but turns down into
+    // no side within 20 mm past either end: levelled, it was a plateau, and a gore seam drawn
+    // from the top of the front view started 13 mm down its side. The tip keeps one point at
+    // the extent.
     QFETCH(QString, file);
     const Sketch drawn = loadRegression(file.toStdString());
     ConditioningReport report;
@@ -263,6 +269,34 @@ class TestConditioning : public QObject {
     const PipelineResult r = runPipeline(drawn, {});
     QVERIFY(r.ok);
     QVERIFY2(r.constraints.silhouette_coverage >= 1 - 1e-9, qPrintable(QString::number(r.constraints.silhouette_coverage)));
+  }
+
+  void aBottomRunAboveALowCornerPointIsLevelledOntoTheExtent() {
+    // A traced backpack (from the corpus): the side view's faired bottom lies 0.6 mm above its
+    // lowest point, the foot of a rounded corner, which is the extent both views share. Only
+    // runs through a point within a quarter millimetre of the extent were levelled, so the side's
+    // bottom stayed above the front's, along which the bottom opening is drawn: the hull's
+    // bottom lay above the border, nothing was trimmed, and the closed panel could not be
+    // flattened. The bottom run goes onto the extent, and the border opens the model.
+    const Sketch drawn = loadRegression("backpack-traced-bottom-above-corner.sfold");
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(withoutRepeatedPoints(drawn), report, diag);
+    const StrokeConditioning* e = entryFor(report, "s-sil");
+    QVERIFY(e && e->levelled && e->moved_mm <= kMaxMove_mm);
+    double lo = 1e300, front_lo = 1e300;
+    for (const Eigen::Vector2d& p : out.view(View::Side).strokes[0].points) lo = std::min(lo, p.y());
+    for (const Eigen::Vector2d& p : out.view(View::Front).strokes[0].points) front_lo = std::min(front_lo, p.y());
+    QCOMPARE(lo, front_lo);
+    double bottom = 0;  // the length of the side's outline at the extent
+    const auto& side = out.view(View::Side).strokes[0].points;
+    for (size_t i = 0; i < side.size(); ++i)
+      if (side[i].y() == lo && side[(i + 1) % side.size()].y() == lo) bottom += (side[(i + 1) % side.size()] - side[i]).norm();
+    QVERIFY2(bottom > 100, qPrintable(QString::number(bottom)));
+    Diagnostics hull_diag;
+    const HullResult hull = buildVisualHull(out, HullOptions{}, hull_diag);
+    QVERIFY(hull.ok);
+    QVERIFY2(hull.stats.removed_faces > 0, "the bottom border trims nothing");
   }
 
   void nearlyAgreeingViewsAgreeExactly() {

@@ -359,7 +359,19 @@ class TestUnfolding : public QObject {
     const Diagnostic& d = r.diag.errors[0];
     QCOMPARE(d.code, Code::PanelNotDisk);
     QVERIFY2(d.message.find("0 boundary loop(s)") != std::string::npos, d.message.c_str());
+    QVERIFY2(d.message.find("no border opens it") != std::string::npos, d.message.c_str());
     QVERIFY2(d.message.find("add a seam from") != std::string::npos, d.message.c_str());
+    QVERIFY(d.stroke.empty());  // the sketch has no stroke to name
+
+    // A border drawn inside the outline, reaching neither edge, opens nothing: the error names it.
+    strokes.push_back(test::makeStroke("f-inner", StrokeType::Border, {{-20, 50}, {20, 50}}, false));
+    const PipelineResult named = runPipeline(closed, {});
+    QVERIFY(named.ok);
+    QCOMPARE(named.diag.errors.size(), size_t(1));
+    const Diagnostic& e = named.diag.errors[0];
+    QCOMPARE(e.code, Code::PanelNotDisk);
+    QCOMPARE(e.stroke, std::string("f-inner"));
+    QVERIFY2(e.message.find("the border(s) 'f-inner' do not open it") != std::string::npos, e.message.c_str());
   }
 };
 

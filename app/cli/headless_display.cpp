@@ -67,8 +67,14 @@ bool HeadlessDisplay::startPrivateXvfb(std::string& why) {
 
 void HeadlessDisplay::stopPrivateXvfb() {
   if (xvfb_ <= 0) return;
+  // An Xvfb that does not leave on SIGTERM within 2 s is killed: waited on without a bound, a
+  // server stuck in its shutdown held the finished run (a test saw one pass its 120 s limit).
   kill(xvfb_, SIGTERM);
-  waitpid(xvfb_, nullptr, 0);
+  for (int tick = 0; tick < 200 && waitpid(xvfb_, nullptr, WNOHANG) == 0; ++tick) usleep(10000);
+  if (waitpid(xvfb_, nullptr, WNOHANG) == 0) {
+    kill(xvfb_, SIGKILL);
+    waitpid(xvfb_, nullptr, 0);
+  }
   xvfb_ = -1;
 }
 

@@ -24,14 +24,14 @@ std::string mm(double x) {
 }
 
 // Whether a stroke is sampled as densely as a tablet traces: the median of its segment lengths
-// under kTracedSpacing_mm, with enough points for smoothing to mean something. (The app's own
+// under kTraceSampling_mm, with enough points for smoothing to mean something. (The app's own
 // traces, resampled every 2 mm at its usual zoom, are smoothed again, by a few hundredths.)
 bool traced(const Stroke& s) {
   if (s.points.size() < 8) return false;
   std::vector<double> lengths;
   for (int i = 0; i < s.segmentCount(); ++i) lengths.push_back((s.segmentEnd(i) - s.segmentStart(i)).norm());
   std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
-  return lengths[lengths.size() / 2] < kTracedSpacing_mm;
+  return lengths[lengths.size() / 2] < kTraceSampling_mm;
 }
 
 // The farthest an original point lies from the new polyline.
@@ -458,13 +458,49 @@ constexpr double kLevelSlope = 0.05;
 constexpr double kCornerReach_mm = 20.0;
 constexpr double kCornerSteepness = 0.364;  // tan 20 degrees
 
+// The stretch of a closed outline through `seed` between two corners (turns over kCornerTurn,
+// the smoothing's), every point of it within kMaxMove_mm of `level` (canvas coordinate c): a
+// flat top drawn with corners, tilted by the trace's tremble however short it is (a traced
+// clutch's side, 8 mm across and 0.6 mm higher at one corner: the front's zip along its top
+// was trimmed nowhere). Empty when there is none.
+std::vector<size_t> stretchBetweenCorners(const std::vector<Eigen::Vector2d>& points, int c, double level, size_t seed) {
+  const size_t n = points.size();
+  auto corner = [&](size_t i) { return turnAt(points[(i + n - 1) % n], points[i], points[(i + 1) % n]) > kCornerTurn; };
+  // The points after the seed (step n - 1: before it) up to the first corner, or empty when
+  // the outline leaves the band first.
+  auto toCorner = [&](size_t step) {
+    std::vector<size_t> out;
+    for (size_t i = (seed + step) % n; i != seed; i = (i + step) % n) {
+      if (std::abs(points[i][c] - level) > kMaxMove_mm) return std::vector<size_t>{};
+      out.push_back(i);
+      if (corner(i)) return out;
+    }
+    return std::vector<size_t>{};
+  };
+  const std::vector<size_t> before = toCorner(n - 1), after = toCorner(1);
+  std::vector<size_t> stretch{seed};
+  if (corner(seed)) {  // one end: the stretch runs on to the next corner either way it can
+    stretch.insert(stretch.end(), before.begin(), before.end());
+    stretch.insert(stretch.end(), after.begin(), after.end());
+  } else if (!before.empty() && !after.empty()) {
+    stretch.insert(stretch.end(), before.begin(), before.end());
+    stretch.insert(stretch.end(), after.begin(), after.end());
+  }
+  return stretch.size() >= 2 ? stretch : std::vector<size_t>{};
+}
+
 // Marks in `on` the run of a closed outline that lies level at `level` (canvas coordinate c)
 // through point `seed`: the seed, and the points on either side reached by segments no steeper
 // than kLevelSlope, within kMaxMove_mm of the level. Nothing is marked for a run shorter than
 // kMinLevelRun_mm (the rounded tip of an apex), nor for one whose outline turns less than
 // kCornerSteepness within kCornerReach_mm (or the run's length) past either end (a crown).
+// A stretch between corners is marked whatever its length and slope.
 void markLevelRun(const std::vector<Eigen::Vector2d>& points, int c, double level, size_t seed, std::vector<bool>& on) {
   const size_t n = points.size();
+  if (const std::vector<size_t> stretch = stretchBetweenCorners(points, c, level, seed); !stretch.empty()) {
+    for (size_t i : stretch) on[i] = true;
+    return;
+  }
   auto flat = [&](size_t from, size_t to) {
     const Eigen::Vector2d d = points[to] - points[from];
     return std::abs(d[c]) <= kLevelSlope * std::abs(d[1 - c]) && std::abs(points[to][c] - level) <= kMaxMove_mm;

@@ -2,7 +2,7 @@
 // wrote it (a project file from another tool, a vectorized scan, a tablet trace), before it is
 // validated and modelled. Canvas millimetres.
 //
-// - A traced stroke (its points closer than kTracedSpacing_mm apart, as a tablet samples) is
+// - A traced stroke (its points closer than kTraceSampling_mm apart, as a tablet samples) is
 //   smoothed and resampled as the app's freehand pen does (sketch/freehand: the corners drawn
 //   kept), at kTracedSpacing_mm, then faired (fairTrace: the jitter smoothing leaves taken out;
 //   held closer to the smoothed trace where that is needed to stay within kMaxMove_mm). How far
@@ -43,7 +43,12 @@
 
 namespace sf {
 
-inline constexpr double kTracedSpacing_mm = 2.0;  // a stroke sampled closer (median) is a trace
+inline constexpr double kTracedSpacing_mm = 2.0;  // what a trace is smoothed and resampled at
+// A stroke sampled closer (median segment) is a trace: a tablet sampling every kTracedSpacing_mm
+// or closer, whose tremble and whose resampling of short segments lengthen them (a corpus
+// traced every 2 mm came out at 2.0-2.2 mm, and 9 of its 108 traced designs were modelled as
+// drawn, tremble and all).
+inline constexpr double kTraceSampling_mm = 1.25 * kTracedSpacing_mm;
 inline constexpr double kMaxMove_mm = 1.0;
 
 // What conditioning changed in one stroke.

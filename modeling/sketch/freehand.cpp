@@ -10,16 +10,6 @@ namespace {
 
 using Points = std::vector<Eigen::Vector2d>;
 
-// Turning angle above which the trace has a corner (radians): a drawn corner turns by 90° or
-// so; a smooth curve drawn at this scale turns by a few degrees over the window.
-constexpr double kCornerTurn = 40.0 * M_PI / 180.0;
-
-// Turn at vertex b between the segments a-b and b-c (radians).
-double turnAt(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-  const Eigen::Vector2d in = b - a, out = c - b;
-  return std::atan2(std::abs(in.x() * out.y() - in.y() * out.x()), in.dot(out));
-}
-
 // The trace's corners: at each point, the turn between the chords to the points `window` mm
 // before and after it; every run of points above kCornerTurn is one corner, at its sharpest
 // point. On open traces only points a window away from both ends count (a pen's lift hooks).
@@ -216,6 +206,11 @@ Points fairTrace(const Points& trace, const Points& smooth, bool closed, double 
   for (const Points& run : runsBetweenCorners(std::move(q), closed, std::move(corners)))
     curves.push_back(simplifyPolyline(hermiteRun(run, false, spacing_mm), keep));
   return joinRuns(curves, closed);
+}
+
+double turnAt(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  const Eigen::Vector2d in = b - a, out = c - b;
+  return std::atan2(std::abs(in.x() * out.y() - in.y() * out.x()), in.dot(out));
 }
 
 Points simplifyPolyline(const Points& points, double tolerance_mm) {

@@ -3,9 +3,18 @@
 #pragma once
 
 #include <Eigen/Core>
+
+#include <cmath>
 #include <vector>
 
 namespace sf {
+
+// Turning angle above which a trace has a corner (radians): a drawn corner turns by 90° or so;
+// a smooth curve drawn at this scale turns by a few degrees over the window.
+inline constexpr double kCornerTurn = 40.0 * M_PI / 180.0;
+
+// Turn at vertex b between the segments a-b and b-c (radians, 0 to pi).
+double turnAt(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c);
 
 // Corners are the trace's sharpest points where it turns by more than 40° between the chords
 // to the points two spacings before and after. The runs between corners (and ends) each get

@@ -42,6 +42,10 @@ inline bool patternDistorted(const PatternFigures& f) {
   return std::abs(f.area_error) > kAreaErrorTolerance || f.edge_error_p95 > kEdgeErrorP95Tolerance;
 }
 
+// How far a seam's two pattern edges may differ in length and still be sewn edge to edge (mm;
+// the report's `seam-sides-differ`).
+constexpr double kSeamSidesTolerance_mm = 0.2;
+
 // Pattern triangles with area <= 0 (counter-clockwise is up): PatternFigures::flipped_triangles.
 int flippedTriangles(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv);
 

@@ -11,8 +11,9 @@
 
 #include <array>
 #include <atomic>
-#include <future>
 #include <chrono>
+#include <future>
+#include <iomanip>
 #include <map>
 #include <set>
 #include <sstream>
@@ -107,6 +108,19 @@ bool flatten(Pattern& pattern, const std::vector<std::array<int, 2>>& sewn, Diag
     diag.warning(Code::OutlineNotTrued, why.str());
   }
   return true;
+}
+
+// A seam whose two sides would not sew edge to edge: its lengths, and the piece whose side is
+// farther from the model's (the distorted one, where a dart or seam would let it lie flat).
+std::string describeSeamSides(const SeamFigures& seam, const std::vector<Pattern>& patterns, const std::vector<int>& pattern_of_panel) {
+  auto name = [&](int panel) { return patterns[static_cast<size_t>(pattern_of_panel[static_cast<size_t>(panel)])].name; };
+  const bool a_worse = std::abs(seam.length_a_mm - seam.length_3d_mm) >= std::abs(seam.length_b_mm - seam.length_3d_mm);
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(1) << "Seam '" << seam.id << "' is " << seam.length_a_mm << " mm long on "
+       << name(seam.panel_a) << " and " << seam.length_b_mm << " mm on " << name(seam.panel_b) << " (" << seam.length_3d_mm
+       << " mm on the model): the pieces cannot be sewn edge to edge. " << name(a_worse ? seam.panel_a : seam.panel_b)
+       << " is distorted along it: a dart or seam where its pattern-distorted warning says lets it lie flat at the seam's length.";
+  return text.str();
 }
 
 }  // namespace
@@ -211,7 +225,12 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
       }
     }
   }
-  for (auto& [id, seam] : seams) result.seams.push_back(seam);
+  for (auto& [id, seam] : seams) {
+    result.seams.push_back(seam);
+    if (seam.length_b_mm > 0 && std::abs(seam.length_a_mm - seam.length_b_mm) > kSeamSidesTolerance_mm)
+      result.diag.warning(Code::SeamSidesDiffer, describeSeamSides(seam, result.patterns, pattern_of_panel),
+                          sketch && findStroke(*sketch, id) ? id : std::string());
+  }
 
   // Figures, then the layout (rigid motions only, so the figures stay valid).
   double l2_weight = 0, area_weight = 0, angle_sum = 0;

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Runs sketchfold-cli on the generated corpus (make_corpus.py) and prints, per family, what
-happened: designs, clean runs (exit 0, every constraint met, no warning but pattern-distorted),
+happened: designs, clean runs (exit 0, every constraint met, no warning but the patterns'
+fidelity ones, pattern-distorted and seam-sides-differ),
 warnings and errors by code, median and worst time, median and worst area error; then the
 tuning and validation halves and the clean and traced variants apart.
 
@@ -70,10 +71,14 @@ def problems(r):
     return out
 
 
+# The patterns' fidelity (issue 20), reported apart from whether the sketch was modelled.
+FIDELITY_WARNINGS = ("pattern-distorted", "seam-sides-differ")
+
+
 def clean(r):
     rep = r["report"]
     return (r["status"] == 0 and rep is not None and
-            all(w["code"] == "pattern-distorted" for w in rep.get("warnings", [])))
+            all(w["code"] in FIDELITY_WARNINGS for w in rep.get("warnings", [])))
 
 
 def table(rows, key):

@@ -142,7 +142,8 @@ class TestOptimizationLoop : public QObject {
   }
 
   void aPulledVertexCarriesTheMeshAroundIt() {
-    // A traced pouch (from the corpus): vertices 0.34 mm outside whose pulls, to the nearest
+    // A traced pouch (from the corpus; every other point kept, so at 4 mm it is modelled as
+    // drawn, tremble and all): vertices 0.34 mm outside whose pulls, to the nearest
     // point, along an axis or to the hull position with only the disk around it blended, each
     // turned a triangle over. A single held vertex is a point handle: the solver bends the
     // triangles next to it most. Its move spread over the mesh within twice the pull, no
@@ -151,7 +152,7 @@ class TestOptimizationLoop : public QObject {
   }
 
   void aVertexBesideAnSEdgeGoesToItsHullPosition() {
-    // A traced clutch (from the corpus): vertices 0.33 mm outside, each in a triangle with an
+    // A traced clutch (from the corpus; thinned as the pouch above): vertices 0.33 mm outside, each in a triangle with an
     // s-edge vertex of another view, held at its hull position. Pulled onto the outline beside
     // it, either way, the triangle turned over. The hull's triangles fit the s-edges: the vertex
     // goes to its hull position, the mesh around it blended toward the hull's.
@@ -159,9 +160,10 @@ class TestOptimizationLoop : public QObject {
   }
 
   void roundsAreEnoughForEveryWayOfPulling() {
-    // A traced ankle boot (from the corpus): of 2674 vertices pulled in the first round, a few
-    // turned a triangle over each way they were pulled, one way per round; twelve rounds ran out
-    // before any round was kept, and the model stayed 2.9 mm outside the side outline.
+    // A traced ankle boot (from the corpus; thinned as the pouch above): of 2674 vertices pulled
+    // in the first round, a few turned a triangle over each way they were pulled, one way per
+    // round; twelve rounds ran out before any round was kept, and the model stayed 2.9 mm
+    // outside the side outline.
     checkOutlinesMet("ankle-boot-traced-many-turning-over.sfold");
   }
 

@@ -299,6 +299,32 @@ class TestConditioning : public QObject {
     QVERIFY2(hull.stats.removed_faces > 0, "the bottom border trims nothing");
   }
 
+  void aShortFlatTopBetweenCornersIsLevelled() {
+    // A traced clutch (from the corpus): the side view's top is 8 mm across between two corners,
+    // and its fairing left one corner 0.6 mm lower, steeper than a level run's 3 degrees. The
+    // front's top, along which the zip is drawn, is level at the extent, so the hull's top met it
+    // only at the side's higher corner and the zip opened nothing: a closed panel. The stretch
+    // between the corners goes onto the extent, and the zip opens the bag along its length.
+    const Sketch drawn = loadRegression("clutch-traced-short-flat-top.sfold");
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(withoutRepeatedPoints(drawn), report, diag);
+    const auto& side = out.view(View::Side).strokes[0].points;
+    double hi = -1e300;
+    for (const Eigen::Vector2d& p : side) hi = std::max(hi, p.y());
+    int at = 0;
+    for (const Eigen::Vector2d& p : side) {
+      QVERIFY2(p.y() == hi || hi - p.y() > kMaxMove_mm, qPrintable(QString("a point %1 mm below the top").arg(hi - p.y())));
+      at += p.y() == hi;
+    }
+    QCOMPARE(at, 2);  // the two corners
+    const PipelineResult r = runPipeline(drawn, {});
+    QVERIFY(r.ok);
+    QVERIFY(r.diag.errors.empty());
+    QCOMPARE(r.unfolding.patterns.size(), size_t(1));
+    QCOMPARE(r.constraints.silhouette_coverage, 1.0);
+  }
+
   void nearlyAgreeingViewsAgreeExactly() {
     // The side view drawn 0.6 mm taller than the front: mapped onto the front's extent.
     Sketch s = boxSketch(60, 40, 60);

@@ -250,6 +250,29 @@ class TestUnfolding : public QObject {
     }
   }
 
+  void seamSidesThatDifferAreWarnedAbout() {
+    // seam-sides-differ names exactly the seams whose two pattern edges differ by more than
+    // 0.2 mm. A traced pouch (from the corpus) whose body, one piece round a rounded bottom,
+    // keeps 650 degrees of curvature: its side of the flap seam comes out 85 mm longer than the
+    // flap's, whose pattern is true. No example has such a seam.
+    const PipelineResult pouch = runPipeline(test::loadRegression("pouch-traced-body-seam-long.sfold"), {});
+    QVERIFY(pouch.ok);
+    int warned = 0;
+    for (const UnfoldResult* u : std::vector<const UnfoldResult*>{&pouch.unfolding, &test::exampleResult("boot").unfolding, &test::exampleResult("purse").unfolding}) {
+      for (const SeamFigures& s : u->seams) {
+        const Diagnostic* warning = nullptr;
+        for (const Diagnostic& d : u->diag.warnings)
+          if (d.code == Code::SeamSidesDiffer && d.message.find("'" + s.id + "'") != std::string::npos) warning = &d;
+        QCOMPARE(warning != nullptr, std::abs(s.length_a_mm - s.length_b_mm) > kSeamSidesTolerance_mm);
+        if (!warning) continue;
+        ++warned;
+        QCOMPARE(warning->stroke, s.id);
+        QVERIFY2(warning->message.find("cannot be sewn edge to edge") != std::string::npos, warning->message.c_str());
+      }
+    }
+    QCOMPARE(warned, 1);
+  }
+
   void distortedPatternsAreWarnedAbout() {
     // pattern-distorted names exactly the panels whose area or edge lengths are out of
     // tolerance, and says where their curvature sits in the sketch's terms.
@@ -332,7 +355,8 @@ class TestUnfolding : public QObject {
   }
 
   void openingInPiecesIsRefusedNamingItsBorder() {
-    // A traced clutch (from a corpus seeded apart) whose zip opening comes out as many holes
+    // A traced clutch (from a corpus seeded apart; its side outline thinned to every other point,
+    // so it is modelled as drawn, tremble and all) whose zip opening comes out as many holes
     // along the top (21): a disk cut would join them with bridges across the opening, so the panel is
     // refused, and the error names the zip.
     const PipelineResult r = runPipeline(test::loadRegression("clutch-traced-zip-in-patches.sfold"), {});

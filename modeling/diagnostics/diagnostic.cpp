@@ -51,6 +51,7 @@ const char* codeName(Code code) {
     case Code::ConstraintNotMet: return "constraint-not-met";
     case Code::PatternDistorted: return "pattern-distorted";
     case Code::SeamSidesDiffer: return "seam-sides-differ";
+    case Code::PatternOverlaps: return "pattern-overlaps";
     case Code::ConditioningSkipped: return "conditioning-skipped";
     case Code::FoldNoRoom: return "fold-no-room";
     case Code::ModelUnreadable: return "model-unreadable";

@@ -59,6 +59,7 @@ enum class Code {
   ConstraintNotMet,  // warning: a final constraint figure outside the report's tolerance
   PatternDistorted,  // warning: a pattern's area or edge lengths too far from its 3D panel's
   SeamSidesDiffer,   // warning: a seam's two pattern edges differ in length by more than kSeamSidesTolerance_mm
+  PatternOverlaps,   // warning: a pattern whose outline crosses itself or whose triangles turn over
   ConditioningSkipped,  // warning: input conditioning would have moved a stroke too far
   // an imported 3D model (sketchfold-cli flatten)
   ModelUnreadable,      // not a mesh file we read, or a broken one (the line is named)

@@ -123,6 +123,15 @@ std::string describeSeamSides(const SeamFigures& seam, const std::vector<Pattern
   return text.str();
 }
 
+// A pattern that cannot be cut as one piece, however close its lengths are.
+std::string describeOverlap(const std::string& name, const PatternFigures& f) {
+  std::string text = name + " cannot be cut as one piece: ";
+  if (f.self_overlap) text += "its outline crosses itself";
+  if (f.self_overlap && f.flipped_triangles > 0) text += ", and ";
+  if (f.flipped_triangles > 0) text += std::to_string(f.flipped_triangles) + " of its triangles are turned over";
+  return text + ". Split it with a seam (where its curvature sits, if it is distorted) so each piece lies flat on its own.";
+}
+
 }  // namespace
 
 UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defect, const Sketch* sketch,
@@ -250,6 +259,8 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
     if (patternDistorted(f))
       result.diag.panelWarning(Code::PatternDistorted,
                                describeDistortedPattern(pattern.name, f, curvatureSpots(pattern.panel, sketch)), pattern.panel.panel);
+    if (f.self_overlap || f.flipped_triangles > 0)
+      result.diag.panelWarning(Code::PatternOverlaps, describeOverlap(pattern.name, f), pattern.panel.panel);
   }
   result.l2_stretch = area_weight > 0 ? std::sqrt(l2_weight / area_weight) : 1.0;
   result.angle_error_mean_deg = corners > 0 ? angle_sum / corners : 0.0;

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs sketchfold-cli on the generated corpus (make_corpus.py) and prints, per family, what
 happened: designs, clean runs (exit 0, every constraint met, no warning but the patterns'
-fidelity ones, pattern-distorted and seam-sides-differ),
+fidelity ones: pattern-distorted, seam-sides-differ, pattern-overlaps),
 warnings and errors by code, median and worst time, median and worst area error; then the
 tuning and validation halves and the clean and traced variants apart.
 
@@ -72,7 +72,7 @@ def problems(r):
 
 
 # The patterns' fidelity (issue 20), reported apart from whether the sketch was modelled.
-FIDELITY_WARNINGS = ("pattern-distorted", "seam-sides-differ")
+FIDELITY_WARNINGS = ("pattern-distorted", "seam-sides-differ", "pattern-overlaps")
 
 
 def clean(r):

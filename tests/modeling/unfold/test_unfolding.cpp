@@ -273,6 +273,27 @@ class TestUnfolding : public QObject {
     QCOMPARE(warned, 1);
   }
 
+  void patternsThatCannotBeCutAreWarnedAbout() {
+    // pattern-overlaps names exactly the patterns whose outline crosses itself or whose
+    // triangles turn over. A drawn ankle boot (from the corpus), one piece with its front seam a
+    // slit: unfolded, the slit's two sides cross near its closed end. No example overlaps.
+    const PipelineResult boot = runPipeline(test::loadRegression("ankle-boot-slit-sides-cross.sfold"), {});
+    QVERIFY(boot.ok);
+    int warned = 0;
+    for (const UnfoldResult* u : std::vector<const UnfoldResult*>{&boot.unfolding, &test::exampleResult("boot").unfolding}) {
+      for (const Pattern& p : u->patterns) {
+        const Diagnostic* warning = nullptr;
+        for (const Diagnostic& d : u->diag.warnings)
+          if (d.code == Code::PatternOverlaps && d.panel == p.panel.panel) warning = &d;
+        QCOMPARE(warning != nullptr, p.figures.self_overlap || p.figures.flipped_triangles > 0);
+        if (!warning) continue;
+        ++warned;
+        QVERIFY2(warning->message.find(p.name + " cannot be cut as one piece") == 0, warning->message.c_str());
+      }
+    }
+    QCOMPARE(warned, 1);
+  }
+
   void distortedPatternsAreWarnedAbout() {
     // pattern-distorted names exactly the panels whose area or edge lengths are out of
     // tolerance, and says where their curvature sits in the sketch's terms.

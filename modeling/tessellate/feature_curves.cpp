@@ -1,5 +1,6 @@
 #include "tessellate/feature_curves.h"
 
+#include "sketch/outline.h"
 #include "sketch/view_frame.h"
 #include "tessellate/curve_reconstruction.h"
 
@@ -84,6 +85,102 @@ Eigen::Vector3d onCurve(const std::vector<Eigen::Vector3d>& curve, const ViewFra
     if (d < best) best = d, out = curve[k] + t * (curve[k + 1] - curve[k]);
   }
   return out;
+}
+
+// The hull's section by a plane, as a graph: crossing points keyed by hull vertex (its id) or
+// hull edge (n_vertices + id), and per face the segment joining its two crossings. `height`
+// is the signed distance to the plane, affine in the point; a hull vertex at height 0 counts
+// as above, so the section runs along hull edges lying in the plane rather than through both
+// of their faces. Only segments whose two ends `keep` are made.
+struct Section {
+  struct Segment {
+    int a, b, face;
+  };
+  std::map<int, FeaturePoint> points;
+  std::vector<Segment> segments;
+  std::map<int, std::vector<int>> at;  // key -> segments ending there
+};
+
+template <class Height, class Keep>
+Section sectionOf(const TriMesh& m, Height height, Keep keep) {
+  Section out;
+  auto crossing = [&](TriMesh::HalfedgeHandle h) {
+    const auto u = m.from_vertex_handle(h), w = m.to_vertex_handle(h);
+    const double du = height(toEigen(m.point(u))), dw = height(toEigen(m.point(w)));
+    if ((du >= 0) == (dw >= 0)) return -1;
+    FeaturePoint fp;
+    int key;
+    if (du == 0 || dw == 0) {
+      const auto v = du == 0 ? u : w;
+      key = v.idx(), fp.hull_vertex = v.idx(), fp.position = toEigen(m.point(v));
+    } else {
+      const auto e = m.edge_handle(h);
+      const auto h0 = m.halfedge_handle(e, 0);
+      const Eigen::Vector3d p0 = toEigen(m.point(m.from_vertex_handle(h0))), p1 = toEigen(m.point(m.to_vertex_handle(h0)));
+      const double d0 = height(p0), d1 = height(p1);
+      key = static_cast<int>(m.n_vertices()) + e.idx();
+      fp.hull_edge = e.idx(), fp.edge_t = d0 / (d0 - d1), fp.position = p0 + fp.edge_t * (p1 - p0);
+    }
+    fp.target = fp.position;
+    out.points.emplace(key, fp);
+    return key;
+  };
+  for (auto f : m.faces()) {
+    std::vector<int> keys;
+    for (auto h : m.fh_range(f))
+      if (const int k = crossing(h); k >= 0) keys.push_back(k);
+    if (keys.size() != 2 || keys[0] == keys[1]) continue;
+    if (!keep(out.points[keys[0]].position) || !keep(out.points[keys[1]].position)) continue;
+    const int id = static_cast<int>(out.segments.size());
+    out.segments.push_back({keys[0], keys[1], f.idx()});
+    out.at[keys[0]].push_back(id), out.at[keys[1]].push_back(id);
+  }
+  return out;
+}
+
+// The key of a laid point in sectionOf's graph: its hull vertex or edge, or -1 (a ray hit inside a face).
+int sectionKey(const TriMesh& m, const FeaturePoint& p) {
+  if (p.hull_vertex >= 0) return p.hull_vertex;
+  if (p.hull_edge >= 0) return static_cast<int>(m.n_vertices()) + p.hull_edge;
+  return -1;
+}
+
+// The way over the hull from laid point a to laid point b along its section by the plane
+// through a with normal `normal`: the hidden part of a stroke, which its view sees edge-on (a
+// seam drawn down a boot's front, over an instep that dips behind a bump). The shorter way
+// round, if it is at most three times the straight distance plus 10 mm; its inner points go to
+// `points` and the face of each of its segments to `faces`. False when there is none.
+bool sectionPath(const TriMesh& m, const FeaturePoint& a, const FeaturePoint& b, const Eigen::Vector3d& normal,
+                 std::vector<FeaturePoint>& points, std::vector<int>& faces) {
+  const int from = sectionKey(m, a), to = sectionKey(m, b);
+  if (from < 0 || to < 0 || from == to) return false;
+  const Eigen::Vector3d origin = a.position;
+  Section section = sectionOf(m, [&](const Eigen::Vector3d& p) { return normal.dot(p - origin); }, [](const Eigen::Vector3d&) { return true; });
+  if (!section.points.count(from) || !section.points.count(to)) return false;
+  const double bound = 3 * (b.position - a.position).norm() + 10;
+  bool found = false;
+  double best = bound;
+  for (int first : section.at[from]) {
+    std::vector<FeaturePoint> way;
+    std::vector<int> way_faces;
+    double length = 0;
+    int key = from, seg = first;
+    while (seg >= 0 && length <= best) {
+      const Section::Segment& s = section.segments[static_cast<size_t>(seg)];
+      const int next = s.a == key ? s.b : s.a;
+      length += (section.points[next].position - section.points[key].position).norm();
+      way_faces.push_back(s.face);
+      if (next == to) break;
+      way.push_back(section.points[next]);
+      const auto& here = section.at[next];
+      key = next;
+      seg = here.size() == 2 ? (here[0] == seg ? here[1] : here[0]) : -1;  // a branch or an end: no way on
+    }
+    if (seg < 0 || length > best) continue;
+    found = true, best = length;
+    points = std::move(way), faces = std::move(way_faces);
+  }
+  return found;
 }
 
 class Layer {
@@ -200,10 +297,10 @@ class Layer {
           const Eigen::Vector3d nn(n[0], n[1], n[2]), o = toEigen(p0);
           ok = std::abs(nn.dot(prev.position - o)) <= 1e-6 * proj.scale() && std::abs(nn.dot(all[k].point.position - o)) <= 1e-6 * proj.scale();
         }
-        if (!ok) {
-          flush();
-        } else {
+        if (ok) {
           run.segment_face.push_back(mid->face);
+        } else if (!bridgeHidden(all[k - 1], all[k], curve3d != nullptr, pts, run)) {
+          flush();
         }
       }
       if (run.points.empty()) {
@@ -221,6 +318,29 @@ class Layer {
   }
 
  private:
+  // Between two consecutive breakpoints of one stroke segment that are not on one planar hull
+  // region, the part of the surface the view does not see (a dip behind a bump; the view sees
+  // the stroke jump in depth there): the run goes on over it along the hull's section by the
+  // plane through the segment and the view direction, when that way exists and projects onto
+  // the stroke. Else the run ends there. A paired stroke's curve is not its own to route.
+  // pts: the stroke's points (a closed one's first again at the end).
+  bool bridgeHidden(const Breakpoint& a, const Breakpoint& b, bool paired, const std::vector<Eigen::Vector2d>& pts, FeatureCurve& run) {
+    if (paired || a.segment != b.segment) return false;
+    const ViewFrame frame = ViewFrame::of(run.stroke.view);
+    const Eigen::Vector3d along = frame.toWorld(pts[a.segment + 1], 0) - frame.toWorld(pts[a.segment], 0);
+    const Eigen::Vector3d normal = along.cross(frame.towardViewer());
+    if (!(normal.norm() > 0)) return false;
+    std::vector<FeaturePoint> way;
+    std::vector<int> faces;
+    if (!sectionPath(hull_.mesh, a.point, b.point, normal.normalized(), way, faces)) return false;
+    const double tol = 1e-9 * projector(run.stroke.view).scale();
+    for (const FeaturePoint& p : way)
+      if (distanceToPolyline(pts, false, frame.toCanvas(p.position)) > tol) return false;
+    run.points.insert(run.points.end(), way.begin(), way.end());
+    run.segment_face.insert(run.segment_face.end(), faces.begin(), faces.end());
+    return true;
+  }
+
   Projector& projector(View v) {
     auto& slot = projectors_[static_cast<size_t>(v)];
     if (!slot) slot.emplace(hull_.mesh, v);
@@ -248,9 +368,8 @@ std::optional<double> levelOf(const Stroke& a, View va, const Stroke& b, View vb
 // A level pair says where a curve runs around the model, not which point of one stroke is which
 // of the other's (the minimal-length mapping of two level strokes is arbitrary), and its curve
 // goes round behind as well as in front (a bag's bottom seam): it is the hull's section at that
-// height, where it lies within both strokes' extents. One curve per connected piece; a closed
-// one ends on its first point. A hull vertex exactly at the height counts as above it, so the
-// section runs along hull edges lying at that height rather than through both of their faces.
+// height, where it lies within both strokes' extents (sectionOf). One curve per connected
+// piece; a closed one ends on its first point.
 std::vector<FeatureCurve> laySection(const TriMesh& m, StrokeRef ref, StrokeRef partner, const Sketch& sketch, double level) {
   const int axis = sharedAxis(ref.view, partner.view);
   // Per stroke, the extent of the canvas coordinate that is not the height.
@@ -272,45 +391,10 @@ std::vector<FeatureCurve> laySection(const TriMesh& m, StrokeRef ref, StrokeRef 
     }
     return true;
   };
-  auto height = [&](TriMesh::VertexHandle v) { return m.point(v)[axis] - level; };
-  // Crossing points, keyed by hull vertex (id) or hull edge (n_vertices + id).
-  std::map<int, FeaturePoint> points;
-  auto crossing = [&](TriMesh::HalfedgeHandle h) {
-    const auto u = m.from_vertex_handle(h), w = m.to_vertex_handle(h);
-    const double du = height(u), dw = height(w);
-    if ((du >= 0) == (dw >= 0)) return -1;
-    FeaturePoint fp;
-    int key;
-    if (du == 0 || dw == 0) {
-      const auto v = du == 0 ? u : w;
-      key = v.idx(), fp.hull_vertex = v.idx(), fp.position = toEigen(m.point(v));
-    } else {
-      const auto e = m.edge_handle(h);
-      const auto h0 = m.halfedge_handle(e, 0);
-      const double d0 = height(m.from_vertex_handle(h0)), d1 = height(m.to_vertex_handle(h0));
-      const Eigen::Vector3d p0 = toEigen(m.point(m.from_vertex_handle(h0))), p1 = toEigen(m.point(m.to_vertex_handle(h0)));
-      key = static_cast<int>(m.n_vertices()) + e.idx();
-      fp.hull_edge = e.idx(), fp.edge_t = d0 / (d0 - d1), fp.position = p0 + fp.edge_t * (p1 - p0);
-    }
-    fp.target = fp.position;
-    points.emplace(key, fp);
-    return key;
-  };
-  struct Segment {
-    int a, b, face;
-  };
-  std::vector<Segment> segments;
-  std::map<int, std::vector<int>> at;  // key -> segments ending there
-  for (auto f : m.faces()) {
-    std::vector<int> keys;
-    for (auto h : m.fh_range(f))
-      if (const int k = crossing(h); k >= 0) keys.push_back(k);
-    if (keys.size() != 2 || keys[0] == keys[1]) continue;
-    if (!within(points[keys[0]].position) || !within(points[keys[1]].position)) continue;
-    const int id = static_cast<int>(segments.size());
-    segments.push_back({keys[0], keys[1], f.idx()});
-    at[keys[0]].push_back(id), at[keys[1]].push_back(id);
-  }
+  Section section = sectionOf(m, [&](const Eigen::Vector3d& p) { return p[axis] - level; }, within);
+  auto& points = section.points;
+  auto& segments = section.segments;
+  auto& at = section.at;
   std::vector<char> used(segments.size(), 0);
   std::vector<FeatureCurve> out;
   auto walk = [&](int key) {
@@ -323,7 +407,7 @@ std::vector<FeatureCurve> laySection(const TriMesh& m, StrokeRef ref, StrokeRef 
           if (!used[static_cast<size_t>(s)]) next = s;
       if (next < 0) break;
       used[static_cast<size_t>(next)] = 1;
-      const Segment& seg = segments[static_cast<size_t>(next)];
+      const Section::Segment& seg = segments[static_cast<size_t>(next)];
       key = seg.a == key ? seg.b : seg.a;
       curve.points.push_back(points[key]);
       curve.segment_face.push_back(seg.face);

@@ -1,9 +1,12 @@
 // The feature-aware tessellation and the draft model, over every example.
 #include "develop/angle_defect.h"
+#include "hull/visual_hull.h"
 #include "pipeline/pipeline.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 #include "support/examples.h"
+#include "tessellate/feature_curves.h"
+#include "tessellate/hull_sheets.h"
 #include "tessellate/panels.h"
 #include "tessellate/sheet_mesher.h"
 #include "unfold/panel_cut.h"
@@ -205,6 +208,36 @@ class TestTessellation : public QObject {
     const std::vector<PanelMesh> panels = cutPanels(r.model);
     QCOMPARE(panels.size(), size_t(1));
     QVERIFY(panels[0].isDisk());
+  }
+
+  void aSeamGoesOnOverWhatItsViewCannotSee() {
+    // A boot-like solid: the side view's foot (80 mm either way, 30 mm high) has a 3 mm bump
+    // 20-60 mm out, in front of the shaft (40 mm wide, 80 mm high). A front seam from the top
+    // down to the sole sees the shaft's front down to the bump's height, then the bump: the
+    // shaft below that and the dip behind the bump are hidden. The seam goes on over them along
+    // the section x = 0 (an ankle boot's front seam was laid in two runs and split nothing):
+    // one curve, 50 + 20 + 2 sqrt(20^2 + 3^2) + 30 mm long, every point on the stroke.
+    Sketch s;
+    s.view(View::Front).present = s.view(View::Side).present = true;
+    s.view(View::Front).strokes.push_back(makeStroke("f-sil", StrokeType::Silhouette, rectangle(-30, 0, 30, 80), true));
+    s.view(View::Side).strokes.push_back(makeStroke(
+        "s-sil", StrokeType::Silhouette,
+        {{-80, 0}, {80, 0}, {80, 30}, {60, 33}, {40, 30}, {20, 30}, {20, 80}, {-20, 80}, {-20, 30}, {-40, 30}, {-60, 33}, {-80, 30}},
+        true));
+    s.view(View::Front).strokes.push_back(makeStroke("f-seam", StrokeType::Seam, {{0, 80}, {0, 0}}, false));
+    Diagnostics diag;
+    const HullResult hull = buildVisualHull(s, HullOptions{}, diag);
+    QVERIFY(hull.ok);
+    const std::vector<FeatureCurve> curves = layFeatureCurves(s, hull.mesh, findSheets(s, hull.mesh, 4.0), diag);
+    QCOMPARE(curves.size(), size_t(1));
+    double length = 0;
+    for (size_t k = 0; k + 1 < curves[0].points.size(); ++k) length += (curves[0].points[k + 1].position - curves[0].points[k].position).norm();
+    const double expected = 50 + 20 + 2 * std::sqrt(20.0 * 20 + 3 * 3) + 30;
+    QVERIFY2(std::abs(length - expected) < 1e-9, qPrintable(QString("%1 mm, not %2").arg(length, 0, 'f', 9).arg(expected, 0, 'f', 9)));
+    QCOMPARE(curves[0].segment_face.size(), curves[0].points.size() - 1);
+    const ViewFrame front = ViewFrame::of(View::Front);
+    for (const FeaturePoint& p : curves[0].points)
+      QVERIFY2(std::abs(front.toCanvas(p.position).x()) < 1e-9, qPrintable(QString::number(front.toCanvas(p.position).x())));
   }
 
   void levelPairedSeamGoesRoundTheModel() {

@@ -275,9 +275,9 @@ class TestUnfolding : public QObject {
 
   void patternsThatCannotBeCutAreWarnedAbout() {
     // pattern-overlaps names exactly the patterns whose outline crosses itself or whose
-    // triangles turn over. A drawn ankle boot (from the corpus), one piece with its front seam a
-    // slit: unfolded, the slit's two sides cross near its closed end. No example overlaps.
-    const PipelineResult boot = runPipeline(test::loadRegression("ankle-boot-slit-sides-cross.sfold"), {});
+    // triangles turn over. A drawn chelsea boot (from the corpus) whose front seam is a slit in
+    // its one main piece: unfolded, the slit's two sides cross. No example overlaps.
+    const PipelineResult boot = runPipeline(test::loadRegression("chelsea-boot-slit-sides-cross.sfold"), {});
     QVERIFY(boot.ok);
     int warned = 0;
     for (const UnfoldResult* u : std::vector<const UnfoldResult*>{&boot.unfolding, &test::exampleResult("boot").unfolding}) {

@@ -40,11 +40,14 @@ int flattenCommand(const FlattenArgs& args) {
       result.model = suggestions->model;
       result.unfolding = suggestions->pieces;
       sketch = suggestions->sketch;
-      // The warnings are about the pieces now.
+      // The patterns' fidelity warnings are about the pieces now.
+      auto fidelity = [](const Diagnostic& d) {
+        return d.code == Code::PatternDistorted || d.code == Code::SeamSidesDiffer || d.code == Code::PatternOverlaps;
+      };
       auto& w = diag.warnings;
-      w.erase(std::remove_if(w.begin(), w.end(), [](const Diagnostic& d) { return d.code == Code::PatternDistorted; }), w.end());
+      w.erase(std::remove_if(w.begin(), w.end(), fidelity), w.end());
       for (const Diagnostic& d : suggestions->pieces.diag.warnings)
-        if (d.code == Code::PatternDistorted) w.push_back(d);
+        if (fidelity(d)) w.push_back(d);
       auto_seams["after"] = io::piecesFidelityJson(result.unfolding);
     }
   }

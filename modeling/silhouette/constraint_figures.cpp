@@ -3,6 +3,7 @@
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -95,27 +96,32 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
     const Projection projection(m, v);
     for (size_t oi = 0; oi < outlines.size(); ++oi) {
       const Outline& o = outlines[oi];
-      int samples = 0, covered = 0;
-      std::vector<Eigen::Vector2d> missed, longest;  // the current and the longest run of missed samples
+      std::vector<Eigen::Vector2d> samples;
+      std::vector<char> missed;
       for (int k = 0; k < o.size(); ++k) {
         const Eigen::Vector2d a = o.point(k), b = o.next(k);
         const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kSampleStep_mm)));
-        for (int i = 0; i < n; ++i, ++samples) {
-          const Eigen::Vector2d q = a + (b - a) * (static_cast<double>(i) / n);
-          if (projection.distance(q, kCoverageTolerance_mm) <= kCoverageTolerance_mm) {
-            ++covered;
-            missed.clear();
-          } else {
-            missed.push_back(q);
-            if (missed.size() > longest.size()) longest = missed;
-          }
+        for (int i = 0; i < n; ++i) {
+          samples.push_back(a + (b - a) * (static_cast<double>(i) / n));
+          missed.push_back(projection.distance(samples.back(), kCoverageTolerance_mm) > kCoverageTolerance_mm);
         }
       }
-      const double share = samples ? static_cast<double>(covered) / samples : 1.0;
+      const size_t count = samples.size();
+      const size_t misses = static_cast<size_t>(std::count(missed.begin(), missed.end(), 1));
+      const double share = count ? 1.0 - static_cast<double>(misses) / static_cast<double>(count) : 1.0;
       if (fig.least_covered_stroke.empty() || share < fig.silhouette_coverage) {
         fig.silhouette_coverage = share;
         fig.least_covered_stroke = ids[oi];
-        if (!longest.empty()) fig.least_covered_spot = {v, longest[longest.size() / 2]};
+        // The middle of the longest run of missed samples, round the closed outline.
+        size_t best_start = 0, best_length = 0;
+        for (size_t start = 0; start < count && misses < count; ++start) {
+          if (!missed[start] || missed[(start + count - 1) % count]) continue;  // runs start after a covered sample
+          size_t length = 0;
+          while (missed[(start + length) % count]) ++length;
+          if (length > best_length) best_start = start, best_length = length;
+        }
+        if (misses == count) best_start = 0, best_length = count;
+        if (best_length > 0) fig.least_covered_spot = {v, samples[(best_start + best_length / 2) % count]};
       }
     }
     for (auto vh : m.vertices()) {

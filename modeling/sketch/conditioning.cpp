@@ -492,8 +492,8 @@ std::vector<size_t> stretchBetweenCorners(const std::vector<Eigen::Vector2d>& po
 // Marks in `on` the run of a closed outline that lies level at `level` (canvas coordinate c)
 // through point `seed`: the seed, and the points on either side reached by segments no steeper
 // than kLevelSlope, within kMaxMove_mm of the level. Nothing is marked for a run shorter than
-// kMinLevelRun_mm (the rounded tip of an apex), nor for one whose outline turns less than
-// kCornerSteepness within kCornerReach_mm (or the run's length) past either end (a crown).
+// kMinLevelRun_mm (the rounded tip of an apex), nor for one whose outline turns down steeper
+// than kCornerSteepness within kCornerReach_mm (or the run's length) past neither end (a crown).
 // A stretch between corners is marked whatever its length and slope.
 void markLevelRun(const std::vector<Eigen::Vector2d>& points, int c, double level, size_t seed, std::vector<bool>& on) {
   const size_t n = points.size();
@@ -537,8 +537,8 @@ void markLevelRun(const std::vector<Eigen::Vector2d>& points, int c, double leve
 }
 
 // A traced silhouette's run along its extent on an axis its view shares with another silhouetted
-// view goes onto that extent (a clutch's bottom, a tote's top, a box's side): the points within
-// kHalfPixel_mm of the extent and the nearly level run through each. Traced, such a run wobbles a
+// view goes onto that extent (a clutch's bottom, a tote's top, a box's side): the nearly level
+// run (markLevelRun) through each point within kMaxMove_mm of the extent. Traced, such a run wobbles a
 // few tenths about the extent, and its corners keep their own tremble. Where the other view
 // reaches the extent at a point (a clutch's bottom seen from the side comes to a V), the hull's
 // bottom was this run's face along a strip a hundredth of a millimetre wide, whose slivers make
@@ -571,6 +571,63 @@ void levelExtentRuns(Sketch& sketch, std::map<std::string, StrokeConditioning>& 
     }
 }
 
+// How far across a traced apex may go to meet a seam drawn up to it: a cap's crown, level to a
+// tenth over several millimetres, puts its traced apex anywhere there.
+constexpr double kApexReach_mm = 5.0;
+
+// A traced silhouette's one extreme point on an axis its view shares with another silhouetted
+// view (a cap's crown) goes, at its height, across to the end of a seam or fold drawn up to it
+// (within kApexReach_mm across and kMaxMove_mm of the height), between its neighbours, and the
+// end onto it, where neither moves more than kMaxMove_mm. Gores drawn to the crown in two
+// views then meet there: traced, the front's apex lay 2.7 mm beside the gore drawn at x = 0,
+// the hull's top at x = 0 was 13 mm across, and the gore started on its side, missing the side
+// view's gore.
+void apexesToSeamEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
+  for (View v : kAllViews)
+    for (View other : kAllViews) {
+      if (other == v || silhouetteOutlines(sketch, other).empty()) continue;
+      const int c = ViewFrame::of(v).canvasCoordinate(sharedAxis(v, other));
+      auto& strokes = sketch.view(v).strokes;
+      for (Stroke& o : strokes) {
+        if (o.type != StrokeType::Silhouette || !o.closed || o.points.size() < 3 || !smoothedTrace(log, o)) continue;
+        const size_t n = o.points.size();
+        const auto [lo, hi] = span(o.points, c);
+        for (double level : {lo, hi}) {
+          size_t apex = n;
+          if (std::count_if(o.points.begin(), o.points.end(), [&](const Eigen::Vector2d& p) { return p[c] == level; }) != 1) continue;
+          for (size_t i = 0; i < n; ++i)
+            if (o.points[i][c] == level) apex = i;
+          const Eigen::Vector2d before = o.points[(apex + n - 1) % n], after = o.points[(apex + 1) % n];
+          for (Stroke& s : strokes) {
+            if ((s.type != StrokeType::Seam && s.type != StrokeType::Fold) || s.closed || !s.pair.empty() || s.points.size() < 2 ||
+                s.points.size() > kMaxStrokePoints)
+              continue;
+            for (Eigen::Vector2d* end : {&s.points.front(), &s.points.back()}) {
+              Eigen::Vector2d to = o.points[apex];
+              to[1 - c] = (*end)[1 - c];
+              const double across = to[1 - c] - o.points[apex][1 - c];
+              const bool between = (before[1 - c] - to[1 - c]) * (after[1 - c] - to[1 - c]) < 0;
+              if (across == 0 || std::abs(across) > kApexReach_mm || std::abs((*end)[c] - level) > kMaxMove_mm || !between) continue;
+              std::vector<Eigen::Vector2d> outline = o.points;
+              outline[apex] = to;
+              const double d = std::max(moved(o.points, outline, true), moved(outline, o.points, true));
+              const double e = (to - *end).norm();
+              if (d > kMaxMove_mm || e > kMaxMove_mm) continue;
+              o.points = std::move(outline);
+              *end = to;
+              StrokeConditioning& eo = entry(log, o);
+              eo.apex_moved = true;
+              eo.moved_mm = std::max(eo.moved_mm, d);
+              StrokeConditioning& es = entry(log, s);
+              es.ends_snapped = true;
+              es.moved_mm = std::max(es.moved_mm, e);
+            }
+          }
+        }
+      }
+    }
+}
+
 }  // namespace
 
 Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& diag) {
@@ -581,6 +638,7 @@ Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& d
   levelExtentRuns(sketch, log);
   levelPairs(sketch, log);
   bordersOntoOutlines(sketch, log, diag);
+  apexesToSeamEnds(sketch, log);
   snapStrokeEnds(sketch, log);
   report.strokes.clear();
   for (View v : kAllViews)

@@ -17,10 +17,14 @@
 //   coordinate on the shared axis go exactly there, as the app puts them, except where that
 //   would make a level run along the outline's extent shorter than 8 mm (an apex the smoothing
 //   rounded keeps its tip).
-// - A traced silhouette's points within a quarter millimetre of its extent on an axis its view
-//   shares with another silhouetted view, and the nearly level run through them (segments
-//   within 3 degrees, points within kMaxMove_mm, at least 8 mm long), go to that extent (a
+// - A traced silhouette's nearly level run along its extent on an axis its view shares with
+//   another silhouetted view (segments within 3 degrees, points within kMaxMove_mm, at least
+//   8 mm long, turning down into a side within 20 mm past an end: a crown stays rounded), and a
+//   stretch of it between two corners within kMaxMove_mm of the extent, go to that extent (a
 //   straight bottom is level).
+// - A traced silhouette's one extreme point on a shared axis (a cap's crown) goes across, at
+//   its height, to a seam or fold end drawn up to it within 5 mm, and the end onto it, where
+//   neither moves more than kMaxMove_mm: gores drawn to the crown in two views meet there.
 // - A pair of strokes both drawn level on their views' shared axis, within kMaxMove_mm of one
 //   height, go to that height (with the run of the outline under a border pair): the two
 //   extrusions then cut the hull along one curve.
@@ -60,6 +64,7 @@ struct StrokeConditioning {
   bool onto_outline = false;    // a border drawn along a silhouette made that run of the outline
   bool levelled = false;       // put at one height: a level pair, the outline run under a border pair, a traced run along an extent
   bool ends_snapped = false;    // a seam's or border's ends put onto the outline or border they stopped short of
+  bool apex_moved = false;      // its one extreme point moved across to a seam's end drawn up to it (a cap's crown)
   int points_before = 0, points_after = 0;
   double moved_mm = 0;          // the farthest any of its points moved (to the new polyline)
   double clipped_mm = 0;        // how much shorter a border drawn on past its outline came out

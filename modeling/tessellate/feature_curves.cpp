@@ -36,6 +36,7 @@ class Projector {
     const Eigen::Vector3d toward = frame_.towardViewer();
     start_depth_ = toward[frame_.depth_axis] > 0 ? hi + 1 + (hi - lo) : lo - 1 - (hi - lo);
     scale_ = std::max(1.0, hi - lo);
+    lo_ = lo, hi_ = hi;
   }
 
   // The visible hull point under canvas point q, with q's canvas coordinates kept exactly.
@@ -51,7 +52,11 @@ class Projector {
       p = CGAL::squared_distance(s->source(), ray.source()) < CGAL::squared_distance(s->target(), ray.source()) ? s->source() : s->target();
     else
       return std::nullopt;
-    return Hit{frame_.toWorld(q, p[frame_.depth_axis]), static_cast<int>(hit->second.idx())};
+    // A ray along the faces it grazes (onto a cap's crown, in the planes of the faces either
+    // side of the apex) can come back as a segment reaching out to its origin: no surface there.
+    const double depth = p[frame_.depth_axis];
+    if (depth < lo_ - 1e-6 * scale_ || depth > hi_ + 1e-6 * scale_) return std::nullopt;
+    return Hit{frame_.toWorld(q, depth), static_cast<int>(hit->second.idx())};
   }
 
   double scale() const { return scale_; }
@@ -60,7 +65,7 @@ class Projector {
   const TriMesh& mesh_;
   Tree tree_;
   ViewFrame frame_;
-  double start_depth_ = 0, scale_ = 1;
+  double start_depth_ = 0, scale_ = 1, lo_ = 0, hi_ = 0;  // lo_, hi_: the mesh's depth range
 };
 
 // A candidate point along a stroke segment: sigma in [0, 1] along the segment.
@@ -152,11 +157,17 @@ int sectionKey(const TriMesh& m, const FeaturePoint& p) {
 // `points` and the face of each of its segments to `faces`. False when there is none.
 bool sectionPath(const TriMesh& m, const FeaturePoint& a, const FeaturePoint& b, const Eigen::Vector3d& normal,
                  std::vector<FeaturePoint>& points, std::vector<int>& faces) {
-  const int from = sectionKey(m, a), to = sectionKey(m, b);
-  if (from < 0 || to < 0 || from == to) return false;
+  const int from = sectionKey(m, a);
+  if (from < 0 || sectionKey(m, b) < 0 || from == sectionKey(m, b)) return false;
   const Eigen::Vector3d origin = a.position;
   Section section = sectionOf(m, [&](const Eigen::Vector3d& p) { return normal.dot(p - origin); }, [](const Eigen::Vector3d&) { return true; });
-  if (!section.points.count(from) || !section.points.count(to)) return false;
+  if (!section.points.count(from)) return false;
+  // b lies in the plane only to rounding: its node is the section point at it (its edge's
+  // crossing, or a vertex a hair off the plane that the section passes beside).
+  int to = -1;
+  for (const auto& [key, p] : section.points)
+    if ((p.position - b.position).norm() <= 1e-9 * std::max(1.0, (b.position - a.position).norm()) && key != from) to = key;
+  if (to < 0) return false;
   const double bound = 3 * (b.position - a.position).norm() + 10;
   bool found = false;
   double best = bound;
@@ -174,13 +185,26 @@ bool sectionPath(const TriMesh& m, const FeaturePoint& a, const FeaturePoint& b,
       way.push_back(section.points[next]);
       const auto& here = section.at[next];
       key = next;
-      seg = here.size() == 2 ? (here[0] == seg ? here[1] : here[0]) : -1;  // a branch or an end: no way on
+      seg = here.size() == 2 && next != from ? (here[0] == seg ? here[1] : here[0]) : -1;  // a branch, an end or round: no way on
     }
     if (seg < 0 || length > best) continue;
     found = true, best = length;
     points = std::move(way), faces = std::move(way_faces);
   }
   return found;
+}
+
+// The hull vertex nearest the viewer among those whose projection is canvas point q (within
+// tol), or -1.
+int vertexAt(const TriMesh& m, const ViewFrame& frame, const Eigen::Vector2d& q, double tol) {
+  int best = -1;
+  double nearest = -1e300;
+  for (auto v : m.vertices()) {
+    const Eigen::Vector3d p = toEigen(m.point(v));
+    if ((frame.toCanvas(p) - q).norm() > tol) continue;
+    if (const double toward = p.dot(frame.towardViewer()); toward > nearest) nearest = toward, best = v.idx();
+  }
+  return best;
 }
 
 class Layer {
@@ -210,9 +234,18 @@ class Layer {
       const Eigen::Vector2d a = pts[i], b = pts[i + 1], ab = b - a;
       std::vector<Breakpoint> seg;
       auto castAt = [&](double sigma) {
-        const auto hit = proj.cast(a + sigma * ab);
+        const Eigen::Vector2d q = a + sigma * ab;
+        const auto hit = proj.cast(q);
         Breakpoint bp{sigma, {}, hit.has_value()};
-        if (hit) bp.point.position = bp.point.target = hit->point;
+        if (hit) {
+          bp.point.position = bp.point.target = hit->point;
+        } else if (const int v = vertexAt(m, frame, q, tol); v >= 0) {
+          // A ray onto a hull vertex alone grazes it (a cap's crown, where a gore drawn to the
+          // apex ends): the vertex is the point seen.
+          bp.hit = true;
+          bp.point.hull_vertex = v;
+          bp.point.position = bp.point.target = toEigen(m.point(TriMesh::VertexHandle(v)));
+        }
         seg.push_back(bp);
       };
       castAt(0.0);

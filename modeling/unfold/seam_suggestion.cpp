@@ -66,8 +66,8 @@ std::string describeNonDiskPanel(const ModelMesh& model, const PanelMesh& panel,
       const PanelPaths to_loop = panelShortestPaths(panel, panel.boundary_loops[static_cast<size_t>(l)]);
       ends[l] = pathToSource(to_loop, worst).back();
     }
-    return text + ": add a seam from " + point(panel, ends[0]) + " on " + edgeAlong(0, "one boundary") + " to " +
-           point(panel, ends[1]) + " on " + edgeAlong(1, "the other") +
+    const std::string first = edgeAlong(0, "one boundary"), second = edgeAlong(1, "the other");  // in order: `stroke` is the first's
+    return text + ": add a seam from " + point(panel, ends[0]) + " on " + first + " to " + point(panel, ends[1]) + " on " + second +
            ", along the shortest path through the highest-error point " + point(panel, worst) + ".";
   }
   if (loops == 0) {
@@ -77,15 +77,17 @@ std::string describeNonDiskPanel(const ModelMesh& model, const PanelMesh& panel,
           std::isfinite(from_worst.distance[static_cast<size_t>(v)]))
         far = static_cast<int>(v);
     std::string borders;
-    for (View v : kAllViews)
-      for (const Stroke& s : sketch ? sketch->view(v).strokes : std::vector<Stroke>{})
+    for (View v : kAllViews) {
+      if (!sketch) break;
+      for (const Stroke& s : sketch->view(v).strokes)
         if (s.type == StrokeType::Border) {
           borders += (borders.empty() ? "'" : ", '") + s.id + "'";
           if (stroke.empty()) stroke = s.id;
         }
+    }
     const std::string opening = borders.empty() ? "no border opens it: draw one where the model opens, or "
-                                                : "the border(s) " + borders + " do not open it: draw one onto the outline where "
-                                                  "the model opens (or across it from edge to edge), or ";
+                                                : "none of the sketch's borders (" + borders + ") opens it: draw one onto the "
+                                                  "outline where the model opens (or across it from edge to edge), or ";
     return text + ": it is closed, and " + opening + "add a seam from its highest-error point " + point(panel, worst) + " to " +
            point(panel, far) + ", along the shortest path between them.";
   }

@@ -111,15 +111,19 @@ bool flatten(Pattern& pattern, const std::vector<std::array<int, 2>>& sewn, Diag
 }
 
 // A seam whose two sides would not sew edge to edge: its lengths, and the piece whose side is
-// farther from the model's (the distorted one, where a dart or seam would let it lie flat).
+// farther from the model's (where a dart or seam would let it lie flat at the seam's length).
+// Both of its panels have patterns, with their figures measured.
 std::string describeSeamSides(const SeamFigures& seam, const std::vector<Pattern>& patterns, const std::vector<int>& pattern_of_panel) {
-  auto name = [&](int panel) { return patterns[static_cast<size_t>(pattern_of_panel[static_cast<size_t>(panel)])].name; };
+  auto of = [&](int panel) -> const Pattern& { return patterns[static_cast<size_t>(pattern_of_panel[static_cast<size_t>(panel)])]; };
   const bool a_worse = std::abs(seam.length_a_mm - seam.length_3d_mm) >= std::abs(seam.length_b_mm - seam.length_3d_mm);
+  const Pattern& worse = of(a_worse ? seam.panel_a : seam.panel_b);
   std::ostringstream text;
   text << std::fixed << std::setprecision(1) << "Seam '" << seam.id << "' is " << seam.length_a_mm << " mm long on "
-       << name(seam.panel_a) << " and " << seam.length_b_mm << " mm on " << name(seam.panel_b) << " (" << seam.length_3d_mm
-       << " mm on the model): the pieces cannot be sewn edge to edge. " << name(a_worse ? seam.panel_a : seam.panel_b)
-       << " is distorted along it: a dart or seam where its pattern-distorted warning says lets it lie flat at the seam's length.";
+       << of(seam.panel_a).name << " and " << seam.length_b_mm << " mm on " << of(seam.panel_b).name << " ("
+       << seam.length_3d_mm << " mm on the model): the pieces cannot be sewn edge to edge. " << worse.name
+       << " is off the model's length along it"
+       << (patternDistorted(worse.figures) ? ": a dart or seam where its pattern-distorted warning says lets it lie flat at the seam's length."
+                                           : ".");
   return text.str();
 }
 
@@ -234,12 +238,7 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
       }
     }
   }
-  for (auto& [id, seam] : seams) {
-    result.seams.push_back(seam);
-    if (seam.length_b_mm > 0 && std::abs(seam.length_a_mm - seam.length_b_mm) > kSeamSidesTolerance_mm)
-      result.diag.warning(Code::SeamSidesDiffer, describeSeamSides(seam, result.patterns, pattern_of_panel),
-                          sketch && findStroke(*sketch, id) ? id : std::string());
-  }
+  for (auto& [id, seam] : seams) result.seams.push_back(seam);
 
   // Figures, then the layout (rigid motions only, so the figures stay valid).
   double l2_weight = 0, area_weight = 0, angle_sum = 0;
@@ -262,6 +261,11 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
     if (f.self_overlap || f.flipped_triangles > 0)
       result.diag.panelWarning(Code::PatternOverlaps, describeOverlap(pattern.name, f), pattern.panel.panel);
   }
+  for (const SeamFigures& seam : result.seams)
+    // Both sides flattened (a side on a refused panel has no pattern and no length).
+    if (seam.length_a_mm > 0 && seam.length_b_mm > 0 && std::abs(seam.length_a_mm - seam.length_b_mm) > kSeamSidesTolerance_mm)
+      result.diag.warning(Code::SeamSidesDiffer, describeSeamSides(seam, result.patterns, pattern_of_panel),
+                          sketch && findStroke(*sketch, seam.id) ? seam.id : std::string());
   result.l2_stretch = area_weight > 0 ? std::sqrt(l2_weight / area_weight) : 1.0;
   result.angle_error_mean_deg = corners > 0 ? angle_sum / corners : 0.0;
   const SheetExtent sheet = layOutPatterns(result.patterns);

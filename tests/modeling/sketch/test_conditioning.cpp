@@ -299,6 +299,44 @@ class TestConditioning : public QObject {
     QVERIFY2(hull.stats.removed_faces > 0, "the bottom border trims nothing");
   }
 
+  void goresDrawnToATracedCrownMeetThere() {
+    // A dome cap from the corpus, drawn and traced: gores drawn from the top of the front and
+    // the side views, at x = 0 and y = 0, meet at the crown and cut the cap in two. Traced, each
+    // view's apex lay a few millimetres beside its gore, the crown there, and the gores started
+    // down its sides and missed each other: one panel, and the front gore 11 mm short. Each
+    // apex goes across to its gore's end, and the traced cap gives the drawn one's panels and
+    // seams within 1 mm.
+    const Sketch traced = loadRegression("dome-cap-traced-gores-meet.sfold");
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(withoutRepeatedPoints(traced), report, diag);
+    for (View v : {View::Front, View::Side}) {
+      const auto& strokes = out.view(v).strokes;
+      const Stroke& outline = strokes[0];
+      const Stroke* gore = nullptr;
+      for (const Stroke& st : strokes)
+        if (st.type == StrokeType::Seam) gore = &st;
+      QVERIFY(gore);
+      const Eigen::Vector2d* top = &outline.points[0];
+      for (const Eigen::Vector2d& p : outline.points)
+        if (p.y() > top->y()) top = &p;
+      QCOMPARE(gore->points.front(), *top);  // the gore ends at the apex
+      const StrokeConditioning* e = entryFor(report, outline.id);
+      QVERIFY(e && e->apex_moved && e->moved_mm <= kMaxMove_mm);
+    }
+    const PipelineResult t = runPipeline(traced, {}), d = runPipeline(loadRegression("dome-cap-drawn-gores-meet.sfold"), {});
+    QVERIFY(t.ok && d.ok);
+    QCOMPARE(d.unfolding.patterns.size(), size_t(2));
+    QCOMPARE(t.unfolding.patterns.size(), d.unfolding.patterns.size());
+    QCOMPARE(t.unfolding.seams.size(), d.unfolding.seams.size());
+    for (size_t k = 0; k < d.unfolding.seams.size(); ++k) {
+      const SeamFigures &ts = t.unfolding.seams[k], &ds = d.unfolding.seams[k];
+      QCOMPARE(ts.id, ds.id);
+      QVERIFY2(std::abs(ts.length_3d_mm - ds.length_3d_mm) <= 1,
+               qPrintable(QString("%1: %2 mm traced, %3 drawn").arg(ds.id.c_str()).arg(ts.length_3d_mm).arg(ds.length_3d_mm)));
+    }
+  }
+
   void aShortFlatTopBetweenCornersIsLevelled() {
     // A traced clutch (from the corpus): the side view's top is 8 mm across between two corners,
     // and its fairing left one corner 0.6 mm lower, steeper than a level run's 3 degrees. The

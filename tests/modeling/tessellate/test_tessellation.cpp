@@ -2,6 +2,7 @@
 #include "develop/angle_defect.h"
 #include "hull/visual_hull.h"
 #include "pipeline/pipeline.h"
+#include "sketch/conditioning.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 #include "support/examples.h"
@@ -238,6 +239,28 @@ class TestTessellation : public QObject {
     const ViewFrame front = ViewFrame::of(View::Front);
     for (const FeaturePoint& p : curves[0].points)
       QVERIFY2(std::abs(front.toCanvas(p.position).x()) < 1e-9, qPrintable(QString::number(front.toCanvas(p.position).x())));
+  }
+
+  void aSeamDrawnFromAnApexStartsThere() {
+    // A traced dome cap (from the corpus), conditioned: both views' apexes at 0 and one height,
+    // so the hull's top is one vertex, the crown. The front view's ray onto the front gore's top
+    // end runs in the planes of the faces either side of the apex, and CGAL gave back a segment
+    // reaching out to the ray's origin, far in front of the model: the point was dropped and
+    // the gore started at the next crease, 11 mm down. It starts at the crown.
+    const Sketch s = asModelled(loadRegression("dome-cap-traced-gores-meet.sfold"));
+    Diagnostics diag;
+    const HullResult hull = buildVisualHull(s, HullOptions{}, diag);
+    QVERIFY(hull.ok);
+    int crown = 0;
+    for (auto v : hull.mesh.mesh.vertices())
+      if (hull.mesh.mesh.point(v)[2] > hull.mesh.mesh.point(TriMesh::VertexHandle(crown))[2]) crown = v.idx();
+    const std::vector<FeatureCurve> curves = layFeatureCurves(s, hull.mesh, findSheets(s, hull.mesh, 4.0), diag);
+    int gores = 0;
+    for (const FeatureCurve& c : curves) {
+      ++gores;
+      QCOMPARE(c.points.front().hull_vertex, crown);
+    }
+    QCOMPARE(gores, 2);  // the front's and the side's, one curve each
   }
 
   void levelPairedSeamGoesRoundTheModel() {

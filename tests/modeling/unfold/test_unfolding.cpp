@@ -416,7 +416,7 @@ class TestUnfolding : public QObject {
     const Diagnostic& e = named.diag.errors[0];
     QCOMPARE(e.code, Code::PanelNotDisk);
     QCOMPARE(e.stroke, std::string("f-inner"));
-    QVERIFY2(e.message.find("the border(s) 'f-inner' do not open it") != std::string::npos, e.message.c_str());
+    QVERIFY2(e.message.find("none of the sketch's borders ('f-inner') opens it") != std::string::npos, e.message.c_str());
   }
 };
 

@@ -575,13 +575,30 @@ void levelExtentRuns(Sketch& sketch, std::map<std::string, StrokeConditioning>& 
 // tenth over several millimetres, puts its traced apex anywhere there.
 constexpr double kApexReach_mm = 5.0;
 
-// A traced silhouette's one extreme point on an axis its view shares with another silhouetted
-// view (a cap's crown) goes, at its height, across to the end of a seam or fold drawn up to it
-// (within kApexReach_mm across and kMaxMove_mm of the height), between its neighbours, and the
-// end onto it, where neither moves more than kMaxMove_mm. Gores drawn to the crown in two
-// views then meet there: traced, the front's apex lay 2.7 mm beside the gore drawn at x = 0,
-// the hull's top at x = 0 was 13 mm across, and the gore started on its side, missing the side
-// view's gore.
+// The tip of a closed outline at `level` (canvas coordinate c): its one point there, or two
+// neighbours there less than 2 kApexReach_mm apart (a rounded tip whose second point was
+// snapped to the other view's apex height). {first, count}, count 0 when there is none.
+std::pair<size_t, size_t> tipAt(const std::vector<Eigen::Vector2d>& points, int c, double level) {
+  const size_t n = points.size();
+  std::vector<size_t> at;
+  for (size_t i = 0; i < n; ++i)
+    if (points[i][c] == level) at.push_back(i);
+  if (at.size() == 1) return {at[0], 1};
+  if (at.size() != 2) return {0, 0};
+  for (size_t k : {size_t{0}, size_t{1}}) {
+    const size_t i = at[k], j = at[1 - k];
+    if ((i + 1) % n == j && (points[j] - points[i]).norm() < 2 * kApexReach_mm) return {i, 2};
+  }
+  return {0, 0};
+}
+
+// A traced silhouette's tip (tipAt) on an axis its view shares with another silhouetted view (a
+// cap's crown) becomes one point at its height, across at the end of a seam or fold drawn up to
+// it (within kApexReach_mm across and kMaxMove_mm of the height, between the tip's neighbours),
+// and the end goes onto it, where neither moves more than kMaxMove_mm. Gores drawn to the crown
+// in two views then meet there: traced, the front's apex lay 2.7 mm beside the gore drawn at
+// x = 0, the hull's top at x = 0 was 13 mm across, and the gore started on its side, missing
+// the side view's gore. The first seam end to qualify moves the tip; no other moves it again.
 void apexesToSeamEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
   for (View v : kAllViews)
     for (View other : kAllViews) {
@@ -589,32 +606,39 @@ void apexesToSeamEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>&
       const int c = ViewFrame::of(v).canvasCoordinate(sharedAxis(v, other));
       auto& strokes = sketch.view(v).strokes;
       for (Stroke& o : strokes) {
-        if (o.type != StrokeType::Silhouette || !o.closed || o.points.size() < 3 || !smoothedTrace(log, o)) continue;
+        if (o.type != StrokeType::Silhouette || !o.closed || o.points.size() < 5 || !smoothedTrace(log, o)) continue;
         const size_t n = o.points.size();
         const auto [lo, hi] = span(o.points, c);
         for (double level : {lo, hi}) {
-          size_t apex = n;
-          if (std::count_if(o.points.begin(), o.points.end(), [&](const Eigen::Vector2d& p) { return p[c] == level; }) != 1) continue;
-          for (size_t i = 0; i < n; ++i)
-            if (o.points[i][c] == level) apex = i;
-          const Eigen::Vector2d before = o.points[(apex + n - 1) % n], after = o.points[(apex + 1) % n];
+          const auto [first, count] = tipAt(o.points, c, level);
+          if (count == 0) continue;
+          const size_t last = (first + count - 1) % n;
+          const double before = o.points[(first + n - 1) % n][1 - c], after = o.points[(last + 1) % n][1 - c];
+          const double tip_lo = std::min(o.points[first][1 - c], o.points[last][1 - c]);
+          const double tip_hi = std::max(o.points[first][1 - c], o.points[last][1 - c]);
+          bool moved_tip = false;
           for (Stroke& s : strokes) {
             if ((s.type != StrokeType::Seam && s.type != StrokeType::Fold) || s.closed || !s.pair.empty() || s.points.size() < 2 ||
                 s.points.size() > kMaxStrokePoints)
               continue;
             for (Eigen::Vector2d* end : {&s.points.front(), &s.points.back()}) {
-              Eigen::Vector2d to = o.points[apex];
+              if (moved_tip) break;
+              Eigen::Vector2d to = o.points[first];
               to[1 - c] = (*end)[1 - c];
-              const double across = to[1 - c] - o.points[apex][1 - c];
-              const bool between = (before[1 - c] - to[1 - c]) * (after[1 - c] - to[1 - c]) < 0;
-              if (across == 0 || std::abs(across) > kApexReach_mm || std::abs((*end)[c] - level) > kMaxMove_mm || !between) continue;
-              std::vector<Eigen::Vector2d> outline = o.points;
-              outline[apex] = to;
+              const double across = std::max({0.0, tip_lo - to[1 - c], to[1 - c] - tip_hi});
+              const bool between = (before - to[1 - c]) * (after - to[1 - c]) < 0;
+              if ((count == 1 && to == o.points[first]) || across > kApexReach_mm || std::abs((*end)[c] - level) > kMaxMove_mm || !between)
+                continue;
+              std::vector<Eigen::Vector2d> outline;
+              for (size_t i = 0; i < n; ++i)
+                if (i == first) outline.push_back(to);
+                else if (i != last) outline.push_back(o.points[i]);
               const double d = std::max(moved(o.points, outline, true), moved(outline, o.points, true));
               const double e = (to - *end).norm();
               if (d > kMaxMove_mm || e > kMaxMove_mm) continue;
               o.points = std::move(outline);
               *end = to;
+              moved_tip = true;
               StrokeConditioning& eo = entry(log, o);
               eo.apex_moved = true;
               eo.moved_mm = std::max(eo.moved_mm, d);

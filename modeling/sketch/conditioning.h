@@ -22,9 +22,10 @@
 //   8 mm long, turning down into a side within 20 mm past an end: a crown stays rounded), and a
 //   stretch of it between two corners within kMaxMove_mm of the extent, go to that extent (a
 //   straight bottom is level).
-// - A traced silhouette's one extreme point on a shared axis (a cap's crown) goes across, at
-//   its height, to a seam or fold end drawn up to it within 5 mm, and the end onto it, where
-//   neither moves more than kMaxMove_mm: gores drawn to the crown in two views meet there.
+// - A traced silhouette's tip on a shared axis (a cap's crown: its one extreme point, or two
+//   there under 10 mm apart) becomes one point at its height, at a seam or fold end drawn up to
+//   it within 5 mm, and the end goes onto it, where neither moves more than kMaxMove_mm: gores
+//   drawn to the crown in two views meet there.
 // - A pair of strokes both drawn level on their views' shared axis, within kMaxMove_mm of one
 //   height, go to that height (with the run of the outline under a border pair): the two
 //   extrusions then cut the hull along one curve.
@@ -64,7 +65,7 @@ struct StrokeConditioning {
   bool onto_outline = false;    // a border drawn along a silhouette made that run of the outline
   bool levelled = false;       // put at one height: a level pair, the outline run under a border pair, a traced run along an extent
   bool ends_snapped = false;    // a seam's or border's ends put onto the outline or border they stopped short of
-  bool apex_moved = false;      // its one extreme point moved across to a seam's end drawn up to it (a cap's crown)
+  bool apex_moved = false;      // its tip made one point at a seam's end drawn up to it (a cap's crown)
   int points_before = 0, points_after = 0;
   double moved_mm = 0;          // the farthest any of its points moved (to the new polyline)
   double clipped_mm = 0;        // how much shorter a border drawn on past its outline came out

@@ -299,14 +299,23 @@ class TestConditioning : public QObject {
     QVERIFY2(hull.stats.removed_faces > 0, "the bottom border trims nothing");
   }
 
+  void goresDrawnToATracedCrownMeetThere_data() {
+    QTest::addColumn<QString>("traced_file");
+    QTest::addColumn<QString>("drawn_file");
+    QTest::newRow("apex beside the gore") << "dome-cap-traced-gores-meet.sfold" << "dome-cap-drawn-gores-meet.sfold";
+    QTest::newRow("tip snapped flat") << "dome-cap-traced-flat-tip.sfold" << "dome-cap-drawn-flat-tip.sfold";
+  }
   void goresDrawnToATracedCrownMeetThere() {
-    // A dome cap from the corpus, drawn and traced: gores drawn from the top of the front and
+    // Dome caps from the corpus, drawn and traced: gores drawn from the top of the front and
     // the side views, at x = 0 and y = 0, meet at the crown and cut the cap in two. Traced, each
     // view's apex lay a few millimetres beside its gore, the crown there, and the gores started
-    // down its sides and missed each other: one panel, and the front gore 11 mm short. Each
-    // apex goes across to its gore's end, and the traced cap gives the drawn one's panels and
-    // seams within 1 mm.
-    const Sketch traced = loadRegression("dome-cap-traced-gores-meet.sfold");
+    // down its sides and missed each other: one panel, and the front gore 11 mm short. In the
+    // second, the front's tip is two points 8 mm apart at the apex height (its second point
+    // snapped there), a ridge the side gore ended at one end of. Each tip becomes one point at
+    // its gore's end, and the traced cap gives the drawn one's panels and seams within 1 mm.
+    QFETCH(QString, traced_file);
+    QFETCH(QString, drawn_file);
+    const Sketch traced = loadRegression(traced_file.toStdString());
     ConditioningReport report;
     Diagnostics diag;
     const Sketch out = conditionSketch(withoutRepeatedPoints(traced), report, diag);
@@ -324,7 +333,7 @@ class TestConditioning : public QObject {
       const StrokeConditioning* e = entryFor(report, outline.id);
       QVERIFY(e && e->apex_moved && e->moved_mm <= kMaxMove_mm);
     }
-    const PipelineResult t = runPipeline(traced, {}), d = runPipeline(loadRegression("dome-cap-drawn-gores-meet.sfold"), {});
+    const PipelineResult t = runPipeline(traced, {}), d = runPipeline(loadRegression(drawn_file.toStdString()), {});
     QVERIFY(t.ok && d.ok);
     QCOMPARE(d.unfolding.patterns.size(), size_t(2));
     QCOMPARE(t.unfolding.patterns.size(), d.unfolding.patterns.size());

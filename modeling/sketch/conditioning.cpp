@@ -478,14 +478,12 @@ std::vector<size_t> stretchBetweenCorners(const std::vector<Eigen::Vector2d>& po
     return std::vector<size_t>{};
   };
   const std::vector<size_t> before = toCorner(n - 1), after = toCorner(1);
+  // A seed between corners needs both; a seed at a corner is one end, and the stretch runs on
+  // to the next corner either way it can.
+  if (!corner(seed) && (before.empty() || after.empty())) return {};
   std::vector<size_t> stretch{seed};
-  if (corner(seed)) {  // one end: the stretch runs on to the next corner either way it can
-    stretch.insert(stretch.end(), before.begin(), before.end());
-    stretch.insert(stretch.end(), after.begin(), after.end());
-  } else if (!before.empty() && !after.empty()) {
-    stretch.insert(stretch.end(), before.begin(), before.end());
-    stretch.insert(stretch.end(), after.begin(), after.end());
-  }
+  stretch.insert(stretch.end(), before.begin(), before.end());
+  stretch.insert(stretch.end(), after.begin(), after.end());
   return stretch.size() >= 2 ? stretch : std::vector<size_t>{};
 }
 

@@ -92,8 +92,16 @@ Eigen::Vector3d onCurve(const std::vector<Eigen::Vector3d>& curve, const ViewFra
   return out;
 }
 
-// The hull's section by a plane, as a graph: crossing points keyed by hull vertex (its id) or
-// hull edge (n_vertices + id), and per face the segment joining its two crossings. `height`
+// The key of a point on the hull in a section's graph (below): its hull vertex (id) or hull
+// edge (n_vertices + id), or -1 (a ray hit inside a face).
+int sectionKey(const TriMesh& m, const FeaturePoint& p) {
+  if (p.hull_vertex >= 0) return p.hull_vertex;
+  if (p.hull_edge >= 0) return static_cast<int>(m.n_vertices()) + p.hull_edge;
+  return -1;
+}
+
+// The hull's section by a plane, as a graph: crossing points keyed by sectionKey, and per face
+// the segment joining its two crossings. `height`
 // is the signed distance to the plane, affine in the point; a hull vertex at height 0 counts
 // as above, so the section runs along hull edges lying in the plane rather than through both
 // of their faces. Only segments whose two ends `keep` are made.
@@ -114,19 +122,18 @@ Section sectionOf(const TriMesh& m, Height height, Keep keep) {
     const double du = height(toEigen(m.point(u))), dw = height(toEigen(m.point(w)));
     if ((du >= 0) == (dw >= 0)) return -1;
     FeaturePoint fp;
-    int key;
     if (du == 0 || dw == 0) {
       const auto v = du == 0 ? u : w;
-      key = v.idx(), fp.hull_vertex = v.idx(), fp.position = toEigen(m.point(v));
+      fp.hull_vertex = v.idx(), fp.position = toEigen(m.point(v));
     } else {
       const auto e = m.edge_handle(h);
       const auto h0 = m.halfedge_handle(e, 0);
       const Eigen::Vector3d p0 = toEigen(m.point(m.from_vertex_handle(h0))), p1 = toEigen(m.point(m.to_vertex_handle(h0)));
       const double d0 = height(p0), d1 = height(p1);
-      key = static_cast<int>(m.n_vertices()) + e.idx();
       fp.hull_edge = e.idx(), fp.edge_t = d0 / (d0 - d1), fp.position = p0 + fp.edge_t * (p1 - p0);
     }
     fp.target = fp.position;
+    const int key = sectionKey(m, fp);
     out.points.emplace(key, fp);
     return key;
   };
@@ -141,13 +148,6 @@ Section sectionOf(const TriMesh& m, Height height, Keep keep) {
     out.at[keys[0]].push_back(id), out.at[keys[1]].push_back(id);
   }
   return out;
-}
-
-// The key of a laid point in sectionOf's graph: its hull vertex or edge, or -1 (a ray hit inside a face).
-int sectionKey(const TriMesh& m, const FeaturePoint& p) {
-  if (p.hull_vertex >= 0) return p.hull_vertex;
-  if (p.hull_edge >= 0) return static_cast<int>(m.n_vertices()) + p.hull_edge;
-  return -1;
 }
 
 // The way over the hull from laid point a to laid point b along its section by the plane

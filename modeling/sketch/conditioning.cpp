@@ -258,7 +258,9 @@ struct ExtentMap {
   View view;
   int c;
   double lo, hi, to_lo, to_hi;
-  double operator()(double x) const { return to_lo + (x - lo) * (to_hi - to_lo) / (hi - lo); }
+  // The extremes land exactly on the new extent (the formula can miss it by an ulp, and the
+  // views' extents must then compare equal).
+  double operator()(double x) const { return x == hi ? to_hi : x == lo ? to_lo : to_lo + (x - lo) * (to_hi - to_lo) / (hi - lo); }
   // The farthest it moves a point, and the stroke that point is on.
   double worst(const Sketch& sketch, std::string& stroke) const {
     double d = 0;
@@ -284,10 +286,11 @@ struct ExtentMap {
   }
 };
 
-// The later view of each pair mapped along their shared axis onto the earlier's extent, as the
-// app snaps while drawing; where that would move a stroke more than kMaxMove_mm, both views
-// mapped onto the extent halfway between (a trace's extents can disagree by a millimetre and
-// its tremble comes on top).
+// Both views of each pair mapped along their shared axis onto the extent halfway between: which
+// of the two is off is not known, and a trace's whole view can be off in scale (a tablet's
+// mapping, a scan's), so that mapping one onto the other left a traced bag a quarter percent
+// taller or shorter than drawn, and its seams that much longer or shorter. Where that would move
+// a stroke more than kMaxMove_mm, the views are left as drawn.
 void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag) {
   for (int a = 0; a < 3; ++a)
     for (int b = a + 1; b < 3; ++b) {
@@ -299,12 +302,6 @@ void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log,
       const double tol = sharedAxisTolerance(alo, ahi, blo, bhi);
       if (diff <= 1e-9 || diff > tol || bhi <= blo || ahi <= alo) continue;
       const int ca = ViewFrame::of(va).canvasCoordinate(axis), cb = ViewFrame::of(vb).canvasCoordinate(axis);
-      const ExtentMap onto_a{vb, cb, blo, bhi, alo, ahi};
-      std::string stroke;
-      if (onto_a.worst(sketch, stroke) <= kMaxMove_mm) {
-        onto_a.apply(sketch, log);
-        continue;
-      }
       const double mid_lo = (alo + blo) / 2, mid_hi = (ahi + bhi) / 2;
       const ExtentMap a_halfway{va, ca, alo, ahi, mid_lo, mid_hi}, b_halfway{vb, cb, blo, bhi, mid_lo, mid_hi};
       std::string stroke_a, stroke_b;
@@ -314,7 +311,7 @@ void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log,
         b_halfway.apply(sketch, log);
         continue;
       }
-      stroke = worst_a > worst_b ? stroke_a : stroke_b;
+      const std::string& stroke = worst_a > worst_b ? stroke_a : stroke_b;
       diag.warning(Code::ConditioningSkipped,
                    std::string("The ") + viewName(va) + " and " + viewName(vb) + " views' strokes nearly agree on their extent, but meeting halfway would move '" +
                        stroke + "' by " + mm(std::max(worst_a, worst_b)) + "; they are modelled as drawn. Redraw '" + stroke +
@@ -569,6 +566,50 @@ void levelExtentRuns(Sketch& sketch, std::map<std::string, StrokeConditioning>& 
     }
 }
 
+// How near the level a tip's point is already on it: the report's tolerance for a model point
+// beyond an outline (constraint_figures' kProtrusionTolerance_mm).
+constexpr double kTipSliver_mm = 0.05;
+
+// Whether some silhouette of the view runs level at `level` (two consecutive points there, on
+// canvas coordinate c).
+bool runsLevelAt(const Sketch& sketch, View view, int c, double level) {
+  for (const Stroke& s : sketch.view(view).strokes) {
+    if (s.type != StrokeType::Silhouette) continue;
+    const size_t n = s.points.size();
+    for (size_t i = 0; i + (s.closed ? 0 : 1) < n; ++i)
+      if (s.points[i][c] == level && s.points[(i + 1) % n][c] == level) return true;
+  }
+  return false;
+}
+
+// A traced silhouette's points within kTipSliver_mm of its extent on an axis its view shares
+// with another, where a silhouette of the other view runs level (after the levelling), go onto
+// it: a point kept that close under the other view's level top left the hull a face that thin
+// (a traced clutch's side tip, 0.04 mm under the zip over 6 mm), which the mesher could not
+// mesh. Under a crown of the other view a tip stays a tip (unsnapTips).
+void closeSlivers(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
+  for (View v : kAllViews)
+    for (View other : kAllViews) {
+      if (other == v) continue;
+      const int axis = sharedAxis(v, other);
+      const int c = ViewFrame::of(v).canvasCoordinate(axis), oc = ViewFrame::of(other).canvasCoordinate(axis);
+      for (Stroke& s : sketch.view(v).strokes) {
+        if (s.type != StrokeType::Silhouette || !s.closed || !smoothedTrace(log, s)) continue;
+        const auto [lo, hi] = span(s.points, c);
+        double d = 0;
+        for (double level : {lo, hi}) {
+          if (!runsLevelAt(sketch, other, oc, level)) continue;
+          for (Eigen::Vector2d& p : s.points)
+            if (p[c] != level && std::abs(p[c] - level) <= kTipSliver_mm) d = std::max(d, std::abs(p[c] - level)), p[c] = level;
+        }
+        if (d == 0) continue;
+        StrokeConditioning& e = entry(log, s);
+        e.levelled = true;
+        e.moved_mm = std::max(e.moved_mm, d);
+      }
+    }
+}
+
 // How far across a traced apex may go to meet a seam drawn up to it: a cap's crown, level to a
 // tenth over several millimetres, puts its traced apex anywhere there.
 constexpr double kApexReach_mm = 5.0;
@@ -659,6 +700,7 @@ Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& d
   snapVertexCoordinates(sketch, log);
   levelExtentRuns(sketch, log);
   levelPairs(sketch, log);
+  closeSlivers(sketch, log);
   bordersOntoOutlines(sketch, log, diag);
   apexesToSeamEnds(sketch, log);
   snapStrokeEnds(sketch, log);

@@ -9,10 +9,9 @@
 //   a trace moved counts each sample by the middle of its own and its two neighbours' distances
 //   to the result: one sample the tremble threw off the line is not the stroke moving.
 // - Views whose silhouettes nearly agree on the axis they share (within the validation's
-//   tolerance) are made to agree exactly: the later view's strokes are mapped linearly along
-//   that axis onto the earlier view's silhouette extent (front before side before top), as the
-//   app's snapping does while drawing; where that would move a stroke more than kMaxMove_mm,
-//   both views are mapped onto the extent halfway between theirs.
+//   tolerance) are made to agree exactly: both views' strokes are mapped linearly along that
+//   axis onto the extent halfway between their silhouette extents (which of the two is off is
+//   not known; the app's snapping while drawing leaves nothing to do here).
 // - A traced silhouette's points within a quarter millimetre of an earlier view's outline vertex
 //   coordinate on the shared axis go exactly there, as the app puts them, except where that
 //   would make a level run along the outline's extent shorter than 8 mm (an apex the smoothing
@@ -26,6 +25,8 @@
 //   there under 10 mm apart) becomes one point at its height, at a seam or fold end drawn up to
 //   it within 5 mm, and the end goes onto it, where neither moves more than kMaxMove_mm: gores
 //   drawn to the crown in two views meet there.
+// - A traced silhouette's points within 0.05 mm of its extent on a shared axis where the other
+//   view's silhouette runs level go onto it (closer, they leave the hull a sliver face).
 // - A pair of strokes both drawn level on their views' shared axis, within kMaxMove_mm of one
 //   height, go to that height (with the run of the outline under a border pair): the two
 //   extrusions then cut the hull along one curve.

@@ -271,6 +271,24 @@ class TestConditioning : public QObject {
     QVERIFY2(r.constraints.silhouette_coverage >= 1 - 1e-9, qPrintable(QString::number(r.constraints.silhouette_coverage)));
   }
 
+  void aTipPointAlmostOnTheOtherViewsLevelTopGoesOntoIt() {
+    // A traced clutch (from the corpus): the side view's tip is two points 5.8 mm apart, one at
+    // the front's level top (the zip), the other 0.04 mm under it. Kept there (a tip too short
+    // to be levelled), that point left the hull a face 0.04 mm thin under the zip, which the
+    // mesher could not mesh (tessellation-failed). It goes onto the level.
+    const Sketch drawn = loadRegression("clutch-traced-tip-under-zip.sfold");
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(withoutRepeatedPoints(drawn), report, diag);
+    double top = -1e300;
+    for (const Eigen::Vector2d& p : out.view(View::Front).strokes[0].points) top = std::max(top, p.y());
+    for (const Eigen::Vector2d& p : out.view(View::Side).strokes[0].points)
+      QVERIFY2(p.y() == top || top - p.y() > 0.05, qPrintable(QString("(%1, %2) is %3 mm under the top").arg(p.x()).arg(p.y()).arg(top - p.y())));
+    const PipelineResult r = runPipeline(drawn, {});
+    QVERIFY2(r.ok && r.diag.errors.empty(), r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
+    QCOMPARE(r.constraints.silhouette_coverage, 1.0);
+  }
+
   void aBottomRunAboveALowCornerPointIsLevelledOntoTheExtent() {
     // A traced backpack (from the corpus): the side view's faired bottom lies 0.6 mm above its
     // lowest point, the foot of a rounded corner, which is the extent both views share. Only
@@ -373,7 +391,8 @@ class TestConditioning : public QObject {
   }
 
   void nearlyAgreeingViewsAgreeExactly() {
-    // The side view drawn 0.6 mm taller than the front: mapped onto the front's extent.
+    // The side view drawn 0.6 mm taller than the front: which one is off is not known, so both
+    // go to the height halfway, each moved 0.3 mm.
     Sketch s = boxSketch(60, 40, 60);
     s.view(View::Side).strokes[0].points = rectangle(-40, 0, 40, 60.6);
     Diagnostics before;
@@ -382,22 +401,29 @@ class TestConditioning : public QObject {
     ConditioningReport report;
     Diagnostics diag;
     const Sketch out = conditionSketch(s, report, diag);
-    const StrokeConditioning* e = entryFor(report, "s-sil");
-    QVERIFY(e && e->extent_snapped);
-    QVERIFY(std::abs(e->moved_mm - 0.6) < 1e-9);
-    double lo, hi;
-    QVERIFY(silhouetteExtent(out, View::Side, 2, lo, hi));
-    QCOMPARE(lo, 0.0);
-    QCOMPARE(hi, 60.0);
+    for (const char* id : {"f-sil", "s-sil"}) {
+      const StrokeConditioning* e = entryFor(report, id);
+      QVERIFY2(e && e->extent_snapped, id);
+      QVERIFY(std::abs(e->moved_mm - 0.3) < 1e-9);
+    }
+    double his[2];
+    for (View v : {View::Front, View::Side}) {
+      double lo, hi;
+      QVERIFY(silhouetteExtent(out, v, 2, lo, hi));
+      QCOMPARE(lo, 0.0);
+      QVERIFY(std::abs(hi - 60.3) < 1e-12);
+      his[v == View::Side] = hi;
+    }
+    QVERIFY(his[0] == his[1]);  // bit for bit: later steps compare the views' levels exactly
     Diagnostics after;
     QVERIFY(validateSketch(out, after));
     QVERIFY(after.warnings.empty());
   }
 
-  void viewsTooFarApartForOneToMoveMeetHalfway() {
+  void viewsFarApartMeetHalfwayWithinTheMove() {
     // A 200 mm tall bag whose side view was traced 1.6 mm taller than its front (within the 1 %
-    // the views may disagree): mapping the side onto the front would move its top 1.6 mm, so
-    // both go to the height halfway, each moved 0.8 mm; the model can then meet both outlines.
+    // the views may disagree): both go to the height halfway, each moved 0.8 mm; the model can
+    // then meet both outlines.
     Sketch s = boxSketch(60, 40, 200);
     s.view(View::Side).strokes[0].points = rectangle(-40, 0, 40, 201.6);
     ConditioningReport report;

@@ -77,18 +77,26 @@ std::vector<std::array<int, 2>> sewnOutlineEdges(const ModelMesh& model, const P
   return sewn;
 }
 
+// The largest constraint residual (radians) at which ABF++'s angles are laid out although it
+// has not reached its own tolerance: positions come from them by least squares, and an
+// inconsistency this small moves a 1 m piece's points by a hundredth of a millimetre. ABF++
+// can stop short of its tolerance where a sliver's angle heads for zero (a backpack stopped at
+// 1.6e-7, its system singular), and CGAL's LSCM then turned 108 of its triangles over.
+constexpr double kLayoutResidual = 1e-5;
+
 bool flatten(Pattern& pattern, const std::vector<std::array<int, 2>>& sewn, Diagnostics& diag) {
   const PanelMesh& p = pattern.panel;
   const auto t0 = std::chrono::steady_clock::now();
   const AbfResult abf = abfPlusPlus(p.V, p.F);
   pattern.newton_iterations = abf.iterations;
   std::optional<Eigen::MatrixX2d> uv;
-  if (abf.converged) uv = positionsFromAngles(p.V, p.F, abf.angles);
+  const bool usable = abf.converged || abf.residual <= kLayoutResidual;
+  if (usable) uv = positionsFromAngles(p.V, p.F, abf.angles);
   pattern.abf_seconds = secondsSince(t0);
   pattern.method = "abf++";
   if (!uv) {
     std::ostringstream why;
-    why << pattern.name << ": ABF++ " << (abf.converged ? "angles could not be laid out" : "did not converge")
+    why << pattern.name << ": ABF++ " << (usable ? "angles could not be laid out" : "did not converge")
         << " (constraint residual " << abf.residual << " after " << abf.iterations << " Newton steps); the pattern comes from CGAL's LSCM instead";
     diag.warning(Code::UnfoldFallback, why.str());
     uv = cgalLscm(p.V, p.F);

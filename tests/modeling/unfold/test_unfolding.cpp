@@ -250,6 +250,20 @@ class TestUnfolding : public QObject {
     }
   }
 
+  void nearlyConvergedAbfIsLaidOut() {
+    // A generated backpack (from the corpus): ABF++ stops after 14 Newton steps at a residual of
+    // 2e-6 rad, its system singular where a sliver's angle heads for zero. Its angles are laid
+    // out: CGAL's LSCM, which took over, turned 48 triangles over.
+    const PipelineResult r = runPipeline(test::loadRegression("backpack-abf-stops-short.sfold"), {});
+    QVERIFY(r.ok);
+    for (const Diagnostic& d : r.unfolding.diag.warnings) QVERIFY2(d.code != Code::UnfoldFallback, d.message.c_str());
+    QCOMPARE(r.unfolding.patterns.size(), size_t(1));
+    const Pattern& p = r.unfolding.patterns[0];
+    qInfo("%s: %d Newton steps, %d triangles turned over", p.name.c_str(), p.newton_iterations, p.figures.flipped_triangles);
+    QCOMPARE(p.method, std::string("abf++"));
+    QVERIFY(p.figures.flipped_triangles <= 1);
+  }
+
   void examplesGiveCleanPatterns() {
     // Every example with its seams: disks only, no flips, no overlap, the sides of each seam agree.
     for (const char* name : {"cylinder", "boot", "doctor-bag", "box", "purse"}) {

@@ -389,8 +389,11 @@ void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) 
 // Points `snapped` onto an extent of their outline (canvas coordinate c) go back where they
 // were (`before`) where they would make a level run there shorter than kMinLevelRun_mm: the
 // rounded tip of an apex, which must stay a tip. Made a plateau, the hull's ridge, and a border
-// along it, can run anywhere on it, and the rest of the plateau's outline is not met.
-void unsnapTips(std::vector<Eigen::Vector2d>& snapped, const std::vector<Eigen::Vector2d>& before, int c) {
+// along it, can run anywhere on it, and the rest of the plateau's outline is not met. On a
+// designed outline (`designed`) only a point within kHalfPixel_mm of a run drawn at the level
+// stays on it, a bevel too small to see: a sampled ellipse's points next to its apex, 0.17 mm
+// under it, and a rounded corner's last facet are the curve as drawn.
+void unsnapTips(std::vector<Eigen::Vector2d>& snapped, const std::vector<Eigen::Vector2d>& before, int c, bool designed) {
   const size_t n = snapped.size();
   const auto [lo, hi] = span(snapped, c);
   for (double level : {lo, hi}) {
@@ -403,6 +406,19 @@ void unsnapTips(std::vector<Eigen::Vector2d>& snapped, const std::vector<Eigen::
       size_t last = first;
       double length = 0;
       while (snapped[(last + 1) % n][c] == level) length += (snapped[(last + 1) % n] - snapped[last]).norm(), last = (last + 1) % n;
+      if (designed) {
+        // A point stays where it lies beside a drawn run's end: a neighbour at the level, with
+        // a neighbour of its own there too, within kHalfPixel_mm.
+        auto onRun = [&](size_t j) { return before[j][c] == level && (before[(j + 1) % n][c] == level || before[(j + n - 1) % n][c] == level); };
+        for (size_t i = first;; i = (i + 1) % n) {
+          const size_t prev = (i + n - 1) % n, next = (i + 1) % n;
+          const bool beside = (onRun(prev) && (before[i] - before[prev]).norm() <= kHalfPixel_mm) ||
+                              (onRun(next) && (before[i] - before[next]).norm() <= kHalfPixel_mm);
+          if (before[i][c] != level && !beside) snapped[i] = before[i];
+          if (i == last) break;
+        }
+        continue;
+      }
       if (last == first || length >= kMinLevelRun_mm) continue;
       for (size_t i = first;; i = (i + 1) % n) {
         if (before[i][c] != level) snapped[i] = before[i];
@@ -415,7 +431,11 @@ void unsnapTips(std::vector<Eigen::Vector2d>& snapped, const std::vector<Eigen::
 // Silhouette points of a later view within kHalfPixel_mm of an earlier view's silhouette
 // vertex coordinate on the axis they share go exactly there (stroke_snapping's
 // snapToCoordinates, as the app does): outline corners at almost the same height in two views
-// leave hull faces a hundredth of a millimetre wide, which the mesher cannot mesh.
+// leave hull faces a hundredth of a millimetre wide, which the mesher cannot mesh. A designed
+// outline (not a trace) keeps its heights but for the views' common extent: a tote's side
+// drawn with corners bevelled 0.11 mm left the hull a strip that thin all along its bottom,
+// and the mesher failed on it; the heights of a boot's outline vertices, a few tenths from the
+// front's, are drawn so.
 void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
   for (int a = 0; a < 3; ++a)
     for (int b = a + 1; b < 3; ++b) {
@@ -428,11 +448,14 @@ void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeCondition
         if (s.type == StrokeType::Silhouette)
           for (const Eigen::Vector2d& p : s.points) coordinates.push_back(p[ca]);
       if (coordinates.empty()) continue;
+      const auto [lo, hi] = std::minmax_element(coordinates.begin(), coordinates.end());
+      const std::vector<double> extent{*lo, *hi};
       for (Stroke& s : sketch.view(vb).strokes) {
-        if (s.type != StrokeType::Silhouette || !smoothedTrace(log, s)) continue;
+        if (s.type != StrokeType::Silhouette) continue;
         const std::vector<Eigen::Vector2d> before = s.points;
-        snapToCoordinates(s.points, cb, coordinates, kHalfPixel_mm);
-        unsnapTips(s.points, before, cb);
+        const bool designed = !smoothedTrace(log, s);
+        snapToCoordinates(s.points, cb, designed ? extent : coordinates, kHalfPixel_mm);
+        unsnapTips(s.points, before, cb, designed);
         if (s.points == before) continue;
         StrokeConditioning& e = entry(log, s);
         e.vertices_snapped = true;

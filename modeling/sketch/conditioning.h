@@ -15,7 +15,9 @@
 // - A traced silhouette's points within a quarter millimetre of an earlier view's outline vertex
 //   coordinate on the shared axis go exactly there, as the app puts them, except where that
 //   would make a level run along the outline's extent shorter than 8 mm (an apex the smoothing
-//   rounded keeps its tip).
+//   rounded keeps its tip). A designed silhouette's points go only onto the earlier view's
+//   extent, and only within a quarter millimetre of a run drawn there (a corner bevelled a
+//   tenth of a millimetre); its other heights are as drawn.
 // - A traced silhouette's nearly level run along its extent on an axis its view shares with
 //   another silhouetted view (segments within 3 degrees, points within kMaxMove_mm, at least
 //   8 mm long, turning down into a side within 20 mm past an end: a crown stays rounded), and a

@@ -56,6 +56,19 @@ const StrokeConditioning* entryFor(const ConditioningReport& r, const std::strin
   return nullptr;
 }
 
+// The sketch as conditioning leaves it, what it changed in `report`.
+Sketch conditioned(const Sketch& drawn, ConditioningReport& report) {
+  Diagnostics diag;
+  return conditionSketch(withoutRepeatedPoints(drawn), report, diag);
+}
+
+// The sketch models without an error, every silhouette covered.
+void verifyModelled(const Sketch& drawn) {
+  const PipelineResult r = runPipeline(drawn, {});
+  QVERIFY2(r.ok && r.diag.errors.empty(), r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
+  QCOMPARE(r.constraints.silhouette_coverage, 1.0);
+}
+
 }  // namespace
 
 class TestConditioning : public QObject {
@@ -278,15 +291,27 @@ class TestConditioning : public QObject {
     // mesher could not mesh (tessellation-failed). It goes onto the level.
     const Sketch drawn = loadRegression("clutch-traced-tip-under-zip.sfold");
     ConditioningReport report;
-    Diagnostics diag;
-    const Sketch out = conditionSketch(withoutRepeatedPoints(drawn), report, diag);
+    const Sketch out = conditioned(drawn, report);
     double top = -1e300;
     for (const Eigen::Vector2d& p : out.view(View::Front).strokes[0].points) top = std::max(top, p.y());
     for (const Eigen::Vector2d& p : out.view(View::Side).strokes[0].points)
       QVERIFY2(p.y() == top || top - p.y() > 0.05, qPrintable(QString("(%1, %2) is %3 mm under the top").arg(p.x()).arg(p.y()).arg(top - p.y())));
-    const PipelineResult r = runPipeline(drawn, {});
-    QVERIFY2(r.ok && r.diag.errors.empty(), r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
-    QCOMPARE(r.constraints.silhouette_coverage, 1.0);
+    verifyModelled(drawn);
+  }
+
+  void aDesignedOutlineBarelyOffTheCommonExtentGoesOntoIt() {
+    // A generated tote (from the second held-aside corpus), drawn, not traced: its side view's
+    // bottom corners are bevelled 0.11 mm, so the side outline reached the front's bottom only
+    // between them, and the hull had a strip 0.11 mm thin all along its bottom, on which the
+    // mesher failed (tessellation-failed). The bevels' upper points go onto the extent; the
+    // designed examples' other heights stay as drawn (designedSketchesAreLeftAsTheyAre).
+    const Sketch drawn = loadRegression("tote-side-bevelled-0.1mm.sfold");
+    ConditioningReport report;
+    const Sketch out = conditioned(drawn, report);
+    const StrokeConditioning* e = entryFor(report, "s-sil");
+    QVERIFY(e && e->vertices_snapped);
+    for (const Eigen::Vector2d& p : out.view(View::Side).strokes[0].points) QVERIFY(p.y() == 0 || p.y() > 1);
+    verifyModelled(drawn);
   }
 
   void aBottomRunAboveALowCornerPointIsLevelledOntoTheExtent() {

@@ -554,6 +554,21 @@ void markLevelRun(const std::vector<Eigen::Vector2d>& points, int c, double leve
   for (size_t i : run) on[i] = true;
 }
 
+// Marks in `on` the points between two marked ones (the shorter way round a closed outline is
+// not asked: every point between must lie within kMaxMove_mm of `level`): a wobble of the
+// trace that splits one level run in two (a traced backpack's bottom rose 0.5 mm over 30 mm,
+// steeper than a level run's segments, and the bottom opening along it came out as two holes).
+void fillLevelGaps(const std::vector<Eigen::Vector2d>& points, int c, double level, std::vector<bool>& on) {
+  const size_t n = points.size();
+  for (size_t start = 0; start < n; ++start) {
+    if (!on[start] || on[(start + 1) % n]) continue;  // the last point of a marked run
+    size_t end = (start + 1) % n;
+    while (!on[end] && std::abs(points[end][c] - level) <= kMaxMove_mm) end = (end + 1) % n;
+    if (!on[end]) continue;  // the outline leaves the band before the next run
+    for (size_t i = (start + 1) % n; i != end; i = (i + 1) % n) on[i] = true;
+  }
+}
+
 // A traced silhouette's run along its extent on an axis its view shares with another silhouetted
 // view goes onto that extent (a clutch's bottom, a tote's top, a box's side): the nearly level
 // run (markLevelRun) through each point within kMaxMove_mm of the extent. Traced, such a run wobbles a
@@ -576,6 +591,7 @@ void levelExtentRuns(Sketch& sketch, std::map<std::string, StrokeConditioning>& 
           for (size_t i = 0; i < s.points.size(); ++i)
             if (std::abs(s.points[i][c] - level) <= kMaxMove_mm && !on[i]) markLevelRun(s.points, c, level, i, on);
           if (std::count(on.begin(), on.end(), true) < 2) continue;  // an apex: nothing to level
+          fillLevelGaps(s.points, c, level, on);
           double d = 0;
           for (size_t i = 0; i < s.points.size(); ++i)
             if (on[i]) d = std::max(d, std::abs(s.points[i][c] - level)), s.points[i][c] = level;

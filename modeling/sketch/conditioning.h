@@ -22,7 +22,8 @@
 //   another silhouetted view (segments within 3 degrees, points within kMaxMove_mm, at least
 //   8 mm long, turning down into a side within 20 mm past an end: a crown stays rounded), and a
 //   stretch of it between two corners within kMaxMove_mm of the extent, go to that extent (a
-//   straight bottom is level).
+//   straight bottom is level), with what lies between two such runs within kMaxMove_mm of it
+//   (a wobble of the trace).
 // - A traced silhouette's tip on a shared axis (a cap's crown: its one extreme point, or two
 //   there under 10 mm apart) becomes one point at its height, at a seam or fold end drawn up to
 //   it within 5 mm, and the end goes onto it, where neither moves more than kMaxMove_mm: gores

@@ -314,6 +314,28 @@ class TestConditioning : public QObject {
     verifyModelled(drawn);
   }
 
+  void aWobbleBetweenTwoLevelRunsIsLevelledWithThem() {
+    // A traced backpack (from the second held-aside corpus): the side view's bottom rises
+    // 0.5 mm over 30 mm between two level runs, more steeply than a level run's segments, so it
+    // was levelled as two runs with the wobble between. The front's bottom opening, along the
+    // level, then trimmed the hull in two patches: two holes, a panel that is not a disk
+    // (panel-not-disk). The whole bottom goes onto the level.
+    const Sketch drawn = loadRegression("backpack-traced-bottom-wobble.sfold");
+    ConditioningReport report;
+    const Sketch out = conditioned(drawn, report);
+    const std::vector<Eigen::Vector2d>& side = out.view(View::Side).strokes[0].points;
+    double lo = 1e300;
+    for (const Eigen::Vector2d& p : side) lo = std::min(lo, p.y());
+    std::vector<double> ends;  // along the bottom: one run, its inner points dropped
+    for (const Eigen::Vector2d& p : side)
+      if (p.y() == lo) ends.push_back(p.x());
+    QCOMPARE(ends.size(), size_t(2));
+    for (const Eigen::Vector2d& p : side)
+      if (p.x() > std::min(ends[0], ends[1]) && p.x() < std::max(ends[0], ends[1]))
+        QVERIFY2(p.y() - lo > kMaxMove_mm, qPrintable(QString("(%1, %2) is %3 mm over the bottom").arg(p.x()).arg(p.y()).arg(p.y() - lo)));
+    verifyModelled(drawn);
+  }
+
   void aBottomRunAboveALowCornerPointIsLevelledOntoTheExtent() {
     // A traced backpack (from the corpus): the side view's faired bottom lies 0.6 mm above its
     // lowest point, the foot of a rounded corner, which is the extent both views share. Only

@@ -382,6 +382,19 @@ void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) 
         double d = 0;
         for (Eigen::Vector2d& p : s->points) d = std::max(d, std::abs(p[c] - level)), p[c] = level;
         if (d > 1e-9) logLevelled(*s, d);
+        // A traced outline's points within kHalfPixel_mm of the level go onto it, as onto another
+        // view's outline vertex (snapVertexCoordinates): a traced bucket bag's side outline had a
+        // point 0.005 mm under its bottom seam, and the mesher could not separate the two.
+        for (Stroke& o : sketch.view(v).strokes) {
+          if (o.type != StrokeType::Silhouette || !smoothedTrace(log, o)) continue;
+          double moved_o = 0;
+          for (Eigen::Vector2d& p : o.points)
+            if (p[c] != level && std::abs(p[c] - level) <= kHalfPixel_mm) moved_o = std::max(moved_o, std::abs(p[c] - level)), p[c] = level;
+          if (moved_o == 0) continue;
+          StrokeConditioning& e = entry(log, o);
+          e.vertices_snapped = true;
+          e.moved_mm = std::max(e.moved_mm, moved_o);
+        }
       }
     }
 }

@@ -32,7 +32,8 @@
 //   view's silhouette runs level go onto it (closer, they leave the hull a sliver face).
 // - A pair of strokes both drawn level on their views' shared axis, within kMaxMove_mm of one
 //   height, go to that height (with the run of the outline under a border pair): the two
-//   extrusions then cut the hull along one curve.
+//   extrusions then cut the hull along one curve. A traced outline's points of those views
+//   within a quarter millimetre of it go onto it.
 // - A border drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that
 //   run of the outline, as the app's border pen makes it; one drawn on past the outline at an
 //   end is first cut where it leaves the silhouette (what lies outside trims nothing); a traced

@@ -266,7 +266,10 @@ def traced(design, rng):
     spacing, noise = rng.uniform(0.5, 2.0), rng.uniform(0.1, 0.5)
     stretched = rng.choice(list(out["views"].keys()))
     for view, content in out["views"].items():
-        grow = 1 + rng.uniform(-1, 1) / 200.0 if view == stretched else 1.0  # about 1 mm on 200 mm
+        # Scaled about the origin by up to 0.5 %, and by no more than moves its farthest extent
+        # 1 mm (the corpus's disagreement between views): 0.5 % moved a 465 mm boot's top 2.3 mm.
+        reach = max((abs(c) for s in content["strokes"] if s["type"] == "silhouette" for p in s["points"] for c in p), default=1.0)
+        grow = 1 + rng.uniform(-1, 1) * min(1 / 200.0, 1 / reach) if view == stretched else 1.0
         for s in content["strokes"]:
             pts = s["points"]
             loop = pts + [pts[0]] if s["closed"] else pts

@@ -336,6 +336,21 @@ class TestConditioning : public QObject {
     verifyModelled(drawn);
   }
 
+  void anOutlinePointBarelyOffALevelPairGoesOntoIt() {
+    // A traced bucket bag (from the corpus): its side outline had a point 0.005 mm under the
+    // height of the bottom seam drawn level in front and side, and the mesher, refining between
+    // the seam and that point, gave up (tessellation-failed). The point goes onto the seam's
+    // height.
+    const Sketch drawn = loadRegression("bucket-bag-traced-point-under-seam.sfold");
+    ConditioningReport report;
+    const Sketch out = conditioned(drawn, report);
+    const StrokeRef seam = *findStroke(out, "s-bottom-seam");
+    const double level = out.view(seam.view).strokes[static_cast<size_t>(seam.stroke)].points[0].y();
+    for (const Eigen::Vector2d& p : out.view(View::Side).strokes[0].points)
+      QVERIFY2(p.y() == level || std::abs(p.y() - level) > 0.25, qPrintable(QString("(%1, %2) is %3 mm off the seam").arg(p.x()).arg(p.y()).arg(p.y() - level)));
+    verifyModelled(drawn);
+  }
+
   void aBottomRunAboveALowCornerPointIsLevelledOntoTheExtent() {
     // A traced backpack (from the corpus): the side view's faired bottom lies 0.6 mm above its
     // lowest point, the foot of a rounded corner, which is the extent both views share. Only

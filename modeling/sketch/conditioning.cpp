@@ -345,6 +345,15 @@ double levelRunUnder(Stroke& outline, const std::vector<Eigen::Vector2d>& drawn,
   return d;
 }
 
+// Points within `tolerance_mm` of `level` (canvas coordinate c) go onto it. Returns the
+// farthest one moved (0: none).
+double ontoLevel(std::vector<Eigen::Vector2d>& points, int c, double level, double tolerance_mm) {
+  double d = 0;
+  for (Eigen::Vector2d& p : points)
+    if (p[c] != level && std::abs(p[c] - level) <= tolerance_mm) d = std::max(d, std::abs(p[c] - level)), p[c] = level;
+  return d;
+}
+
 // A pair of strokes both drawn level along the axis their views share (a bag's opening, a
 // boot's top line or a cap's band seen from the front and the side), all of whose points lie
 // within kMaxMove_mm of one height, go to that height (the middle of their range). Such a pair
@@ -387,9 +396,7 @@ void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) 
         // point 0.005 mm under its bottom seam, and the mesher could not separate the two.
         for (Stroke& o : sketch.view(v).strokes) {
           if (o.type != StrokeType::Silhouette || !smoothedTrace(log, o)) continue;
-          double moved_o = 0;
-          for (Eigen::Vector2d& p : o.points)
-            if (p[c] != level && std::abs(p[c] - level) <= kHalfPixel_mm) moved_o = std::max(moved_o, std::abs(p[c] - level)), p[c] = level;
+          const double moved_o = ontoLevel(o.points, c, level, kHalfPixel_mm);
           if (moved_o == 0) continue;
           StrokeConditioning& e = entry(log, o);
           e.vertices_snapped = true;
@@ -650,9 +657,7 @@ void closeSlivers(Sketch& sketch, std::map<std::string, StrokeConditioning>& log
         const auto [lo, hi] = span(s.points, c);
         double d = 0;
         for (double level : {lo, hi}) {
-          if (!runsLevelAt(sketch, other, oc, level)) continue;
-          for (Eigen::Vector2d& p : s.points)
-            if (p[c] != level && std::abs(p[c] - level) <= kTipSliver_mm) d = std::max(d, std::abs(p[c] - level)), p[c] = level;
+          if (runsLevelAt(sketch, other, oc, level)) d = std::max(d, ontoLevel(s.points, c, level, kTipSliver_mm));
         }
         if (d == 0) continue;
         StrokeConditioning& e = entry(log, s);

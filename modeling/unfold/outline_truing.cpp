@@ -27,14 +27,9 @@ constexpr double kOutlineWeight = 1e5;
 constexpr int kMaxIterations = 20;
 // Stop when no vertex moved more than this share of the pattern's size in an iteration.
 constexpr double kStepTolerance = 1e-7;
-// A global step that would turn a triangle over, collapse one or close the outline over itself
-// is halved until it does none of these, at most this many times (to 1/1024 of it); failing
-// that, truing stops.
+// A global step that would turn a triangle over or close the outline over itself is halved
+// until it does neither, at most this many times (to 1/1024 of it); failing that, truing stops.
 constexpr int kMaxHalvings = 10;
-// A pattern triangle under this share of its 3D area has collapsed (the loop's rule for the
-// model's triangles): the stiff outline squeezed a 156-degree triangle of a 2k boot to 2e-5 of
-// its area, and the piece's L2 stretch read 78.
-constexpr double kCollapsedShare = 0.01;
 
 struct Edge {
   int i, j;
@@ -162,19 +157,7 @@ OutlineTruing trueOutline(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
   // generated designs), the refinement runs again with each step shortened until it is valid,
   // and stops where it can go no further. For fixed rotations the energy is a convex quadratic
   // minimized by the full step, so a shortened one still lowers it.
-  auto collapsed = [&](const Eigen::MatrixX2d& x) {
-    int count = 0;
-    for (Eigen::Index t = 0; t < F.rows(); ++t) {
-      const auto& p = rest[static_cast<size_t>(t)];
-      const Eigen::Vector2d a = x.row(F(t, 1)) - x.row(F(t, 0)), b = x.row(F(t, 2)) - x.row(F(t, 0));
-      count += 0.5 * (a.x() * b.y() - a.y() * b.x()) < kCollapsedShare * 0.5 * p[1].x() * p[2].y();
-    }
-    return count;
-  };
-  const int collapsed_before = collapsed(uv);
-  auto valid = [&](const Eigen::MatrixX2d& x) {
-    return flippedTriangles(F, x) <= flips_before && collapsed(x) <= collapsed_before && (crossed_before || !outlinesCross(x, loops));
-  };
+  auto valid = [&](const Eigen::MatrixX2d& x) { return flippedTriangles(F, x) <= flips_before && (crossed_before || !outlinesCross(x, loops)); };
   auto refine = [&](bool shorten, Eigen::MatrixX2d& best) {
     Eigen::MatrixX2d x = uv;
     int best_iterations = 0;

@@ -67,6 +67,67 @@ Eigen::Matrix2d closestRotation(const Eigen::Matrix2d& M) {
   return R;
 }
 
+// A pattern triangle under this share of its 3D area is squeezed flat.
+constexpr double kSqueezedShare = 0.01;
+constexpr int kRelaxRounds = 50;
+
+// The outline held, each inner vertex of a squeezed triangle moves toward the middle of its
+// neighbours (all the way, half or a quarter) where that leaves every triangle around it
+// counter-clockwise and its worst area share better: truing holds the sewn outline stiffly,
+// and where the piece cannot take those lengths it squeezes a triangle near a slit's end or
+// an obtuse one flat (a 2k boot's 156-degree triangle went to 2e-5 of its area, and the
+// piece's L2 stretch read 78). The outline, and with it every seam length, stays as trued.
+void relaxSqueezedTriangles(const std::vector<std::array<Eigen::Vector2d, 3>>& rest, const Eigen::MatrixX3i& F,
+                            const std::vector<std::vector<int>>& loops, Eigen::MatrixX2d& uv) {
+  const auto n = static_cast<size_t>(uv.rows());
+  std::vector<char> outline(n, 0);
+  for (const auto& loop : loops)
+    for (int v : loop) outline[static_cast<size_t>(v)] = 1;
+  std::vector<std::vector<int>> faces_of(n), neighbours(n);
+  for (Eigen::Index t = 0; t < F.rows(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const auto v = static_cast<size_t>(F(t, k));
+      faces_of[v].push_back(static_cast<int>(t));
+      for (int j : {F(t, (k + 1) % 3), F(t, (k + 2) % 3)})
+        if (std::find(neighbours[v].begin(), neighbours[v].end(), j) == neighbours[v].end()) neighbours[v].push_back(j);
+    }
+  auto share = [&](int t) {  // pattern area over 3D area
+    const auto& p = rest[static_cast<size_t>(t)];
+    const Eigen::Vector2d a = uv.row(F(t, 1)) - uv.row(F(t, 0)), b = uv.row(F(t, 2)) - uv.row(F(t, 0));
+    return (a.x() * b.y() - a.y() * b.x()) / (p[1].x() * p[2].y());
+  };
+  auto worstAround = [&](size_t v) {
+    double worst = 1e300;
+    for (int t : faces_of[v]) worst = std::min(worst, share(t));
+    return worst;
+  };
+  for (int round = 0; round < kRelaxRounds; ++round) {
+    bool moved = false;
+    for (Eigen::Index t = 0; t < F.rows(); ++t) {
+      if (rest[static_cast<size_t>(t)][2].y() <= 0 || share(static_cast<int>(t)) >= kSqueezedShare) continue;
+      for (int k = 0; k < 3; ++k) {
+        const auto v = static_cast<size_t>(F(t, k));
+        if (outline[v]) continue;
+        Eigen::RowVector2d middle = Eigen::RowVector2d::Zero();
+        for (int j : neighbours[v]) middle += uv.row(j);
+        middle /= static_cast<double>(neighbours[v].size());
+        const Eigen::RowVector2d from = uv.row(static_cast<Eigen::Index>(v));
+        const double before = worstAround(v);
+        for (double step : {1.0, 0.5, 0.25}) {
+          uv.row(static_cast<Eigen::Index>(v)) = from + step * (middle - from);
+          const double after = worstAround(v);
+          if (after > 0 && after > before) {
+            moved = true;
+            break;
+          }
+          uv.row(static_cast<Eigen::Index>(v)) = from;
+        }
+      }
+    }
+    if (!moved) break;
+  }
+}
+
 }  // namespace
 
 OutlineTruing trueOutline(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const std::vector<std::vector<int>>& loops,
@@ -181,6 +242,7 @@ OutlineTruing trueOutline(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
   if (iterations == 0) iterations = refine(true, best);
   if (iterations == 0) return result;
   uv = best;
+  relaxSqueezedTriangles(rest, F, loops, uv);
   result.iterations = iterations;
   result.length_error_after = lengthError(outline, uv);
   result.kept = true;

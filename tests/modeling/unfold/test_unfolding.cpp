@@ -11,6 +11,7 @@
 #include "unfold/panel_cut.h"
 #include "unfold/pattern_figures.h"
 
+#include <Eigen/Geometry>
 #include <QtTest/QtTest>
 
 using namespace sf;
@@ -224,6 +225,31 @@ class TestUnfolding : public QObject {
     }
     for (const SeamFigures& s : r.unfolding.seams)
       QVERIFY2(std::abs(s.length_a_mm - s.length_b_mm) <= 1, qPrintable(QString("%1: %2 against %3 mm").arg(s.id.c_str()).arg(s.length_a_mm).arg(s.length_b_mm)));
+  }
+
+  void truingLeavesNoTriangleSqueezedFlat() {
+    // The boot at about 2k vertices: its front panel has an interior triangle of 156 degrees,
+    // which ABF++ lays at a twelfth of its area and the stiff outline then squeezed to 2e-5 of
+    // it (the piece's L2 stretch read 78). The inner vertices of such triangles are relaxed
+    // with the outline held, so the seams keep their trued lengths.
+    PipelineOptions options;
+    options.target_vertices = 2000;
+    const PipelineResult r = runPipeline(test::loadExample("boot"), options);
+    QVERIFY(r.ok);
+    for (const Pattern& p : r.unfolding.patterns) {
+      QVERIFY(p.truing.kept);
+      double worst = 1e300;
+      for (Eigen::Index t = 0; t < p.panel.F.rows(); ++t) {
+        const Eigen::Vector3d a = p.panel.V.row(p.panel.F(t, 0)), b = p.panel.V.row(p.panel.F(t, 1)), c = p.panel.V.row(p.panel.F(t, 2));
+        const Eigen::Vector2d u = p.uv.row(p.panel.F(t, 1)) - p.uv.row(p.panel.F(t, 0)), w = p.uv.row(p.panel.F(t, 2)) - p.uv.row(p.panel.F(t, 0));
+        worst = std::min(worst, (u.x() * w.y() - u.y() * w.x()) / (b - a).cross(c - a).norm());
+      }
+      qInfo("%s: smallest pattern triangle %.4f of its 3D area, L2 stretch %.4f, sewn edges off by up to %.3f %%", p.name.c_str(), worst,
+            p.figures.l2_stretch, 100 * p.truing.length_error_after);
+      QVERIFY(worst >= 0.01);
+      QVERIFY(p.figures.l2_stretch < 1.1);
+      QVERIFY(p.truing.length_error_after < 0.01);
+    }
   }
 
   void nearlyConvergedAbfIsLaidOut() {

@@ -1,6 +1,7 @@
 #include "unfold/lscm.h"
 
 #include "unfold/angles_to_positions.h"
+#include "unfold/pattern_figures.h"
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Simple_cartesian.h>
@@ -30,10 +31,7 @@ std::optional<Eigen::MatrixX2d> cgalLscm(const Eigen::MatrixX3d& V, const Eigen:
   if (!out.allFinite()) return std::nullopt;
   // CGAL may return the mirror image; the pattern must face the way the 3D triangles do.
   double area = 0;
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    const Eigen::RowVector2d a = out.row(F(f, 1)) - out.row(F(f, 0)), b = out.row(F(f, 2)) - out.row(F(f, 0));
-    area += a.x() * b.y() - a.y() * b.x();
-  }
+  for (Eigen::Index f = 0; f < F.rows(); ++f) area += signedArea(out, F(f, 0), F(f, 1), F(f, 2));
   if (area < 0) out.col(0) *= -1.0;
   scaleToLengths(V, F, out);
   return out;

@@ -93,8 +93,7 @@ void relaxSqueezedTriangles(const std::vector<std::array<Eigen::Vector2d, 3>>& r
     }
   auto share = [&](int t) {  // pattern area over 3D area
     const auto& p = rest[static_cast<size_t>(t)];
-    const Eigen::Vector2d a = uv.row(F(t, 1)) - uv.row(F(t, 0)), b = uv.row(F(t, 2)) - uv.row(F(t, 0));
-    return (a.x() * b.y() - a.y() * b.x()) / (p[1].x() * p[2].y());
+    return signedArea(uv, F(t, 0), F(t, 1), F(t, 2)) / (0.5 * p[1].x() * p[2].y());
   };
   auto worstAround = [&](size_t v) {
     double worst = 1e300;

@@ -13,9 +13,6 @@ namespace {
 
 double cross2(const Eigen::RowVector2d& a, const Eigen::RowVector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-double signedArea(const Eigen::MatrixX2d& uv, int a, int b, int c) {
-  return 0.5 * cross2(uv.row(b) - uv.row(a), uv.row(c) - uv.row(a));
-}
 
 // |pattern length / 3D length - 1| over the mesh's edges (each once): mean, 95th percentile, max.
 void measureEdgeLengths(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv, PatternFigures& fig) {
@@ -42,6 +39,10 @@ void measureEdgeLengths(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, co
 }
 
 }  // namespace
+
+double signedArea(const Eigen::MatrixX2d& uv, int a, int b, int c) {
+  return 0.5 * cross2(uv.row(b) - uv.row(a), uv.row(c) - uv.row(a));
+}
 
 std::vector<double> interiorAngleDefects(const Eigen::MatrixX3i& F, const Eigen::MatrixX3d& corner_angles, Eigen::Index vertex_count,
                                          const std::vector<std::vector<int>>& loops) {

@@ -46,6 +46,9 @@ inline bool patternDistorted(const PatternFigures& f) {
 // the report's `seam-sides-differ`).
 constexpr double kSeamSidesTolerance_mm = 0.2;
 
+// The signed area (mm^2, counter-clockwise positive) of the pattern triangle on vertices a, b, c.
+double signedArea(const Eigen::MatrixX2d& uv, int a, int b, int c);
+
 // Pattern triangles with area <= 0 (counter-clockwise is up): PatternFigures::flipped_triangles.
 int flippedTriangles(const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv);
 

@@ -39,24 +39,40 @@ class Projector {
     lo_ = lo, hi_ = hi;
   }
 
-  // The visible hull point under canvas point q, with q's canvas coordinates kept exactly.
-  std::optional<Hit> cast(const Eigen::Vector2d& q) const {
+  // The hull point under canvas point q, with q's canvas coordinates kept exactly: the one the
+  // viewer sees or, given `near_depth`, the one nearest that depth. A paired feature's 3D curve
+  // says which surface behind q it lies on (a box's back corner, hidden behind its front one).
+  std::optional<Hit> cast(const Eigen::Vector2d& q, std::optional<double> near_depth = std::nullopt) const {
     const Eigen::Vector3d o = frame_.toWorld(q, start_depth_);
     const Eigen::Vector3d d = -frame_.towardViewer();
     const K::Ray_3 ray(K::Point_3(o.x(), o.y(), o.z()), K::Vector_3(d.x(), d.y(), d.z()));
-    const auto hit = tree_.first_intersection(ray);
-    if (!hit) return std::nullopt;
-    K::Point_3 p;
-    if (const K::Point_3* pt = boost::get<K::Point_3>(&hit->first)) p = *pt;
-    else if (const K::Segment_3* s = boost::get<K::Segment_3>(&hit->first))
-      p = CGAL::squared_distance(s->source(), ray.source()) < CGAL::squared_distance(s->target(), ray.source()) ? s->source() : s->target();
-    else
-      return std::nullopt;
+    // The point of one intersection that counts: a segment (the ray in the plane of a face) gives
+    // its end nearer the viewer, or its point nearest `near_depth`.
+    auto pointOf = [&](const auto& object) -> std::optional<double> {
+      if (const K::Point_3* pt = boost::get<K::Point_3>(&object)) return (*pt)[frame_.depth_axis];
+      const K::Segment_3* s = boost::get<K::Segment_3>(&object);
+      if (!s) return std::nullopt;
+      const double d0 = s->source()[frame_.depth_axis], d1 = s->target()[frame_.depth_axis];
+      if (near_depth) return std::clamp(*near_depth, std::min(d0, d1), std::max(d0, d1));
+      return CGAL::squared_distance(s->source(), ray.source()) < CGAL::squared_distance(s->target(), ray.source()) ? d0 : d1;
+    };
+    std::optional<double> depth;
+    int face = -1;
+    if (near_depth) {
+      std::vector<Tree::Intersection_and_primitive_id<K::Ray_3>::Type> hits;
+      tree_.all_intersections(ray, std::back_inserter(hits));
+      for (const auto& hit : hits)
+        if (const auto dh = pointOf(hit.first); dh && (!depth || std::abs(*dh - *near_depth) < std::abs(*depth - *near_depth)))
+          depth = dh, face = static_cast<int>(hit.second.idx());
+    } else if (const auto hit = tree_.first_intersection(ray)) {
+      depth = pointOf(hit->first);
+      face = static_cast<int>(hit->second.idx());
+    }
+    if (!depth) return std::nullopt;
     // A ray along the faces it grazes (onto a cap's crown, in the planes of the faces either
     // side of the apex) can come back as a segment reaching out to its origin: no surface there.
-    const double depth = p[frame_.depth_axis];
-    if (depth < lo_ - 1e-6 * scale_ || depth > hi_ + 1e-6 * scale_) return std::nullopt;
-    return Hit{frame_.toWorld(q, depth), static_cast<int>(hit->second.idx())};
+    if (*depth < lo_ - 1e-6 * scale_ || *depth > hi_ + 1e-6 * scale_) return std::nullopt;
+    return Hit{frame_.toWorld(q, *depth), face};
   }
 
   double scale() const { return scale_; }
@@ -218,6 +234,12 @@ class Layer {
     const ViewFrame frame = ViewFrame::of(ref.view);
     Projector& proj = projector(ref.view);
     const double tol = 1e-9 * proj.scale();
+    // A paired feature lies on the hull where its 3D curve is, seen or not; a one-view one where
+    // the viewer sees it.
+    auto curveDepth = [&](const Eigen::Vector2d& q) -> std::optional<double> {
+      if (!curve3d) return std::nullopt;
+      return frame.depthOf(onCurve(*curve3d, frame, q));
+    };
 
     // Break edges projected into the view.
     std::vector<std::pair<TriMesh::EdgeHandle, std::array<Eigen::Vector2d, 2>>> edges;
@@ -235,7 +257,7 @@ class Layer {
       std::vector<Breakpoint> seg;
       auto castAt = [&](double sigma) {
         const Eigen::Vector2d q = a + sigma * ab;
-        const auto hit = proj.cast(q);
+        const auto hit = proj.cast(q, curveDepth(q));
         Breakpoint bp{sigma, {}, hit.has_value()};
         if (hit) {
           bp.point.position = bp.point.target = hit->point;
@@ -269,9 +291,12 @@ class Layer {
         FeaturePoint fp;
         fp.position = p0 + std::clamp(t, 0.0, 1.0) * (p1 - p0);
         // Keep it only where that edge is what the viewer sees: nothing of the hull nearer to
-        // the viewer along the ray (a ray grazing the edge may pass it and hit a farther sheet).
-        const auto hit = proj.cast(a + std::clamp(sigma, 0.0, 1.0) * ab);
-        if (hit && (hit->point - fp.position).dot(frame.towardViewer()) > 1e-4 * proj.scale()) continue;
+        // the viewer along the ray (a ray grazing the edge may pass it and hit a farther sheet);
+        // for a paired feature, nothing nearer its curve.
+        const Eigen::Vector2d q = a + std::clamp(sigma, 0.0, 1.0) * ab;
+        const auto hit = proj.cast(q, curveDepth(q));
+        const double nearer = hit ? (hit->point - fp.position).dot(frame.towardViewer()) : 0;
+        if ((curve3d ? std::abs(nearer) : nearer) > 1e-4 * proj.scale()) continue;
         if (t <= 1e-12) fp.hull_vertex = m.from_vertex_handle(h).idx();
         else if (t >= 1 - 1e-12) fp.hull_vertex = m.to_vertex_handle(h).idx();
         else fp.hull_edge = e.idx(), fp.edge_t = t;
@@ -299,7 +324,11 @@ class Layer {
           continue;
         }
         if (!all.empty() && all.back().hit && bp.hit && std::abs(all.back().sigma - bp.sigma) <= 1e-12 && all.back().segment == i) {
-          if (bp.point.position.dot(toward) > all.back().point.position.dot(toward)) all.back() = bp;
+          if (const auto depth = curveDepth(a + bp.sigma * ab)) {
+            if (std::abs(frame.depthOf(bp.point.position) - *depth) < std::abs(frame.depthOf(all.back().point.position) - *depth)) all.back() = bp;
+          } else if (bp.point.position.dot(toward) > all.back().point.position.dot(toward)) {
+            all.back() = bp;
+          }
           continue;
         }
         all.push_back(bp);
@@ -321,7 +350,7 @@ class Layer {
       if (!run.points.empty()) {
         const FeaturePoint& prev = run.points.back();
         const Eigen::Vector3d mid3 = 0.5 * (prev.position + all[k].point.position);
-        const auto mid = proj.cast(frame.toCanvas(mid3));
+        const auto mid = proj.cast(frame.toCanvas(mid3), curve3d ? std::optional<double>(frame.depthOf(mid3)) : std::nullopt);
         bool ok = mid.has_value();
         if (ok) {
           const auto f = TriMesh::FaceHandle(mid->face);

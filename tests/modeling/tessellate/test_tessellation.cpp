@@ -263,6 +263,35 @@ class TestTessellation : public QObject {
     QCOMPARE(gores, 2);  // the front's and the side's, one curve each
   }
 
+  void aPairedSeamLiesOnItsCurveSeenOrNot() {
+    // A box's four vertical corners, each drawn as a pair: a front stroke at x = ±60 and a side
+    // stroke at y = ±40. The front view sees only the corners at y = -40; the ones behind
+    // were laid on them (where the front viewer's ray hits first), so two corners were cut
+    // twice and two not at all. Each curve lies on its own corner, every point of it.
+    Sketch s = boxSketch(60, 40, 60);
+    for (const double x : {60.0, -60.0})
+      for (const double y : {40.0, -40.0})
+        addFrontSidePair(s, StrokeType::Seam, "corner" + std::to_string(int(x)) + std::to_string(int(y)), {{x, 60}, {x, 0}},
+                         {{y, 60}, {y, 0}});
+    Diagnostics diag;
+    const HullResult hull = buildVisualHull(s, HullOptions{}, diag);
+    QVERIFY(hull.ok);
+    const std::vector<FeatureCurve> curves = layFeatureCurves(s, hull.mesh, findSheets(s, hull.mesh, 4.0), diag);
+    QCOMPARE(curves.size(), size_t(4));
+    std::set<std::pair<int, int>> corners;
+    for (const FeatureCurve& c : curves) {
+      const Stroke& front = strokeAt(s, c.stroke);
+      const Stroke& side = strokeAt(s, c.partner);
+      const Eigen::Vector2d corner(front.points[0].x(), side.points[0].x());
+      corners.insert({int(corner.x()), int(corner.y())});
+      QVERIFY(c.points.size() >= 2);
+      for (const FeaturePoint& p : c.points)
+        QVERIFY2((p.position.head<2>() - corner).norm() <= 1e-9 && (p.target - p.position).norm() <= 1e-9,
+                 qPrintable(QString("%1 at (%2, %3, %4)").arg(QString::fromStdString(front.id)).arg(p.position.x()).arg(p.position.y()).arg(p.position.z())));
+    }
+    QCOMPARE(corners.size(), size_t(4));
+  }
+
   void levelPairedSeamGoesRoundTheModel() {
     // A seam drawn level in the front and the side views (past the outline, as a pattern maker
     // draws a line) is the box's section at that height, behind as well as in front: it cuts the

@@ -1,5 +1,6 @@
 #include "tessellate/tessellation.h"
 
+#include "sketch/freehand.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 #include "tessellate/hull_sheets.h"
@@ -480,13 +481,36 @@ class Builder {
       on_boundary = on_boundary || model.mesh.is_boundary(e);
       consider(model.feature(e));
     }
-    if (fixed || views.size() > 1 || (on_boundary && views.empty())) {
+    if (fixed || views.size() > 1 || (on_boundary && views.empty()) || onOutlineCorner(table_.position[id])) {
       c.kind = VertexConstraint::Kind::Fixed;
     } else if (views.size() == 1) {
       c.kind = VertexConstraint::Kind::SlideAlongDepth;
       c.view = views[0];
     }
     return c;
+  }
+
+  // A point of the hull that a view sees at a corner of one of its outlines (a turn over
+  // kCornerTurn, as the pen keeps one) lies on that corner's crease: the line along the view's
+  // depth where two flat walls of its extrusion meet, every point of it developable. Smoothing
+  // would round it into a doubly curved blend that no pattern lies flat on (a box drawn as
+  // rectangles became a tub), so its vertices stay where the hull has them.
+  bool onOutlineCorner(const Eigen::Vector3d& p) const {
+    if (!outline_corners_) {
+      outline_corners_.emplace();
+      for (View view : kAllViews)
+        for (const Stroke& stroke : sketch_.view(view).strokes) {
+          const int n = static_cast<int>(stroke.points.size());
+          if (stroke.type != StrokeType::Silhouette || n < 3) continue;
+          for (int k = stroke.closed ? 0 : 1; k < (stroke.closed ? n : n - 1); ++k)
+            if (turnAt(stroke.points[(k + n - 1) % n], stroke.points[k], stroke.points[(k + 1) % n]) > kCornerTurn)
+              outline_corners_->push_back({view, stroke.points[k]});
+        }
+    }
+    constexpr double kOnCorner_mm = 1e-9;
+    return std::any_of(outline_corners_->begin(), outline_corners_->end(), [&](const auto& corner) {
+      return (ViewFrame::of(corner.first).toCanvas(p) - corner.second).norm() <= kOnCorner_mm;
+    });
   }
 
   void measureAngles(const ModelMesh& model, TessellationStats& stats) const {
@@ -552,6 +576,7 @@ class Builder {
   std::vector<SheetResult> results_;  // per sheet, from its last meshing
   std::vector<int> global_of_;  // output vertex -> global point
   std::set<std::pair<int, int>> chain_edges_;  // sheet-boundary edges, by global points
+  mutable std::optional<std::vector<std::pair<View, Eigen::Vector2d>>> outline_corners_;  // per view, canvas mm
   std::set<std::string> dropped_warned_;       // strokes already warned about
   std::map<int, std::vector<double>> boundary_splits_;   // hull edge -> t of points pass 1 added
   // (curve, piece) -> (fraction, global id or -1 for a new point) to insert

@@ -292,6 +292,42 @@ class TestTessellation : public QObject {
     QCOMPARE(corners.size(), size_t(4));
   }
 
+  void aBoxCutAtItsCornersUnfoldsExactly() {
+    // Rectangles in all three views, an open top, and a seam down each vertical corner: the
+    // hull is a box, flat walls meeting at creases (the outlines' corners drawn on along each
+    // view's depth), and cut at its corners it unfolds into a cross. Smoothing had rounded the
+    // creases into doubly curved blends, and the pattern came out 0.6 % too large with edges
+    // 3 % off their lengths. The creases stay: the one piece is exact.
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes.push_back(makeStroke("f-top", StrokeType::Border, {{-60, 60}, {60, 60}}, false));
+    for (const double x : {60.0, -60.0})
+      for (const double y : {40.0, -40.0})
+        addFrontSidePair(s, StrokeType::Seam, "corner" + std::to_string(int(x)) + std::to_string(int(y)), {{x, 63}, {x, 0}},
+                         {{y, 63}, {y, 0}});
+    const PipelineResult r = runPipeline(s, {});
+    QVERIFY(r.ok);
+    // Every vertex on a crease is where the hull has it.
+    int on_creases = 0;
+    for (auto v : r.model.mesh.vertices()) {
+      const Eigen::Vector3d p = toEigen(r.model.mesh.point(v));
+      const Eigen::Vector3d& hull = r.tessellation.hull_position[v.idx()];
+      const bool vertical = std::abs(std::abs(hull.x()) - 60) < 1e-9 && std::abs(std::abs(hull.y()) - 40) < 1e-9;
+      const bool bottom = std::abs(hull.z()) < 1e-9 && (std::abs(std::abs(hull.x()) - 60) < 1e-9 || std::abs(std::abs(hull.y()) - 40) < 1e-9);
+      if (!vertical && !bottom) continue;
+      ++on_creases;
+      QVERIFY2((p - hull).norm() < 1e-9, qPrintable(QString("(%1, %2, %3) moved %4 mm").arg(hull.x()).arg(hull.y()).arg(hull.z()).arg((p - hull).norm())));
+    }
+    QVERIFY(on_creases > 50);
+    QCOMPARE(r.unfolding.patterns.size(), size_t(1));
+    const PatternFigures& f = r.unfolding.patterns[0].figures;
+    QVERIFY2(std::abs(f.area_error) < 1e-4 && f.edge_error_p95 < 1e-3, qPrintable(QString("area %1, edge p95 %2").arg(f.area_error).arg(f.edge_error_p95)));
+    QCOMPARE(f.flipped_triangles, 0);
+    QCOMPARE(r.unfolding.seams.size(), size_t(4));
+    for (const auto& seam : r.unfolding.seams)
+      QVERIFY2(std::abs(seam.length_a_mm - 60) < 1e-3 && std::abs(seam.length_b_mm - 60) < 1e-3,
+               qPrintable(QString("%1: %2 and %3 mm").arg(QString::fromStdString(seam.id)).arg(seam.length_a_mm).arg(seam.length_b_mm)));
+  }
+
   void levelPairedSeamGoesRoundTheModel() {
     // A seam drawn level in the front and the side views (past the outline, as a pattern maker
     // draws a line) is the box's section at that height, behind as well as in front: it cuts the

@@ -56,16 +56,19 @@ Json developabilityJson(const DevelopabilityFigures& d, double threshold) {
 
 Json suggestionsJson(const CutSuggestions& s) {
   Json cuts = Json::array();
-  for (const SuggestedCut& c : s.cuts) {
-    Json points = Json::array();
-    for (const Eigen::Vector2d& p : c.points) points.push_back({p.x(), p.y()});
-    cuts.push_back({{"id", c.id},
-                    {"view", viewName(c.view)},
-                    {"points", points},
-                    {"kind", cutKindName(c.kind)},
-                    {"panel", c.panel},
-                    {"reason", c.reason}});
-  }
+  for (const SuggestedCut& c : s.cuts)
+    for (const auto& [view, stroke] : seamStrokes(c)) {
+      Json points = Json::array();
+      for (const Eigen::Vector2d& p : stroke.points) points.push_back({p.x(), p.y()});
+      Json cut = {{"id", stroke.id},
+                  {"view", viewName(view)},
+                  {"points", points},
+                  {"kind", cutKindName(c.kind)},
+                  {"panel", c.panel},
+                  {"reason", c.reason}};
+      if (!stroke.pair.empty()) cut["pair"] = stroke.pair;  // drawn in two views (FORMAT.md `pair`)
+      cuts.push_back(std::move(cut));
+    }
   return cuts;
 }
 

@@ -46,7 +46,8 @@ void SeamProposals::accept() {
   if (!current_) return;
   applying_ = true;
   doc_->undoStack()->beginMacro(QString("Add %1 suggested seam(s)").arg(current_->cuts.size()));
-  for (const SuggestedCut& c : current_->cuts) doc_->undoStack()->push(new AddStrokeCommand(doc_, c.view, seamStroke(c)));
+  for (const SuggestedCut& c : current_->cuts)
+    for (const auto& [view, stroke] : seamStrokes(c)) doc_->undoStack()->push(new AddStrokeCommand(doc_, view, stroke));
   doc_->undoStack()->endMacro();
   applying_ = false;
   clear();
@@ -64,7 +65,8 @@ std::vector<Stroke> SeamProposals::strokes(View view) const {
   std::vector<Stroke> out;
   if (current_)
     for (const SuggestedCut& c : current_->cuts)
-      if (c.view == view) out.push_back(seamStroke(c));
+      for (const auto& [in, stroke] : seamStrokes(c))
+        if (in == view) out.push_back(stroke);
   return out;
 }
 

@@ -48,22 +48,58 @@ std::vector<int> pathToBoundary(const PanelMesh& panel, int start, const Eigen::
   return path;  // boundary end first, `start` last; empty if the boundary cannot be reached
 }
 
-// The stroke that lays the cut back in `view`: the path's projection, simplified within 1.5 mm
-// (a cut along mesh edges zigzags; a pattern maker draws it straight, and the run with it
-// meshes the surface anew anyway), its edge end drawn 3 mm on past the panel's edge so that the
-// laid seam reaches it.
-std::vector<Eigen::Vector2d> strokeOf(const std::vector<Eigen::Vector3d>& path, View view) {
+// How far a seam stroke is drawn on past the panel's edge, so that the laid seam reaches it.
+constexpr double kOvershoot_mm = 3.0;
+
+// The path's projection into `view`, simplified within 1.5 mm (a cut along mesh edges zigzags;
+// a pattern maker draws it straight, and the run with it meshes the surface anew anyway).
+std::vector<Eigen::Vector2d> projected(const std::vector<Eigen::Vector3d>& path, View view) {
   const ViewFrame f = ViewFrame::of(view);
   std::vector<Eigen::Vector2d> canvas;
   for (const Eigen::Vector3d& p : path) {
     const Eigen::Vector2d q = f.toCanvas(p);
     if (canvas.empty() || (q - canvas.back()).norm() > 1e-3) canvas.push_back(q);
   }
-  if (canvas.size() < 2) return canvas;
-  std::vector<Eigen::Vector2d> out = simplifyPolyline(canvas, 1.5);
+  return canvas.size() < 2 ? canvas : simplifyPolyline(canvas, 1.5);
+}
+
+// The stroke that lays the cut back in `view`, its edge end drawn on past the panel's edge.
+std::vector<Eigen::Vector2d> strokeOf(const std::vector<Eigen::Vector3d>& path, View view) {
+  std::vector<Eigen::Vector2d> out = projected(path, view);
+  if (out.size() < 2) return out;
   const Eigen::Vector2d outward = (out[0] - out[1]).normalized();
-  out.insert(out.begin(), out[0] + 3.0 * outward);
+  out.insert(out.begin(), out[0] + kOvershoot_mm * outward);
   return out;
+}
+
+// The two views to draw a cut in, when `view` sees it at a fair angle (normal 15 deg or more
+// out of the view plane, toward the viewer) along less than half its path (a box's back
+// corner): the pair of drawn views whose shared axis the cut runs along most, since a pair's 3D
+// curve is found along that axis, if it runs along it for at least half its length; a pair with
+// `view` in it first, among equals. `normal`: per panel vertex.
+std::optional<std::pair<View, View>> pairedViews(const std::vector<int>& panel_path, const std::vector<Eigen::Vector3d>& path,
+                                                 const std::vector<Eigen::Vector3d>& normal, View view, const Sketch& sketch) {
+  const Eigen::Vector3d toward = ViewFrame::of(view).towardViewer();
+  int seen = 0;
+  for (int v : panel_path) seen += normal[static_cast<size_t>(v)].normalized().dot(toward) >= 0.25 ? 1 : 0;
+  if (2 * seen >= static_cast<int>(panel_path.size())) return std::nullopt;
+  double length = 0;
+  for (size_t k = 0; k + 1 < path.size(); ++k) length += (path[k + 1] - path[k]).norm();
+  auto drawn = [&](View v) { return sketch.view(v).present || std::none_of(kAllViews.begin(), kAllViews.end(), [&](View w) { return sketch.view(w).present; }); };
+  std::optional<std::pair<View, View>> best;
+  double best_run = 0.5 * length;
+  for (const auto& [a, b] : {std::pair{View::Front, View::Side}, std::pair{View::Front, View::Top}, std::pair{View::Side, View::Top}}) {
+    if (!drawn(a) || !drawn(b)) continue;
+    const int axis = sharedAxis(a, b);
+    double lo = path[0][axis], hi = lo;
+    for (const Eigen::Vector3d& p : path) lo = std::min(lo, p[axis]), hi = std::max(hi, p[axis]);
+    const bool with_view = a == view || b == view;
+    if (hi - lo > best_run + 1e-9 || (hi - lo >= best_run - 1e-9 && with_view && best && best->first != view && best->second != view)) {
+      best_run = std::max(best_run, hi - lo);
+      best = b == view ? std::pair{b, a} : std::pair{a, b};
+    }
+  }
+  return best;
 }
 
 std::string nextId(const Sketch& sketch, int& counter) {
@@ -83,14 +119,14 @@ std::string percent(double x) {
 }
 
 // Tags the model's edges along `path` with the new seam stroke and labels the panels again.
-void cutAlong(ModelMesh& model, const std::vector<int>& path, StrokeRef ref) {
+void cutAlong(ModelMesh& model, const std::vector<int>& path, StrokeRef ref, StrokeRef partner) {
   TriMesh& m = model.mesh;
   for (size_t k = 0; k + 1 < path.size(); ++k) {
     const auto h = m.find_halfedge(TriMesh::VertexHandle(path[k]), TriMesh::VertexHandle(path[k + 1]));
     if (!h.is_valid()) continue;
     FeatureTag& tag = model.feature(m.edge_handle(h));
     if (separatesPanels(model, m.edge_handle(h))) continue;
-    tag = FeatureTag{ref, {}, StrokeType::Seam};
+    tag = FeatureTag{ref, partner, StrokeType::Seam};
   }
   labelPanels(model);
 }
@@ -99,13 +135,18 @@ void cutAlong(ModelMesh& model, const std::vector<int>& path, StrokeRef ref) {
 
 const char* cutKindName(SuggestedCut::Kind kind) { return kind == SuggestedCut::Kind::Dart ? "dart" : "seam"; }
 
-Stroke seamStroke(const SuggestedCut& cut) { return {cut.id, StrokeType::Seam, false, cut.points, {}, Bulge::Out}; }
+std::vector<std::pair<View, Stroke>> seamStrokes(const SuggestedCut& cut) {
+  if (!cut.partner) return {{cut.view, {cut.id, StrokeType::Seam, false, cut.points, {}, Bulge::Out}}};
+  return {{cut.view, {cut.id, StrokeType::Seam, false, cut.points, cut.partner->id, Bulge::Out}},
+          {cut.partner->view, {cut.partner->id, StrokeType::Seam, false, cut.partner->points, cut.id, Bulge::Out}}};
+}
 
 Sketch withSuggestedSeams(Sketch sketch, const std::vector<SuggestedCut>& cuts) {
-  for (const SuggestedCut& c : cuts) {
-    sketch.view(c.view).present = true;
-    sketch.view(c.view).strokes.push_back(seamStroke(c));
-  }
+  for (const SuggestedCut& c : cuts)
+    for (auto& [view, stroke] : seamStrokes(c)) {
+      sketch.view(view).present = true;
+      sketch.view(view).strokes.push_back(std::move(stroke));
+    }
   return sketch;
 }
 
@@ -140,17 +181,30 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
       points.push_back(worst->panel.V.row(v));
     }
     cut.view = spot.view;
-    cut.points = strokeOf(points, spot.view);
+    if (const auto views = pairedViews(panel_path, points, areaWeightedNormals(worst->panel), spot.view, s.sketch)) {
+      // Both strokes start at one point past the edge, on the path's way out in 3D, so they
+      // span the same stretch of the axis they share.
+      std::vector<Eigen::Vector3d> drawn = points;
+      drawn.insert(drawn.begin(), points[0] + kOvershoot_mm * (points[0] - points[1]).normalized());
+      cut.view = views->first;
+      cut.points = projected(drawn, views->first);
+      cut.partner = SuggestedCut::Partner{"", views->second, projected(drawn, views->second)};
+      if (cut.partner->points.size() < 2) continue;
+    } else {
+      cut.points = strokeOf(points, spot.view);
+    }
     if (cut.points.size() < 2) continue;
     cut.panel = worst->panel.panel;
     cut.id = nextId(s.sketch, counter);
+    if (cut.partner) cut.partner->id = nextId(s.sketch, counter);
     // Try it: cut the model there and unfold it again; kept if the pieces get closer to tolerance.
     Sketch sketch_with = withSuggestedSeams(s.sketch, {cut});
     ModelMesh cut_model = s.model;
-    cutAlong(cut_model, cut.path, StrokeRef{cut.view, static_cast<int>(sketch_with.view(cut.view).strokes.size()) - 1});
+    auto lastIn = [&](View v) { return StrokeRef{v, static_cast<int>(sketch_with.view(v).strokes.size()) - 1}; };
+    cutAlong(cut_model, cut.path, lastIn(cut.view), cut.partner ? lastIn(cut.partner->view) : StrokeRef{});
     UnfoldResult pieces = unfoldModel(cut_model, defect, &sketch_with);
     if (!pieces.diag.ok() || totalExcess(pieces) >= 0.99 * totalExcess(s.pieces)) {
-      --counter;  // its id is free again
+      counter -= cut.partner ? 2 : 1;  // its ids are free again
       continue;
     }
     const double before_area = s.pieces.worst_area_error, before_edges = s.pieces.worst_edge_error_p95;

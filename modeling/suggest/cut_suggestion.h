@@ -6,7 +6,8 @@
 // splits it. Cuts are added one at a time to the worst piece, each measured by cutting the model
 // there and unfolding it again, until every piece is within tolerance or no place is left.
 // Every cut is an ordinary seam stroke in the view that sees it (canvas mm), which, added to the
-// sketch, gives the same cut.
+// sketch, gives the same cut; a cut no view sees (a box's back corner, behind its front one in
+// the front view and edge-on in the side view) is a seam drawn in two views as a pair.
 #pragma once
 
 #include "mesh/model_mesh.h"
@@ -14,6 +15,7 @@
 #include "unfold/unfolding.h"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,14 @@ struct SuggestedCut {
   std::string id;                       // "auto-seam-1", ... (unique in the sketch)
   View view = View::Front;
   std::vector<Eigen::Vector2d> points;  // the seam stroke, canvas mm, from the panel's edge inward
+  // The same cut in a second view, when `view` sees it only edge-on or from behind: the two
+  // strokes are a pair, and their 3D curve is the cut.
+  struct Partner {
+    std::string id;
+    View view = View::Side;
+    std::vector<Eigen::Vector2d> points;
+  };
+  std::optional<Partner> partner;
   enum class Kind { Dart, Seam } kind = Kind::Dart;
   int panel = 0;                        // the panel it cuts (labels of the model it was found on)
   std::string reason;                   // what it releases and what it gives, for the designer
@@ -50,8 +60,8 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
 
 const char* cutKindName(SuggestedCut::Kind kind);  // "dart", "seam"
 
-// The cut as the seam stroke a designer would draw (its id, open, in its view).
-Stroke seamStroke(const SuggestedCut& cut);
+// The cut as the seam strokes a designer would draw (open, each with its view): one, or a pair.
+std::vector<std::pair<View, Stroke>> seamStrokes(const SuggestedCut& cut);
 // `sketch` with every cut added as a seam stroke in its view (the view marked present).
 Sketch withSuggestedSeams(Sketch sketch, const std::vector<SuggestedCut>& cuts);
 

@@ -143,10 +143,9 @@ class TestCli : public QObject {
   }
 
   void autoSeamsAddsTheSuggestionsAndRunsAgain() {
-    // The open tray: --suggest-seams lists darts (strokes in a view, mm); --auto-seams adds them,
-    // saves with-seams.sfold (which reads back with them as seam strokes) and runs it again:
-    // one piece, much closer to tolerance than the tray as drawn (not within it: the loop leaves
-    // the remeshed tray's walls bulged).
+    // The open tray: --suggest-seams lists darts (strokes in a view, mm; the back corner, which
+    // no view sees, as a pair); --auto-seams adds them, saves with-seams.sfold (which reads back
+    // with them as seam strokes) and runs it again: one piece, a cross within tolerance.
     QTemporaryDir listed, added;
     QCOMPARE(runCli({"run", QString::fromStdString(examplePath("box")), "-o", listed.path(), "--quiet", "--suggest-seams"}), 0);
     const Json suggested = readJson(listed.filePath("report.json"));
@@ -170,15 +169,20 @@ class TestCli : public QObject {
     for (View v : kAllViews)
       for (const Stroke& st : saved.project->sketch.view(v).strokes) seams += st.id.rfind("auto-seam-", 0) == 0 && st.type == StrokeType::Seam;
     QCOMPARE(seams, static_cast<int>(r["suggested_seams"].size()));
-    QCOMPARE(r["auto_seams"]["added"].get<int>(), seams);
-    QVERIFY(seams > 0 && seams <= r["auto_seams"]["suggested"].get<int>());
+    int paired = 0;
+    for (const auto& c : r["suggested_seams"]) paired += c.contains("pair") ? 1 : 0;
+    QCOMPARE(r["auto_seams"]["added"].get<int>(), seams - paired / 2);  // a pair is one cut
+    QCOMPARE(r["auto_seams"]["added"].get<int>(), 4);                   // one per corner
+    QVERIFY(r["auto_seams"]["added"].get<int>() <= r["auto_seams"]["suggested"].get<int>());
     QCOMPARE(r["auto_seams"]["after"]["pieces"].get<int>(), 1);  // darts: the tray stays one piece
     qInfo("box --auto-seams: %d seam(s); worst area error %.2f %% -> %.2f %% (%.2f %% on the model cut), edge p95 %.1f %% -> %.1f %%", seams,
           100 * r["auto_seams"]["before"]["worst_area_error"].get<double>(), 100 * r["auto_seams"]["after"]["worst_area_error"].get<double>(),
           100 * suggested["suggested_fidelity"]["worst_area_error"].get<double>(),
           100 * r["auto_seams"]["before"]["worst_edge_length_error_p95"].get<double>(),
           100 * r["auto_seams"]["after"]["worst_edge_length_error_p95"].get<double>());
-    QVERIFY(r["auto_seams"]["after"]["worst_area_error"].get<double>() < 0.5 * r["auto_seams"]["before"]["worst_area_error"].get<double>());
+    QVERIFY(r["auto_seams"]["after"]["worst_area_error"].get<double>() <= 0.01);
+    QVERIFY(r["auto_seams"]["after"]["worst_edge_length_error_p95"].get<double>() <= 0.02);
+    for (const auto& w : r["warnings"]) QVERIFY2(w["code"] != "pattern-distorted", w["message"].get<std::string>().c_str());
     QCOMPARE(r["fidelity"]["worst_area_error"], r["auto_seams"]["after"]["worst_area_error"]);
   }
 

@@ -171,7 +171,8 @@ class TestReplay : public QObject {
     QCOMPARE(suggested.count(), 1);
     QCOMPARE(suggested.first().first().toBool(), true);
     QVERIFY(window_->proposals()->current().has_value());
-    const size_t proposed = window_->proposals()->current()->cuts.size();
+    size_t proposed = 0;  // strokes: a cut no view sees is a pair
+    for (const SuggestedCut& c : window_->proposals()->current()->cuts) proposed += seamStrokes(c).size();
     QVERIFY(proposed > 0);
     QCOMPARE(shown(), proposed);
     QCOMPARE(seams(), before);  // proposals are not yet part of the drawing

@@ -64,6 +64,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
     std::vector<StrokeSelection> selection;
   };
   std::vector<Iterate> iterates;
+  const SilhouetteCandidates silhouette_candidates(sketch, H);
   for (int it = 0; it < options.max_iterations; ++it) {
     if (options.cancelled && options.cancelled()) return result;  // ok stays false; the caller says why
     const auto t0 = std::chrono::steady_clock::now();
@@ -97,7 +98,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
     flattenLocally(M, tess.constraints, folds.in_fold, options.threshold_deg_per_m2);
     clock.lap(st.local_flattening);
     // (b) Silhouettes: select s-edges on H against M, pull them back.
-    auto selection = selectSilhouetteEdges(sketch, H, positions(M.mesh));
+    auto selection = silhouette_candidates.select(positions(M.mesh));
     clock.lap(st.zippering);
     auto matched = matchSilhouettes(matching_solver, M.mesh, H, selection, tess.constraints);
     clock.lap(st.matching);

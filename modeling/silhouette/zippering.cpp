@@ -22,16 +22,9 @@ std::vector<std::pair<int, double>> onSegments(const Stroke& s, const StrokeChar
   return out;
 }
 
-struct Candidate {
-  double s0, s1;  // arclength interval, s0 <= s1
-  int edge;
-};
-
 }  // namespace
 
-std::vector<StrokeSelection> selectSilhouetteEdges(const Sketch& sketch, const TriMesh& H,
-                                                   const std::vector<Eigen::Vector3d>& M) {
-  std::vector<StrokeSelection> out;
+SilhouetteCandidates::SilhouetteCandidates(const Sketch& sketch, const TriMesh& H) : edge_count_(H.n_edges()) {
   double scale = 1;
   for (auto v : H.vertices()) scale = std::max(scale, toEigen(H.point(v)).cwiseAbs().maxCoeff());
   const double on_tol = 1e-9 * scale;
@@ -42,61 +35,70 @@ std::vector<StrokeSelection> selectSilhouetteEdges(const Sketch& sketch, const T
       const Stroke& stroke = strokes[si];
       if (stroke.type != StrokeType::Silhouette) continue;
       const StrokeChart chart(sketch, view, si);  // the chart the sheets were meshed in
-      const double L = chart.length();
-      const Outline outline = Outline::fromStroke(stroke);
-
+      PerStroke per{{view, si}, chart.length(), Outline::fromStroke(stroke).points, {}};
       // Candidates: edges whose ends lie on one segment's wall, so that the edge projects onto
       // the stroke itself (an edge across a corner of the stroke would cut it short).
       std::vector<std::vector<std::pair<int, double>>> on(H.n_vertices());
       for (auto v : H.vertices()) on[v.idx()] = onSegments(stroke, chart, frame.toCanvas(toEigen(H.point(v))), on_tol);
-      std::vector<Candidate> cands;
       for (auto e : H.edges()) {
         const auto h = H.halfedge_handle(e, 0);
-        for (const auto& [ka, sa] : on[H.from_vertex_handle(h).idx()])
-          for (const auto& [kb, sb] : on[H.to_vertex_handle(h).idx()])
-            if (ka == kb) cands.push_back({std::min(sa, sb), std::max(sa, sb), e.idx()});
-      }
-      auto protrusion = [&](int edge) {
-        const auto h = H.halfedge_handle(TriMesh::EdgeHandle(edge), 0);
         const int a = H.from_vertex_handle(h).idx(), b = H.to_vertex_handle(h).idx();
-        const Eigen::Vector3d mh = 0.5 * (toEigen(H.point(TriMesh::VertexHandle(a))) + toEigen(H.point(TriMesh::VertexHandle(b))));
-        const Eigen::Vector3d mm = 0.5 * (M[static_cast<size_t>(a)] + M[static_cast<size_t>(b)]);
-        const bool outside = locate(outline.points, frame.toCanvas(mm)) == Side::Outside;
-        return (outside ? 1.0 : -1.0) * (mm - mh).norm();
-      };
-      // March along the arclength.
-      StrokeSelection sel;
-      sel.stroke = {view, si};
-      std::sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) { return x.s0 < y.s0; });
-      const double eps = 1e-9 * std::max(1.0, L);
-      double p = 0;
-      std::vector<char> taken(H.n_edges(), 0);
-      while (p < L - eps) {
-        int best = -1;
-        double best_value = -1e300;
-        for (const Candidate& c : cands) {
-          if (c.s0 > p + eps) break;
-          if (c.s1 <= p + eps) continue;  // does not reach past the marching line
-          const double value = protrusion(c.edge);
-          if (value > best_value) best_value = value, best = static_cast<int>(&c - cands.data());
-        }
-        if (best < 0) {  // nothing spans p: a gap up to the next candidate
-          auto next = std::find_if(cands.begin(), cands.end(), [&](const Candidate& c) { return c.s0 > p + eps; });
-          const double to = next == cands.end() ? L : next->s0;
-          sel.uncovered_mm += to - p;
-          p = to;
-          continue;
-        }
-        const Candidate& c = cands[static_cast<size_t>(best)];
-        if (!taken[static_cast<size_t>(c.edge)]) {
-          taken[static_cast<size_t>(c.edge)] = 1;
-          const auto h = H.halfedge_handle(TriMesh::EdgeHandle(c.edge), 0);
-          sel.edges.push_back({H.from_vertex_handle(h).idx(), H.to_vertex_handle(h).idx()});
-        }
-        p = c.s1;
+        for (const auto& [ka, sa] : on[static_cast<size_t>(a)])
+          for (const auto& [kb, sb] : on[static_cast<size_t>(b)])
+            if (ka == kb)
+              per.candidates.push_back({std::min(sa, sb), std::max(sa, sb), e.idx(), a, b,
+                                        0.5 * (toEigen(H.point(TriMesh::VertexHandle(a))) + toEigen(H.point(TriMesh::VertexHandle(b))))});
       }
-      out.push_back(std::move(sel));
+      std::sort(per.candidates.begin(), per.candidates.end(), [](const Candidate& x, const Candidate& y) { return x.s0 < y.s0; });
+      strokes_.push_back(std::move(per));
     }
+  }
+}
+
+std::vector<StrokeSelection> SilhouetteCandidates::select(const std::vector<Eigen::Vector3d>& M) const {
+  std::vector<StrokeSelection> out;
+  for (const PerStroke& per : strokes_) {
+    const ViewFrame frame = ViewFrame::of(per.stroke.view);
+    const std::vector<Candidate>& cands = per.candidates;
+    auto protrusion = [&](const Candidate& c) {
+      const Eigen::Vector3d mm = 0.5 * (M[static_cast<size_t>(c.a)] + M[static_cast<size_t>(c.b)]);
+      const bool outside = locate(per.outline, frame.toCanvas(mm)) == Side::Outside;
+      return (outside ? 1.0 : -1.0) * (mm - c.hull_mid).norm();
+    };
+    // March along the arclength. Candidates before `first` all end behind the marching line.
+    StrokeSelection sel;
+    sel.stroke = per.stroke;
+    const double L = per.length;
+    const double eps = 1e-9 * std::max(1.0, L);
+    double p = 0;
+    size_t first = 0;
+    std::vector<char> taken(edge_count_, 0);
+    while (p < L - eps) {
+      while (first < cands.size() && cands[first].s1 <= p + eps) ++first;
+      int best = -1;
+      double best_value = -1e300;
+      for (size_t k = first; k < cands.size(); ++k) {
+        const Candidate& c = cands[k];
+        if (c.s0 > p + eps) break;
+        if (c.s1 <= p + eps) continue;  // does not reach past the marching line
+        const double value = protrusion(c);
+        if (value > best_value) best_value = value, best = static_cast<int>(k);
+      }
+      if (best < 0) {  // nothing spans p: a gap up to the next candidate
+        auto next = std::find_if(cands.begin() + static_cast<std::ptrdiff_t>(first), cands.end(), [&](const Candidate& c) { return c.s0 > p + eps; });
+        const double to = next == cands.end() ? L : next->s0;
+        sel.uncovered_mm += to - p;
+        p = to;
+        continue;
+      }
+      const Candidate& c = cands[static_cast<size_t>(best)];
+      if (!taken[static_cast<size_t>(c.edge)]) {
+        taken[static_cast<size_t>(c.edge)] = 1;
+        sel.edges.push_back({c.a, c.b});
+      }
+      p = c.s1;
+    }
+    out.push_back(std::move(sel));
   }
   return out;
 }

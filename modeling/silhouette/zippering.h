@@ -28,8 +28,30 @@ struct StrokeSelection {
   double uncovered_mm = 0;  // arclength of the stroke no candidate edge spans
 };
 
-// H: the tessellated hull (positions on the hull); M: current positions, same connectivity.
-std::vector<StrokeSelection> selectSilhouetteEdges(const Sketch& sketch, const TriMesh& H,
-                                                   const std::vector<Eigen::Vector3d>& M);
+// The candidates depend on H alone and are found once; each selection then weighs them against
+// the current mesh.
+class SilhouetteCandidates {
+ public:
+  // H: the tessellated hull (positions on the hull, world mm).
+  SilhouetteCandidates(const Sketch& sketch, const TriMesh& H);
+
+  // The s-edges against M: current positions (world mm), same connectivity as H.
+  std::vector<StrokeSelection> select(const std::vector<Eigen::Vector3d>& M) const;
+
+ private:
+  struct Candidate {
+    double s0, s1;  // arclength interval along the stroke, s0 <= s1
+    int edge, a, b;  // the edge of H and its vertices
+    Eigen::Vector3d hull_mid;
+  };
+  struct PerStroke {
+    StrokeRef stroke;
+    double length = 0;                    // the stroke's arclength (mm)
+    std::vector<Eigen::Vector2d> outline;  // closed polygon, canvas mm
+    std::vector<Candidate> candidates;     // by s0
+  };
+  std::vector<PerStroke> strokes_;
+  size_t edge_count_;
+};
 
 }  // namespace sf

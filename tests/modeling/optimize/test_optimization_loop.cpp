@@ -45,7 +45,7 @@ class TestOptimizationLoop : public QObject {
     QVERIFY(r.ok);
     // On the draft (M = H here): every stroke is spanned by selected edges, with no gap.
     std::vector<Eigen::Vector3d> draft = r.tessellation.hull_position;
-    const auto selection = selectSilhouetteEdges(sketch, r.tessellation.mesh.mesh, draft);
+    const auto selection = SilhouetteCandidates(sketch, r.tessellation.mesh.mesh).select(draft);
     int strokes = 0;
     for (const StrokeSelection& s : selection) {
       QVERIFY2(!s.edges.empty(), strokeAt(sketch, s.stroke).id.c_str());

@@ -162,7 +162,9 @@ AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, cons
   Eigen::VectorXd alpha = beta;
   Eigen::VectorXd lambda_tri = Eigen::VectorXd::Zero(m), lambda2 = Eigen::VectorXd::Zero(2 * ni);
   const Eigen::VectorXd inv_hessian = (2.0 * weight).cwiseInverse();  // Lambda^-1, ABF++'s diagonal Hessian
-  Eigen::CholmodSupernodalLLT<Sparse> llt;
+  // Simplicial: as for the As-2D systems, the supernodal factorization's BLAS calls on small
+  // fronts cost more than they save (the doctor bag's 16k triangles: 266 -> 196 ms).
+  Eigen::CholmodSimplicialLLT<Sparse> llt;
   llt.cholmod().print = 0;
   if (ni > 0) llt.analyzePattern(M);
   // Newton steps after the first reuse the latest factorization while a few preconditioned CG

@@ -63,7 +63,7 @@ std::optional<Eigen::MatrixX2d> positionsFromAngles(const Eigen::MatrixX3d& V, c
   A.setFromTriplets(rows.begin(), rows.end());
   const Eigen::Map<const Eigen::VectorXcd> b(rhs.data(), row);
   const Eigen::SparseMatrix<Complex> normal = A.adjoint() * A;
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<Complex>> llt;
+  Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<Complex>> llt;
   llt.cholmod().print = 0;
   llt.compute(normal);
   if (llt.info() != Eigen::Success) return std::nullopt;

@@ -169,7 +169,7 @@ OutlineTruing trueOutline(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
   entries.emplace_back(0, 0, 1.0);
   Eigen::SparseMatrix<double> L(n, n);
   L.setFromTriplets(entries.begin(), entries.end());
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
+  Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<double>> llt;
   llt.cholmod().print = 0;
   llt.compute(L);
   if (llt.info() != Eigen::Success) return result;

@@ -24,23 +24,33 @@ void taubinSmooth(TriMesh& mesh, const std::vector<VertexConstraint>& constraint
     p[v.idx()] = applyConstraint(constraints[v.idx()], Eigen::Vector3d(q[0], q[1], q[2]));
   }
   // Fujiwara weights (inverse edge length, Taubin 1995 §4) from the input mesh: a graded mesh
-  // (fine at the rims, coarse inside) would otherwise drift and ripple along its creases.
-  std::vector<std::vector<std::pair<int, double>>> ring(n);
+  // (fine at the rims, coarse inside) would otherwise drift and ripple along its creases. The
+  // rings are kept flat (vertex v's neighbours at [start[v], start[v + 1])): 400 passes read them.
+  std::vector<int> start(n + 1, 0), neighbour;
+  std::vector<double> weight;
+  neighbour.reserve(6 * n), weight.reserve(6 * n);
   for (auto v : mesh.vertices()) {
+    const size_t first = neighbour.size();
     double total = 0;
     for (auto w : mesh.vv_range(v)) {
       const double len = std::max((p[w.idx()] - p[v.idx()]).norm(), 1e-12);
-      ring[v.idx()].push_back({w.idx(), 1.0 / len});
+      neighbour.push_back(w.idx());
+      weight.push_back(1.0 / len);
       total += 1.0 / len;
     }
-    for (auto& [w, weight] : ring[v.idx()]) weight /= total;
+    for (size_t k = first; k < weight.size(); ++k) weight[k] /= total;
+    start[v.idx() + 1] = static_cast<int>(neighbour.size());
   }
   auto step = [&](double factor) {
-    for (auto v : mesh.vertices()) {
+    for (size_t v = 0; v < n; ++v) {
+      if (start[v] == start[v + 1]) {
+        next[v] = applyConstraint(constraints[v], p[v]);
+        continue;
+      }
       Eigen::Vector3d average = Eigen::Vector3d::Zero();
-      for (const auto& [w, weight] : ring[v.idx()]) average += weight * p[static_cast<size_t>(w)];
-      const Eigen::Vector3d moved = ring[v.idx()].empty() ? p[v.idx()] : Eigen::Vector3d(p[v.idx()] + factor * (average - p[v.idx()]));
-      next[v.idx()] = applyConstraint(constraints[v.idx()], moved);
+      for (int k = start[v]; k < start[v + 1]; ++k) average += weight[static_cast<size_t>(k)] * p[static_cast<size_t>(neighbour[static_cast<size_t>(k)])];
+      const Eigen::Vector3d moved = p[v] + factor * (average - p[v]);
+      next[v] = constraints[v].kind == VertexConstraint::Kind::Free ? moved : applyConstraint(constraints[v], moved);
     }
     std::swap(p, next);
   };

@@ -126,27 +126,32 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
   // an s-edge turns over whichever way it is pulled: the doctor bag's tenth iteration), the next
   // most developable one that can be pulled back within it is kept instead; if none can, the best.
   std::stable_sort(iterates.begin(), iterates.end(), [](const Iterate& a, const Iterate& b) { return a.percent > b.percent; });
-  auto pullBack = [&](const Iterate& it) {
+  auto pullBack = [&](const Iterate& it, ConstraintFigures& figures) {
     setPositions(M.mesh, it.positions);
     const int rounds = pullBackProtrusions(matching_solver, M.mesh, H, sketch, it.selection, tess.constraints, kPullBackTolerance_mm, kProtrusionRounds);
-    return std::make_pair(rounds, measureConstraints(sketch, M, it.selection).silhouette_max_protrusion_mm <= kProtrusionTolerance_mm);
+    figures = measureConstraints(sketch, M, it.selection);
+    return std::make_pair(rounds, figures.silhouette_max_protrusion_mm <= kProtrusionTolerance_mm);
   };
   if (!iterates.empty()) {
-    const auto [best_rounds, best_within] = pullBack(iterates.front());
+    const auto [best_rounds, best_within] = pullBack(iterates.front(), result.constraints);
     result.selection = iterates.front().selection;
     result.protrusion_rounds = best_rounds;
     if (!best_within) {
       const std::vector<Eigen::Vector3d> best_pulled = positions(M.mesh);
       bool kept = false;
       for (size_t k = 1; k < iterates.size() && !kept; ++k) {
-        const auto [rounds, within] = pullBack(iterates[k]);
+        ConstraintFigures figures;
+        const auto [rounds, within] = pullBack(iterates[k], figures);
         if (!within) continue;
         kept = true;
         result.selection = iterates[k].selection;
         result.protrusion_rounds += rounds;
+        result.constraints = figures;
       }
       if (!kept) setPositions(M.mesh, best_pulled);  // none could be: the best, pulled back as far as it goes
     }
+  } else {
+    result.constraints = measureConstraints(sketch, M, {});
   }
   result.ok = true;
   return result;

@@ -9,6 +9,7 @@
 #include "diagnostics/diagnostic.h"
 #include "folds/fold_initialization.h"
 #include "mesh/model_mesh.h"
+#include "silhouette/constraint_figures.h"
 #include "silhouette/zippering.h"
 #include "sketch/sketch.h"
 #include "tessellate/tessellation.h"
@@ -44,6 +45,7 @@ struct LoopResult {
   LoopStageTimes stages;
   std::vector<StrokeSelection> selection; // the s-edges of the kept iteration
   int protrusion_rounds = 0;              // pull-back rounds after the loop
+  ConstraintFigures constraints;          // measured on M as it ends
 };
 
 // M starts as the draft model and ends as the kept iteration's mesh (world mm). Fold triangles

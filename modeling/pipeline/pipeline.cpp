@@ -114,10 +114,10 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     }
     result.folds = std::move(*folds);
     if (result.folds.fold_faces > 0) say("initialize: folds bend " + std::to_string(result.folds.fold_faces) + " triangles");
-    result.draft_percent_developable = measureDevelopability(result.model, threshold).percent_developable;
+    result.developability = measureDevelopability(result.model, threshold);
+    result.draft_percent_developable = result.developability.percent_developable;
     say("initialize: draft model smoothed, " + std::to_string(result.draft_percent_developable) + " % developable");
     result.times.initialize_s = secondsSince(t0);
-    result.developability = measureDevelopability(result.model, threshold);
     if (options.initialize_only) {
       result.ok = true;
       result.times.total_s = secondsSince(t0);
@@ -136,7 +136,9 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     }
     if (stopped()) return result;
     result.times.per_iteration_s = result.loop.seconds;
-    result.loop_percent_developable = measureDevelopability(result.model, threshold).percent_developable;
+    result.developability = measureDevelopability(result.model, threshold);
+    result.loop_percent_developable = result.developability.percent_developable;
+    result.constraints = result.loop.constraints;
 
     // The Ceres polish, on request; kept only if it raises the share of developable vertices
     // and leaves the silhouettes as matched as the loop did.
@@ -154,12 +156,12 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
                             measureConstraints(sketch, result.model, result.loop.selection))) {
         result.model = std::move(polished);
         result.polish.kept = true;
+        result.developability = measureDevelopability(result.model, threshold);
+        result.constraints = measureConstraints(sketch, result.model, result.loop.selection);
       }
       result.times.polish_s = secondsSince(tp);
     }
-    // The report's figures, measured on the final mesh.
-    result.developability = measureDevelopability(result.model, threshold);
-    result.constraints = measureConstraints(sketch, result.model, result.loop.selection);
+    // The report's figures are those measured on the final mesh (above).
     warnUnmetConstraints(result.constraints, result.diag);
     // Stage 4: the patterns. A panel that cannot be flattened is an error of the sketch (it
     // needs a seam), but the model and the other patterns are still results.

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
 namespace sf {
 namespace {
@@ -41,22 +40,34 @@ class Projection {
       edge += (t[1] - t[0]).norm();
       tris_.push_back(t);
     }
-    cell_ = std::max(1e-3, 2 * edge / std::max<size_t>(1, tris_.size()));
+    if (tris_.empty()) return;
     origin_ = lo;
+    // Cells of about two edges, at most about a million of them.
+    const Eigen::Vector2d extent = hi - lo;
+    cell_ = std::max({1e-3, 2 * edge / static_cast<double>(tris_.size()), std::sqrt(extent.x() * extent.y() / 1e6)});
+    columns_ = cellOf(extent.x()) + 1, rows_ = cellOf(extent.y()) + 1;
+    std::vector<std::pair<long, int>> entries;  // (cell, triangle)
     for (size_t i = 0; i < tris_.size(); ++i) {
-      Eigen::Vector2d a = tris_[i][0].cwiseMin(tris_[i][1]).cwiseMin(tris_[i][2]), b = tris_[i][0].cwiseMax(tris_[i][1]).cwiseMax(tris_[i][2]);
-      for (long x = cellOf(a.x() - origin_.x()); x <= cellOf(b.x() - origin_.x()); ++x)
-        for (long y = cellOf(a.y() - origin_.y()); y <= cellOf(b.y() - origin_.y()); ++y) grid_[{x, y}].push_back(static_cast<int>(i));
+      const Eigen::Vector2d a = tris_[i][0].cwiseMin(tris_[i][1]).cwiseMin(tris_[i][2]) - origin_;
+      const Eigen::Vector2d b = tris_[i][0].cwiseMax(tris_[i][1]).cwiseMax(tris_[i][2]) - origin_;
+      for (long x = cellOf(a.x()); x <= cellOf(b.x()); ++x)
+        for (long y = cellOf(a.y()); y <= cellOf(b.y()); ++y) entries.push_back({y * columns_ + x, static_cast<int>(i)});
     }
+    std::sort(entries.begin(), entries.end());
+    start_.assign(static_cast<size_t>(columns_ * rows_ + 1), 0);
+    for (const auto& [cell, tri] : entries) ++start_[static_cast<size_t>(cell + 1)], in_cell_.push_back(tri);
+    for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   }
   // Distance from q to the projection, exact when below `reach` (else some value above it).
   double distance(const Eigen::Vector2d& q, double reach) const {
     double best = 1e300;
-    for (long x = cellOf(q.x() - reach - origin_.x()); x <= cellOf(q.x() + reach - origin_.x()); ++x)
-      for (long y = cellOf(q.y() - reach - origin_.y()); y <= cellOf(q.y() + reach - origin_.y()); ++y) {
-        auto it = grid_.find({x, y});
-        if (it == grid_.end()) continue;
-        for (int i : it->second) best = std::min(best, pointTriangle(q, tris_[static_cast<size_t>(i)]));
+    if (tris_.empty()) return best;
+    const long x0 = std::max(0L, cellOf(q.x() - reach - origin_.x())), x1 = std::min(columns_ - 1, cellOf(q.x() + reach - origin_.x()));
+    const long y0 = std::max(0L, cellOf(q.y() - reach - origin_.y())), y1 = std::min(rows_ - 1, cellOf(q.y() + reach - origin_.y()));
+    for (long y = y0; y <= y1; ++y)
+      for (long x = x0; x <= x1; ++x) {
+        const size_t cell = static_cast<size_t>(y * columns_ + x);
+        for (int k = start_[cell]; k < start_[cell + 1]; ++k) best = std::min(best, pointTriangle(q, tris_[static_cast<size_t>(in_cell_[static_cast<size_t>(k)])]));
       }
     return best;
   }
@@ -64,7 +75,8 @@ class Projection {
  private:
   long cellOf(double x) const { return static_cast<long>(std::floor(x / cell_)); }
   std::vector<std::array<Eigen::Vector2d, 3>> tris_;
-  std::map<std::pair<long, long>, std::vector<int>> grid_;
+  std::vector<int> start_, in_cell_;  // cell c (row-major) holds in_cell_[start_[c], start_[c + 1])
+  long columns_ = 0, rows_ = 0;
   Eigen::Vector2d origin_;
   double cell_ = 1;
 };

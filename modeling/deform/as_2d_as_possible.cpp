@@ -12,9 +12,12 @@ namespace sf {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// One coordinate's factorization, kept while its set of fixed vertices stays the same.
+// One coordinate's system and factorization. Its rows are the vertices free in some call so far:
+// one held in this call has the identity's row and column there (explicit zeros keep the
+// pattern), so a set of held vertices that changes among the same vertices (silhouette matching
+// and its pull-back hold others at every call) keeps the symbolic analysis.
 struct As2DAsPossibleSolver::Coordinate {
-  std::vector<char> fixed_mask;
+  std::vector<char> in_system;  // per vertex: free in some call since the last analysis
   std::vector<int> free_index;  // per vertex: row in the reduced system, or -1
   int free_count = 0;
   Eigen::CholmodSimplicialLLT<SparseMatrix> llt;
@@ -95,13 +98,18 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
     Coordinate& c = *coordinate_[static_cast<size_t>(k)];
     std::vector<char> mask(static_cast<size_t>(n));
     for (int v = 0; v < n; ++v) mask[static_cast<size_t>(v)] = fixed.fixed[static_cast<size_t>(v)][static_cast<size_t>(k)];
-    const bool same_pattern = c.analysed && mask == c.fixed_mask;
+    bool same_pattern = c.analysed;
+    for (int v = 0; v < n && same_pattern; ++v) same_pattern = mask[static_cast<size_t>(v)] || c.in_system[static_cast<size_t>(v)];
     if (!same_pattern) {
-      c.fixed_mask = mask;
+      // A vertex free now that the system has no row for: rows for every vertex free now or in
+      // an earlier call (a pattern that keeps growing would be analysed at every call).
+      if (!c.analysed) c.in_system.assign(static_cast<size_t>(n), 0);
       c.free_index.assign(static_cast<size_t>(n), -1);
       c.free_count = 0;
-      for (int v = 0; v < n; ++v)
-        if (!mask[static_cast<size_t>(v)]) c.free_index[static_cast<size_t>(v)] = c.free_count++;
+      for (int v = 0; v < n; ++v) {
+        c.in_system[static_cast<size_t>(v)] = c.in_system[static_cast<size_t>(v)] || !mask[static_cast<size_t>(v)];
+        if (c.in_system[static_cast<size_t>(v)]) c.free_index[static_cast<size_t>(v)] = c.free_count++;
+      }
     }
     for (int v = 0; v < n; ++v)
       if (mask[static_cast<size_t>(v)]) out[static_cast<size_t>(v)][k] = fixed.value[static_cast<size_t>(v)][k];
@@ -110,30 +118,32 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(tris.size() * 9);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(c.free_count);
+    std::vector<char> touched(static_cast<size_t>(c.free_count), 0);
     for (size_t t = 0; t < tris.size(); ++t) {
       const TriangleSystem& ts = tris[t];
       if (!ts.valid) continue;
       const Eigen::Vector3d target_row = targets[t].row(k).transpose();
       const Eigen::Vector3d local = ts.rhs * target_row;
       for (int a = 0; a < 3; ++a) {
-        const int ia = c.free_index[static_cast<size_t>(ts.v[static_cast<size_t>(a)])];
+        const int va = ts.v[static_cast<size_t>(a)];
+        const int ia = c.free_index[static_cast<size_t>(va)];
         if (ia < 0) continue;
-        rhs[ia] += local[a];
+        const bool held_a = mask[static_cast<size_t>(va)];
+        if (!held_a) rhs[ia] += local[a], touched[static_cast<size_t>(ia)] = 1;
         for (int b = 0; b < 3; ++b) {
           const int vb = ts.v[static_cast<size_t>(b)];
           const int ib = c.free_index[static_cast<size_t>(vb)];
-          if (ib >= 0) entries.emplace_back(ia, ib, ts.normal(a, b));
-          else rhs[ia] -= ts.normal(a, b) * out[static_cast<size_t>(vb)][k];  // fixed: move to the right side
+          const bool held_b = mask[static_cast<size_t>(vb)];
+          if (ib >= 0) entries.emplace_back(ia, ib, held_a || held_b ? 0.0 : ts.normal(a, b));
+          if (!held_a && held_b) rhs[ia] -= ts.normal(a, b) * out[static_cast<size_t>(vb)][k];  // fixed: move to the right side
         }
       }
     }
-    // A free coordinate of a vertex in no usable triangle stays where it is (a unit row), so the
-    // system keeps its pattern and stays definite.
-    std::vector<char> touched(static_cast<size_t>(c.free_count), 0);
-    for (const auto& e : entries) touched[static_cast<size_t>(e.row())] = 1;
+    // A row held in this call is the identity's with its value; a free coordinate of a vertex in
+    // no usable triangle stays where it is (a unit row too), so the system stays definite.
     for (int v = 0; v < n; ++v) {
       const int i = c.free_index[static_cast<size_t>(v)];
-      if (i >= 0 && !touched[static_cast<size_t>(i)]) entries.emplace_back(i, i, 1.0), rhs[i] = out[static_cast<size_t>(v)][k];
+      if (i >= 0 && (mask[static_cast<size_t>(v)] || !touched[static_cast<size_t>(i)])) entries.emplace_back(i, i, 1.0), rhs[i] = out[static_cast<size_t>(v)][k];
     }
     SparseMatrix N(c.free_count, c.free_count);
     N.setFromTriplets(entries.begin(), entries.end());
@@ -151,7 +161,7 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
     if (c.llt.info() != Eigen::Success || !x.allFinite()) return false;
     for (int v = 0; v < n; ++v) {
       const int i = c.free_index[static_cast<size_t>(v)];
-      if (i >= 0) out[static_cast<size_t>(v)][k] = x[i];
+      if (i >= 0 && !mask[static_cast<size_t>(v)]) out[static_cast<size_t>(v)][k] = x[i];  // a held one keeps its value bit for bit
     }
     return true;
   };

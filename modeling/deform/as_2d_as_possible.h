@@ -9,11 +9,13 @@
 // orientation; a rotation: turn its normal). E separates into one linear least-squares system
 // per world coordinate over the V vertices and T fourth vertices; the fourth vertices appear in
 // their own triangle only and are eliminated by a diagonal Schur complement, leaving a V x V
-// system per coordinate. Fixed coordinates are removed from the unknowns of that coordinate's
-// system and keep their values bit for bit. Systems are solved by sparse Cholesky (CHOLMOD,
-// simplicial: at these sizes it is twice as fast as the supernodal one, whose BLAS calls on
-// small fronts cost more in thread hand-offs than they save); the
-// symbolic factorization is kept while a coordinate's set of fixed vertices does not change.
+// system per coordinate. Fixed coordinates keep their values bit for bit: one never free is
+// removed from its coordinate's unknowns; one free in an earlier call keeps its row, the
+// identity's while it is held. Systems are solved by sparse Cholesky (CHOLMOD, simplicial: at
+// these sizes it is twice as fast as the supernodal one, whose BLAS calls on small fronts cost
+// more in thread hand-offs than they save); the symbolic factorization is kept until a
+// coordinate frees a vertex it has no row for (silhouette matching holds other vertices at every
+// call, among the same ones after a few).
 // The three coordinates are solved on three threads; a solver serves one call at a time.
 //
 // All positions are world millimetres.

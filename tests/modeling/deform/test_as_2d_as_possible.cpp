@@ -89,6 +89,38 @@ class TestAs2DAsPossible : public QObject {
     QCOMPARE(solver.symbolicAnalyses(), 3);  // once per coordinate; the second solve reused them
   }
 
+  void holdingOthersAmongTheSameVerticesKeepsTheAnalysis() {
+    // Silhouette matching holds other s-edge vertices at every call, and its pull-back holds
+    // yet others. Once a vertex has been free its row stays (the identity's while it is held):
+    // after the first two calls no call is analysed again, and each solution is the one a
+    // fresh solver gives (to rounding), its held values bit for bit.
+    const TriMesh m = grid(10, 10, [](double u, double v) { return Eigen::Vector3d(100 * u, 100 * v, 10 * std::sin(3 * u)); });
+    std::vector<Eigen::Matrix3d> targets(m.n_faces(), Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()).toRotationMatrix());
+    auto heldRow = [&](int row) {
+      FixedCoordinates fixed(m.n_vertices());
+      for (int k = 0; k < 3; ++k) fixed.fix(0, k, pos(m, 0)[k]);
+      for (int i = 0; i <= 10; ++i) fixed.fix(11 * row + i, 2, pos(m, 11 * row + i).z() + 0.5);
+      return fixed;
+    };
+    As2DAsPossibleSolver solver;
+    for (int call = 0; call < 6; ++call) {
+      const FixedCoordinates fixed = heldRow(call % 2 ? 3 : 7);
+      const auto out = solver.solve(m, targets, fixed);
+      As2DAsPossibleSolver fresh;
+      const auto expected = fresh.solve(m, targets, fixed);
+      QVERIFY(out && expected);
+      double worst = 0;
+      for (auto v : m.vertices()) {
+        worst = std::max(worst, ((*out)[v.idx()] - (*expected)[v.idx()]).norm());
+        for (int k = 0; k < 3; ++k)
+          if (fixed.fixed[v.idx()][k]) QCOMPARE((*out)[v.idx()][k], fixed.value[v.idx()][k]);
+      }
+      QVERIFY2(worst <= 1e-9, qPrintable(QString("call %1: %2 mm").arg(call).arg(worst)));
+    }
+    // x and y: analysed once; z: at the first call, and at the second when row 7 came free.
+    QCOMPARE(solver.symbolicAnalyses(), 4);
+  }
+
   void anUndeterminedSystemIsReported() {
     const TriMesh m = grid(3, 3, [](double u, double v) { return Eigen::Vector3d(u, v, 0); });
     As2DAsPossibleSolver solver;

@@ -83,11 +83,16 @@ std::vector<std::array<int, 2>> sewnOutlineEdges(const ModelMesh& model, const P
 // can stop short of its tolerance where a sliver's angle heads for zero (a backpack stopped at
 // 1.6e-7, its system singular), and CGAL's LSCM then turned 108 of its triangles over.
 constexpr double kLayoutResidual = 1e-5;
+// ABF++ is run to a tenth of that: its last Newton step, from about 1e-7 to 1e-9, moves no
+// point of a pattern by a thousandth of a millimetre and costs a tenth of the unfolding.
+constexpr double kAbfTolerance = 1e-6;
 
 bool flatten(Pattern& pattern, const std::vector<std::array<int, 2>>& sewn, Diagnostics& diag) {
   const PanelMesh& p = pattern.panel;
   const auto t0 = std::chrono::steady_clock::now();
-  const AbfResult abf = abfPlusPlus(p.V, p.F);
+  AbfOptions abf_options;
+  abf_options.tolerance = kAbfTolerance;
+  const AbfResult abf = abfPlusPlus(p.V, p.F, abf_options);
   pattern.newton_iterations = abf.iterations;
   std::optional<Eigen::MatrixX2d> uv;
   const bool usable = abf.converged || abf.residual <= kLayoutResidual;

@@ -114,13 +114,18 @@ def cylinder():
 
 
 def box():
+    # An open tray cut as a pattern maker cuts one: a seam down each vertical corner (drawn in
+    # the front and the side view as a pair, since each view sees two corners edge-on, one
+    # behind the other), so its one piece is a cross that lies flat exactly.
     w, d, h = 60.0, 40.0, 60.0
-    return project("calibration box (open tray)", {
+    corners = [("right-front", w, -d), ("right-back", w, d), ("left-back", -w, d), ("left-front", -w, -d)]
+    return project("calibration box (open tray, seamed at its corners)", {
         "front": {"background": art("front", "box", (-80, -20, 80, 80)), "strokes": [
             stroke("f-sil", "silhouette", [(-w, 0), (w, 0), (w, h), (-w, h)], closed=True),
             stroke("f-top", "border", [(-w, h), (w, h)]),
-        ]},
-        "side": {"strokes": [stroke("s-sil", "silhouette", [(-d, 0), (d, 0), (d, h), (-d, h)], closed=True)]},
+        ] + [stroke("f-corner-" + name, "seam", [(x, h), (x, 0)], pair="s-corner-" + name) for name, x, _ in corners]},
+        "side": {"strokes": [stroke("s-sil", "silhouette", [(-d, 0), (d, 0), (d, h), (-d, h)], closed=True)]
+                 + [stroke("s-corner-" + name, "seam", [(y, h), (y, 0)], pair="f-corner-" + name) for name, _, y in corners]},
         "top": {"strokes": [stroke("t-sil", "silhouette", [(-w, -d), (w, -d), (w, d), (-w, d)], closed=True)]},
     })
 

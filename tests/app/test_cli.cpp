@@ -147,7 +147,8 @@ class TestCli : public QObject {
     // no view sees, as a pair); --auto-seams adds them, saves with-seams.sfold (which reads back
     // with them as seam strokes) and runs it again: one piece, a cross within tolerance.
     QTemporaryDir listed, added;
-    QCOMPARE(runCli({"run", QString::fromStdString(examplePath("box")), "-o", listed.path(), "--quiet", "--suggest-seams"}), 0);
+    const QString tray = QString(SKETCHFOLD_TEST_DATA) + "/open-tray.sfold";  // the box example without its corner seams
+    QCOMPARE(runCli({"run", tray, "-o", listed.path(), "--quiet", "--suggest-seams"}), 0);
     const Json suggested = readJson(listed.filePath("report.json"));
     QVERIFY(!suggested["suggested_seams"].empty());
     for (const auto& c : suggested["suggested_seams"]) {
@@ -158,10 +159,10 @@ class TestCli : public QObject {
     QVERIFY(suggested["suggested_fidelity"]["worst_area_error"].get<double>() < suggested["fidelity"]["worst_area_error"].get<double>());
     // Without the option the report has no suggestions (the run stays fast).
     QTemporaryDir plain;
-    QCOMPARE(runCli({"run", QString::fromStdString(examplePath("box")), "-o", plain.path(), "--quiet"}), 0);
+    QCOMPARE(runCli({"run", tray, "-o", plain.path(), "--quiet"}), 0);
     QVERIFY(!readJson(plain.filePath("report.json")).contains("suggested_seams"));
 
-    QCOMPARE(runCli({"run", QString::fromStdString(examplePath("box")), "-o", added.path(), "--quiet", "--auto-seams"}), 0);
+    QCOMPARE(runCli({"run", tray, "-o", added.path(), "--quiet", "--auto-seams"}), 0);
     const Json r = readJson(added.filePath("report.json"));
     const io::LoadResult saved = io::readProject(added.filePath("with-seams.sfold").toStdString());
     QVERIFY(saved.project);

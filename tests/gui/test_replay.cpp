@@ -136,7 +136,8 @@ class TestReplay : public QObject {
     // dashed on the canvases; Run > Accept adds them as seam strokes, one undoable edit, and the
     // saved project has them. An edit during the search cancels it.
     QString error;
-    QVERIFY2(window_->openProject(QString::fromStdString(test::examplePath("box")), error), qPrintable(error));
+    // The box example without its corner seams: one piece that cannot lie flat.
+    QVERIFY2(window_->openProject(QString(SKETCHFOLD_TEST_DATA) + "/open-tray.sfold", error), qPrintable(error));
     test::ReplayPlayer player(window_.get(), dir_.path());
     QVERIFY(player.runAndWait());
     auto seams = [&] {

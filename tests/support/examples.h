@@ -53,16 +53,20 @@ inline Sketch loadExample(const std::string& name) {
   return std::move(*sketch);
 }
 
-// A project in tests/data/regression (designs from the corpus, the app or the fuzzer that once
-// failed), or fails the current test with the loader's first error.
-inline Sketch loadRegression(const std::string& file) {
-  io::LoadResult r = io::readProject(std::string(SKETCHFOLD_TEST_DATA) + "/regression/" + file);
+// A project in tests/data (path relative to it), or fails the current test with the loader's
+// first error.
+inline Sketch loadTestProject(const std::string& path) {
+  io::LoadResult r = io::readProject(std::string(SKETCHFOLD_TEST_DATA) + "/" + path);
   if (!r.project) {
-    QTest::qFail(("cannot load regression/" + file + ": " + (r.diag.errors.empty() ? "" : r.diag.errors[0].message)).c_str(), __FILE__, __LINE__);
+    QTest::qFail(("cannot load " + path + ": " + (r.diag.errors.empty() ? "" : r.diag.errors[0].message)).c_str(), __FILE__, __LINE__);
     return {};
   }
   return std::move(r.project->sketch);
 }
+
+// A project in tests/data/regression: designs from the corpus, the app or the fuzzer that once
+// failed.
+inline Sketch loadRegression(const std::string& file) { return loadTestProject("regression/" + file); }
 
 // The pipeline's result for an example, computed once per test process (default options, or
 // up to the draft model only).

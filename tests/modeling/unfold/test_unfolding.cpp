@@ -357,11 +357,15 @@ class TestUnfolding : public QObject {
       for (const Pattern& p : u.patterns) worst = std::max(worst, std::abs(p.figures.area_error));
       QCOMPARE(u.worst_area_error, worst);
     }
-    // The open tray cannot lie flat as one piece: its rim does not turn, so by Gauss-Bonnet its
-    // defects sum to 360 deg (90 at each bottom corner; the loop's mesh adds defects of both
-    // signs, which curvature_deg, a sum of magnitudes, counts too).
     QVERIFY(distorted > 0);
-    const Pattern& tray = test::exampleResult("box").unfolding.patterns.at(0);
+    // The box example without its corner seams, an open tray, cannot lie flat as one piece: its
+    // rim does not turn, so by Gauss-Bonnet its defects sum to 360 deg, 90 at each bottom
+    // corner, where the outlines' corner creases meet (curvature_deg, a sum of magnitudes, counts
+    // what the loop's mesh adds of both signs too). It is warned about, at the corners.
+    const PipelineResult tray_run = runPipeline(test::loadTestProject("open-tray.sfold"), {});
+    QVERIFY(tray_run.ok);
+    const Pattern& tray = tray_run.unfolding.patterns.at(0);
+    QVERIFY(patternDistorted(tray.figures));
     QVERIFY2(tray.figures.curvature_deg >= 360 - 1e-6, qPrintable(QString::number(tray.figures.curvature_deg)));
     const auto spots = curvatureSpots(tray.panel, nullptr);
     QVERIFY2(spots.size() >= 4, qPrintable(QString::number(spots.size())));

@@ -244,6 +244,28 @@ class TestReplay : public QObject {
     QVERIFY(window_->lastResult() && window_->lastResult()->model.mesh.n_vertices() > 0);
   }
 
+  void bootPreviewAfterPenUp() {
+    // The boot example, a fold drawn across its shaft: from the pen lifted to the preview on show
+    // (the window's wait for a next edit, the background run, the 3D view and patterns redrawn).
+    // A figure for issue 22's 300 ms, printed, not asserted; the preview is of the new drawing.
+    QString error;
+    QVERIFY2(window_->openProject(QString::fromStdString(test::examplePath("boot")), error), qPrintable(error));
+    gui::LivePreview* preview = window_->preview();
+    QVERIFY(QTest::qWaitFor([&] { return !preview->busy(); }, test::waitMs(60000)));
+    test::ReplayPlayer player(window_.get(), dir_.path());
+    QSignalSpy shown(window_.get(), &gui::MainWindow::previewFinished);
+    player.clickTool(gui::Tool::Fold);
+    player.drawStroke(View::Side, {{-40, 130}, {0, 128}, {40, 130}});
+    QElapsedTimer pen_up;
+    pen_up.start();
+    QVERIFY(shown.wait(test::waitMs(60000)));
+    const qint64 ms = pen_up.elapsed();
+    QVERIFY(preview->last() && preview->last()->ok);
+    QVERIFY(preview->last()->folds.fold_faces > 0);
+    qInfo("boot: pen up to preview on show %lld ms (the run itself %.0f ms, %zu vertices)", static_cast<long long>(ms),
+          1e3 * preview->last()->times.total_s, preview->last()->model.mesh.n_vertices());
+  }
+
   void importModelShowsItsPatterns() {
     // File > Import model: a cylinder cut along one seam (radius 40 mm, height 100 mm, 24-gon).
     std::ofstream obj(dir_.filePath("tube.obj").toStdString());

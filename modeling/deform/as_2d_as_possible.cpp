@@ -12,12 +12,13 @@ namespace sf {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// One coordinate's system and factorization. Its rows are the vertices free in some call so far:
-// one held in this call has the identity's row and column there (explicit zeros keep the
-// pattern), so a set of held vertices that changes among the same vertices (silhouette matching
-// and its pull-back hold others at every call) keeps the symbolic analysis.
+// One coordinate's system and factorization. Its rows are the vertices free in some call since
+// the first analysis (or the last failed factorization): one held in this call has the
+// identity's row and column there (explicit zeros keep the pattern), so a set of held vertices
+// that changes among the same vertices (silhouette matching and its pull-back hold others at
+// every call) keeps the symbolic analysis.
 struct As2DAsPossibleSolver::Coordinate {
-  std::vector<char> in_system;  // per vertex: free in some call since the last analysis
+  std::vector<char> in_system;  // per vertex: has a row
   std::vector<int> free_index;  // per vertex: row in the reduced system, or -1
   int free_count = 0;
   Eigen::CholmodSimplicialLLT<SparseMatrix> llt;
@@ -98,12 +99,12 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
     Coordinate& c = *coordinate_[static_cast<size_t>(k)];
     std::vector<char> mask(static_cast<size_t>(n));
     for (int v = 0; v < n; ++v) mask[static_cast<size_t>(v)] = fixed.fixed[static_cast<size_t>(v)][static_cast<size_t>(k)];
-    bool same_pattern = c.analysed;
+    bool same_pattern = c.analysed && c.in_system.size() == static_cast<size_t>(n);
     for (int v = 0; v < n && same_pattern; ++v) same_pattern = mask[static_cast<size_t>(v)] || c.in_system[static_cast<size_t>(v)];
     if (!same_pattern) {
       // A vertex free now that the system has no row for: rows for every vertex free now or in
       // an earlier call (a pattern that keeps growing would be analysed at every call).
-      if (!c.analysed) c.in_system.assign(static_cast<size_t>(n), 0);
+      if (!c.analysed || c.in_system.size() != static_cast<size_t>(n)) c.in_system.assign(static_cast<size_t>(n), 0);
       c.free_index.assign(static_cast<size_t>(n), -1);
       c.free_count = 0;
       for (int v = 0; v < n; ++v) {

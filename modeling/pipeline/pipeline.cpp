@@ -150,14 +150,15 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
       if (options.time_budget_s > 0)  // the polish ends within what is left of the run's budget
         polish.time_budget_s = std::min(polish.time_budget_s, std::max(0.0, options.time_budget_s - secondsSince(t0)));
       result.polish = polishDevelopability(sketch, polished, result.tessellation.constraints, result.loop.selection, result.folds, polish);
-      if (result.polish.ran && !result.polish.folded &&
-          measureDevelopability(polished, threshold).percent_developable > result.loop_percent_developable &&
-          !worseConstraints(measureConstraints(sketch, polished, result.loop.selection),
-                            measureConstraints(sketch, result.model, result.loop.selection))) {
-        result.model = std::move(polished);
-        result.polish.kept = true;
-        result.developability = measureDevelopability(result.model, threshold);
-        result.constraints = measureConstraints(sketch, result.model, result.loop.selection);
+      if (result.polish.ran && !result.polish.folded) {
+        const DevelopabilityFigures developability = measureDevelopability(polished, threshold);
+        const ConstraintFigures constraints = measureConstraints(sketch, polished, result.loop.selection);
+        if (developability.percent_developable > result.loop_percent_developable && !worseConstraints(constraints, result.constraints)) {
+          result.model = std::move(polished);
+          result.polish.kept = true;
+          result.developability = developability;
+          result.constraints = constraints;
+        }
       }
       result.times.polish_s = secondsSince(tp);
     }

@@ -40,11 +40,16 @@ class Projection {
       edge += (t[1] - t[0]).norm();
       tris_.push_back(t);
     }
-    if (tris_.empty()) return;
-    origin_ = lo;
-    // Cells of about two edges, at most about a million of them.
     const Eigen::Vector2d extent = hi - lo;
-    cell_ = std::max({1e-3, 2 * edge / static_cast<double>(tris_.size()), std::sqrt(extent.x() * extent.y() / 1e6)});
+    if (tris_.empty() || !extent.allFinite()) {
+      tris_.clear();  // no distance to measure against
+      return;
+    }
+    origin_ = lo;
+    // Cells of about two edges, at most about a million of them (also when the model is seen
+    // edge-on, one extent near zero).
+    cell_ = std::max({1e-3, 2 * edge / static_cast<double>(tris_.size()), std::sqrt(extent.x() * extent.y() / 1e6),
+                      (extent.x() + extent.y()) / 1e6});
     columns_ = cellOf(extent.x()) + 1, rows_ = cellOf(extent.y()) + 1;
     std::vector<std::pair<long, int>> entries;  // (cell, triangle)
     for (size_t i = 0; i < tris_.size(); ++i) {

@@ -505,7 +505,7 @@ constexpr double kCornerSteepness = 0.364;  // tan 20 degrees
 // was trimmed nowhere). Empty when there is none.
 std::vector<size_t> stretchBetweenCorners(const std::vector<Eigen::Vector2d>& points, int c, double level, size_t seed) {
   const size_t n = points.size();
-  auto corner = [&](size_t i) { return turnAt(points[(i + n - 1) % n], points[i], points[(i + 1) % n]) > kCornerTurn; };
+  auto corner = [&](size_t i) { return cornerAt(points, i); };
   // The points after the seed (step n - 1: before it) up to the first corner, or empty when
   // the outline leaves the band first.
   auto toCorner = [&](size_t step) {

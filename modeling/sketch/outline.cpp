@@ -1,5 +1,7 @@
 #include "sketch/outline.h"
 
+#include "sketch/freehand.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/intersections.h>
@@ -212,6 +214,11 @@ OutlinePoint nearestOnOutlines(const std::vector<Outline>& outlines, const Eigen
     if (p.distance < best.at.distance) best = {static_cast<int>(i), p};
   }
   return best;
+}
+
+bool cornerAt(const std::vector<Eigen::Vector2d>& closed, size_t i) {
+  const size_t n = closed.size();
+  return n >= 3 && turnAt(closed[(i + n - 1) % n], closed[i], closed[(i + 1) % n]) > kCornerTurn;
 }
 
 }  // namespace sf

@@ -85,6 +85,9 @@ class PolylineArclength {
 
 // The outlines of a view's silhouette strokes, in stroke order.
 std::vector<Outline> silhouetteOutlines(const Sketch& sketch, View view);
+// Whether a closed polyline (canvas mm, no repeated points) has a corner at point i: it turns
+// there by more than kCornerTurn, as the pen keeps a corner (sketch/freehand.h).
+bool cornerAt(const std::vector<Eigen::Vector2d>& closed, size_t i);
 // Inside the region a view's outlines bound, or on one of them: an odd number of them contains
 // q (an outline inside another is a hole).
 bool insideOutlines(const std::vector<Outline>& outlines, const Eigen::Vector2d& q);

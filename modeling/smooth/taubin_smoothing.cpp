@@ -41,6 +41,7 @@ void taubinSmooth(TriMesh& mesh, const std::vector<VertexConstraint>& constraint
     for (size_t k = first; k < weight.size(); ++k) weight[k] /= total;
     start[v.idx() + 1] = static_cast<int>(neighbour.size());
   }
+  for (size_t v = 1; v <= n; ++v) start[v] = std::max(start[v], start[v - 1]);  // a deleted vertex: no ring
   auto step = [&](double factor) {
     for (size_t v = 0; v < n; ++v) {
       if (start[v] == start[v + 1]) {

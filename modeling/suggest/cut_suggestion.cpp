@@ -2,6 +2,7 @@
 
 #include "sketch/freehand.h"
 #include "sketch/view_frame.h"
+#include "tessellate/curve_reconstruction.h"
 #include "tessellate/panels.h"
 #include "unfold/distortion_hint.h"
 #include "unfold/panel_paths.h"
@@ -29,14 +30,18 @@ double totalExcess(const UnfoldResult& u) {
   return sum;
 }
 
+// A view sees surface at a fair angle where its normal points at the viewer by at least this
+// (the sine of 14.5 deg out of the view plane).
+constexpr double kFairAngle = 0.25;
+
 // The shortest way from `start` to the panel's boundary over its edges (panel vertex ids,
 // boundary end first). An edge costs its length, up to four times more where the surface is
-// seen edge-on or from behind in the cut's view (normal within 15 deg of the view plane or
-// facing away), so the cut stays on surface its view sees and its stroke lays back there; any
-// surface seen at a fair angle costs the same, so a cut runs straight along a crease.
+// seen edge-on or from behind in the cut's view (not at a fair angle), so the cut stays on
+// surface its view sees and its stroke lays back there; any surface seen at a fair angle costs
+// the same, so a cut runs straight along a crease.
 std::vector<int> pathToBoundary(const PanelMesh& panel, int start, const Eigen::Vector3d& toward_viewer) {
   const std::vector<Eigen::Vector3d> normal = areaWeightedNormals(panel);
-  auto seen = [&](int v) { return std::clamp(normal[static_cast<size_t>(v)].normalized().dot(toward_viewer) / 0.25, 0.0, 1.0); };
+  auto seen = [&](int v) { return std::clamp(normal[static_cast<size_t>(v)].normalized().dot(toward_viewer) / kFairAngle, 0.0, 1.0); };
   std::vector<int> boundary;
   for (const auto& loop : panel.boundary_loops) boundary.insert(boundary.end(), loop.begin(), loop.end());
   const PanelPaths paths = panelShortestPaths(panel, boundary, [&](int v, int w) {
@@ -72,20 +77,20 @@ std::vector<Eigen::Vector2d> strokeOf(const std::vector<Eigen::Vector3d>& path, 
   return out;
 }
 
-// The two views to draw a cut in, when `view` sees it at a fair angle (normal 15 deg or more
-// out of the view plane, toward the viewer) along less than half its path (a box's back
-// corner): the pair of drawn views whose shared axis the cut runs along most, since a pair's 3D
-// curve is found along that axis, if it runs along it for at least half its length; a pair with
-// `view` in it first, among equals. `normal`: per panel vertex.
+// The two views to draw a cut in, when `view` sees it at a fair angle along less than half its
+// path (a box's back corner): the pair of drawn views whose shared axis the cut runs along
+// most, since a pair's 3D curve is found along that axis, if it runs along it for at least half
+// its length; a pair with `view` in it first, among equals. `normal`: per panel vertex.
 std::optional<std::pair<View, View>> pairedViews(const std::vector<int>& panel_path, const std::vector<Eigen::Vector3d>& path,
                                                  const std::vector<Eigen::Vector3d>& normal, View view, const Sketch& sketch) {
   const Eigen::Vector3d toward = ViewFrame::of(view).towardViewer();
   int seen = 0;
-  for (int v : panel_path) seen += normal[static_cast<size_t>(v)].normalized().dot(toward) >= 0.25 ? 1 : 0;
+  for (int v : panel_path) seen += normal[static_cast<size_t>(v)].normalized().dot(toward) >= kFairAngle ? 1 : 0;
   if (2 * seen >= static_cast<int>(panel_path.size())) return std::nullopt;
   double length = 0;
   for (size_t k = 0; k + 1 < path.size(); ++k) length += (path[k + 1] - path[k]).norm();
-  auto drawn = [&](View v) { return sketch.view(v).present || std::none_of(kAllViews.begin(), kAllViews.end(), [&](View w) { return sketch.view(w).present; }); };
+  const std::vector<View> views = drawnViews(&sketch);
+  auto drawn = [&](View v) { return std::find(views.begin(), views.end(), v) != views.end(); };
   std::optional<std::pair<View, View>> best;
   double best_run = 0.5 * length;
   for (const auto& [a, b] : {std::pair{View::Front, View::Side}, std::pair{View::Front, View::Top}, std::pair{View::Side, View::Top}}) {
@@ -116,6 +121,29 @@ std::string percent(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f %%", 100 * x);
   return text;
+}
+
+// How far a pair's 3D curve may stray from the cut it draws: the strokes' simplification.
+constexpr double kPairFidelity_mm = 1.5;
+
+// Whether the 3D curve of a paired cut's strokes stays within kPairFidelity_mm of its path
+// (world mm, as drawn: from past the edge inward), and the path within it of the curve.
+bool pairRetraces(const SuggestedCut& cut, const std::vector<Eigen::Vector3d>& path) {
+  const auto curve = reconstructPairedCurve({cut.view, cut.partner->view, cut.points, cut.partner->points});
+  if (!curve || curve->points.size() < 2) return false;
+  auto within = [](const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to) {
+    for (const Eigen::Vector3d& p : from) {
+      double best = 1e300;
+      for (size_t k = 0; k + 1 < to.size(); ++k) {
+        const Eigen::Vector3d d = to[k + 1] - to[k];
+        const double t = d.squaredNorm() > 0 ? std::clamp((p - to[k]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+        best = std::min(best, (to[k] + t * d - p).norm());
+      }
+      if (best > kPairFidelity_mm) return false;
+    }
+    return true;
+  };
+  return within(curve->points, path) && within(path, curve->points);
 }
 
 // Tags the model's edges along `path` with the new seam stroke and labels the panels again.
@@ -189,7 +217,9 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
       cut.view = views->first;
       cut.points = projected(drawn, views->first);
       cut.partner = SuggestedCut::Partner{"", views->second, projected(drawn, views->second)};
-      if (cut.partner->points.size() < 2) continue;
+      // The strokes' 3D curve (tessellate/curve_reconstruction, as the run with them finds it)
+      // must be this cut: a path that turns back along the views' shared axis is not.
+      if (cut.partner->points.size() < 2 || cut.points.size() < 2 || !pairRetraces(cut, drawn)) continue;
     } else {
       cut.points = strokeOf(points, spot.view);
     }

@@ -47,13 +47,19 @@ class Projector {
     const Eigen::Vector3d d = -frame_.towardViewer();
     const K::Ray_3 ray(K::Point_3(o.x(), o.y(), o.z()), K::Vector_3(d.x(), d.y(), d.z()));
     // The point of one intersection that counts: a segment (the ray in the plane of a face) gives
-    // its end nearer the viewer, or its point nearest `near_depth`.
+    // its end nearer the viewer, or its point nearest `near_depth`. A ray along the faces it
+    // grazes (onto a cap's crown, in the planes of the faces either side of the apex) can come
+    // back as a segment reaching out to its origin: no surface there.
+    auto inRange = [&](double depth) { return depth >= lo_ - 1e-6 * scale_ && depth <= hi_ + 1e-6 * scale_; };
     auto pointOf = [&](const auto& object) -> std::optional<double> {
       if (const K::Point_3* pt = boost::get<K::Point_3>(&object)) return (*pt)[frame_.depth_axis];
       const K::Segment_3* s = boost::get<K::Segment_3>(&object);
       if (!s) return std::nullopt;
       const double d0 = s->source()[frame_.depth_axis], d1 = s->target()[frame_.depth_axis];
-      if (near_depth) return std::clamp(*near_depth, std::min(d0, d1), std::max(d0, d1));
+      if (near_depth) {
+        if (!inRange(d0) || !inRange(d1)) return std::nullopt;
+        return std::clamp(*near_depth, std::min(d0, d1), std::max(d0, d1));
+      }
       return CGAL::squared_distance(s->source(), ray.source()) < CGAL::squared_distance(s->target(), ray.source()) ? d0 : d1;
     };
     std::optional<double> depth;
@@ -68,10 +74,7 @@ class Projector {
       depth = pointOf(hit->first);
       face = static_cast<int>(hit->second.idx());
     }
-    if (!depth) return std::nullopt;
-    // A ray along the faces it grazes (onto a cap's crown, in the planes of the faces either
-    // side of the apex) can come back as a segment reaching out to its origin: no surface there.
-    if (*depth < lo_ - 1e-6 * scale_ || *depth > hi_ + 1e-6 * scale_) return std::nullopt;
+    if (!depth || !inRange(*depth)) return std::nullopt;
     return Hit{frame_.toWorld(q, *depth), face};
   }
 
@@ -210,15 +213,16 @@ bool sectionPath(const TriMesh& m, const FeaturePoint& a, const FeaturePoint& b,
   return found;
 }
 
-// The hull vertex nearest the viewer among those whose projection is canvas point q (within
-// tol), or -1.
-int vertexAt(const TriMesh& m, const ViewFrame& frame, const Eigen::Vector2d& q, double tol) {
+// The hull vertex nearest the viewer (or, given `near_depth`, nearest that depth) among those
+// whose projection is canvas point q (within tol), or -1.
+int vertexAt(const TriMesh& m, const ViewFrame& frame, const Eigen::Vector2d& q, double tol, std::optional<double> near_depth) {
   int best = -1;
-  double nearest = -1e300;
+  double best_score = -1e300;
   for (auto v : m.vertices()) {
     const Eigen::Vector3d p = toEigen(m.point(v));
     if ((frame.toCanvas(p) - q).norm() > tol) continue;
-    if (const double toward = p.dot(frame.towardViewer()); toward > nearest) nearest = toward, best = v.idx();
+    const double score = near_depth ? -std::abs(frame.depthOf(p) - *near_depth) : p.dot(frame.towardViewer());
+    if (score > best_score) best_score = score, best = v.idx();
   }
   return best;
 }
@@ -261,9 +265,9 @@ class Layer {
         Breakpoint bp{sigma, {}, hit.has_value()};
         if (hit) {
           bp.point.position = bp.point.target = hit->point;
-        } else if (const int v = vertexAt(m, frame, q, tol); v >= 0) {
+        } else if (const int v = vertexAt(m, frame, q, tol, curveDepth(q)); v >= 0) {
           // A ray onto a hull vertex alone grazes it (a cap's crown, where a gore drawn to the
-          // apex ends): the vertex is the point seen.
+          // apex ends): the vertex is the point seen (nearest the curve, for a paired feature).
           bp.hit = true;
           bp.point.hull_vertex = v;
           bp.point.position = bp.point.target = toEigen(m.point(TriMesh::VertexHandle(v)));
@@ -315,7 +319,8 @@ class Layer {
       seg = std::move(kept);
       // Merge coincident breakpoints, preferring points on hull edges/vertices over ray hits.
       // Points at the same place along the stroke but different depths (a ray grazing a rim sees
-      // through an opening): the viewer sees the nearest.
+      // through an opening): the viewer sees the nearest; a paired feature takes the one nearest
+      // its curve.
       const Eigen::Vector3d toward = frame.towardViewer();
       for (Breakpoint bp : seg) {
         bp.segment = i;
@@ -350,7 +355,7 @@ class Layer {
       if (!run.points.empty()) {
         const FeaturePoint& prev = run.points.back();
         const Eigen::Vector3d mid3 = 0.5 * (prev.position + all[k].point.position);
-        const auto mid = proj.cast(frame.toCanvas(mid3), curve3d ? std::optional<double>(frame.depthOf(mid3)) : std::nullopt);
+        const auto mid = proj.cast(frame.toCanvas(mid3), curveDepth(frame.toCanvas(mid3)));
         bool ok = mid.has_value();
         if (ok) {
           const auto f = TriMesh::FaceHandle(mid->face);

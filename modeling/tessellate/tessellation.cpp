@@ -1,6 +1,5 @@
 #include "tessellate/tessellation.h"
 
-#include "sketch/freehand.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 #include "tessellate/hull_sheets.h"
@@ -490,8 +489,8 @@ class Builder {
     return c;
   }
 
-  // A point of the hull that a view sees at a corner of one of its outlines (a turn over
-  // kCornerTurn, as the pen keeps one) lies on that corner's crease: the line along the view's
+  // A point of the hull that a view sees at a corner of one of its outlines (sketch/outline's
+  // cornerAt, as the pen keeps one) lies on that corner's crease: the line along the view's
   // depth where two flat walls of its extrusion meet, every point of it developable. Smoothing
   // would round it into a doubly curved blend that no pattern lies flat on (a box drawn as
   // rectangles became a tub), so its vertices stay where the hull has them.
@@ -499,17 +498,13 @@ class Builder {
     if (!outline_corners_) {
       outline_corners_.emplace();
       for (View view : kAllViews)
-        for (const Stroke& stroke : sketch_.view(view).strokes) {
-          const int n = static_cast<int>(stroke.points.size());
-          if (stroke.type != StrokeType::Silhouette || n < 3) continue;
-          for (int k = stroke.closed ? 0 : 1; k < (stroke.closed ? n : n - 1); ++k)
-            if (turnAt(stroke.points[(k + n - 1) % n], stroke.points[k], stroke.points[(k + 1) % n]) > kCornerTurn)
-              outline_corners_->push_back({view, stroke.points[k]});
-        }
+        for (const Outline& outline : silhouetteOutlines(sketch_, view))
+          for (size_t k = 0; k < outline.points.size(); ++k)
+            if (cornerAt(outline.points, k)) outline_corners_->push_back({view, outline.points[k]});
     }
-    constexpr double kOnCorner_mm = 1e-9;
+    const double tol = 1e-9 * std::max(1.0, p.cwiseAbs().maxCoeff());
     return std::any_of(outline_corners_->begin(), outline_corners_->end(), [&](const auto& corner) {
-      return (ViewFrame::of(corner.first).toCanvas(p) - corner.second).norm() <= kOnCorner_mm;
+      return (ViewFrame::of(corner.first).toCanvas(p) - corner.second).norm() <= tol;
     });
   }
 

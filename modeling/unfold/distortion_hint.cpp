@@ -11,8 +11,6 @@
 #include <numeric>
 
 namespace sf {
-namespace {
-
 std::vector<View> drawnViews(const Sketch* sketch) {
   std::vector<View> views;
   if (sketch)
@@ -21,6 +19,8 @@ std::vector<View> drawnViews(const Sketch* sketch) {
   if (views.empty()) views.assign(kAllViews.begin(), kAllViews.end());
   return views;
 }
+
+namespace {
 
 std::string percent(double fraction) {
   char text[32];

@@ -23,6 +23,9 @@ struct CurvatureSpot {
   Eigen::Vector2d canvas;         // its canvas (u, v) in that view (mm)
 };
 
+// The sketch's present views (all three without a sketch, or when none is present).
+std::vector<View> drawnViews(const Sketch* sketch);
+
 // The spots of the panel's interior curvature, largest first: the first, then each further one
 // that holds at least `min_share` of the whole (at most `max_spots`). The view is one of the
 // sketch's present ones (any of the three without a sketch).

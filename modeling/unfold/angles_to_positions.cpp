@@ -42,32 +42,39 @@ std::optional<Eigen::MatrixX2d> positionsFromAngles(const Eigen::MatrixX3d& V, c
 
   // Each triangle, from each of its corners i (j, k the next ones): the law of sines gives
   // p_k - p_i = (sin a_j / sin a_k) (cos a_i + sqrt(-1) sin a_i) (p_j - p_i), one complex row.
-  std::vector<Eigen::Triplet<Complex>> rows;
-  std::vector<Complex> rhs;
-  int row = 0;
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  // A triangle's three rows involve its three vertices only: their part of the normal equations
+  // (A^H A, A^H b) is summed per triangle, over the face's vertices F(f, 0..2).
+  std::vector<Eigen::Triplet<Complex>> entries;
+  entries.reserve(static_cast<size_t>(9 * F.rows()));
+  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(free_count);
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    Eigen::Matrix3cd block = Eigen::Matrix3cd::Zero();
+    Eigen::Vector3cd local_rhs = Eigen::Vector3cd::Zero();
     for (int c = 0; c < 3; ++c) {
-      const int ids[3] = {F(f, c), F(f, (c + 1) % 3), F(f, (c + 2) % 3)};
       const Complex r = std::sin(angles(f, (c + 1) % 3)) / std::sin(angles(f, (c + 2) % 3)) * std::polar(1.0, angles(f, c));
-      const Complex coeff[3] = {r - 1.0, -r, 1.0};  // of p_i, p_j, p_k
+      Eigen::RowVector3cd coeff;  // of the face's vertices 0, 1, 2
+      coeff(c) = r - 1.0, coeff((c + 1) % 3) = -r, coeff((c + 2) % 3) = 1.0;
       Complex b = 0;
-      for (int t = 0; t < 3; ++t) {
-        const int col = column[static_cast<size_t>(ids[t])];
-        if (col >= 0) rows.emplace_back(row, col, coeff[t]);
-        else b -= coeff[t] * pinned[pinIndex(ids[t])];
-      }
-      rhs.push_back(b);
-      ++row;
+      for (int t = 0; t < 3; ++t)
+        if (column[static_cast<size_t>(F(f, t))] < 0) b -= coeff(t) * pinned[pinIndex(F(f, t))];
+      block += coeff.adjoint() * coeff;
+      local_rhs += coeff.adjoint() * b;
     }
-  Eigen::SparseMatrix<Complex> A(row, free_count);
-  A.setFromTriplets(rows.begin(), rows.end());
-  const Eigen::Map<const Eigen::VectorXcd> b(rhs.data(), row);
-  const Eigen::SparseMatrix<Complex> normal = A.adjoint() * A;
+    for (int s = 0; s < 3; ++s) {
+      const int row = column[static_cast<size_t>(F(f, s))];
+      if (row < 0) continue;
+      rhs(row) += local_rhs(s);
+      for (int t = 0; t < 3; ++t)
+        if (const int col = column[static_cast<size_t>(F(f, t))]; col >= 0) entries.emplace_back(row, col, block(s, t));
+    }
+  }
+  Eigen::SparseMatrix<Complex> normal(free_count, free_count);
+  normal.setFromTriplets(entries.begin(), entries.end());
   Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<Complex>> llt;
   llt.cholmod().print = 0;
   llt.compute(normal);
   if (llt.info() != Eigen::Success) return std::nullopt;
-  const Eigen::VectorXcd x = llt.solve(A.adjoint() * b);
+  const Eigen::VectorXcd x = llt.solve(rhs);
   if (llt.info() != Eigen::Success || !x.allFinite()) return std::nullopt;
   Eigen::MatrixX2d uv(n, 2);
   for (int v = 0; v < n; ++v) {

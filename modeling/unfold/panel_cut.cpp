@@ -68,13 +68,24 @@ PanelMesh cutPanel(const ModelMesh& model, int panel, std::vector<int> also_cut)
 }
 
 std::vector<std::vector<int>> boundaryLoops(const Eigen::MatrixX3i& F, int vertex_count) {
-  // A directed edge without its reverse is on the boundary; follow them head to tail.
-  std::map<std::pair<int, int>, int> directed;
+  // A directed edge without its reverse is on the boundary; follow them head to tail. Each
+  // vertex's outgoing edges, sorted (where two leave a vertex along the boundary, a pinched
+  // panel, the one to the higher index is followed).
+  std::vector<int> start(static_cast<size_t>(vertex_count) + 1, 0);
   for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) ++directed[{F(f, k), F(f, (k + 1) % 3)}];
+    for (int k = 0; k < 3; ++k) ++start[static_cast<size_t>(F(f, k)) + 1];
+  for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+  std::vector<int> to(static_cast<size_t>(start.back())), filled(start.begin(), start.end() - 1);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) to[static_cast<size_t>(filled[static_cast<size_t>(F(f, k))]++)] = F(f, (k + 1) % 3);
+  for (int v = 0; v < vertex_count; ++v) std::sort(to.begin() + start[static_cast<size_t>(v)], to.begin() + start[static_cast<size_t>(v) + 1]);
+  auto hasEdge = [&](int a, int b) {
+    return std::binary_search(to.begin() + start[static_cast<size_t>(a)], to.begin() + start[static_cast<size_t>(a) + 1], b);
+  };
   std::vector<int> next(static_cast<size_t>(vertex_count), -1);
-  for (const auto& [e, count] : directed)
-    if (!directed.count({e.second, e.first})) next[static_cast<size_t>(e.first)] = e.second;
+  for (int a = 0; a < vertex_count; ++a)
+    for (int k = start[static_cast<size_t>(a)]; k < start[static_cast<size_t>(a) + 1]; ++k)
+      if (!hasEdge(to[static_cast<size_t>(k)], a)) next[static_cast<size_t>(a)] = to[static_cast<size_t>(k)];
   std::vector<std::vector<int>> loops;
   std::vector<bool> seen(next.size(), false);
   for (int start = 0; start < vertex_count; ++start) {

@@ -274,6 +274,10 @@ bool isCutAlong(const ExactMesh& hull, ExactMesh::Edge_index e, const BorderCuts
   for (const BorderCuts::Covered& s : cuts.covered) {
     const ViewFrame frame = ViewFrame::of(s.view);
     const EK::Point_2 a = toCanvas(frame, hull.point(hull.source(h))), b = toCanvas(frame, hull.point(hull.target(h)));
+    // The boxes are the coordinates' interval approximations (never too small): most edges are
+    // nowhere near the part, and the exact test is for the rest.
+    const CGAL::Bbox_2 box = s.part.bbox();
+    if (!CGAL::do_overlap(a.bbox(), box) || !CGAL::do_overlap(b.bbox(), box)) continue;
     if (a != b && s.part.has_on(a) && s.part.has_on(b)) return true;
   }
   return false;

@@ -52,10 +52,10 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
                                const LoopOptions& options, Diagnostics& diag) {
   LoopResult result;
   const TriMesh& H = tess.mesh.mesh;
-  // One solver per system: each keeps the symbolic analysis of its own held set (the features'
-  // for developability; theirs with the s-edges for matching), which an alternating solver would
-  // redo at every call.
-  As2DAsPossibleSolver developability_solver, matching_solver;
+  // One solver for the developability, matching and pull-back systems: their held sets differ
+  // among the same vertices (the s-edges free in one, held in the next), so the symbolic
+  // analysis of the first serves them all (as_2d_as_possible.h).
+  As2DAsPossibleSolver solver;
   double best_percent = -1;
   // Every iteration's result: the most developable is kept (below).
   struct Iterate {
@@ -88,7 +88,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       targets[f.idx()] = rotationBetween(Eigen::Vector3d(n[0], n[1], n[2]).normalized(), folds.normal[f.idx()]);
     }
     clock.lap(st.cone_fitting);
-    auto developed = developability_solver.solve(M.mesh, targets, fixed);
+    auto developed = solver.solve(M.mesh, targets, fixed);
     clock.lap(st.developability);
     if (!developed) {
       stopHere("developability");
@@ -100,7 +100,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
     // (b) Silhouettes: select s-edges on H against M, pull them back.
     auto selection = silhouette_candidates.select(positions(M.mesh));
     clock.lap(st.zippering);
-    auto matched = matchSilhouettes(matching_solver, M.mesh, H, selection, tess.constraints);
+    auto matched = matchSilhouettes(solver, M.mesh, H, selection, tess.constraints);
     clock.lap(st.matching);
     if (!matched) {
       stopHere("silhouette matching");
@@ -128,7 +128,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
   std::stable_sort(iterates.begin(), iterates.end(), [](const Iterate& a, const Iterate& b) { return a.percent > b.percent; });
   auto pullBack = [&](const Iterate& it, ConstraintFigures& figures) {
     setPositions(M.mesh, it.positions);
-    const int rounds = pullBackProtrusions(matching_solver, M.mesh, H, sketch, it.selection, tess.constraints, kPullBackTolerance_mm, kProtrusionRounds);
+    const int rounds = pullBackProtrusions(solver, M.mesh, H, sketch, it.selection, tess.constraints, kPullBackTolerance_mm, kProtrusionRounds);
     figures = measureConstraints(sketch, M, it.selection);
     return std::make_pair(rounds, figures.silhouette_max_protrusion_mm <= kProtrusionTolerance_mm);
   };

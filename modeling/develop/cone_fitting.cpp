@@ -40,7 +40,10 @@ std::vector<Eigen::Matrix3d> coneFittingTargets(const TriMesh& mesh) {
         scatter += d * d.transpose();
       }
       if (scatter.trace() < 1e-20) continue;  // a flat neighbourhood is developable already
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
+      // The closed form for 3 x 3: where the scatter's two smallest eigenvalues nearly agree the
+      // axis is ill-defined either way, and the rotation toward it small.
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+      eig.computeDirect(scatter);
       Eigen::Vector3d A = eig.eigenvectors().col(0);  // smallest eigenvalue first
       if (mean.dot(A) < 0) A = -A;
       const double theta = std::acos(std::clamp(mean.dot(A), -1.0, 1.0));

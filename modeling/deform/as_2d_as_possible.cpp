@@ -46,6 +46,10 @@ struct TriangleSystem {
 
 }  // namespace
 
+// The share of a system's rows that may be held (identity rows) before it is built anew
+// without them.
+constexpr double kMaxHeldRowShare = 0.25;
+
 bool usableTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   return triangleAspect(a, b, c) > 1e-9;
 }
@@ -100,11 +104,19 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
     std::vector<char> mask(static_cast<size_t>(n));
     for (int v = 0; v < n; ++v) mask[static_cast<size_t>(v)] = fixed.fixed[static_cast<size_t>(v)][static_cast<size_t>(k)];
     bool same_pattern = c.analysed && c.in_system.size() == static_cast<size_t>(n);
-    for (int v = 0; v < n && same_pattern; ++v) same_pattern = mask[static_cast<size_t>(v)] || c.in_system[static_cast<size_t>(v)];
-    if (!same_pattern) {
+    int held_rows = 0;
+    for (int v = 0; v < n && same_pattern; ++v) {
+      same_pattern = mask[static_cast<size_t>(v)] || c.in_system[static_cast<size_t>(v)];
+      held_rows += mask[static_cast<size_t>(v)] && c.in_system[static_cast<size_t>(v)] ? 1 : 0;
+    }
+    // Identity rows cost as much to factor as free ones: where many are held (a traced bag's
+    // pull-back holds thousands), the system is built anew without them.
+    const bool crowded = same_pattern && held_rows > kMaxHeldRowShare * c.free_count;
+    if (!same_pattern || crowded) {
+      same_pattern = false;
       // A vertex free now that the system has no row for: rows for every vertex free now or in
       // an earlier call (a pattern that keeps growing would be analysed at every call).
-      if (!c.analysed || c.in_system.size() != static_cast<size_t>(n)) c.in_system.assign(static_cast<size_t>(n), 0);
+      if (!c.analysed || crowded || c.in_system.size() != static_cast<size_t>(n)) c.in_system.assign(static_cast<size_t>(n), 0);
       c.free_index.assign(static_cast<size_t>(n), -1);
       c.free_count = 0;
       for (int v = 0; v < n; ++v) {

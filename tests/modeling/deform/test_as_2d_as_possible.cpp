@@ -119,6 +119,16 @@ class TestAs2DAsPossible : public QObject {
     }
     // x and y: analysed once; z: at the first call, and at the second when row 7 came free.
     QCOMPARE(solver.symbolicAnalyses(), 4);
+    // Holding half the rows (a traced bag's pull-back) builds the system anew without them,
+    // once: identity rows cost as much to factor as free ones.
+    FixedCoordinates half = heldRow(3);
+    for (int v = 0; v < 60; ++v) half.fix(v, 2, pos(m, v).z());
+    for (int call = 0; call < 2; ++call) {
+      const auto out = solver.solve(m, targets, half);
+      QVERIFY(out.has_value());
+      for (int v = 0; v < 60; ++v) QCOMPARE((*out)[static_cast<size_t>(v)].z(), pos(m, v).z());
+    }
+    QCOMPARE(solver.symbolicAnalyses(), 5);
   }
 
   void anUndeterminedSystemIsReported() {

@@ -208,7 +208,6 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
       cut.path.push_back(worst->panel.model_vertex[static_cast<size_t>(v)]);
       points.push_back(worst->panel.V.row(v));
     }
-    cut.view = spot.view;
     if (const auto views = pairedViews(panel_path, points, areaWeightedNormals(worst->panel), spot.view, s.sketch)) {
       // Both strokes start at one point past the edge, on the path's way out in 3D, so they
       // span the same stretch of the axis they share.
@@ -218,9 +217,12 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
       cut.points = projected(drawn, views->first);
       cut.partner = SuggestedCut::Partner{"", views->second, projected(drawn, views->second)};
       // The strokes' 3D curve (tessellate/curve_reconstruction, as the run with them finds it)
-      // must be this cut: a path that turns back along the views' shared axis is not.
-      if (cut.partner->points.size() < 2 || cut.points.size() < 2 || !pairRetraces(cut, drawn)) continue;
-    } else {
+      // must be this cut: a path that turns back along the views' shared axis is not, and is
+      // drawn in its own view alone, as any other.
+      if (cut.partner->points.size() < 2 || cut.points.size() < 2 || !pairRetraces(cut, drawn)) cut.partner.reset();
+    }
+    if (!cut.partner) {
+      cut.view = spot.view;
       cut.points = strokeOf(points, spot.view);
     }
     if (cut.points.size() < 2) continue;

@@ -16,11 +16,18 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // the first analysis (or the last failed factorization): one held in this call has the
 // identity's row and column there (explicit zeros keep the pattern), so a set of held vertices
 // that changes among the same vertices (silhouette matching and its pull-back hold others at
-// every call) keeps the symbolic analysis.
+// every call) keeps the symbolic analysis. The pattern (every row's diagonal and every usable
+// triangle's entries between rows) and where each entry goes in it are kept too: a call fills in
+// values.
 struct As2DAsPossibleSolver::Coordinate {
   std::vector<char> in_system;  // per vertex: has a row
   std::vector<int> free_index;  // per vertex: row in the reduced system, or -1
   int free_count = 0;
+  SparseMatrix matrix;               // the system, on its pattern
+  std::vector<int> slot;             // per triangle, 9 (a, b): index into matrix's values, or -1
+  std::vector<int> diagonal;         // per row: index of its diagonal entry
+  std::vector<char> pattern_usable;  // per triangle: usable when the pattern was made
+  bool pattern_made = false;
   Eigen::CholmodSimplicialLLT<SparseMatrix> llt;
   bool analysed = false;
 };
@@ -128,8 +135,46 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
       if (mask[static_cast<size_t>(v)]) out[static_cast<size_t>(v)][k] = fixed.value[static_cast<size_t>(v)][k];
     if (c.free_count == 0) return true;
 
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(tris.size() * 9);
+    // A triangle usable now that the pattern has no entries for: the pattern is made anew.
+    if (same_pattern && c.pattern_made)
+      for (size_t t = 0; t < tris.size() && same_pattern; ++t) same_pattern = !tris[t].valid || c.pattern_usable[t];
+    if (!same_pattern || !c.pattern_made) {
+      std::vector<Eigen::Triplet<double>> entries;
+      entries.reserve(tris.size() * 9 + static_cast<size_t>(c.free_count));
+      for (int i = 0; i < c.free_count; ++i) entries.emplace_back(i, i, 0.0);
+      c.pattern_usable.assign(tris.size(), 0);
+      for (size_t t = 0; t < tris.size(); ++t) {
+        if (!tris[t].valid) continue;
+        c.pattern_usable[t] = 1;
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) {
+            const int ia = c.free_index[static_cast<size_t>(tris[t].v[static_cast<size_t>(a)])], ib = c.free_index[static_cast<size_t>(tris[t].v[static_cast<size_t>(b)])];
+            if (ia >= 0 && ib >= 0) entries.emplace_back(ia, ib, 0.0);
+          }
+      }
+      c.matrix = SparseMatrix(c.free_count, c.free_count);
+      c.matrix.setFromTriplets(entries.begin(), entries.end());
+      const SparseMatrix& P = c.matrix;
+      auto slotOf = [&](int row, int col) {
+        const int* begin = P.innerIndexPtr() + P.outerIndexPtr()[col];
+        const int* end = P.innerIndexPtr() + P.outerIndexPtr()[col + 1];
+        return static_cast<int>(std::lower_bound(begin, end, row) - P.innerIndexPtr());
+      };
+      c.slot.assign(9 * tris.size(), -1);
+      for (size_t t = 0; t < tris.size(); ++t)
+        for (int a = 0; a < 3 && tris[t].valid; ++a)
+          for (int b = 0; b < 3; ++b) {
+            const int ia = c.free_index[static_cast<size_t>(tris[t].v[static_cast<size_t>(a)])], ib = c.free_index[static_cast<size_t>(tris[t].v[static_cast<size_t>(b)])];
+            if (ia >= 0 && ib >= 0) c.slot[9 * t + static_cast<size_t>(3 * a + b)] = slotOf(ia, ib);
+          }
+      c.diagonal.resize(static_cast<size_t>(c.free_count));
+      for (int i = 0; i < c.free_count; ++i) c.diagonal[static_cast<size_t>(i)] = slotOf(i, i);
+      c.pattern_made = true;
+      same_pattern = false;  // analysed anew below
+    }
+
+    SparseMatrix& N = c.matrix;
+    std::fill(N.valuePtr(), N.valuePtr() + N.nonZeros(), 0.0);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(c.free_count);
     std::vector<char> touched(static_cast<size_t>(c.free_count), 0);
     for (size_t t = 0; t < tris.size(); ++t) {
@@ -140,15 +185,13 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
       for (int a = 0; a < 3; ++a) {
         const int va = ts.v[static_cast<size_t>(a)];
         const int ia = c.free_index[static_cast<size_t>(va)];
-        if (ia < 0) continue;
-        const bool held_a = mask[static_cast<size_t>(va)];
-        if (!held_a) rhs[ia] += local[a], touched[static_cast<size_t>(ia)] = 1;
+        if (ia < 0 || mask[static_cast<size_t>(va)]) continue;  // a held row is the identity's
+        rhs[ia] += local[a];
+        touched[static_cast<size_t>(ia)] = 1;
         for (int b = 0; b < 3; ++b) {
           const int vb = ts.v[static_cast<size_t>(b)];
-          const int ib = c.free_index[static_cast<size_t>(vb)];
-          const bool held_b = mask[static_cast<size_t>(vb)];
-          if (ib >= 0) entries.emplace_back(ia, ib, held_a || held_b ? 0.0 : ts.normal(a, b));
-          if (!held_a && held_b) rhs[ia] -= ts.normal(a, b) * out[static_cast<size_t>(vb)][k];  // fixed: move to the right side
+          if (!mask[static_cast<size_t>(vb)]) N.valuePtr()[c.slot[9 * t + static_cast<size_t>(3 * a + b)]] += ts.normal(a, b);
+          else rhs[ia] -= ts.normal(a, b) * out[static_cast<size_t>(vb)][k];  // fixed: move to the right side
         }
       }
     }
@@ -156,10 +199,9 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
     // no usable triangle stays where it is (a unit row too), so the system stays definite.
     for (int v = 0; v < n; ++v) {
       const int i = c.free_index[static_cast<size_t>(v)];
-      if (i >= 0 && (mask[static_cast<size_t>(v)] || !touched[static_cast<size_t>(i)])) entries.emplace_back(i, i, 1.0), rhs[i] = out[static_cast<size_t>(v)][k];
+      if (i >= 0 && (mask[static_cast<size_t>(v)] || !touched[static_cast<size_t>(i)]))
+        N.valuePtr()[c.diagonal[static_cast<size_t>(i)]] = 1.0, rhs[i] = out[static_cast<size_t>(v)][k];
     }
-    SparseMatrix N(c.free_count, c.free_count);
-    N.setFromTriplets(entries.begin(), entries.end());
     if (!same_pattern) {
       c.llt.analyzePattern(N);
       c.analysed = true;

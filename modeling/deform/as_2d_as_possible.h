@@ -16,7 +16,8 @@
 // more in thread hand-offs than they save); the symbolic factorization is kept until a
 // coordinate frees a vertex it has no row for (silhouette matching holds other vertices at every
 // call, among the same ones after a few), or holds more than a quarter of its rows (a traced
-// bag's pull-back: those are then left out, as identity rows cost as much as free ones).
+// bag's pull-back: those are then left out, as identity rows cost as much as free ones). The
+// pattern, and where each triangle's entries go in it, are kept with it: a call fills in values.
 // The three coordinates are solved on three threads; a solver serves one call at a time.
 //
 // All positions are world millimetres.

@@ -27,7 +27,6 @@ struct As2DAsPossibleSolver::Coordinate {
   std::vector<int> slot;             // per triangle, 9 (a, b): index into matrix's values, or -1
   std::vector<int> diagonal;         // per row: index of its diagonal entry
   std::vector<char> pattern_usable;  // per triangle: usable when the pattern was made
-  bool pattern_made = false;
   Eigen::CholmodSimplicialLLT<SparseMatrix> llt;
   bool analysed = false;
 };
@@ -135,10 +134,10 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
       if (mask[static_cast<size_t>(v)]) out[static_cast<size_t>(v)][k] = fixed.value[static_cast<size_t>(v)][k];
     if (c.free_count == 0) return true;
 
-    // A triangle usable now that the pattern has no entries for: the pattern is made anew.
-    if (same_pattern && c.pattern_made)
-      for (size_t t = 0; t < tris.size() && same_pattern; ++t) same_pattern = !tris[t].valid || c.pattern_usable[t];
-    if (!same_pattern || !c.pattern_made) {
+    // A triangle usable now that the pattern has no entries for: the pattern is made anew (an
+    // analysed system always has one).
+    for (size_t t = 0; t < tris.size() && same_pattern; ++t) same_pattern = !tris[t].valid || c.pattern_usable[t];
+    if (!same_pattern) {
       std::vector<Eigen::Triplet<double>> entries;
       entries.reserve(tris.size() * 9 + static_cast<size_t>(c.free_count));
       for (int i = 0; i < c.free_count; ++i) entries.emplace_back(i, i, 0.0);
@@ -169,8 +168,6 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
           }
       c.diagonal.resize(static_cast<size_t>(c.free_count));
       for (int i = 0; i < c.free_count; ++i) c.diagonal[static_cast<size_t>(i)] = slotOf(i, i);
-      c.pattern_made = true;
-      same_pattern = false;  // analysed anew below
     }
 
     SparseMatrix& N = c.matrix;

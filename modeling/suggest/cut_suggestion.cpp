@@ -91,18 +91,19 @@ std::optional<std::pair<View, View>> pairedViews(const std::vector<int>& panel_p
   for (size_t k = 0; k + 1 < path.size(); ++k) length += (path[k + 1] - path[k]).norm();
   const std::vector<View> views = drawnViews(&sketch);
   auto drawn = [&](View v) { return std::find(views.begin(), views.end(), v) != views.end(); };
+  // The two pairs with `view` (it first) before the third: a later pair must run farther.
+  std::vector<std::pair<View, View>> pairs;
+  for (View other : kAllViews)
+    if (other != view) pairs.push_back({view, other});
+  pairs.push_back({pairs[0].second, pairs[1].second});
   std::optional<std::pair<View, View>> best;
   double best_run = 0.5 * length;
-  for (const auto& [a, b] : {std::pair{View::Front, View::Side}, std::pair{View::Front, View::Top}, std::pair{View::Side, View::Top}}) {
+  for (const auto& [a, b] : pairs) {
     if (!drawn(a) || !drawn(b)) continue;
     const int axis = sharedAxis(a, b);
     double lo = path[0][axis], hi = lo;
     for (const Eigen::Vector3d& p : path) lo = std::min(lo, p[axis]), hi = std::max(hi, p[axis]);
-    const bool with_view = a == view || b == view;
-    if (hi - lo > best_run + 1e-9 || (hi - lo >= best_run - 1e-9 && with_view && best && best->first != view && best->second != view)) {
-      best_run = std::max(best_run, hi - lo);
-      best = b == view ? std::pair{b, a} : std::pair{a, b};
-    }
+    if (hi - lo > best_run + 1e-9) best_run = hi - lo, best = std::pair{a, b};
   }
   return best;
 }

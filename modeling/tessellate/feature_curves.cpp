@@ -213,16 +213,21 @@ bool sectionPath(const TriMesh& m, const FeaturePoint& a, const FeaturePoint& b,
   return found;
 }
 
-// The hull vertex nearest the viewer (or, given `near_depth`, nearest that depth) among those
-// whose projection is canvas point q (within tol), or -1.
-int vertexAt(const TriMesh& m, const ViewFrame& frame, const Eigen::Vector2d& q, double tol, std::optional<double> near_depth) {
+// Of the hull points a stroke's canvas point could mean, the higher this the likelier: the one
+// nearer the viewer or, for a paired feature (the depth of its 3D curve there), nearer the curve.
+double preference(const ViewFrame& frame, const Eigen::Vector3d& p, std::optional<double> curve_depth) {
+  return curve_depth ? -std::abs(frame.depthOf(p) - *curve_depth) : p.dot(frame.towardViewer());
+}
+
+// The hull vertex most preferred (above) among those whose projection is canvas point q
+// (within tol), or -1.
+int vertexAt(const TriMesh& m, const ViewFrame& frame, const Eigen::Vector2d& q, double tol, std::optional<double> curve_depth) {
   int best = -1;
   double best_score = -1e300;
   for (auto v : m.vertices()) {
     const Eigen::Vector3d p = toEigen(m.point(v));
     if ((frame.toCanvas(p) - q).norm() > tol) continue;
-    const double score = near_depth ? -std::abs(frame.depthOf(p) - *near_depth) : p.dot(frame.towardViewer());
-    if (score > best_score) best_score = score, best = v.idx();
+    if (const double score = preference(frame, p, curve_depth); score > best_score) best_score = score, best = v.idx();
   }
   return best;
 }
@@ -320,8 +325,7 @@ class Layer {
       // Merge coincident breakpoints, preferring points on hull edges/vertices over ray hits.
       // Points at the same place along the stroke but different depths (a ray grazing a rim sees
       // through an opening): the viewer sees the nearest; a paired feature takes the one nearest
-      // its curve.
-      const Eigen::Vector3d toward = frame.towardViewer();
+      // its curve (preference).
       for (Breakpoint bp : seg) {
         bp.segment = i;
         if (!all.empty() && all.back().hit && bp.hit && (all.back().point.position - bp.point.position).norm() <= tol) {
@@ -329,11 +333,8 @@ class Layer {
           continue;
         }
         if (!all.empty() && all.back().hit && bp.hit && std::abs(all.back().sigma - bp.sigma) <= 1e-12 && all.back().segment == i) {
-          if (const auto depth = curveDepth(a + bp.sigma * ab)) {
-            if (std::abs(frame.depthOf(bp.point.position) - *depth) < std::abs(frame.depthOf(all.back().point.position) - *depth)) all.back() = bp;
-          } else if (bp.point.position.dot(toward) > all.back().point.position.dot(toward)) {
-            all.back() = bp;
-          }
+          const auto depth = curveDepth(a + bp.sigma * ab);
+          if (preference(frame, bp.point.position, depth) > preference(frame, all.back().point.position, depth)) all.back() = bp;
           continue;
         }
         all.push_back(bp);

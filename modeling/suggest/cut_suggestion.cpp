@@ -38,9 +38,9 @@ constexpr double kFairAngle = 0.25;
 // boundary end first). An edge costs its length, up to four times more where the surface is
 // seen edge-on or from behind in the cut's view (not at a fair angle), so the cut stays on
 // surface its view sees and its stroke lays back there; any surface seen at a fair angle costs
-// the same, so a cut runs straight along a crease.
-std::vector<int> pathToBoundary(const PanelMesh& panel, int start, const Eigen::Vector3d& toward_viewer) {
-  const std::vector<Eigen::Vector3d> normal = areaWeightedNormals(panel);
+// the same, so a cut runs straight along a crease. `normal`: per panel vertex.
+std::vector<int> pathToBoundary(const PanelMesh& panel, int start, const Eigen::Vector3d& toward_viewer,
+                                const std::vector<Eigen::Vector3d>& normal) {
   auto seen = [&](int v) { return std::clamp(normal[static_cast<size_t>(v)].normalized().dot(toward_viewer) / kFairAngle, 0.0, 1.0); };
   std::vector<int> boundary;
   for (const auto& loop : panel.boundary_loops) boundary.insert(boundary.end(), loop.begin(), loop.end());
@@ -201,7 +201,8 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
     if (!worst) break;
     const int peak = worst->panel.model_vertex[static_cast<size_t>(spot.vertex)];
     tried.insert(peak);
-    const std::vector<int> panel_path = pathToBoundary(worst->panel, spot.vertex, ViewFrame::of(spot.view).towardViewer());
+    const std::vector<Eigen::Vector3d> normal = areaWeightedNormals(worst->panel);
+    const std::vector<int> panel_path = pathToBoundary(worst->panel, spot.vertex, ViewFrame::of(spot.view).towardViewer(), normal);
     if (panel_path.size() < 2) continue;
     SuggestedCut cut;
     std::vector<Eigen::Vector3d> points;
@@ -209,7 +210,7 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
       cut.path.push_back(worst->panel.model_vertex[static_cast<size_t>(v)]);
       points.push_back(worst->panel.V.row(v));
     }
-    if (const auto views = pairedViews(panel_path, points, areaWeightedNormals(worst->panel), spot.view, s.sketch)) {
+    if (const auto views = pairedViews(panel_path, points, normal, spot.view, s.sketch)) {
       // Both strokes start at one point past the edge, on the path's way out in 3D, so they
       // span the same stretch of the axis they share.
       std::vector<Eigen::Vector3d> drawn = points;

@@ -167,6 +167,7 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                    {"initialize", result->times.initialize_s},
                    {"per_iteration", result->times.per_iteration_s},
                    {"polish", result->times.polish_s},
+                   {"refine", result->times.refine_s},
                    {"unfold", result->times.unfold_s},
                    {"suggest", result->times.suggest_s},
                    {"total", result->times.total_s}};
@@ -175,6 +176,10 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
   r["developability"]["before_polish_percent_developable"] = result->loop_percent_developable;
   r["developability"]["history"] = result->loop.history;
   r["polish"] = polishJson(result->polish);
+  if (result->refinement.iterations > 0)
+    r["refinement"] = {{"iterations", result->refinement.iterations},
+                       {"kept_iteration", result->refinement.kept_iteration},
+                       {"mean_edge_length_error", result->refinement.mean_edge_error}};
   const ConstraintFigures& c = result->constraints;
   r["constraints"] = {{"silhouette_max_dev_mm", c.silhouette_max_dev_mm},
                       {"silhouette_coverage", c.silhouette_coverage},

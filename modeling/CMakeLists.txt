@@ -36,6 +36,7 @@ add_library(sketchfold_modeling STATIC
   silhouette/constraint_figures.cpp
   folds/fold_initialization.cpp
   optimize/optimization_loop.cpp
+  refine/pattern_refinement.cpp
   unfold/panel_cut.cpp
   unfold/panel_paths.cpp
   unfold/disk_cut.cpp

@@ -13,6 +13,7 @@ struct RunArgs {
   int threads = 2;
   bool quiet = false;
   bool polish = false;  // the Ceres polish after the loop (PipelineOptions::polish)
+  bool refine = false;  // the refinement toward the patterns (PipelineOptions::refine_iterations)
   bool suggest_seams = false;  // the report's suggested_seams (PipelineOptions::suggest_seams)
   bool auto_seams = false;  // suggest seams, add them, run again with them, write OUT/with-seams.sfold
   int time_limit_s = 600;  // the run stops with time-budget-exceeded after this long

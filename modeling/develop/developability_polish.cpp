@@ -202,17 +202,6 @@ double stepUnit_mm(const TriMesh& m, TriMesh::VertexHandle v) {
   return h < std::numeric_limits<double>::max() ? h : 1.0;
 }
 
-std::vector<Eigen::Vector3d> positions(const TriMesh& m) {
-  std::vector<Eigen::Vector3d> p;
-  for (auto v : m.vertices()) p.push_back(toEigen(m.point(v)));
-  return p;
-}
-
-void setPositions(TriMesh& m, const std::vector<Eigen::Vector3d>& p) {
-  for (auto v : m.vertices()) m.set_point(v, {p[v.idx()].x(), p[v.idx()].y(), p[v.idx()].z()});
-  m.update_normals();
-}
-
 // The vertices of the triangles that turned over or collapsed compared with `before`.
 std::vector<int> foldedVertices(const TriMesh& m, const std::vector<Eigen::Vector3d>& before) {
   std::vector<int> out;
@@ -250,7 +239,7 @@ std::vector<double> foldBands(const TriMesh& m, const FoldTargets& folds) {
 Solve solveOnce(const Sketch& sketch, const ModelMesh& model, const FoldTargets& folds, const std::vector<double>& fold_bands, TriMesh& m,
                 const PolishConstraints& c, const std::vector<char>& active, double leeway_mm, double defect_scale_rad, int iterations,
                 int threads, double seconds) {
-  std::vector<Eigen::Vector3d> x = positions(m);
+  std::vector<Eigen::Vector3d> x = vertexPositions(m);
   ceres::Problem problem;
   auto besideSliver = [&](TriMesh::VertexHandle v) {
     for (auto f : m.vf_range(v)) {
@@ -379,7 +368,7 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
   if (interior == 0) return result;
   const int budget = iterationBudget(interior);
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<Eigen::Vector3d> before = positions(m);
+  const std::vector<Eigen::Vector3d> before = vertexPositions(m);
   PolishConstraints c = polishConstraints(sketch, m, constraints, selection);
   const std::vector<double> fold_bands = foldBands(m, folds);
   result.ran = true;
@@ -390,7 +379,7 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
     if (left <= 0) break;
     const bool last_scale = round >= scales - 1;
     const int iterations = std::min(budget - used, std::max(10, budget / (scales + 1)));
-    const std::vector<Eigen::Vector3d> round_start = positions(m);
+    const std::vector<Eigen::Vector3d> round_start = vertexPositions(m);
     const std::vector<char> active =
         round == 0 ? std::vector<char>(m.n_vertices(), 1) : activeRegion(model, sketch.settings.developable_threshold_deg_per_m2);
     const Solve s = solveOnce(sketch, model, folds, fold_bands, m, c, active, options.protrusion_leeway_mm,
@@ -403,7 +392,7 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
     // that triangle's vertices held (a few times at most, outside the budget); the rounds before
     // it stand.
     if (const std::vector<int> bad = foldedVertices(m, before); !bad.empty()) {
-      setPositions(m, round_start);
+      setVertexPositions(m, round_start);
       c = before_activation;
       for (int v : bad) {
         auto& n = c.normals[static_cast<size_t>(v)];
@@ -424,7 +413,7 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
   }
   if (!foldedVertices(m, before).empty()) {  // a safety net: the rounds undo their own folds
     result.folded = true;
-    setPositions(m, before);
+    setVertexPositions(m, before);
   }
   return result;
 }

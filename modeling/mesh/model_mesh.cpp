@@ -35,6 +35,18 @@ void ModelMesh::findProperties() {
     addProperties();
 }
 
+std::vector<Eigen::Vector3d> vertexPositions(const TriMesh& mesh) {
+  std::vector<Eigen::Vector3d> p;
+  p.reserve(mesh.n_vertices());
+  for (auto v : mesh.vertices()) p.push_back(toEigen(mesh.point(v)));
+  return p;
+}
+
+void setVertexPositions(TriMesh& mesh, const std::vector<Eigen::Vector3d>& positions) {
+  for (auto v : mesh.vertices()) mesh.set_point(v, {positions[v.idx()].x(), positions[v.idx()].y(), positions[v.idx()].z()});
+  mesh.update_normals();
+}
+
 std::array<Eigen::Vector3d, 3> faceCorners(const TriMesh& mesh, TriMesh::FaceHandle f) {
   auto it = mesh.cfv_iter(f);
   const Eigen::Vector3d a = toEigen(mesh.point(*it)), b = toEigen(mesh.point(*++it)), c = toEigen(mesh.point(*++it));

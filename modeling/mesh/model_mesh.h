@@ -73,6 +73,10 @@ class ModelMesh {
   OpenMesh::EPropHandleT<FeatureTag> edge_feature_;
 };
 
+// Every vertex's position in vertex order (world mm), and back (face normals updated).
+std::vector<Eigen::Vector3d> vertexPositions(const TriMesh& mesh);
+void setVertexPositions(TriMesh& mesh, const std::vector<Eigen::Vector3d>& positions);
+
 // The corners of a face, in the face's order (world mm).
 std::array<Eigen::Vector3d, 3> faceCorners(const TriMesh& mesh, TriMesh::FaceHandle f);
 // Twice a triangle's area over its longest edge squared: about its smallest height as a share of

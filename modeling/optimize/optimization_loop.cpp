@@ -14,18 +14,6 @@
 namespace sf {
 namespace {
 
-std::vector<Eigen::Vector3d> positions(const TriMesh& m) {
-  std::vector<Eigen::Vector3d> p;
-  p.reserve(m.n_vertices());
-  for (auto v : m.vertices()) p.push_back({m.point(v)[0], m.point(v)[1], m.point(v)[2]});
-  return p;
-}
-
-void setPositions(TriMesh& m, const std::vector<Eigen::Vector3d>& p) {
-  for (auto v : m.vertices()) m.set_point(v, {p[v.idx()].x(), p[v.idx()].y(), p[v.idx()].z()});
-  m.update_normals();
-}
-
 // After the loop, vertices beyond an outline by more than this are pulled back (a margin under
 // the report's kProtrusionTolerance_mm).
 constexpr double kPullBackTolerance_mm = 0.02;
@@ -68,13 +56,13 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
   for (int it = 0; it < options.max_iterations; ++it) {
     if (options.cancelled && options.cancelled()) return result;  // ok stays false; the caller says why
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<Eigen::Vector3d> before = positions(M.mesh);
+    const std::vector<Eigen::Vector3d> before = vertexPositions(M.mesh);
     // A system that cannot be factored ends the loop, not the run: the model stays the best
     // iteration so far (or the draft), and the report says so.
     auto stopHere = [&](const char* system) {
       diag.warning(Code::LoopStopped, std::string("The ") + system + " system could not be solved at iteration " + std::to_string(it + 1) +
                                           "; the model is the best before it.");
-      setPositions(M.mesh, before);
+      setVertexPositions(M.mesh, before);
     };
     StageClock clock;
     LoopStageTimes& st = result.stages;
@@ -94,11 +82,11 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       stopHere("developability");
       break;
     }
-    setPositions(M.mesh, *developed);
+    setVertexPositions(M.mesh, *developed);
     flattenLocally(M, tess.constraints, folds.in_fold, options.threshold_deg_per_m2);
     clock.lap(st.local_flattening);
     // (b) Silhouettes: select s-edges on H against M, pull them back.
-    auto selection = silhouette_candidates.select(positions(M.mesh));
+    auto selection = silhouette_candidates.select(vertexPositions(M.mesh));
     clock.lap(st.zippering);
     auto matched = matchSilhouettes(solver, M.mesh, H, selection, tess.constraints);
     clock.lap(st.matching);
@@ -106,7 +94,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       stopHere("silhouette matching");
       break;
     }
-    setPositions(M.mesh, *matched);
+    setVertexPositions(M.mesh, *matched);
     const double percent = measureDevelopability(M, options.threshold_deg_per_m2).percent_developable;
     clock.lap(st.measuring);
     result.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -127,7 +115,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
   // most developable one that can be pulled back within it is kept instead; if none can, the best.
   std::stable_sort(iterates.begin(), iterates.end(), [](const Iterate& a, const Iterate& b) { return a.percent > b.percent; });
   auto pullBack = [&](const Iterate& it, ConstraintFigures& figures) {
-    setPositions(M.mesh, it.positions);
+    setVertexPositions(M.mesh, it.positions);
     const int rounds = pullBackProtrusions(solver, M.mesh, H, sketch, it.selection, tess.constraints, kPullBackTolerance_mm, kProtrusionRounds);
     figures = measureConstraints(sketch, M, it.selection);
     return std::make_pair(rounds, figures.silhouette_max_protrusion_mm <= kProtrusionTolerance_mm);
@@ -137,7 +125,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
     result.selection = iterates.front().selection;
     result.protrusion_rounds = best_rounds;
     if (!best_within) {
-      const std::vector<Eigen::Vector3d> best_pulled = positions(M.mesh);
+      const std::vector<Eigen::Vector3d> best_pulled = vertexPositions(M.mesh);
       bool kept = false;
       for (size_t k = 1; k < iterates.size() && !kept; ++k) {
         ConstraintFigures figures;
@@ -148,7 +136,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
         result.protrusion_rounds += rounds;
         result.constraints = figures;
       }
-      if (!kept) setPositions(M.mesh, best_pulled);  // none could be: the best, pulled back as far as it goes
+      if (!kept) setVertexPositions(M.mesh, best_pulled);  // none could be: the best, pulled back as far as it goes
     }
   } else {
     result.constraints = measureConstraints(sketch, M, {});

@@ -162,11 +162,20 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
       }
       result.times.polish_s = secondsSince(tp);
     }
-    // The report's figures are those measured on the final mesh (above).
-    warnUnmetConstraints(result.constraints, result.diag);
     // Stage 4: the patterns. A panel that cannot be flattened is an error of the sketch (it
     // needs a seam), but the model and the other patterns are still results.
     result.unfolding = unfoldModel(result.model, result.developability.defect_deg_per_m2, &sketch);
+    if (options.refine_iterations > 0) {
+      result.refinement = refineTowardPatterns(sketch, result.tessellation, result.loop.selection, result.developability.defect_deg_per_m2,
+                                               options.refine_iterations, result.model, result.unfolding);
+      result.times.refine_s = result.refinement.seconds;
+      result.developability = measureDevelopability(result.model, threshold);
+      result.constraints = measureConstraints(sketch, result.model, result.loop.selection);
+      say("refine: " + std::to_string(result.refinement.iterations) + " iteration(s), mean edge error " +
+          std::to_string(result.refinement.mean_edge_error.front()) + " -> " + std::to_string(result.refinement.mean_edge_error[static_cast<size_t>(result.refinement.kept_iteration)]));
+    }
+    // The report's figures are those measured on the final mesh (above).
+    warnUnmetConstraints(result.constraints, result.diag);
     result.diag.append(result.unfolding.diag);
     result.times.unfold_s = result.unfolding.seconds;
     if (options.suggest_seams) {

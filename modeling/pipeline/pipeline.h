@@ -9,6 +9,7 @@
 #include "develop/developability_polish.h"
 #include "hull/visual_hull.h"
 #include "optimize/optimization_loop.h"
+#include "refine/pattern_refinement.h"
 #include "silhouette/constraint_figures.h"
 #include "tessellate/tessellation.h"
 #include "suggest/cut_suggestion.h"
@@ -27,6 +28,7 @@ struct PipelineOptions {
   int max_iterations = -1;  // >= 0 overrides settings.max_iterations
   int threads = 2;          // for the stages that run in parallel (the Ceres polish)
   bool polish = false;      // run the Ceres polish after the loop (slow; raises percent_developable, not the patterns)
+  int refine_iterations = 0;  // > 0: refine the model toward its patterns, at most this many solves (refine/pattern_refinement.h)
   bool suggest_seams = false;  // suggest seams and darts for the distorted patterns (suggest/cut_suggestion.h)
   bool initialize_only = false;  // stop after the draft model (benchmarks of the initialization)
   std::function<void(const std::string&)> progress;  // one line per stage; may be empty
@@ -43,6 +45,7 @@ struct StageTimes {
   double initialize_s = 0;  // the whole initialization stage
   std::vector<double> per_iteration_s;  // the optimization loop
   double polish_s = 0;
+  double refine_s = 0;      // the refinement toward the patterns, its unfoldings included
   double unfold_s = 0;      // cutting, flattening, measuring and laying out the patterns
   double suggest_s = 0;     // the seam suggestions (each tried cut unfolds the model again)
   double total_s = 0;
@@ -62,6 +65,7 @@ struct PipelineResult {
   LoopResult loop;
   double loop_percent_developable = 0;    // before the polish
   PolishResult polish;
+  RefinementResult refinement;            // with PipelineOptions::refine_iterations
   ConstraintFigures constraints;          // of `model`
   UnfoldResult unfolding;                 // the patterns of `model`
   CutSuggestions suggestions;             // with PipelineOptions::suggest_seams: the cuts and the pieces they give

@@ -1,6 +1,7 @@
 // sketchfold-cli: the sketchfold pipeline without a window (shared/spec/CLI-AND-REPORT.md).
 #include "app/cli/flatten_command.h"
 #include "app/cli/run_command.h"
+#include "pipeline/memory_use.h"
 
 #include <QGuiApplication>
 
@@ -122,6 +123,7 @@ int run(int argc, char** argv, const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sf::keepFreedMemoryForReuse();
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) return usageError("no command given");
   if (args[0] == "--help" || args[0] == "-h") {

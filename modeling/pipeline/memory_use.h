@@ -3,6 +3,13 @@
 
 namespace sf {
 
+// Asks the C library to keep freed memory for the next allocations instead of giving it back to
+// the system at once: glibc hands blocks over its threshold (128 kB at first) to mmap and returns
+// them on free, so every stage's large vectors and factorizations fault in fresh pages (a tenth of
+// the doctor bag's run; the boot's pipeline 290 -> 250 ms). Blocks under 256 MB then come from the
+// heap, which is trimmed only past 512 MB free. For a process's main(), before the first run.
+void keepFreedMemoryForReuse();
+
 // Resident set size of this process in MB (Linux /proc/self/statm); 0 where unknown.
 double residentMegabytes();
 

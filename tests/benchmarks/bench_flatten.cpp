@@ -11,6 +11,7 @@
 #include "io/write_report.h"
 #include "pipeline/flatten_model.h"
 #include "support/grid_meshes.h"
+#include "pipeline/memory_use.h"
 
 #include <QTemporaryDir>
 
@@ -52,6 +53,7 @@ std::vector<std::string> defaultModels(const QTemporaryDir& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sf::keepFreedMemoryForReuse();
   QTemporaryDir dir;
   std::vector<std::string> files(argv + 1, argv + argc);
   if (files.empty()) files = defaultModels(dir);

@@ -2,6 +2,7 @@
 // about 2k, 8k and 32k vertices. Prints figures; asserts nothing about time.
 #include "pipeline/pipeline.h"
 #include "support/examples.h"
+#include "pipeline/memory_use.h"
 
 #include <chrono>
 #include <cstdio>
@@ -9,6 +10,7 @@
 using namespace sf;
 
 int main() {
+  sf::keepFreedMemoryForReuse();
   const std::optional<Sketch> boot = test::readExample("boot");
   if (!boot) return 1;
   std::printf("boot initialization (median of 3 runs per size)\n");

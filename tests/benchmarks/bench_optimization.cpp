@@ -5,6 +5,7 @@
 // minutes): build/bin/bench_optimization [vertices ...].
 #include "pipeline/pipeline.h"
 #include "support/examples.h"
+#include "pipeline/memory_use.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -15,6 +16,7 @@
 using namespace sf;
 
 int main(int argc, char** argv) {
+  sf::keepFreedMemoryForReuse();
   // Sizes to run (vertices asked), default 2k, 8k and 32k.
   std::vector<int> sizes;
   for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));

@@ -6,6 +6,7 @@
 //   build/bin/bench_pipeline [--quick]   (--quick: one run each, no 32k; what ctest runs)
 #include "pipeline/pipeline.h"
 #include "support/examples.h"
+#include "pipeline/memory_use.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -44,6 +45,7 @@ double processSeconds(const Case& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sf::keepFreedMemoryForReuse();
   QCoreApplication app(argc, argv);
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const int runs = quick ? 1 : 3;

@@ -7,6 +7,7 @@
 #include "unfold/lscm.h"
 #include "unfold/panel_cut.h"
 #include "unfold/pattern_figures.h"
+#include "pipeline/memory_use.h"
 
 #include <chrono>
 #include <cstdio>
@@ -22,6 +23,7 @@ double since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 int main() {
+  sf::keepFreedMemoryForReuse();
   std::printf("unfolding a spherical cap (radius 100 mm, 120 mm square), ABF++ vs CGAL LSCM\n");
   std::printf("%8s | %9s %9s %6s %10s %9s %6s %7s | %9s %10s %9s %6s\n", "faces", "abf_ms", "angles_ms", "newton", "residual", "mean_deg",
               "max", "flips", "lscm_ms", "mean_deg", "max", "flips");

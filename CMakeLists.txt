@@ -37,6 +37,8 @@ find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Test)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage FiltersCore
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle)
 find_package(X11 REQUIRED)                    # the error map checks for a display before VTK does
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Clipper REQUIRED IMPORTED_TARGET polyclipping)  # the cutting patterns' allowances
 
 add_subdirectory(modeling)
 add_subdirectory(io)

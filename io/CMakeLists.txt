@@ -10,6 +10,8 @@ add_library(sketchfold_io STATIC
   write_patterns_svg.cpp
   write_patterns_pdf.cpp
   write_patterns_dxf.cpp
+  cutting_drawing.cpp
+  write_cutting_tiles.cpp
   errormap_scene.cpp
   render_errormap.cpp
   pattern_painter.cpp

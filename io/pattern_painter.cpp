@@ -22,6 +22,7 @@ QPen penFor(SheetPolyline::Style s) {
       break;
     case SheetPolyline::Style::Grain: pen.setColor(QColor(0x44, 0x44, 0x44)), pen.setWidthF(0.3); break;
     case SheetPolyline::Style::Bar: pen.setWidthF(0.4); break;
+    case SheetPolyline::Style::Notch: break;
   }
   return pen;
 }

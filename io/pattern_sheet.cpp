@@ -1,5 +1,7 @@
 #include "io/pattern_sheet.h"
 
+#include "cutting/cutting_pattern.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -39,7 +41,7 @@ void addPattern(const Pattern& p, const std::vector<double>& defect, double thre
     if (l.kind == PatternLine::Kind::Cut) continue;  // drawn by the outline
     sheet.lines.push_back({{at(l.a), at(l.b)}, l.kind == PatternLine::Kind::Sew ? SheetPolyline::Style::Sew : SheetPolyline::Style::Fold, false, p.name});
   }
-  const auto grain = grainline(p);
+  const auto grain = grainline(p.uv);
   sheet.lines.push_back({{grain[0] + shift, grain[1] + shift}, SheetPolyline::Style::Grain, false, p.name});
   // The label says how far the piece is from its surface, unscaled (CLI-AND-REPORT.md's area_error).
   char fidelity[48];
@@ -50,12 +52,7 @@ void addPattern(const Pattern& p, const std::vector<double>& defect, double thre
 void addScaleBarAndLegend(double threshold, PatternSheet& sheet) {
   const double y = 12;
   const double x0 = 20;
-  sheet.lines.push_back({{{x0, y}, {x0 + kScaleBarMm, y}}, SheetPolyline::Style::Bar, false, {}});
-  for (int k = 0; k <= 10; ++k) {
-    const double x = x0 + k * kScaleBarMm / 10, tick = k % 5 == 0 ? 4 : 2;
-    sheet.lines.push_back({{{x, y}, {x, y + tick}}, SheetPolyline::Style::Bar, false, {}});
-  }
-  sheet.texts.push_back({{x0, y - 7}, 4, "100 mm at 1:1 - check with a ruler"});
+  addScaleBar({x0, y}, sheet);
   // Legend: a ramp of D(V) from the threshold to threshold * 10^5, log scale.
   const double lx = x0 + kScaleBarMm + 30, lw = 120, lh = 6;
   const int steps = 50;
@@ -73,11 +70,14 @@ void addScaleBarAndLegend(double threshold, PatternSheet& sheet) {
 
 }  // namespace
 
-std::array<Eigen::Vector2d, 2> grainline(const Pattern& p) {
-  const Eigen::Vector2d lo = p.uv.colwise().minCoeff().transpose(), hi = p.uv.colwise().maxCoeff().transpose();
-  const Eigen::Vector2d mid = 0.5 * (lo + hi);
-  const double half = 0.3 * (hi.y() - lo.y());
-  return {Eigen::Vector2d(mid.x(), mid.y() - half), Eigen::Vector2d(mid.x(), mid.y() + half)};
+void addScaleBar(const Eigen::Vector2d& at, PatternSheet& sheet) {
+  const double x0 = at.x(), y = at.y();
+  sheet.lines.push_back({{{x0, y}, {x0 + kScaleBarMm, y}}, SheetPolyline::Style::Bar, false, {}});
+  for (int k = 0; k <= 10; ++k) {
+    const double x = x0 + k * kScaleBarMm / 10, tick = k % 5 == 0 ? 4 : 2;
+    sheet.lines.push_back({{{x, y}, {x, y + tick}}, SheetPolyline::Style::Bar, false, {}});
+  }
+  sheet.texts.push_back({{x0, y - 7}, 4, "100 mm at 1:1 - check with a ruler"});
 }
 
 Eigen::Vector2d labelPosition(const Pattern& p) {

@@ -15,7 +15,7 @@ namespace sf::io {
 using Rgb = std::array<unsigned char, 3>;
 
 struct SheetPolyline {
-  enum class Style { Cut, Sew, Fold, Grain, Bar };
+  enum class Style { Cut, Sew, Fold, Grain, Bar, Notch };
   std::vector<Eigen::Vector2d> points;
   Style style = Style::Cut;
   bool closed = false;
@@ -34,6 +34,7 @@ struct SheetText {
 };
 
 struct PatternSheet {
+  std::string title = "sketchfold patterns, 1:1, millimetres";
   double width_mm = 0, height_mm = 0;
   std::vector<SheetTriangle> fills;
   std::vector<SheetPolyline> lines;
@@ -42,9 +43,8 @@ struct PatternSheet {
 
 inline constexpr double kScaleBarMm = 100;
 
-// A pattern's grainline on the sheet (mm, as its uv): vertical, the front view's up, through the
-// middle of its extent and 60 % of its height long.
-std::array<Eigen::Vector2d, 2> grainline(const Pattern& pattern);
+// A 100 mm scale bar with 10 mm ticks, its left end at `at`, and its caption under it.
+void addScaleBar(const Eigen::Vector2d& at, PatternSheet& sheet);
 // Where its name is written: just above its extent's top left corner.
 Eigen::Vector2d labelPosition(const Pattern& pattern);
 

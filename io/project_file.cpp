@@ -103,6 +103,9 @@ class ObjectReader {
   std::set<std::string> known_;
 };
 
+bool validAllowance(double x) { return x >= 0 && x <= kMaxAllowance_mm; }
+constexpr const char* kAllowanceRule = "an allowance from 0 to 50 mm";
+
 void readMaterial(const Json& j, Project& p, Diagnostics& diag) {
   if (!j.is_object()) return diag.error(Code::WrongType, "\"material\" must be an object.", {}, "/material");
   ObjectReader r(j, "/material", diag);
@@ -110,6 +113,14 @@ void readMaterial(const Json& j, Project& p, Diagnostics& diag) {
            "a thickness above 0 and at most 50 mm");
   r.number("fold_angle_deg", p.sketch.material.fold_angle_deg, [](double x) { return x > 0 && x < 180; },
            "an angle between 0 and 180 degrees");
+  if (const Json* name = r.get("name")) {
+    if (name->is_string()) p.sketch.material.name = name->get<std::string>();
+    else r.wrongType("name", "text", *name);
+  }
+  for (auto [key, value] : {std::pair{"seam_allowance_mm", &p.sketch.material.seam_allowance_mm},
+                            std::pair{"folded_allowance_mm", &p.sketch.material.folded_allowance_mm},
+                            std::pair{"lasting_allowance_mm", &p.sketch.material.lasting_allowance_mm}})
+    r.number(key, *value, validAllowance, kAllowanceRule);
   r.keepUnknown(p.unknown.material);
 }
 
@@ -237,10 +248,67 @@ void readStroke(const Json& j, const std::string& path, View v, Project& p, Diag
       if (!unknown.empty()) p.unknown.fold[id] = unknown;
     }
   }
+  if (const Json* edge = r.get("edge")) {
+    if (s.type != StrokeType::Border) r.badValue("edge", who + " has an \"edge\" finish, which only a border stroke can have.");
+    else if (*edge == "raw") s.edge = EdgeFinish::Raw;
+    else if (*edge == "folded") s.edge = EdgeFinish::Folded;
+    else if (*edge == "lasting") s.edge = EdgeFinish::Lasting;
+    else r.badValue("edge", who + " has edge " + edge->dump() + "; it must be \"raw\", \"folded\" or \"lasting\".");
+  }
+  if (r.get("allowance_mm")) {
+    if (s.type != StrokeType::Border && s.type != StrokeType::Seam) {
+      r.badValue("allowance_mm", who + " has an allowance, which only a border or a seam can have.");
+    } else {
+      double allowance = -1;
+      r.number("allowance_mm", allowance, validAllowance, kAllowanceRule);
+      if (validAllowance(allowance)) s.allowance_mm = allowance;
+    }
+  }
   Json unknown = Json::object();
   r.keepUnknown(unknown);
   if (!unknown.empty()) p.unknown.stroke[id] = unknown;
   p.sketch.view(v).strokes.push_back(std::move(s));
+}
+
+void readPiece(const Json& j, const std::string& path, Project& p, Diagnostics& diag) {
+  if (!j.is_object()) return diag.error(Code::WrongType, "The piece at " + path + " must be an object.", {}, path);
+  ObjectReader r(j, path, diag);
+  PieceLabel piece;
+  std::string who = "The piece at " + path;
+  if (const Json* name = r.get("name")) {
+    if (name->is_string() && !name->get<std::string>().empty()) piece.name = name->get<std::string>(), who = "Piece '" + piece.name + "'";
+    else r.wrongType("name", "the piece's name", *name);
+  } else {
+    r.missing("name", who);
+  }
+  if (const Json* view = r.get("view")) {
+    const auto v = view->is_string() ? viewFromName(view->get<std::string>()) : std::nullopt;
+    if (v) piece.view = *v;
+    else r.badValue("view", who + " is in view " + view->dump() + "; it must be \"front\", \"side\" or \"top\".");
+  } else {
+    r.missing("view", who);
+  }
+  if (const Json* point = r.get("point")) {
+    if (point->is_array() && point->size() == 2 && (*point)[0].is_number() && (*point)[1].is_number() &&
+        std::isfinite((*point)[0].get<double>()) && std::isfinite((*point)[1].get<double>()))
+      piece.point = {(*point)[0].get<double>(), (*point)[1].get<double>()};
+    else
+      r.badValue("point", who + ": \"point\" is " + point->dump() + "; it must be a pair [u, v] of millimetres.");
+  } else {
+    r.missing("point", who);
+  }
+  double quantity = 1;
+  r.number("quantity", quantity, [](double x) { return x >= 1 && x <= 1000 && x == std::floor(x); }, "a whole number from 1 to 1000");
+  piece.quantity = static_cast<int>(quantity);
+  Json unknown = Json::object();
+  r.keepUnknown(unknown);
+  if (!unknown.empty()) p.unknown.piece[piece.name] = unknown;
+  p.sketch.pieces.push_back(std::move(piece));
+}
+
+void readPieces(const Json& j, Project& p, Diagnostics& diag) {
+  if (!j.is_array()) return diag.error(Code::WrongType, "\"pieces\" must be a list of pieces.", {}, "/pieces");
+  for (size_t i = 0; i < j.size(); ++i) readPiece(j[i], "/pieces/" + std::to_string(i), p, diag);
 }
 
 void readView(const Json& j, View v, Project& p, Diagnostics& diag) {
@@ -363,6 +431,11 @@ LoadResult parseProject(const std::string& text, SketchCheck check) {
     diag.error(Code::UnsupportedUnits, "\"units\" is " + units->dump() + "; version 1 projects are in \"mm\".", {}, "/units");
   if (const Json* m = r.get("material")) readMaterial(*m, p, diag);
   if (const Json* s = r.get("settings")) readSettings(*s, p, diag);
+  if (const Json* size = r.get("size")) {
+    if (size->is_string()) p.sketch.size = size->get<std::string>();
+    else r.wrongType("size", "text", *size);
+  }
+  if (const Json* pieces = r.get("pieces")) readPieces(*pieces, p, diag);
   const Json* views = r.get("views");
   if (!views) {
     r.missing("views", "The project");
@@ -432,8 +505,23 @@ std::string serializeProject(const Project& project) {
   root["name"] = sk.name;
   root["units"] = "mm";
   Json material = {{"thickness_mm", sk.material.thickness_mm}, {"fold_angle_deg", sk.material.fold_angle_deg}};
+  if (!sk.material.name.empty()) material["name"] = sk.material.name;
+  material["seam_allowance_mm"] = sk.material.seam_allowance_mm;
+  material["folded_allowance_mm"] = sk.material.folded_allowance_mm;
+  material["lasting_allowance_mm"] = sk.material.lasting_allowance_mm;
   appendUnknown(material, u.material);
   root["material"] = material;
+  if (!sk.size.empty()) root["size"] = sk.size;
+  if (!sk.pieces.empty()) {
+    Json pieces = Json::array();
+    for (const PieceLabel& piece : sk.pieces) {
+      Json pj = {{"name", piece.name}, {"view", viewName(piece.view)}, {"point", Json::array({piece.point.x(), piece.point.y()})},
+                 {"quantity", piece.quantity}};
+      if (auto it = u.piece.find(piece.name); it != u.piece.end()) appendUnknown(pj, it->second);
+      pieces.push_back(pj);
+    }
+    root["pieces"] = pieces;
+  }
   Json settings = {{"target_edge_mm", sk.settings.target_edge_mm},
                    {"max_iterations", sk.settings.max_iterations},
                    {"developable_threshold_deg_per_m2", sk.settings.developable_threshold_deg_per_m2}};
@@ -455,6 +543,8 @@ std::string serializeProject(const Project& project) {
     for (const Stroke& s : vs.strokes) {
       Json sj = {{"id", s.id}, {"type", strokeTypeName(s.type)}, {"closed", s.closed}, {"points", pointsJson(s.points)}};
       if (!s.pair.empty()) sj["pair"] = s.pair;
+      if (s.type == StrokeType::Border && s.edge != EdgeFinish::Raw) sj["edge"] = s.edge == EdgeFinish::Folded ? "folded" : "lasting";
+      if (s.allowance_mm) sj["allowance_mm"] = *s.allowance_mm;
       auto fold_unknown = u.fold.find(s.id);
       if (s.type == StrokeType::Fold || fold_unknown != u.fold.end()) {
         Json fold = Json::object();

@@ -25,6 +25,7 @@ struct UnknownFields {
   std::array<Json, 3> background{Json::object(), Json::object(), Json::object()};
   std::map<std::string, Json> stroke;        // by stroke id
   std::map<std::string, Json> fold;          // by stroke id, unknown keys of "fold"
+  std::map<std::string, Json> piece;         // by piece name
 };
 
 struct Project {

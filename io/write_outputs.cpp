@@ -1,5 +1,6 @@
 #include "io/write_outputs.h"
 
+#include "io/cutting_drawing.h"
 #include "io/pattern_sheet.h"
 #include "io/render_errormap.h"
 #include "io/write_mesh.h"
@@ -20,11 +21,15 @@ bool writeRunOutputs(const RunOutputs& run, const std::string& out_dir, Diagnost
   std::string error;
   auto files = std::async(std::launch::async, [&] {
     const PatternSheet sheet = buildPatternSheet(*run.unfolding, *run.defect, run.threshold);
+    const PatternSheet cutting = drawCuttingSheet(*run.cutting);
     return writeObj(*run.model, *run.sketch, file("model.obj"), error) &&
            writePly(*run.model, *run.sketch, *run.defect, file("model.ply"), error) &&
            writeVtp(*run.model, *run.sketch, *run.defect, file("model.vtp"), error) &&
            writePatternsSvg(sheet, file("patterns.svg"), error) && writePatternsPdf(sheet, file("patterns.pdf"), error) &&
-           writePatternsDxf(*run.unfolding, file("patterns.dxf"), error);
+           writePatternsSvg(cutting, file("cutting.svg"), error) && writePatternsPdf(cutting, file("cutting.pdf"), error) &&
+           writeTiledPdf(cutting, Paper::A4, file("cutting-a4.pdf"), error) &&
+           writeTiledPdf(cutting, Paper::Letter, file("cutting-letter.pdf"), error) &&
+           writePatternsDxf(*run.cutting, file("patterns.dxf"), error);
   });
   std::string render_error;
   const bool rendered = run.render_errormap &&

@@ -1,8 +1,10 @@
 // Every output file of a run into one folder (CLI-AND-REPORT.md): model.obj, model.ply,
-// model.vtp, patterns.svg, patterns.pdf, patterns.dxf, errormap.png. report.json is written by
+// model.vtp, patterns.svg, patterns.pdf (the diagnostic sheet), cutting.svg, cutting.pdf,
+// cutting-a4.pdf, cutting-letter.pdf, patterns.dxf (the cutting sheet), errormap.png. report.json is written by
 // the caller, last, so it can list what happened here.
 #pragma once
 
+#include "cutting/cutting_pattern.h"
 #include "diagnostics/diagnostic.h"
 #include "mesh/model_mesh.h"
 #include "unfold/unfolding.h"
@@ -17,6 +19,7 @@ struct RunOutputs {
   const Sketch* sketch = nullptr;
   const std::vector<double>* defect = nullptr;  // D(V) per model vertex (deg/m^2)
   const UnfoldResult* unfolding = nullptr;
+  const CuttingSheet* cutting = nullptr;
   double threshold = 5;                         // developable_threshold_deg_per_m2
   bool render_errormap = true;                  // false when no display could be found (see `why`)
   std::string no_render_reason;

@@ -8,7 +8,7 @@ namespace sf::io {
 namespace {
 
 // ASTM D6673 / AAMA layer numbers.
-constexpr int kBoundaryLayer = 1, kGrainLayer = 7, kFoldLayer = 8, kSewLayer = 14;
+constexpr int kBoundaryLayer = 1, kNotchLayer = 4, kGrainLayer = 7, kFoldLayer = 8, kSewLayer = 14;
 
 struct Dxf {
   std::ostringstream s;
@@ -27,17 +27,39 @@ struct Dxf {
     point(10, a);
     point(11, b);
   }
+  void polyline(int layer, const std::vector<Eigen::Vector2d>& points, bool closed) {
+    pair(0, "POLYLINE");
+    pair(8, std::to_string(layer));
+    pair(66, 1);
+    pair(70, closed ? 1 : 0);
+    point(10, Eigen::Vector2d::Zero());
+    for (const Eigen::Vector2d& q : points) {
+      pair(0, "VERTEX");
+      pair(8, std::to_string(layer));
+      point(10, q);
+    }
+    pair(0, "SEQEND");
+    pair(8, std::to_string(layer));
+  }
+  void text(int layer, const Eigen::Vector2d& at, double height, const std::string& value) {
+    pair(0, "TEXT");
+    pair(8, std::to_string(layer));
+    point(10, at);
+    pair(40, height);
+    pair(1, value);
+  }
 };
 
-std::string blockName(const std::string& piece) {
-  std::string name;
+// Unique per piece (two pieces may share a name), and plain ASCII.
+std::string blockName(size_t index, const std::string& piece) {
+  std::string name = std::to_string(index) + "_";
   for (char c : piece) name += (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
   return "PIECE_" + name;
 }
 
 }  // namespace
 
-bool writePatternsDxf(const UnfoldResult& u, const std::string& path, std::string& error) {
+bool writePatternsDxf(const CuttingSheet& cutting, const std::string& path, std::string& error) {
   Dxf d;
   d.pair(0, "SECTION");
   d.pair(2, "HEADER");
@@ -50,8 +72,8 @@ bool writePatternsDxf(const UnfoldResult& u, const std::string& path, std::strin
   d.pair(2, "TABLES");
   d.pair(0, "TABLE");
   d.pair(2, "LAYER");
-  d.pair(70, 4);
-  for (int layer : {kBoundaryLayer, kGrainLayer, kFoldLayer, kSewLayer}) {
+  d.pair(70, 5);
+  for (int layer : {kBoundaryLayer, kNotchLayer, kGrainLayer, kFoldLayer, kSewLayer}) {
     d.pair(0, "LAYER");
     d.pair(2, std::to_string(layer));
     d.pair(70, 0);
@@ -62,49 +84,33 @@ bool writePatternsDxf(const UnfoldResult& u, const std::string& path, std::strin
   d.pair(0, "ENDSEC");
   d.pair(0, "SECTION");
   d.pair(2, "BLOCKS");
-  for (const Pattern& p : u.patterns) {
-    auto at = [&](int v) { return Eigen::Vector2d(p.uv.row(v).transpose()); };
+  for (size_t i = 0; i < cutting.pieces.size(); ++i) {
+    const CuttingPiece& p = cutting.pieces[i];
     d.pair(0, "BLOCK");
     d.pair(8, "0");
-    d.pair(2, blockName(p.name));
+    d.pair(2, blockName(i, p.name));
     d.pair(70, 0);
     d.point(10, Eigen::Vector2d::Zero());
-    d.pair(3, blockName(p.name));
-    for (const auto& loop : p.panel.boundary_loops) {
-      d.pair(0, "POLYLINE");
-      d.pair(8, std::to_string(kBoundaryLayer));
-      d.pair(66, 1);
-      d.pair(70, 1);  // closed
-      d.point(10, Eigen::Vector2d::Zero());
-      for (int v : loop) {
-        d.pair(0, "VERTEX");
-        d.pair(8, std::to_string(kBoundaryLayer));
-        d.point(10, at(v));
-      }
-      d.pair(0, "SEQEND");
-      d.pair(8, std::to_string(kBoundaryLayer));
-    }
-    for (const PatternLine& l : p.lines) {
-      if (l.kind == PatternLine::Kind::Sew) d.line(kSewLayer, at(l.a), at(l.b));
-      else if (l.kind == PatternLine::Kind::Fold) d.line(kFoldLayer, at(l.a), at(l.b));
-    }
-    const auto grain = grainline(p);
-    d.line(kGrainLayer, grain[0], grain[1]);
-    d.pair(0, "TEXT");
-    d.pair(8, std::to_string(kBoundaryLayer));
-    d.point(10, labelPosition(p));
-    d.pair(40, 5.0);
-    d.pair(1, "Piece Name: " + p.name);
+    d.pair(3, blockName(i, p.name));
+    d.polyline(kBoundaryLayer, p.cut_line, true);
+    d.polyline(kSewLayer, p.sew_line, true);
+    for (const Notch& notch : p.notches) d.polyline(kNotchLayer, notchShape(notch, cutting.options), false);
+    for (const auto& fold : p.folds) d.polyline(kFoldLayer, fold, false);
+    d.line(kGrainLayer, p.grainline[0], p.grainline[1]);
+    const std::string quantity = std::to_string(p.quantity) + (p.mirrored ? " (pair)" : "");
+    const std::pair<const char*, std::string> texts[] = {
+        {"Piece Name: ", p.name}, {"Size: ", cutting.size}, {"Quantity: ", quantity}, {"Material: ", cutting.material}};
+    for (size_t k = 0; k < 4; ++k) d.text(kBoundaryLayer, p.label_at - Eigen::Vector2d(0, 6.0 * static_cast<double>(k)), 4.0, texts[k].first + texts[k].second);
     d.pair(0, "ENDBLK");
     d.pair(8, "0");
   }
   d.pair(0, "ENDSEC");
   d.pair(0, "SECTION");
   d.pair(2, "ENTITIES");
-  for (const Pattern& p : u.patterns) {
+  for (size_t i = 0; i < cutting.pieces.size(); ++i) {
     d.pair(0, "INSERT");
     d.pair(8, "0");
-    d.pair(2, blockName(p.name));
+    d.pair(2, blockName(i, cutting.pieces[i].name));
     d.point(10, Eigen::Vector2d::Zero());
   }
   d.pair(0, "ENDSEC");

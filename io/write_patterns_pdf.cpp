@@ -18,7 +18,7 @@ bool writePatternsPdf(const PatternSheet& sheet, const std::string& path, std::s
   }
   {
     QPdfWriter pdf(&file);
-    pdf.setTitle("sketchfold patterns, 1:1");
+    pdf.setTitle(QString::fromStdString(sheet.title));
     pdf.setCreator("sketchfold");
     pdf.setPageSize(QPageSize(QSizeF(sheet.width_mm, sheet.height_mm), QPageSize::Millimeter, "sheet", QPageSize::ExactMatch));
     pdf.setPageMargins(QMarginsF(0, 0, 0, 0));

@@ -14,6 +14,7 @@ const char* styleClass(SheetPolyline::Style s) {
     case SheetPolyline::Style::Fold: return "fold";
     case SheetPolyline::Style::Grain: return "grain";
     case SheetPolyline::Style::Bar: return "scalebar";
+    case SheetPolyline::Style::Notch: return "notch";
   }
   return "cut";
 }
@@ -40,10 +41,11 @@ bool writePatternsSvg(const PatternSheet& sheet, const std::string& path, std::s
   s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << sheet.width_mm << "mm\" height=\"" << h << "mm\" viewBox=\"0 0 "
     << sheet.width_mm << ' ' << h << "\">\n"
-    << "<title>sketchfold patterns, 1:1, millimetres</title>\n"
+    << "<title>" << escaped(sheet.title) << "</title>\n"
     << "<style>path{fill:none;stroke-linejoin:round} .cut{stroke:#000;stroke-width:0.35} "
        ".sew{stroke:#1f4fbf;stroke-width:0.35;stroke-dasharray:2 1.2} .fold{stroke:#c0202a;stroke-width:0.35;stroke-dasharray:4 1 1 1} "
        ".grain{stroke:#444;stroke-width:0.3;marker-end:url(#arrow)} .scalebar{stroke:#000;stroke-width:0.4} "
+       ".notch{stroke:#000;stroke-width:0.35} "
        "text{font-family:sans-serif;fill:#000}</style>\n"
     << "<defs><marker id=\"arrow\" viewBox=\"0 0 6 6\" refX=\"5\" refY=\"3\" markerWidth=\"6\" markerHeight=\"6\" orient=\"auto\">"
        "<path d=\"M0 0 L6 3 L0 6 z\" style=\"fill:#444;stroke:none\"/></marker></defs>\n";

@@ -1,5 +1,7 @@
 #include "io/write_report.h"
 
+#include "cutting/allowance.h"
+
 #include "io/atomic_file.h"
 
 #include <set>
@@ -74,11 +76,15 @@ Json suggestionsJson(const CutSuggestions& s) {
 
 }  // namespace
 
-void addUnfoldingJson(const UnfoldResult& u, Json& r) {
+void addUnfoldingJson(const UnfoldResult& u, const CuttingSheet& cutting, Json& r) {
   r["stretch"] = {{"l2", u.l2_stretch}, {"linf", u.linf_stretch}};
   r["angle_error_deg"] = {{"mean", u.angle_error_mean_deg}, {"max", u.angle_error_max_deg}};
   Json patterns = Json::array();
-  for (const Pattern& p : u.patterns) {
+  std::vector<const CuttingPiece*> piece_of(u.patterns.size(), nullptr);
+  for (const CuttingPiece& piece : cutting.pieces) piece_of[static_cast<size_t>(piece.pattern)] = &piece;
+  for (size_t i = 0; i < u.patterns.size(); ++i) {
+    const Pattern& p = u.patterns[i];
+    const CuttingPiece* piece = piece_of[i];
     const PatternFigures& f = p.figures;
     patterns.push_back({{"panel", p.panel.panel},
                         {"name", p.name},
@@ -91,8 +97,10 @@ void addUnfoldingJson(const UnfoldResult& u, Json& r) {
                                             {"length_error_before", p.truing.length_error_before},
                                             {"length_error_after", p.truing.length_error_after}}},
                         {"faces", p.panel.F.rows()},
-                        {"quantity", 1},
-                        {"mirrored", false},
+                        {"quantity", piece ? piece->quantity : 1},
+                        {"mirrored", piece && piece->mirrored},
+                        {"cut_area_mm2", piece ? std::abs(twiceSignedArea(piece->cut_line)) / 2 : f.area_2d_mm2},
+                        {"notches", piece ? piece->notches.size() : 0},
                         {"area_3d_mm2", f.area_3d_mm2},
                         {"area_2d_mm2", f.area_2d_mm2},
                         {"area_error", f.area_error},
@@ -186,7 +194,7 @@ Json reportJson(const Diagnostics& diag, const PipelineResult* result, double th
                       {"least_covered_silhouette", c.least_covered_stroke},
                       {"silhouette_max_protrusion_mm", c.silhouette_max_protrusion_mm},
                       {"feature_max_dev_mm", c.feature_max_dev_mm}};
-  addUnfoldingJson(result->unfolding, r);
+  addUnfoldingJson(result->unfolding, result->cutting, r);
   if (result->suggestions.ran) addSuggestionsJson(result->suggestions, r);
   return r;
 }
@@ -222,7 +230,7 @@ Json flattenReportJson(const Diagnostics& diag, const ImportedModel* imported, c
   r["developability"]["optimized"] = result->optimized;
   if (result->loop.iterations > 0) r["developability"]["history"] = result->loop.history;
   if (result->polish.ran) r["polish"] = polishJson(result->polish);
-  addUnfoldingJson(result->unfolding, r);
+  addUnfoldingJson(result->unfolding, result->cutting, r);
   return r;
 }
 

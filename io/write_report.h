@@ -1,6 +1,7 @@
 // report.json as CLI-AND-REPORT.md defines it. Fields of stages not yet run are left out.
 #pragma once
 
+#include "cutting/cutting_pattern.h"
 #include "diagnostics/diagnostic.h"
 #include "pipeline/flatten_model.h"
 #include "pipeline/pipeline.h"
@@ -19,7 +20,7 @@ nlohmann::ordered_json reportJson(const Diagnostics& diag, const PipelineResult*
 nlohmann::ordered_json flattenReportJson(const Diagnostics& diag, const ImportedModel* imported, const FlattenResult* result,
                                          double threshold);
 // The pattern fields (stretch, angle_error_deg, patterns, seams, sheet_mm), added to `report`.
-void addUnfoldingJson(const UnfoldResult& unfolding, nlohmann::ordered_json& report);
+void addUnfoldingJson(const UnfoldResult& unfolding, const CuttingSheet& cutting, nlohmann::ordered_json& report);
 // The pieces' count, worst |area error| and worst edge p95: the figures `suggested_fidelity`
 // and `auto_seams` report before and after cutting.
 nlohmann::ordered_json piecesFidelityJson(const UnfoldResult& unfolding);

@@ -50,6 +50,9 @@ add_library(sketchfold_modeling STATIC
   unfold/seam_suggestion.cpp
   unfold/unfolding.cpp
   suggest/cut_suggestion.cpp
+  cutting/allowance.cpp
+  cutting/cutting_pattern.cpp
+  cutting/piece_names.cpp
   pipeline/memory_use.cpp
   pipeline/pipeline.cpp
   import/mesh_repair.cpp
@@ -58,7 +61,7 @@ add_library(sketchfold_modeling STATIC
 target_include_directories(sketchfold_modeling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sketchfold_modeling
   PUBLIC Eigen3::Eigen OpenMeshCore
-  PRIVATE CGAL::CGAL SuiteSparse::CHOLMOD Ceres::ceres)
+  PRIVATE CGAL::CGAL SuiteSparse::CHOLMOD Ceres::ceres PkgConfig::Clipper)
 target_compile_definitions(sketchfold_modeling PUBLIC _USE_MATH_DEFINES)
 set_source_files_properties(unfold/lscm.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)  # its LSCM solver
 # CGAL's 2D mesher keeps its assertions in release builds: where an input defeats it (a fuzz

@@ -9,7 +9,9 @@ packages=(
   libeigen3-dev libcgal-dev libopenmesh-dev libceres-dev libsuitesparse-dev
   libvtk9-dev nlohmann-json3-dev
   xvfb xauth libgl1-mesa-dri
-  poppler-utils  # pdftoppm: the tests rasterize the PDF patterns to measure their scale bar
+  libpolyclipping-dev  # Clipper: the cutting patterns' allowances (polygon offsetting and union)
+  poppler-utils  # pdftoppm, pdfinfo: the tests rasterize the PDF patterns and read their pages
+  python3-ezdxf  # the tests read patterns.dxf back with a DXF library we did not write
   python3        # the corpus generator and its benchmark (tests/corpus)
 )
 

@@ -40,13 +40,14 @@ int exitStatus(const Diagnostics& diag, bool produced) {
 }
 
 void writeModelOutputs(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect, const UnfoldResult& unfolding,
-                       double threshold, const std::string& out_dir, Diagnostics& diag) {
+                       const CuttingSheet& cutting, double threshold, const std::string& out_dir, Diagnostics& diag) {
   HeadlessDisplay display;
   io::RunOutputs outputs;
   outputs.model = &model;
   outputs.sketch = &sketch;
   outputs.defect = &defect;
   outputs.unfolding = &unfolding;
+  outputs.cutting = &cutting;
   outputs.threshold = threshold;
   outputs.render_errormap = display.ensure(outputs.no_render_reason);
   Diagnostics written;

@@ -1,6 +1,7 @@
 // What the CLI's commands share: diagnostics on stderr, the exit status, the output files.
 #pragma once
 
+#include "cutting/cutting_pattern.h"
 #include "diagnostics/diagnostic.h"
 #include "io/write_report.h"
 #include "mesh/model_mesh.h"
@@ -28,6 +29,6 @@ int exitStatus(const Diagnostics& diag, bool produced);
 // Every output file but report.json (io::writeRunOutputs), with a private X server for the error
 // map; what happened is appended to diag (and printed).
 void writeModelOutputs(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect, const UnfoldResult& unfolding,
-                       double threshold, const std::string& out_dir, Diagnostics& diag);
+                       const CuttingSheet& cutting, double threshold, const std::string& out_dir, Diagnostics& diag);
 
 }  // namespace sf::cli

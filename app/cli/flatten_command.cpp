@@ -39,6 +39,7 @@ int flattenCommand(const FlattenArgs& args) {
                     {"before", io::piecesFidelityJson(result.unfolding)}};
       result.model = suggestions->model;
       result.unfolding = suggestions->pieces;
+      result.cutting = buildCuttingSheet(result.model, result.unfolding, &suggestions->sketch, {});
       sketch = suggestions->sketch;
       // The patterns' fidelity warnings are about the pieces now.
       auto fidelity = [](const Diagnostic& d) {
@@ -53,7 +54,8 @@ int flattenCommand(const FlattenArgs& args) {
   }
   printDiagnostics(diag);
   if (result.ok)
-    writeModelOutputs(result.model, sketch, result.developability.defect_deg_per_m2, result.unfolding, kThreshold, args.out_dir, diag);
+    writeModelOutputs(result.model, sketch, result.developability.defect_deg_per_m2, result.unfolding, result.cutting, kThreshold,
+                      args.out_dir, diag);
   nlohmann::ordered_json report = io::flattenReportJson(diag, &*imported, &result, kThreshold);
   if (suggestions) io::addSuggestionsJson(*suggestions, report);
   if (!auto_seams.is_null()) report["auto_seams"] = auto_seams;

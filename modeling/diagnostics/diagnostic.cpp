@@ -53,6 +53,8 @@ const char* codeName(Code code) {
     case Code::SeamSidesDiffer: return "seam-sides-differ";
     case Code::PatternOverlaps: return "pattern-overlaps";
     case Code::ConditioningSkipped: return "conditioning-skipped";
+    case Code::PieceOffModel: return "piece-off-model";
+    case Code::PiecesShareAPanel: return "pieces-share-a-panel";
     case Code::FoldNoRoom: return "fold-no-room";
     case Code::ModelUnreadable: return "model-unreadable";
     case Code::ModelRepaired: return "model-repaired";

@@ -61,6 +61,9 @@ enum class Code {
   SeamSidesDiffer,   // warning: a seam's two pattern edges differ in length by more than kSeamSidesTolerance_mm
   PatternOverlaps,   // warning: a pattern whose outline crosses itself or whose triangles turn over
   ConditioningSkipped,  // warning: input conditioning would have moved a stroke too far
+  // the cutting pattern
+  PieceOffModel,        // a `pieces` point on no panel of the model
+  PiecesShareAPanel,    // two `pieces` on one panel
   // an imported 3D model (sketchfold-cli flatten)
   ModelUnreadable,      // not a mesh file we read, or a broken one (the line is named)
   ModelRepaired,        // warning: what the import repaired (welds, degenerate faces, orientation, splits)

@@ -81,6 +81,7 @@ FlattenResult flattenModel(const ImportedModel& imported, const FlattenOptions& 
     result.unfolding = unfoldModel(result.model, result.developability.defect_deg_per_m2, &imported.sketch, &imported.panel_names);
     result.diag.append(result.unfolding.diag);
     result.unfold_s = result.unfolding.seconds;
+    result.cutting = buildCuttingSheet(result.model, result.unfolding, &imported.sketch, {});  // default allowances, the file's names
     say("unfold: " + std::to_string(result.unfolding.patterns.size()) + " pattern(s), L2 stretch " + std::to_string(result.unfolding.l2_stretch));
     result.ok = true;
   } catch (const std::exception& e) {

@@ -6,6 +6,7 @@
 // their 3D curves and lengths. World mm.
 #pragma once
 
+#include "cutting/cutting_pattern.h"
 #include "develop/angle_defect.h"
 #include "develop/developability_polish.h"
 #include "diagnostics/diagnostic.h"
@@ -36,6 +37,7 @@ struct FlattenResult {
   LoopResult loop;
   PolishResult polish;
   UnfoldResult unfolding;
+  CuttingSheet cutting;  // the patterns as cut (cutting/cutting_pattern.h)
   double optimize_s = 0, unfold_s = 0, total_s = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "pipeline/pipeline.h"
 
+#include "cutting/piece_names.h"
 #include "pipeline/memory_use.h"
 #include "smooth/taubin_smoothing.h"
 #include "sketch/conditioning.h"
@@ -164,10 +165,13 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     }
     // Stage 4: the patterns. A panel that cannot be flattened is an error of the sketch (it
     // needs a seam), but the model and the other patterns are still results.
-    result.unfolding = unfoldModel(result.model, result.developability.defect_deg_per_m2, &sketch);
+    const std::vector<PieceName> names = namePanels(result.model, sketch, result.diag);
+    const std::vector<std::string> panel_names = panelNames(names);
+    auto unfold = [&](const ModelMesh& model) { return unfoldModel(model, result.developability.defect_deg_per_m2, &sketch, &panel_names); };
+    result.unfolding = unfold(result.model);
     if (options.refine_iterations > 0) {
-      result.refinement = refineTowardPatterns(sketch, result.tessellation, result.loop.selection, result.developability.defect_deg_per_m2,
-                                               options.refine_iterations, result.model, result.unfolding);
+      result.refinement = refineTowardPatterns(sketch, result.tessellation, result.loop.selection, unfold, options.refine_iterations,
+                                               result.model, result.unfolding);
       result.times.refine_s = result.refinement.seconds;
       result.developability = measureDevelopability(result.model, threshold);
       result.constraints = measureConstraints(sketch, result.model, result.loop.selection);
@@ -177,6 +181,7 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     // The report's figures are those measured on the final mesh (above).
     warnUnmetConstraints(result.constraints, result.diag);
     result.diag.append(result.unfolding.diag);
+    result.cutting = buildCuttingSheet(result.model, result.unfolding, &sketch, names);
     result.times.unfold_s = result.unfolding.seconds;
     if (options.suggest_seams) {
       result.suggestions = suggestCuts(result.model, result.unfolding, sketch, result.developability.defect_deg_per_m2);

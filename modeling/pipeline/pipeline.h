@@ -4,6 +4,7 @@
 // the unfolding of every panel into its pattern.
 #pragma once
 
+#include "cutting/cutting_pattern.h"
 #include "diagnostics/diagnostic.h"
 #include "develop/angle_defect.h"
 #include "develop/developability_polish.h"
@@ -68,6 +69,7 @@ struct PipelineResult {
   RefinementResult refinement;            // with PipelineOptions::refine_iterations
   ConstraintFigures constraints;          // of `model`
   UnfoldResult unfolding;                 // the patterns of `model`
+  CuttingSheet cutting;                   // the patterns as cut: allowances, notches, labels
   CutSuggestions suggestions;             // with PipelineOptions::suggest_seams: the cuts and the pieces they give
   StageTimes times;
 };

@@ -69,7 +69,8 @@ double meanEdgeError(const UnfoldResult& unfolding) {
 }  // namespace
 
 RefinementResult refineTowardPatterns(const Sketch& sketch, const Tessellation& tess, const std::vector<StrokeSelection>& selection,
-                                      const std::vector<double>& defect, int iterations, ModelMesh& model, UnfoldResult& unfolding) {
+                                      const std::function<UnfoldResult(const ModelMesh&)>& unfold, int iterations, ModelMesh& model,
+                                      UnfoldResult& unfolding) {
   const auto t0 = std::chrono::steady_clock::now();
   RefinementResult result;
   const TriMesh& H = tess.mesh.mesh;
@@ -96,7 +97,7 @@ RefinementResult refineTowardPatterns(const Sketch& sketch, const Tessellation& 
     result.iterations = it;
     setVertexPositions(model.mesh, *solved);
     pullBackProtrusions(solver, model.mesh, H, sketch, selection, tess.constraints, kPullBackTolerance_mm, kPullBackRounds);
-    unfolding = unfoldModel(model, defect, &sketch);
+    unfolding = unfold(model);
     const double error = meanEdgeError(unfolding);
     result.mean_edge_error.push_back(error);
     const bool gained = error < best_error * (1 - kMinimumGain);

@@ -23,6 +23,7 @@
 #include "tessellate/tessellation.h"
 #include "unfold/unfolding.h"
 
+#include <functional>
 #include <vector>
 
 namespace sf {
@@ -39,8 +40,10 @@ struct RefinementResult {
 
 // model: the loop's result (world mm), refined in place; unfolding: its patterns, replaced by
 // those of the refined model. tess: H and the constraints; selection: the loop's s-edges;
-// defect: per vertex D(V) (deg/m^2) for unfoldModel. At most `iterations` solves.
+// unfold: the pipeline's unfolding of a model (unfoldModel with its names). At most
+// `iterations` solves.
 RefinementResult refineTowardPatterns(const Sketch& sketch, const Tessellation& tess, const std::vector<StrokeSelection>& selection,
-                                      const std::vector<double>& defect, int iterations, ModelMesh& model, UnfoldResult& unfolding);
+                                      const std::function<UnfoldResult(const ModelMesh&)>& unfold, int iterations, ModelMesh& model,
+                                      UnfoldResult& unfolding);
 
 }  // namespace sf

@@ -20,6 +20,10 @@ enum class StrokeType { Silhouette, Border, Seam, Fold };
 // Which side of a fold contour bulges toward the viewer (FORMAT.md, `fold.bulge`).
 enum class Bulge { Out, In };
 
+// How a border's edge is finished (FORMAT.md, `edge`): it sets the edge's allowance on the
+// cutting pattern (raw: none; folded: turned under; lasting: pulled under the last at the sole).
+enum class EdgeFinish { Raw, Folded, Lasting };
+
 struct Stroke {
   std::string id;
   StrokeType type = StrokeType::Silhouette;
@@ -27,6 +31,8 @@ struct Stroke {
   std::vector<Eigen::Vector2d> points;  // view (u, v) in mm, in drawing order
   std::string pair;                     // id of the same feature in another view, or empty
   Bulge bulge = Bulge::Out;             // folds only
+  EdgeFinish edge = EdgeFinish::Raw;    // borders only
+  std::optional<double> allowance_mm;   // borders and seams: overrides the default allowance (mm)
 
   // Number of segments: point i to i+1, plus the closing one for a closed stroke.
   int segmentCount() const {
@@ -55,6 +61,12 @@ struct ViewSketch {
 struct Material {
   double thickness_mm = 1.4;
   double fold_angle_deg = 60.0;
+  std::string name;                  // printed on each piece's label
+  // Allowances added beyond the sew line on the cutting pattern (mm): each side of a seam, and a
+  // border by its EdgeFinish (a raw edge has none).
+  double seam_allowance_mm = 6.0;
+  double folded_allowance_mm = 5.0;
+  double lasting_allowance_mm = 18.0;
   // The geodesic radius (mm) of a fold's region of influence: thicker leather makes wider folds
   // (after Rohmer et al. 2010). Fold initialization bends that much surface on the fold's side;
   // validation asks for room for it.
@@ -67,10 +79,23 @@ struct Settings {
   double developable_threshold_deg_per_m2 = 5.0;
 };
 
+// A piece named by the panel visible at `point` (view mm) in `view` (FORMAT.md, `pieces`).
+struct PieceLabel {
+  std::string name;
+  View view = View::Side;
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  int quantity = 1;  // how many to cut
+};
+
+// Allowances are 0 to this (mm): beyond it a value is a typing error, not a design.
+inline constexpr double kMaxAllowance_mm = 50.0;
+
 struct Sketch {
   std::string name;
   Material material;
   Settings settings;
+  std::string size;                // printed on each piece's label (e.g. "EU 39")
+  std::vector<PieceLabel> pieces;
   std::array<ViewSketch, 3> views;
 
   ViewSketch& view(View v) { return views[static_cast<int>(v)]; }

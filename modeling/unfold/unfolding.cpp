@@ -236,7 +236,8 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
       const int a = patternVertex(pattern.panel, slot, m.from_vertex_handle(h).idx());
       const int b = patternVertex(pattern.panel, slot, m.to_vertex_handle(h).idx());
       // A fold is interior to its panel: draw it once, from the first side.
-      if (role.kind != PatternLine::Kind::Fold || side == 0) pattern.lines.push_back({a, b, role.kind});
+      if (role.kind != PatternLine::Kind::Fold || side == 0)
+        pattern.lines.push_back({a, b, role.kind, role.seam, sketch ? model.feature(e).stroke : StrokeRef{}});
       if (role.kind != PatternLine::Kind::Sew) continue;
       SeamFigures& seam = seams[role.seam];
       seam.id = role.seam;

@@ -22,6 +22,8 @@ struct PatternLine {
   enum class Kind { Cut, Sew, Fold };  // outline not sewn; outline sewn to another panel; fold line
   int a = 0, b = 0;
   Kind kind = Kind::Cut;
+  std::string seam;  // Sew: the seam's id (SeamFigures::id)
+  StrokeRef stroke;  // the border, seam or fold stroke the edge lies on (invalid: none, or no sketch)
 };
 
 struct Pattern {

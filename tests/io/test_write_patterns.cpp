@@ -50,8 +50,8 @@ std::map<std::string, Outline> svgOutlines(const std::string& svg) {
   return out;
 }
 
-// Boundary polylines (layer 1) per block from an R12 DXF.
-std::map<std::string, Outline> dxfOutlines(const std::string& dxf) {
+// The polylines on `layer` per block from an R12 DXF (the last one per block).
+std::map<std::string, Outline> dxfOutlines(const std::string& dxf, const std::string& layer) {
   std::map<std::string, Outline> out;
   std::istringstream in(dxf);
   std::vector<std::pair<int, std::string>> pairs;
@@ -62,7 +62,10 @@ std::map<std::string, Outline> dxfOutlines(const std::string& dxf) {
     const auto& [code, value] = pairs[i];
     if (code == 0 && value == "BLOCK") block.clear();
     if (code == 2 && block.empty() && i >= 2 && pairs[i - 2].second == "BLOCK") block = value;  // 0 BLOCK, 8 layer, 2 name
-    if (code == 0 && value == "POLYLINE") in_boundary = i + 1 < pairs.size() && pairs[i + 1].second == "1";
+    if (code == 0 && value == "POLYLINE") {
+      in_boundary = i + 1 < pairs.size() && pairs[i + 1].second == layer;
+      if (in_boundary) out[block].clear();
+    }
     if (code == 0 && value == "SEQEND") in_boundary = false;
     if (code == 0 && value == "VERTEX" && in_boundary) {
       Eigen::Vector2d p;
@@ -88,29 +91,38 @@ class TestWritePatterns : public QObject {
     sheet_ = io::buildPatternSheet(r.unfolding, r.developability.defect_deg_per_m2, 5);
     std::string error;
     QVERIFY2(io::writePatternsSvg(sheet_, dir_.filePath("p.svg").toStdString(), error), error.c_str());
-    QVERIFY2(io::writePatternsDxf(r.unfolding, dir_.filePath("p.dxf").toStdString(), error), error.c_str());
+    QVERIFY2(io::writePatternsDxf(r.cutting, dir_.filePath("p.dxf").toStdString(), error), error.c_str());
     QVERIFY2(io::writePatternsPdf(sheet_, dir_.filePath("p.pdf").toStdString(), error), error.c_str());
   }
 
   void outlinesReadBackAlike() {
-    const UnfoldResult& u = test::exampleResult("boot").unfolding;
+    const PipelineResult& r = test::exampleResult("boot");
+    const UnfoldResult& u = r.unfolding;
     const auto svg = svgOutlines(readAll(dir_.filePath("p.svg")));
-    const auto dxf = dxfOutlines(readAll(dir_.filePath("p.dxf")));
+    const std::string dxf_text = readAll(dir_.filePath("p.dxf"));
+    const auto cut = dxfOutlines(dxf_text, "1"), sew = dxfOutlines(dxf_text, "14");
     QCOMPARE(svg.size(), u.patterns.size());
-    QCOMPARE(dxf.size(), u.patterns.size());
-    for (const Pattern& p : u.patterns) {
+    QCOMPARE(r.cutting.pieces.size(), u.patterns.size());
+    QCOMPARE(cut.size(), u.patterns.size());
+    QCOMPARE(sew.size(), u.patterns.size());
+    for (size_t i = 0; i < r.cutting.pieces.size(); ++i) {
+      const CuttingPiece& piece = r.cutting.pieces[i];
+      const Pattern& p = u.patterns[static_cast<size_t>(piece.pattern)];
       Outline truth;
       for (int v : p.panel.boundary_loops.at(0)) truth.push_back(p.uv.row(v).transpose());
       const Outline& s = svg.at(p.name);
-      const std::string block = "PIECE_" + QString::fromStdString(p.name).replace(' ', '_').toStdString();
-      QVERIFY2(dxf.count(block), block.c_str());
-      const Outline& d = dxf.at(block);
       QCOMPARE(s.size(), truth.size());
-      QCOMPARE(d.size(), truth.size());
       QVERIFY2(std::abs(perimeter(s) - perimeter(truth)) < 1e-3, qPrintable(QString("svg %1 vs %2").arg(perimeter(s)).arg(perimeter(truth))));
+      // The DXF's sew line is the pattern's outline, moved onto the cutting sheet; its cut line is
+      // the piece's, point for point, up to 1e-4 mm of rounding.
+      const std::string block = std::to_string(i) + "_" + QString::fromStdString(piece.name).replace(' ', '_').toStdString();
+      const Outline& d = sew.at("PIECE_" + block);
+      QCOMPARE(d.size(), truth.size());
       QVERIFY2(std::abs(perimeter(d) - perimeter(truth)) < 1e-3, qPrintable(QString("dxf %1 vs %2").arg(perimeter(d)).arg(perimeter(truth))));
-      // The DXF is the sheet without its flip: point for point, up to 1e-4 mm of rounding.
-      for (size_t i = 0; i < d.size(); ++i) QVERIFY((d[i] - truth[i]).norm() < 1e-3);
+      for (size_t k = 0; k < d.size(); ++k) QVERIFY((d[k] - piece.sew_line[k]).norm() < 1e-3);
+      const Outline& c = cut.at("PIECE_" + block);
+      QCOMPARE(c.size(), piece.cut_line.size());
+      for (size_t k = 0; k < c.size(); ++k) QVERIFY((c[k] - piece.cut_line[k]).norm() < 1e-3);
     }
   }
 

@@ -1,0 +1,68 @@
+#include "cutting/piece_names.h"
+
+#include "sketch/view_frame.h"
+
+#include <cstdio>
+#include <limits>
+#include <algorithm>
+#include <map>
+
+namespace sf {
+
+int panelSeenAt(const ModelMesh& model, View view, const Eigen::Vector2d& point) {
+  const ViewFrame frame = ViewFrame::of(view);
+  const Eigen::Vector3d toward = frame.towardViewer();
+  const TriMesh& m = model.mesh;
+  int panel = -1;
+  double nearest = -std::numeric_limits<double>::infinity();
+  for (auto f : m.faces()) {
+    const auto q = faceCorners(m, f);
+    const Eigen::Vector2d a = frame.toCanvas(q[0]), b = frame.toCanvas(q[1]), c = frame.toCanvas(q[2]);
+    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (std::abs(area) < 1e-12) continue;  // seen edge-on
+    const double l1 = ((b - point).x() * (c - point).y() - (b - point).y() * (c - point).x()) / area;
+    const double l2 = ((c - point).x() * (a - point).y() - (c - point).y() * (a - point).x()) / area;
+    const double l3 = 1 - l1 - l2;
+    if (l1 < 0 || l2 < 0 || l3 < 0) continue;
+    const double height = (l1 * q[0] + l2 * q[1] + l3 * q[2]).dot(toward);
+    if (height > nearest) nearest = height, panel = model.panel(f);
+  }
+  return panel;
+}
+
+std::vector<PieceName> namePanels(const ModelMesh& model, const Sketch& sketch, Diagnostics& diag) {
+  int panels = 0;
+  for (auto f : model.mesh.faces()) panels = std::max(panels, model.panel(f) + 1);
+  std::vector<PieceName> names;
+  for (int p = 0; p < panels; ++p) names.push_back({"panel " + std::to_string(p), 1, false});
+  std::map<int, std::string> named_by;
+  for (size_t k = 0; k < sketch.pieces.size(); ++k) {
+    const PieceLabel& piece = sketch.pieces[k];
+    const std::string path = "/pieces/" + std::to_string(k);
+    char where[96];
+    std::snprintf(where, sizeof where, "(%.1f, %.1f) mm in the %s view", piece.point.x(), piece.point.y(), viewName(piece.view));
+    const int panel = panelSeenAt(model, piece.view, piece.point);
+    if (panel < 0) {
+      diag.error(Code::PieceOffModel, "Piece '" + piece.name + "': its point " + where + " is on no panel of the model; put it inside the piece it names.", {}, path);
+      continue;
+    }
+    if (auto it = named_by.find(panel); it != named_by.end()) {
+      diag.error(Code::PiecesShareAPanel,
+                 "Piece '" + piece.name + "': its point " + where + " is on the panel piece '" + it->second +
+                     "' already names; each piece needs a point on a panel of its own.",
+                 {}, path);
+      continue;
+    }
+    named_by[panel] = piece.name;
+    names[static_cast<size_t>(panel)] = {piece.name, piece.quantity, false};
+  }
+  return names;
+}
+
+std::vector<std::string> panelNames(const std::vector<PieceName>& names) {
+  std::vector<std::string> out;
+  for (const PieceName& n : names) out.push_back(n.name);
+  return out;
+}
+
+}  // namespace sf

@@ -1,0 +1,26 @@
+// The sketch's `pieces` (FORMAT.md): each names the panel visible at its point in its view, and
+// says how many to cut.
+#pragma once
+
+#include "cutting/cutting_pattern.h"
+#include "diagnostics/diagnostic.h"
+#include "mesh/model_mesh.h"
+#include "sketch/sketch.h"
+
+#include <vector>
+
+namespace sf {
+
+// The panel label of the model face nearest the viewer along the ray through `point` (view mm)
+// in `view`; -1 where the ray misses the model.
+int panelSeenAt(const ModelMesh& model, View view, const Eigen::Vector2d& point);
+
+// Per panel label of `model`, its name and quantity: from the piece that names it, else
+// "panel N" and 1. A piece whose point is on no panel, or on a panel another piece already
+// names, is an error in `diag` naming the piece (the other panels keep their names).
+std::vector<PieceName> namePanels(const ModelMesh& model, const Sketch& sketch, Diagnostics& diag);
+
+// The names alone, as unfoldModel takes them.
+std::vector<std::string> panelNames(const std::vector<PieceName>& names);
+
+}  // namespace sf

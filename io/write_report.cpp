@@ -123,6 +123,7 @@ void addUnfoldingJson(const UnfoldResult& u, const CuttingSheet& cutting, Json& 
                      {"length_b_mm", s.length_b_mm}});
   r["seams"] = seams;
   r["sheet_mm"] = {u.sheet_width_mm, u.sheet_height_mm};
+  r["cutting_sheet_mm"] = {cutting.width_mm, cutting.height_mm};
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace sf {
@@ -31,12 +32,18 @@ struct OutlineEdge {
   int model_edge = -1;
 };
 
+// A paired feature is one edge drawn in two views: its mesh edges are tagged with either
+// stroke, so what one of the two says (an allowance, a finish) holds for both.
 double strokeAllowance(const Sketch& sketch, const PatternLine& line, bool own_piece) {
   const Stroke& s = strokeAt(sketch, line.stroke);
+  const auto pair = s.pair.empty() ? std::nullopt : findStroke(sketch, s.pair);
+  const Stroke* partner = pair ? &strokeAt(sketch, *pair) : nullptr;
   if (s.allowance_mm) return *s.allowance_mm;
+  if (partner && partner->allowance_mm) return *partner->allowance_mm;
   if (s.type == StrokeType::Seam) return own_piece ? 0 : sketch.material.seam_allowance_mm;
   if (s.type != StrokeType::Border) return 0;
-  switch (s.edge) {
+  const EdgeFinish finish = s.edge != EdgeFinish::Raw || !partner ? s.edge : partner->edge;
+  switch (finish) {
     case EdgeFinish::Raw: return 0;
     case EdgeFinish::Folded: return sketch.material.folded_allowance_mm;
     case EdgeFinish::Lasting: return sketch.material.lasting_allowance_mm;

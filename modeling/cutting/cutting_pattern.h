@@ -6,7 +6,8 @@
 // Allowances per outline edge: a seam sewn to another piece takes Material::seam_allowance_mm;
 // a seam sewn to its own piece (a dart, a slit) none, so the dart keeps its shape (it is butted);
 // a border by its EdgeFinish (raw 0, folded, lasting); a stroke's allowance_mm overrides all of
-// these. Without a sketch (an imported model): sewn edges the default seam allowance, the rest 0.
+// these, and either stroke of a pair speaks for both. Without a sketch (an imported model): sewn
+// edges the default seam allowance, the rest 0.
 //
 // Notches: on every sewn seam at both ends and every CuttingOptions::notch_spacing_mm of 3D
 // arclength, measured on both sides from the same end (the seam's end at the lower model

@@ -86,6 +86,16 @@ case("views-apart", "views-disagree", "",
 case("fold-under-the-top", "fold-no-room", "f-fold",
      boot(lambda p: [pt.__setitem__(1, pt[1] + 42) for pt in stroke(p, "f-fold")["points"]]))
 case("thick-leather-fold", "fold-no-room", "f-fold", boot(lambda p: p["material"].update(thickness_mm=8)))
+# Fabrication fields (FORMAT.md): allowances 0 to 50 mm, an edge finish borders know, pieces
+# on a panel each.
+case("negative-seam-allowance", "bad-value", "", boot(lambda p: p["material"].update(seam_allowance_mm=-2)))
+case("nan-allowance", "wrong-type", "s-seam", boot(lambda p: stroke(p, "s-seam").update(allowance_mm="NaN")))
+case("eighty-mm-allowance", "bad-value", "f-top", boot(lambda p: stroke(p, "f-top").update(allowance_mm=80)))
+case("unknown-edge", "bad-value", "s-top", boot(lambda p: stroke(p, "s-top").update(edge="zigzag")))
+case("piece-off-model", "piece-off-model", "", boot(lambda p: p.update(pieces=[{"name": "tongue", "view": "side", "point": [400, 400]}])))
+case("two-pieces-one-panel", "pieces-share-a-panel", "",
+     boot(lambda p: p.update(pieces=[{"name": "vamp", "view": "side", "point": [70, 40]},
+                                     {"name": "toe", "view": "side", "point": [80, 30]}])))
 # The pipeline.
 case("cylinder-closed", "panel-not-disk", "",
      variant(CYLINDER, lambda p: p["views"]["front"].update(strokes=[s for s in p["views"]["front"]["strokes"] if s["type"] == "silhouette"])))

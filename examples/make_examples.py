@@ -70,12 +70,14 @@ def inset(points, distance, toward):
     return out
 
 
-def stroke(id, type, points, closed=False, pair=None, bulge=None):
+def stroke(id, type, points, closed=False, pair=None, bulge=None, edge=None):
     s = {"id": id, "type": type, "closed": closed, "points": pts(points)}
     if pair:
         s["pair"] = pair
     if bulge:
         s["fold"] = {"bulge": bulge}
+    if edge:
+        s["edge"] = edge
     return s
 
 
@@ -144,11 +146,12 @@ def boot():
         [(44, 200), (-44, 200)],
         catmull_rom([(-44, 200), (-41, 160), (-40, 110), (-46, 60), (-51, 22), (-48, 0)], 5),
     )
-    return project("ankle boot", {
+    boot = project("ankle boot", {
         "front": {"background": art("front", "boot", (-80, -20, 80, 220)), "strokes": [
             stroke("f-sil", "silhouette", front, closed=True),
-            stroke("f-top", "border", [(-44, 200), (44, 200)], pair="s-top"),
-            stroke("f-sole", "border", [(-48, 0), (48, 0)], pair="s-sole"),
+            # The top edge is turned under; the sole edge is pulled under the last.
+            stroke("f-top", "border", [(-44, 200), (44, 200)], pair="s-top", edge="folded"),
+            stroke("f-sole", "border", [(-48, 0), (48, 0)], pair="s-sole", edge="lasting"),
             stroke("f-seam-front", "seam", [(0, 200), (0, 0)]),
             stroke("f-fold", "fold", catmull_rom([(-36, 150), (-12, 158), (14, 162), (36, 156)], 6), bulge="out"),
         ]},
@@ -158,7 +161,11 @@ def boot():
             stroke("s-sole", "border", [(110, 0), (-150, 0)], pair="f-sole"),
             stroke("s-seam", "seam", catmull_rom([(30, 200), (24, 140), (-2, 90), (-34, 40), (-44, 0)], 6)),
         ]},
-    })
+    }, material={"thickness_mm": 1.4, "fold_angle_deg": 60, "name": "calf 1.4 mm"})
+    boot["size"] = "EU 39"
+    boot["pieces"] = [{"name": "vamp", "view": "side", "point": [70, 40], "quantity": 1},
+                      {"name": "quarter", "view": "side", "point": [-100, 30], "quantity": 1}]
+    return boot
 
 
 def doctor_bag():

@@ -17,6 +17,7 @@ const char* kUsage =
     "usage:\n"
     "  sketchfold-cli run PROJECT.sfold -o OUTDIR [--target-vertices N] [--max-iterations K] [--threads T]\n"
     "                    [--time-limit SECONDS] [--memory-limit MB] [--polish] [--refine]\n"
+    "                    [--slit-notches]\n"
     "                    [--suggest-seams | --auto-seams] [--quiet]\n"
     "  sketchfold-cli validate PROJECT.sfold\n"
     "  sketchfold-cli flatten MODEL.(obj|ply|off|stl) -o OUTDIR [--optimize] [--suggest-seams | --auto-seams] [--quiet]\n"
@@ -105,6 +106,7 @@ int run(int argc, char** argv, const std::vector<std::string>& args) {
   const std::string error = parseFileCommand(args, "project", common, [&](size_t& i, std::string& e) {
     if (args[i] == "--polish") return run.polish = true;
     if (args[i] == "--refine") return run.refine = true;
+    if (args[i] == "--slit-notches") return run.slit_notches = true;
     if (args[i] == "--suggest-seams") return run.suggest_seams = true;
     if (args[i] == "--auto-seams") return run.auto_seams = true;
     return count(i, "--target-vertices", 4, run.target_vertices, "a whole number >= 4", e) ||

@@ -50,6 +50,7 @@ int runCommand(const RunArgs& args) {
   options.threads = args.threads;
   options.polish = args.polish;
   options.refine_iterations = args.refine ? kRefineIterations : 0;
+  options.cutting.slit_notches = args.slit_notches;
   options.suggest_seams = args.suggest_seams || args.auto_seams;
   options.time_budget_s = args.time_limit_s;
   options.memory_budget_mb = args.memory_limit_mb;

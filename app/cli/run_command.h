@@ -13,6 +13,7 @@ struct RunArgs {
   int threads = 2;
   bool quiet = false;
   bool polish = false;  // the Ceres polish after the loop (PipelineOptions::polish)
+  bool slit_notches = false;  // notches as slits, not V's (CuttingOptions::slit_notches)
   bool refine = false;  // the refinement toward the patterns (PipelineOptions::refine_iterations)
   bool suggest_seams = false;  // the report's suggested_seams (PipelineOptions::suggest_seams)
   bool auto_seams = false;  // suggest seams, add them, run again with them, write OUT/with-seams.sfold

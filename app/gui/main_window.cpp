@@ -2,6 +2,7 @@
 
 #include "app/gui/model_view.h"
 #include "app/gui/pattern_view.h"
+#include "cutting/piece_names.h"
 #include "app/gui/sketch_commands.h"
 #include "io/pattern_sheet.h"
 #include "io/read_mesh_file.h"
@@ -16,6 +17,11 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QFormLayout>
+#include <QLineEdit>
+#include <QSpinBox>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProgressBar>
@@ -73,6 +79,25 @@ MainWindow::MainWindow() {
   results_ = new QTabWidget;
   results_->addTab(model_view_, "3D model");
   results_->addTab(pattern_view_, "Patterns");
+  connect(pattern_view_, &PatternView::nameRequested, this, [this](int panel, QString name, int quantity, QPoint) {
+    if (flattened_) return;  // an imported model's names are its file's groups
+    QDialog dialog(this);
+    dialog.setWindowTitle("Name the piece");
+    auto* form = new QFormLayout(&dialog);
+    auto* name_edit = new QLineEdit(name);
+    auto* count = new QSpinBox;
+    count->setRange(1, 1000);
+    count->setValue(quantity);
+    form->addRow("Name", name_edit);
+    form->addRow("Quantity to cut", count);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted || name_edit->text().trimmed().isEmpty()) return;
+    QString error;
+    if (!namePiece(panel, name_edit->text().trimmed(), count->value(), error)) QMessageBox::warning(this, "Name the piece", error);
+  });
   results_->addTab(report_, "Report");
 
   auto* top = top_row_ = new QSplitter(Qt::Horizontal);
@@ -257,7 +282,7 @@ bool MainWindow::openProject(const QString& path, QString& error) {
   result_.reset();
   imported_.reset();
   flattened_.reset();
-  showOutputs(nullptr, doc_.sketch(), {}, 0, {}, nullptr, nlohmann::ordered_json());
+  showOutputs(nullptr, doc_.sketch(), {}, 0, {}, nullptr, nullptr, nlohmann::ordered_json());
   fitCanvases();
   addRecent(path);
   return true;
@@ -332,17 +357,39 @@ void MainWindow::onFinished(std::shared_ptr<const PipelineResult> result) {
 void MainWindow::showRun(const PipelineResult& r) {
   const double threshold = doc_.sketch().settings.developable_threshold_deg_per_m2;
   showOutputs(r.ok ? &r.model : nullptr, doc_.sketch(), r.developability.defect_deg_per_m2, threshold, r.loop.selection,
-              r.ok ? &r.unfolding : nullptr, io::reportJson(r.diag, &r, threshold));
+              r.ok ? &r.unfolding : nullptr, r.ok ? &r.cutting : nullptr, io::reportJson(r.diag, &r, threshold));
   for (SketchCanvas* canvas : canvases_) canvas->setProblems(r.diag);
 }
 
 void MainWindow::showOutputs(const ModelMesh* model, const Sketch& sketch, const std::vector<double>& defect, double threshold,
-                             const std::vector<StrokeSelection>& selection, const UnfoldResult* unfolding, const nlohmann::ordered_json& report) {
+                             const std::vector<StrokeSelection>& selection, const UnfoldResult* unfolding, const CuttingSheet* cutting,
+                             const nlohmann::ordered_json& report) {
   model_view_->showModel(model, sketch, defect, threshold, selection);
-  if (unfolding) pattern_view_->setSheet(io::buildPatternSheet(*unfolding, defect, threshold));
-  else pattern_view_->setSheet(std::nullopt);
+  if (unfolding)
+    pattern_view_->setPatterns(io::buildPatternSheet(*unfolding, defect, threshold), cutting ? std::optional(*cutting) : std::nullopt);
+  else
+    pattern_view_->clear();
   if (report.is_null()) report_->clear();
   else report_->setPlainText(QString::fromStdString(io::reportText(report)));
+}
+
+bool MainWindow::namePiece(int panel, const QString& name, int quantity, QString& error) {
+  if (!result_ || !result_->ok) {
+    error = "Run the model first.";
+    return false;
+  }
+  const auto anchor = pieceAnchor(result_->model, panel);
+  if (!anchor) {
+    error = "No view sees panel " + QString::number(panel) + ", so no point can name it.";
+    return false;
+  }
+  // The piece that named this panel before (if any) is replaced.
+  std::vector<PieceLabel> pieces;
+  for (const PieceLabel& p : doc_.sketch().pieces)
+    if (panelSeenAt(result_->model, p.view, p.point) != panel) pieces.push_back(p);
+  pieces.push_back({name.toStdString(), anchor->first, anchor->second, quantity});
+  doc_.undoStack()->push(new SetPiecesCommand(&doc_, std::move(pieces), "Name piece " + name));
+  return true;
 }
 
 void MainWindow::suggestSeams() {
@@ -364,13 +411,14 @@ void MainWindow::showProposals() {
   const double threshold = doc_.sketch().settings.developable_threshold_deg_per_m2;
   if (s) {
     // The pieces the cuts would give, on the model as it is.
-    pattern_view_->setSheet(io::buildPatternSheet(s->pieces, result_->developability.defect_deg_per_m2, threshold));
+    pattern_view_->setPatterns(io::buildPatternSheet(s->pieces, result_->developability.defect_deg_per_m2, threshold), std::nullopt);
     results_->setCurrentWidget(pattern_view_);
     statusBar()->showMessage(QString("%1 seam(s) and dart(s) suggested; the pieces: %2. Run > Accept or Reject.")
                                  .arg(s->cuts.size())
                                  .arg(fidelitySummary(s->pieces, result_->developability.percent_developable)));
   } else if (result_ && result_->ok) {
-    pattern_view_->setSheet(io::buildPatternSheet(result_->unfolding, result_->developability.defect_deg_per_m2, threshold));
+    pattern_view_->setPatterns(io::buildPatternSheet(result_->unfolding, result_->developability.defect_deg_per_m2, threshold),
+                               result_->cutting);
   }
 }
 
@@ -395,7 +443,7 @@ bool MainWindow::importModel(const QString& path, QString& error) {
   imported_ = std::make_shared<const ImportedModel>(std::move(*imported));
   flattened_ = std::move(flattened);
   showOutputs(&flattened_->model, imported_->sketch, flattened_->developability.defect_deg_per_m2, kThreshold, {}, &flattened_->unfolding,
-              io::flattenReportJson(diag, imported_.get(), flattened_.get(), kThreshold));
+              &flattened_->cutting, io::flattenReportJson(diag, imported_.get(), flattened_.get(), kThreshold));
   results_->setCurrentWidget(model_view_);
   QString message = QString("Imported %1: %2")
                         .arg(QFileInfo(path).fileName(), fidelitySummary(flattened_->unfolding, flattened_->developability.percent_developable));

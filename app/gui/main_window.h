@@ -53,6 +53,10 @@ class MainWindow : public QMainWindow {
   bool importModel(const QString& path, QString& error);
   void selectTool(Tool tool);
   void runModel();
+  // Names the piece cut from `panel` of the model on show and sets how many to cut (one undoable
+  // edit of the sketch's `pieces`); false with why when no view sees the panel.
+  bool namePiece(int panel, const QString& name, int quantity, QString& error);
+  PatternView* patternView() { return pattern_view_; }
   // Run > Suggest seams / Accept / Reject: the last run's suggested seams as proposals on the
   // canvases, and the pieces they would give in the pattern view.
   void suggestSeams();
@@ -83,9 +87,11 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void toggleMaximised(QWidget* quarter);
   void onFinished(std::shared_ptr<const PipelineResult> result);
-  // The result views: a model (null clears them), its patterns (null: none) and its report.
+  // The result views: a model (null clears them), its patterns and cutting sheet (null: none) and
+  // its report.
   void showOutputs(const ModelMesh* model, const Sketch& sketch, const std::vector<double>& defect, double threshold,
-                   const std::vector<StrokeSelection>& selection, const UnfoldResult* unfolding, const nlohmann::ordered_json& report);
+                   const std::vector<StrokeSelection>& selection, const UnfoldResult* unfolding, const CuttingSheet* cutting,
+                   const nlohmann::ordered_json& report);
 
   void showProposals();
   void onPreview(std::shared_ptr<const PipelineResult> result);

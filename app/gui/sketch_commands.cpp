@@ -102,4 +102,17 @@ void SetBackgroundCommand::set(const std::optional<Background>& b) {
   doc_->notify();
 }
 
+SetPiecesCommand::SetPiecesCommand(Document* doc, std::vector<PieceLabel> after, const QString& text)
+    : QUndoCommand(text), doc_(doc), before_(doc->sketch().pieces), after_(std::move(after)) {}
+
+void SetPiecesCommand::redo() {
+  doc_->editableSketch().pieces = after_;
+  doc_->notify();
+}
+
+void SetPiecesCommand::undo() {
+  doc_->editableSketch().pieces = before_;
+  doc_->notify();
+}
+
 }  // namespace sf::gui

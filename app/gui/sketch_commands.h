@@ -81,4 +81,16 @@ class SetBackgroundCommand : public QUndoCommand {
   std::optional<Background> before_, after_;
 };
 
+// Replaces the sketch's `pieces` (a piece named, renamed or given a quantity).
+class SetPiecesCommand : public QUndoCommand {
+ public:
+  SetPiecesCommand(Document* doc, std::vector<PieceLabel> after, const QString& text);
+  void redo() override;
+  void undo() override;
+
+ private:
+  Document* doc_;
+  std::vector<PieceLabel> before_, after_;
+};
+
 }  // namespace sf::gui

@@ -179,6 +179,7 @@ CuttingPiece buildPiece(const ModelMesh& model, const UnfoldResult& u, size_t pi
   const TriMesh& m = model.mesh;
   CuttingPiece piece;
   piece.pattern = static_cast<int>(pi);
+  piece.panel = p.panel.panel;
   piece.name = name.name;
   piece.quantity = name.quantity;
   piece.mirrored = name.mirrored;

@@ -42,6 +42,7 @@ struct Notch {
 
 struct CuttingPiece {
   int pattern = 0;  // index into UnfoldResult::patterns
+  int panel = 0;    // its panel label
   std::string name;
   int quantity = 1;
   bool mirrored = false;  // one pattern cut as a left and right pair

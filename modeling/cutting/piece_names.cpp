@@ -30,6 +30,31 @@ int panelSeenAt(const ModelMesh& model, View view, const Eigen::Vector2d& point)
   return panel;
 }
 
+std::optional<std::pair<View, Eigen::Vector2d>> pieceAnchor(const ModelMesh& model, int panel) {
+  const TriMesh& m = model.mesh;
+  // Candidates, best first: each face of the panel in each view, by its area seen from there.
+  struct Candidate {
+    double seen_area;
+    View view;
+    Eigen::Vector2d point;
+  };
+  std::vector<Candidate> candidates;
+  for (auto f : m.faces()) {
+    if (model.panel(f) != panel) continue;
+    const auto q = faceCorners(m, f);
+    const Eigen::Vector3d area = 0.5 * (q[1] - q[0]).cross(q[2] - q[0]);
+    for (View v : kAllViews) {
+      const ViewFrame frame = ViewFrame::of(v);
+      const double seen = area.dot(frame.towardViewer());
+      if (seen > 0) candidates.push_back({seen, v, frame.toCanvas((q[0] + q[1] + q[2]) / 3)});
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.seen_area > b.seen_area; });
+  for (size_t k = 0; k < candidates.size() && k < 64; ++k)
+    if (panelSeenAt(model, candidates[k].view, candidates[k].point) == panel) return std::make_pair(candidates[k].view, candidates[k].point);
+  return std::nullopt;
+}
+
 std::vector<PieceName> namePanels(const ModelMesh& model, const Sketch& sketch, Diagnostics& diag) {
   int panels = 0;
   for (auto f : model.mesh.faces()) panels = std::max(panels, model.panel(f) + 1);

@@ -7,6 +7,8 @@
 #include "mesh/model_mesh.h"
 #include "sketch/sketch.h"
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace sf {
@@ -14,6 +16,11 @@ namespace sf {
 // The panel label of the model face nearest the viewer along the ray through `point` (view mm)
 // in `view`; -1 where the ray misses the model.
 int panelSeenAt(const ModelMesh& model, View view, const Eigen::Vector2d& point);
+
+// Where a `pieces` entry can point to name `panel`: the view and canvas point (mm) of the panel's
+// face that a view sees most squarely, checked with panelSeenAt; nullopt for a panel no view
+// sees (all of it hidden behind others).
+std::optional<std::pair<View, Eigen::Vector2d>> pieceAnchor(const ModelMesh& model, int panel);
 
 // Per panel label of `model`, its name and quantity: from the piece that names it, else
 // "panel N" and 1. A piece whose point is on no panel, or on a panel another piece already

@@ -181,7 +181,7 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     // The report's figures are those measured on the final mesh (above).
     warnUnmetConstraints(result.constraints, result.diag);
     result.diag.append(result.unfolding.diag);
-    result.cutting = buildCuttingSheet(result.model, result.unfolding, &sketch, names);
+    result.cutting = buildCuttingSheet(result.model, result.unfolding, &sketch, names, options.cutting);
     result.times.unfold_s = result.unfolding.seconds;
     if (options.suggest_seams) {
       result.suggestions = suggestCuts(result.model, result.unfolding, sketch, result.developability.defect_deg_per_m2);

@@ -30,6 +30,7 @@ struct PipelineOptions {
   int threads = 2;          // for the stages that run in parallel (the Ceres polish)
   bool polish = false;      // run the Ceres polish after the loop (slow; raises percent_developable, not the patterns)
   int refine_iterations = 0;  // > 0: refine the model toward its patterns, at most this many solves (refine/pattern_refinement.h)
+  CuttingOptions cutting;      // notches on the cutting sheet (cutting/cutting_pattern.h)
   bool suggest_seams = false;  // suggest seams and darts for the distorted patterns (suggest/cut_suggestion.h)
   bool initialize_only = false;  // stop after the draft model (benchmarks of the initialization)
   std::function<void(const std::string&)> progress;  // one line per stage; may be empty

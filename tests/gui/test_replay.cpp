@@ -2,6 +2,7 @@
 // events, and the single editing actions (undo/redo, snapping and pairing, eraser,
 // background art, cancel, suggested seams).
 #include "app/gui/opengl_format.h"
+#include "app/gui/pattern_view.h"
 #include "app/gui/sketch_commands.h"
 #include "gui/replay_player.h"
 #include "sketch/outline.h"
@@ -495,6 +496,46 @@ class TestReplay : public QObject {
     const PipelineResult* r = window_->lastResult();
     QVERIFY(r && !r->ok);
     QCOMPARE(r->diag.errors.back().code, Code::Cancelled);
+  }
+
+  void patternsTabShowsTheCuttingSheetAndNamesAPiece() {
+    // The Patterns tab shows the sheet as cut (a right-click on a piece names it), the error map
+    // a toggle away; naming a piece is one undoable edit of the sketch's `pieces`, and the next
+    // run cuts that panel under its name.
+    QString error;
+    QVERIFY(window_->openProject(QString::fromStdString(test::examplePath("boot")), error));
+    QSignalSpy finished(window_.get(), &gui::MainWindow::runFinished);
+    window_->runModel();
+    QVERIFY(finished.wait(test::waitMs(60000)));
+    const PipelineResult* r = window_->lastResult();
+    QVERIFY(r && r->ok && r->cutting.pieces.size() == 2);
+    gui::PatternView* view = window_->patternView();
+    QVERIFY(!view->showsErrorMap());
+    view->showErrorMap(true);
+    QVERIFY(view->showsErrorMap());
+    QVERIFY(!view->pieceAt(view->rect().center()));  // pieces are named on the cutting sheet only
+    view->showErrorMap(false);
+    // The boot names its two pieces; naming one again replaces its entry.
+    const auto before = window_->document()->sketch().pieces;
+    QCOMPARE(before.size(), size_t(2));
+    const int panel = r->cutting.pieces[1].panel;
+    const std::string old_name = r->cutting.pieces[1].name;
+    QVERIFY2(window_->namePiece(panel, "back quarter", 2, error), qPrintable(error));
+    const auto& pieces = window_->document()->sketch().pieces;
+    QCOMPARE(pieces.size(), size_t(2));
+    QVERIFY(std::any_of(pieces.begin(), pieces.end(), [](const PieceLabel& p) { return p.name == "back quarter" && p.quantity == 2; }));
+    QVERIFY(std::none_of(pieces.begin(), pieces.end(), [&](const PieceLabel& p) { return p.name == old_name; }));
+    window_->runModel();
+    QVERIFY(finished.wait(test::waitMs(60000)));
+    r = window_->lastResult();
+    QVERIFY(r && r->ok && r->diag.ok());
+    bool named = false;
+    for (const CuttingPiece& piece : r->cutting.pieces)
+      if (piece.panel == panel) named = piece.name == "back quarter" && piece.quantity == 2;
+    QVERIFY(named);
+    window_->document()->undoStack()->undo();  // one edit: the names as they were
+    QCOMPARE(window_->document()->sketch().pieces.size(), before.size());
+    for (size_t k = 0; k < before.size(); ++k) QCOMPARE(window_->document()->sketch().pieces[k].name, before[k].name);
   }
 
  private:

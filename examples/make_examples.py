@@ -163,8 +163,9 @@ def boot():
         ]},
     }, material={"thickness_mm": 1.4, "fold_angle_deg": 60, "name": "calf 1.4 mm"})
     boot["size"] = "EU 39"
-    boot["pieces"] = [{"name": "vamp", "view": "side", "point": [70, 40], "quantity": 1},
-                      {"name": "quarter", "view": "side", "point": [-100, 30], "quantity": 1}]
+    # Side view: the toe is at -u, the heel at +u.
+    boot["pieces"] = [{"name": "vamp", "view": "side", "point": [-100, 30], "quantity": 1},
+                      {"name": "quarter", "view": "side", "point": [70, 40], "quantity": 1}]
     return boot
 
 

@@ -436,6 +436,11 @@ LoadResult parseProject(const std::string& text, SketchCheck check) {
     else r.wrongType("size", "text", *size);
   }
   if (const Json* pieces = r.get("pieces")) readPieces(*pieces, p, diag);
+  if (const Json* symmetry = r.get("symmetry")) {
+    if (*symmetry == "x") p.sketch.symmetry = Symmetry::X;
+    else if (*symmetry != "none")
+      r.badValue("symmetry", "\"symmetry\" is " + symmetry->dump() + "; it must be \"x\" (mirror-symmetric about x = 0) or \"none\".");
+  }
   const Json* views = r.get("views");
   if (!views) {
     r.missing("views", "The project");
@@ -512,6 +517,7 @@ std::string serializeProject(const Project& project) {
   appendUnknown(material, u.material);
   root["material"] = material;
   if (!sk.size.empty()) root["size"] = sk.size;
+  if (sk.symmetry == Symmetry::X) root["symmetry"] = "x";
   if (!sk.pieces.empty()) {
     Json pieces = Json::array();
     for (const PieceLabel& piece : sk.pieces) {

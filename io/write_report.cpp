@@ -97,8 +97,8 @@ void addUnfoldingJson(const UnfoldResult& u, const CuttingSheet& cutting, Json& 
                                             {"length_error_before", p.truing.length_error_before},
                                             {"length_error_after", p.truing.length_error_after}}},
                         {"faces", p.panel.F.rows()},
-                        {"quantity", piece ? piece->quantity : 1},
-                        {"mirrored", piece && piece->mirrored},
+                        {"quantity", piece ? piece->quantity : 0},  // none: cut from its mirror image's pattern
+                        {"mirrored", piece ? piece->mirrored : true},
                         {"cut_area_mm2", piece ? std::abs(twiceSignedArea(piece->cut_line)) / 2 : f.area_2d_mm2},
                         {"notches", piece ? piece->notches.size() : 0},
                         {"area_3d_mm2", f.area_3d_mm2},

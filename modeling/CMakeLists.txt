@@ -7,6 +7,7 @@ add_library(sketchfold_modeling STATIC
   sketch/validate_sketch.cpp
   sketch/freehand.cpp
   sketch/conditioning.cpp
+  sketch/symmetry.cpp
   sketch/stroke_snapping.cpp
   mesh/model_mesh.cpp
   hull/view_region.cpp

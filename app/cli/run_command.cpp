@@ -100,7 +100,7 @@ int runCommand(const RunArgs& args) {
 
   // Outputs whenever there is a model, also when a panel could not be flattened (an error).
   if (result.ok)
-    writeModelOutputs(result.model, sketch, result.developability.defect_deg_per_m2, result.unfolding, result.cutting,
+    writeModelOutputs(result.model, result.sketch, result.developability.defect_deg_per_m2, result.unfolding, result.cutting,
                       sketch.settings.developable_threshold_deg_per_m2, args.out_dir, diag);
   nlohmann::ordered_json report = io::reportJson(diag, &result, sketch.settings.developable_threshold_deg_per_m2);
   if (!auto_seams.is_null()) report["auto_seams"] = auto_seams;

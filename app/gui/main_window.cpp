@@ -356,7 +356,7 @@ void MainWindow::onFinished(std::shared_ptr<const PipelineResult> result) {
 
 void MainWindow::showRun(const PipelineResult& r) {
   const double threshold = doc_.sketch().settings.developable_threshold_deg_per_m2;
-  showOutputs(r.ok ? &r.model : nullptr, doc_.sketch(), r.developability.defect_deg_per_m2, threshold, r.loop.selection,
+  showOutputs(r.ok ? &r.model : nullptr, r.sketch, r.developability.defect_deg_per_m2, threshold, r.loop.selection,
               r.ok ? &r.unfolding : nullptr, r.ok ? &r.cutting : nullptr, io::reportJson(r.diag, &r, threshold));
   for (SketchCanvas* canvas : canvases_) canvas->setProblems(r.diag);
 }
@@ -506,7 +506,7 @@ void MainWindow::exportOutputs() {
   if (folder.isEmpty()) return;
   io::RunOutputs out;
   out.model = imported ? &flattened_->model : &result_->model;
-  out.sketch = imported ? &imported_->sketch : &doc_.sketch();
+  out.sketch = imported ? &imported_->sketch : &result_->sketch;
   out.defect = imported ? &flattened_->developability.defect_deg_per_m2 : &result_->developability.defect_deg_per_m2;
   out.unfolding = imported ? &flattened_->unfolding : &result_->unfolding;
   out.cutting = imported ? &flattened_->cutting : &result_->cutting;

@@ -304,6 +304,7 @@ CuttingSheet buildCuttingSheet(const ModelMesh& model, const UnfoldResult& u, co
     if (u.patterns[pi].panel.boundary_loops.empty()) continue;
     const size_t label = static_cast<size_t>(u.patterns[pi].panel.panel);
     const PieceName name = label < names.size() ? names[label] : PieceName{u.patterns[pi].name, 1, false};
+    if (name.quantity == 0) continue;  // cut from its mirror image's pattern
     sheet.pieces.push_back(buildPiece(model, u, pi, sketch, name, own_seams, options));
   }
   layOut(sheet, std::max(u.sheet_width_mm, 600.0));

@@ -68,8 +68,8 @@ struct CuttingSheet {
 // "panel N" and 1.
 struct PieceName {
   std::string name;
-  int quantity = 1;
-  bool mirrored = false;
+  int quantity = 1;       // 0: cut from its mirror image's pattern (pairMirrorImages)
+  bool mirrored = false;  // one of a left and right pair
 };
 
 // model: the final mesh; unfolding: its patterns; sketch: for allowances and labels (may be

@@ -84,6 +84,42 @@ std::vector<PieceName> namePanels(const ModelMesh& model, const Sketch& sketch, 
   return names;
 }
 
+void pairMirrorImages(const ModelMesh& model, const Sketch& sketch, std::vector<PieceName>& names) {
+  if (sketch.symmetry != Symmetry::X) return;
+  const size_t panels = names.size();
+  std::vector<Eigen::Vector3d> centroid(panels, Eigen::Vector3d::Zero());
+  std::vector<double> area(panels, 0);
+  for (auto f : model.mesh.faces()) {
+    const size_t p = static_cast<size_t>(model.panel(f));
+    if (p >= panels) continue;
+    const auto q = faceCorners(model.mesh, f);
+    const double a = 0.5 * (q[1] - q[0]).cross(q[2] - q[0]).norm();
+    centroid[p] += a * (q[0] + q[1] + q[2]) / 3;
+    area[p] += a;
+  }
+  for (size_t p = 0; p < panels; ++p)
+    if (area[p] > 0) centroid[p] /= area[p];
+  auto mirrorOf = [&](size_t p) {
+    const Eigen::Vector3d m(-centroid[p].x(), centroid[p].y(), centroid[p].z());
+    size_t best = p;
+    for (size_t q = 0; q < panels; ++q)
+      if (area[q] > 0 && (centroid[q] - m).norm() < (centroid[best] - m).norm()) best = q;
+    return best;
+  };
+  for (size_t p = 0; p < panels; ++p) {
+    const size_t q = mirrorOf(p);
+    if (q == p || mirrorOf(q) != p || std::abs(area[p] - area[q]) > 0.02 * std::max(area[p], area[q]) || names[p].mirrored) continue;
+    // Keep the named one, else the one on +x.
+    const bool p_named = names[p].name != "panel " + std::to_string(p), q_named = names[q].name != "panel " + std::to_string(q);
+    const bool keep_p = p_named != q_named ? p_named : centroid[p].x() >= centroid[q].x();
+    PieceName& kept = names[keep_p ? p : q];
+    PieceName& other = names[keep_p ? q : p];
+    kept.quantity *= 2;
+    kept.mirrored = true;
+    other = {kept.name, 0, true};
+  }
+}
+
 std::vector<std::string> panelNames(const std::vector<PieceName>& names) {
   std::vector<std::string> out;
   for (const PieceName& n : names) out.push_back(n.name);

@@ -27,6 +27,13 @@ std::optional<std::pair<View, Eigen::Vector2d>> pieceAnchor(const ModelMesh& mod
 // names, is an error in `diag` naming the piece (the other panels keep their names).
 std::vector<PieceName> namePanels(const ModelMesh& model, const Sketch& sketch, Diagnostics& diag);
 
+// With `symmetry: x`: a panel and its mirror image (each one's area-weighted centroid, mirrored
+// about x = 0, nearest the other's, their areas within 2 %) are one pattern cut as a pair. The one
+// on +x (or the one a piece names) keeps the pattern, quantity doubled and `mirrored`; the other
+// takes its name with quantity 0 (cut from its mirror image's pattern, turned over). A panel the
+// plane cuts through is its own mirror image and stays one piece.
+void pairMirrorImages(const ModelMesh& model, const Sketch& sketch, std::vector<PieceName>& names);
+
 // The names alone, as unfoldModel takes them.
 std::vector<std::string> panelNames(const std::vector<PieceName>& names);
 

@@ -55,6 +55,7 @@ const char* codeName(Code code) {
     case Code::ConditioningSkipped: return "conditioning-skipped";
     case Code::PieceOffModel: return "piece-off-model";
     case Code::PiecesShareAPanel: return "pieces-share-a-panel";
+    case Code::NotSymmetric: return "not-symmetric";
     case Code::FoldNoRoom: return "fold-no-room";
     case Code::ModelUnreadable: return "model-unreadable";
     case Code::ModelRepaired: return "model-repaired";

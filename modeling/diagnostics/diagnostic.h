@@ -64,6 +64,7 @@ enum class Code {
   // the cutting pattern
   PieceOffModel,        // a `pieces` point on no panel of the model
   PiecesShareAPanel,    // two `pieces` on one panel
+  NotSymmetric,         // warning: with `symmetry: x`, an outline whose halves are not mirror images
   // an imported 3D model (sketchfold-cli flatten)
   ModelUnreadable,      // not a mesh file we read, or a broken one (the line is named)
   ModelRepaired,        // warning: what the import repaired (welds, degenerate faces, orientation, splits)

@@ -55,7 +55,8 @@ std::optional<Tessellation> tessellate(const Sketch& sketch, const ModelMesh& hu
 
 PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) {
   PipelineResult result;
-  const Sketch sketch = conditionSketch(withoutRepeatedPoints(drawn), result.conditioning, result.diag);
+  result.sketch = conditionSketch(withoutRepeatedPoints(drawn), result.conditioning, result.diag);
+  const Sketch& sketch = result.sketch;
   const auto t0 = std::chrono::steady_clock::now();
   auto say = [&](const std::string& line) {
     if (options.progress) options.progress(line);
@@ -165,7 +166,8 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     }
     // Stage 4: the patterns. A panel that cannot be flattened is an error of the sketch (it
     // needs a seam), but the model and the other patterns are still results.
-    const std::vector<PieceName> names = namePanels(result.model, sketch, result.diag);
+    std::vector<PieceName> names = namePanels(result.model, sketch, result.diag);
+    pairMirrorImages(result.model, sketch, names);
     const std::vector<std::string> panel_names = panelNames(names);
     auto unfold = [&](const ModelMesh& model) { return unfoldModel(model, result.developability.defect_deg_per_m2, &sketch, &panel_names); };
     result.unfolding = unfold(result.model);

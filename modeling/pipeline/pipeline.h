@@ -57,6 +57,8 @@ struct PipelineResult {
   bool ok = false;
   Diagnostics diag;
   ConditioningReport conditioning;  // what input conditioning changed in the drawn strokes
+  Sketch sketch;  // the sketch as modelled (conditioned; with `symmetry: x`, its mirror images too):
+                  // the one the model's stroke references (FeatureTag, PatternLine) index
   ModelMesh model;  // the current model M (world mm): the draft model after initialization
   HullStats hull;
   Tessellation tessellation;  // H, the per-vertex constraints and the features as laid

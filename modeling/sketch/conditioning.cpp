@@ -1,5 +1,7 @@
 #include "sketch/conditioning.h"
 
+#include "sketch/symmetry.h"
+
 #include "sketch/freehand.h"
 #include "sketch/outline.h"
 #include "sketch/stroke_snapping.h"
@@ -761,6 +763,7 @@ Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& d
   bordersOntoOutlines(sketch, log, diag);
   apexesToSeamEnds(sketch, log);
   snapStrokeEnds(sketch, log);
+  sketch = mirrorForSymmetry(std::move(sketch), diag);
   report.strokes.clear();
   for (View v : kAllViews)
     for (const Stroke& s : sketch.view(v).strokes) {

@@ -33,6 +33,9 @@ struct Stroke {
   Bulge bulge = Bulge::Out;             // folds only
   EdgeFinish edge = EdgeFinish::Raw;    // borders only
   std::optional<double> allowance_mm;   // borders and seams: overrides the default allowance (mm)
+  // Not in the file: a side-view feature's mirror under `symmetry: x` (mirrorForSymmetry) lies
+  // on the model's side away from the viewer, where the stroke it copies lies on the near one.
+  bool far_side = false;
 
   // Number of segments: point i to i+1, plus the closing one for a closed stroke.
   int segmentCount() const {
@@ -90,8 +93,12 @@ struct PieceLabel {
 // Allowances are 0 to this (mm): beyond it a value is a typing error, not a design.
 inline constexpr double kMaxAllowance_mm = 50.0;
 
+// FORMAT.md `symmetry`: none, or mirror-symmetric about the plane x = 0.
+enum class Symmetry { None, X };
+
 struct Sketch {
   std::string name;
+  Symmetry symmetry = Symmetry::None;
   Material material;
   Settings settings;
   std::string size;                // printed on each piece's label (e.g. "EU 39")

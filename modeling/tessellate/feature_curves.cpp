@@ -489,6 +489,22 @@ std::vector<FeatureCurve> laySection(const TriMesh& m, StrokeRef ref, StrokeRef 
   return out;
 }
 
+// A stroke's points beyond the hull on the side away from its view's viewer (world mm).
+std::vector<Eigen::Vector3d> farCurve(const Stroke& s, View v, const TriMesh& hull) {
+  const ViewFrame frame = ViewFrame::of(v);
+  const bool toward_is_up = frame.towardViewer()[frame.depth_axis] > 0;
+  double far = toward_is_up ? 1e300 : -1e300;
+  for (auto vh : hull.vertices()) {
+    const double d = hull.point(vh)[frame.depth_axis];
+    far = toward_is_up ? std::min(far, d) : std::max(far, d);
+  }
+  far += toward_is_up ? -10.0 : 10.0;
+  std::vector<Eigen::Vector3d> curve;
+  for (const Eigen::Vector2d& p : s.points) curve.push_back(frame.toWorld(p, far));
+  if (s.closed && !s.points.empty()) curve.push_back(frame.toWorld(s.points.front(), far));
+  return curve;
+}
+
 }  // namespace
 
 std::vector<FeatureCurve> layFeatureCurves(const Sketch& sketch, const ModelMesh& hull, const HullSheets& sheets,
@@ -520,6 +536,11 @@ std::vector<FeatureCurve> layFeatureCurves(const Sketch& sketch, const ModelMesh
                        s.id);
           runs = layer.lay(ref, {}, nullptr);
         }
+      } else if (s.far_side) {
+        // The far side's copy of a symmetric design's feature (sketch/symmetry.h): laid where
+        // its points meet the hull farthest from the viewer, as if its curve ran beyond the back.
+        const auto far = farCurve(s, v, hull.mesh);
+        runs = layer.lay(ref, {}, &far);
       } else {
         runs = layer.lay(ref, {}, nullptr);
       }

@@ -49,8 +49,8 @@ class TestCuttingOutputs : public QObject {
     Json project = Json::parse(in);
     project["size"] = "EU 39";
     project["material"]["name"] = "calf 1.4 mm";
-    project["pieces"] = Json::array({{{"name", "vamp"}, {"view", "side"}, {"point", {70, 40}}, {"quantity", 2}},
-                                     {{"name", "quarter"}, {"view", "side"}, {"point", {-100, 30}}}});
+    project["pieces"] = Json::array({{{"name", "vamp"}, {"view", "side"}, {"point", {-100, 30}}, {"quantity", 2}},
+                                     {{"name", "quarter"}, {"view", "side"}, {"point", {70, 40}}}});
     for (auto& s : project["views"]["side"]["strokes"])
       if (s["id"] == "s-sole") s["edge"] = "lasting";
     for (auto& [name, view] : project["views"].items()) view.erase("background");

@@ -94,8 +94,8 @@ case("eighty-mm-allowance", "bad-value", "f-top", boot(lambda p: stroke(p, "f-to
 case("unknown-edge", "bad-value", "s-top", boot(lambda p: stroke(p, "s-top").update(edge="zigzag")))
 case("piece-off-model", "piece-off-model", "", boot(lambda p: p.update(pieces=[{"name": "tongue", "view": "side", "point": [400, 400]}])))
 case("two-pieces-one-panel", "pieces-share-a-panel", "",
-     boot(lambda p: p.update(pieces=[{"name": "vamp", "view": "side", "point": [70, 40]},
-                                     {"name": "toe", "view": "side", "point": [80, 30]}])))
+     boot(lambda p: p.update(pieces=[{"name": "quarter", "view": "side", "point": [70, 40]},
+                                     {"name": "heel", "view": "side", "point": [80, 30]}])))
 # The pipeline.
 case("cylinder-closed", "panel-not-disk", "",
      variant(CYLINDER, lambda p: p["views"]["front"].update(strokes=[s for s in p["views"]["front"]["strokes"] if s["type"] == "silhouette"])))

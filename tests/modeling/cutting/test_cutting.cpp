@@ -186,7 +186,7 @@ class TestCutting : public QObject {
     const PipelineResult r = runBoot([](Sketch& s) {
       s.size = "EU 39";
       s.material.name = "calf 1.4 mm";
-      s.pieces = {{"vamp", View::Side, {70, 40}, 2}, {"quarter", View::Side, {-100, 30}, 1}};
+      s.pieces = {{"vamp", View::Side, {-100, 30}, 2}, {"quarter", View::Side, {70, 40}, 1}};
     });
     QVERIFY(r.ok);
     QVERIFY2(r.diag.ok(), r.diag.ok() ? "" : r.diag.errors.front().message.c_str());
@@ -208,11 +208,56 @@ class TestCutting : public QObject {
     QCOMPARE(off.diag.errors.front().code, Code::PieceOffModel);
     QVERIFY(QString::fromStdString(off.diag.errors.front().message).contains("tongue"));
     QCOMPARE(off.diag.errors.front().path, std::string("/pieces/0"));
-    const PipelineResult twice = runBoot([](Sketch& s) { s.pieces = {{"vamp", View::Side, {70, 40}, 1}, {"toe", View::Side, {80, 30}, 1}}; });
+    const PipelineResult twice = runBoot([](Sketch& s) { s.pieces = {{"quarter", View::Side, {70, 40}, 1}, {"heel", View::Side, {80, 30}, 1}}; });
     QVERIFY(!twice.diag.ok());
     QCOMPARE(twice.diag.errors.front().code, Code::PiecesShareAPanel);
-    QVERIFY(QString::fromStdString(twice.diag.errors.front().message).contains("toe"));
-    QVERIFY(QString::fromStdString(twice.diag.errors.front().message).contains("vamp"));
+    QVERIFY(QString::fromStdString(twice.diag.errors.front().message).contains("heel"));
+    QVERIFY(QString::fromStdString(twice.diag.errors.front().message).contains("quarter"));
+  }
+
+  void aSymmetricBootCutsItsVampsAsAPair() {
+    // `symmetry: x`: the side seam lies on both sides, so the vamp comes out twice, as mirror
+    // images, cut from one pattern as a pair; the quarter round the heel is its own mirror image.
+    const PipelineResult r = runBoot([](Sketch& s) { s.symmetry = Symmetry::X; });
+    QVERIFY(r.ok && r.diag.ok());
+    QCOMPARE(r.unfolding.patterns.size(), size_t(3));
+    QVERIFY(findStroke(r.sketch, "s-seam (mirror)") && strokeAt(r.sketch, *findStroke(r.sketch, "s-seam (mirror)")).far_side);
+    // The outlines as modelled are exactly symmetric.
+    for (View v : {View::Front, View::Top})
+      for (const Stroke& st : r.sketch.view(v).strokes)
+        if (st.type == StrokeType::Silhouette)
+          for (const auto& p : st.points) QVERIFY(distanceToOutline(st.points, {-p.x(), p.y()}) < 1e-9);
+    // Both side seams are sewn, at lengths within 0.5 % of each other.
+    std::map<std::string, const SeamFigures*> seams;
+    for (const SeamFigures& seam : r.unfolding.seams) seams[seam.id] = &seam;
+    QVERIFY(seams.count("s-seam") && seams.count("s-seam (mirror)"));
+    QVERIFY(std::abs(seams["s-seam"]->length_3d_mm - seams["s-seam (mirror)"]->length_3d_mm) < 5e-3 * seams["s-seam"]->length_3d_mm);
+    QCOMPARE(r.cutting.pieces.size(), size_t(2));
+    const CuttingPiece* vamp = nullptr;
+    for (const CuttingPiece& p : r.cutting.pieces)
+      if (p.name == "vamp") vamp = &p;
+    QVERIFY(vamp);
+    QCOMPARE(vamp->quantity, 2);
+    QVERIFY(vamp->mirrored);
+    QVERIFY(std::find(vamp->label.begin(), vamp->label.end(), "Cut 2 (1 pair)") != vamp->label.end());
+    // The other vamp is the pattern's mirror image: the same area within 1 %.
+    std::vector<double> vamp_areas;
+    for (const Pattern& p : r.unfolding.patterns)
+      if (p.name == "vamp") vamp_areas.push_back(p.figures.area_3d_mm2);
+    QCOMPARE(vamp_areas.size(), size_t(2));
+    QVERIFY(std::abs(vamp_areas[0] - vamp_areas[1]) < 0.01 * vamp_areas[0]);
+  }
+
+  void anAsymmetricOutlineIsMadeSymmetricWithAWarning() {
+    const PipelineResult r = runBoot([](Sketch& s) {
+      s.symmetry = Symmetry::X;
+      for (auto& p : strokeNamed(s, "f-sil").points)
+        if (p.x() > 0) p.x() += 3;  // the right half 3 mm wider
+    });
+    QVERIFY(r.ok);
+    bool warned = false;
+    for (const Diagnostic& d : r.diag.warnings) warned = warned || (d.code == Code::NotSymmetric && d.stroke == "f-sil");
+    QVERIFY(warned);
   }
 };
 

@@ -205,6 +205,17 @@ void MainWindow::buildMenus() {
   });
   pens->addWidget(new QLabel(" art "));
   pens->addWidget(opacity);
+  pens->addSeparator();
+  // A symmetric design: every stroke is mirrored about x = 0 as it is modelled, and the canvases
+  // show the mirror images as they are drawn.
+  symmetric_ = pens->addAction("Symmetric");
+  symmetric_->setObjectName("symmetric");
+  symmetric_->setCheckable(true);
+  symmetric_->setToolTip("Mirror-symmetric about x = 0: what is drawn on one side is on both (the project's \"symmetry\": \"x\")");
+  connect(symmetric_, &QAction::triggered, this, [this](bool on) {
+    if ((doc_.sketch().symmetry == Symmetry::X) != on) doc_.undoStack()->push(new SetSymmetryCommand(&doc_, on ? Symmetry::X : Symmetry::None));
+  });
+  connect(&doc_, &Document::changed, this, [this] { symmetric_->setChecked(doc_.sketch().symmetry == Symmetry::X); });
 
   QMenu* run = menuBar()->addMenu("&Run");
   run_ = run->addAction("&Run model", QKeySequence(Qt::CTRL | Qt::Key_R), this, &MainWindow::runModel);

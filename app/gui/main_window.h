@@ -118,6 +118,7 @@ class MainWindow : public QMainWindow {
   QAction* suggest_ = nullptr;
   QAction* accept_ = nullptr;
   QAction* reject_ = nullptr;
+  QAction* symmetric_ = nullptr;  // the toolbar's Symmetric toggle
   QMenu* recent_ = nullptr;
   QSplitter* top_row_ = nullptr;
   QSplitter* bottom_row_ = nullptr;

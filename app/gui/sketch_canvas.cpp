@@ -195,6 +195,16 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
     }
     if (!s.pair.empty()) p.drawText(toWidget(s.points.front()) + QPointF(4, 12), QString::fromStdString("↔ " + s.pair));
   }
+  // A symmetric design's mirror images (the front and top views show x as u; the side view's
+  // strokes lie on both sides already, seen through).
+  if (doc_->sketch().symmetry == Symmetry::X && view_ != View::Side)
+    for (Stroke s : doc_->sketch().view(view_).strokes) {
+      for (auto& q : s.points) q.x() = -q.x();
+      QPen pen(colourOf(s.type).lighter(160), 1.2, Qt::DotLine);
+      p.setPen(pen);
+      p.setBrush(Qt::NoBrush);
+      p.drawPath(strokePath(s));
+    }
   paintProblems(p);
   paintProposals(p);
   // While a stroke is drawn: the extent of its candidate partners (for a silhouette, the other

@@ -115,4 +115,17 @@ void SetPiecesCommand::undo() {
   doc_->notify();
 }
 
+SetSymmetryCommand::SetSymmetryCommand(Document* doc, Symmetry after)
+    : QUndoCommand(after == Symmetry::X ? "Symmetric about x = 0" : "Not symmetric"), doc_(doc), before_(doc->sketch().symmetry), after_(after) {}
+
+void SetSymmetryCommand::redo() {
+  doc_->editableSketch().symmetry = after_;
+  doc_->notify();
+}
+
+void SetSymmetryCommand::undo() {
+  doc_->editableSketch().symmetry = before_;
+  doc_->notify();
+}
+
 }  // namespace sf::gui

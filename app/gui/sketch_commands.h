@@ -93,4 +93,16 @@ class SetPiecesCommand : public QUndoCommand {
   std::vector<PieceLabel> before_, after_;
 };
 
+// Sets the design's symmetry (FORMAT.md `symmetry`).
+class SetSymmetryCommand : public QUndoCommand {
+ public:
+  SetSymmetryCommand(Document* doc, Symmetry after);
+  void redo() override;
+  void undo() override;
+
+ private:
+  Document* doc_;
+  Symmetry before_, after_;
+};
+
 }  // namespace sf::gui

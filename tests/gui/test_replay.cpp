@@ -538,6 +538,28 @@ class TestReplay : public QObject {
     for (size_t k = 0; k < before.size(); ++k) QCOMPARE(window_->document()->sketch().pieces[k].name, before[k].name);
   }
 
+  void symmetricToggleIsOneEdit() {
+    // The toolbar's Symmetric sets the project's `symmetry`, undoably; a run then models the
+    // boot's side seam on both sides (three pieces, the vamps cut as a pair).
+    QString error;
+    QVERIFY(window_->openProject(QString::fromStdString(test::examplePath("boot")), error));
+    auto* toggle = window_->findChild<QAction*>("symmetric");
+    QVERIFY(toggle && !toggle->isChecked());
+    toggle->trigger();
+    QCOMPARE(window_->document()->sketch().symmetry, Symmetry::X);
+    QVERIFY(toggle->isChecked());
+    QSignalSpy finished(window_.get(), &gui::MainWindow::runFinished);
+    window_->runModel();
+    QVERIFY(finished.wait(test::waitMs(60000)));
+    const PipelineResult* r = window_->lastResult();
+    QVERIFY(r && r->ok);
+    QCOMPARE(r->unfolding.patterns.size(), size_t(3));
+    QCOMPARE(r->cutting.pieces.size(), size_t(2));
+    window_->document()->undoStack()->undo();
+    QCOMPARE(window_->document()->sketch().symmetry, Symmetry::None);
+    QVERIFY(!toggle->isChecked());
+  }
+
  private:
   std::unique_ptr<gui::MainWindow> window_;
   QTemporaryDir dir_;

@@ -10,12 +10,14 @@ add_library(sketchfold_modeling STATIC
   sketch/symmetry.cpp
   sketch/stroke_snapping.cpp
   mesh/model_mesh.cpp
+  mesh/mirror_symmetry.cpp
   hull/view_region.cpp
   hull/extrusion.cpp
   hull/hull_provenance.cpp
   hull/border_trim.cpp
   hull/exact_to_model.cpp
   hull/pass_through_vertices.cpp
+  hull/symmetry_plane.cpp
   hull/visual_hull.cpp
   silhouette/projection.cpp
   tessellate/curve_reconstruction.cpp
@@ -25,6 +27,7 @@ add_library(sketchfold_modeling STATIC
   tessellate/panels.cpp
   tessellate/border_tags.cpp
   tessellate/tessellation.cpp
+  tessellate/mirror_halves.cpp
   smooth/taubin_smoothing.cpp
   develop/angle_defect.cpp
   deform/as_2d_as_possible.cpp

@@ -4,6 +4,7 @@
 #include "develop/angle_defect.h"
 #include "develop/cone_fitting.h"
 #include "develop/local_flattening.h"
+#include "mesh/mirror_symmetry.h"
 #include "silhouette/constraint_figures.h"
 #include "silhouette/silhouette_matching.h"
 
@@ -84,9 +85,11 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
     }
     setVertexPositions(M.mesh, *developed);
     flattenLocally(M, tess.constraints, folds.in_fold, options.threshold_deg_per_m2);
+    symmetrize(M.mesh, tess.mirror);
     clock.lap(st.local_flattening);
     // (b) Silhouettes: select s-edges on H against M, pull them back.
     auto selection = silhouette_candidates.select(vertexPositions(M.mesh));
+    addMirrorImages(selection, tess.mirror);
     clock.lap(st.zippering);
     auto matched = matchSilhouettes(solver, M.mesh, H, selection, tess.constraints);
     clock.lap(st.matching);
@@ -95,6 +98,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       break;
     }
     setVertexPositions(M.mesh, *matched);
+    symmetrize(M.mesh, tess.mirror);
     const double percent = measureDevelopability(M, options.threshold_deg_per_m2).percent_developable;
     clock.lap(st.measuring);
     result.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -105,7 +109,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       std::snprintf(line, sizeof line, "iteration %d: %.2f %% developable (%.3f s)", it + 1, percent, result.seconds.back());
       options.progress(line);
     }
-    iterates.push_back({percent, *matched, std::move(selection)});
+    iterates.push_back({percent, vertexPositions(M.mesh), std::move(selection)});
     if (percent <= best_percent) break;  // stopped improving: keep the best iteration
     best_percent = percent;
   }
@@ -117,6 +121,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
   auto pullBack = [&](const Iterate& it, ConstraintFigures& figures) {
     setVertexPositions(M.mesh, it.positions);
     const int rounds = pullBackProtrusions(solver, M.mesh, H, sketch, it.selection, tess.constraints, kPullBackTolerance_mm, kProtrusionRounds);
+    symmetrize(M.mesh, tess.mirror);
     figures = measureConstraints(sketch, M, it.selection);
     return std::make_pair(rounds, figures.silhouette_max_protrusion_mm <= kProtrusionTolerance_mm);
   };

@@ -1,6 +1,8 @@
 #include "pipeline/pipeline.h"
 
 #include "cutting/piece_names.h"
+#include "hull/symmetry_plane.h"
+#include "mesh/mirror_symmetry.h"
 #include "pipeline/memory_use.h"
 #include "smooth/taubin_smoothing.h"
 #include "sketch/conditioning.h"
@@ -26,10 +28,10 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 // steps on log(count) against log(edge), since the rims' fixed vertices make the count fall
 // slower than 1/edge^2. Keeps the closest of at most five tries.
 std::optional<Tessellation> tessellate(const Sketch& sketch, const ModelMesh& hull, const PipelineOptions& options,
-                                       PipelineResult& result) {
+                                       PipelineResult& result, Diagnostics& diag) {
   if (options.target_vertices <= 0) {
     result.target_edge_mm = sketch.settings.target_edge_mm;
-    return tessellateHull(sketch, hull, result.target_edge_mm, result.diag);
+    return tessellateHull(sketch, hull, result.target_edge_mm, diag);
   }
   const double goal = options.target_vertices;
   double h = std::sqrt(2.0 * surfaceArea(hull.mesh) / (std::sqrt(3.0) * goal));
@@ -37,7 +39,7 @@ std::optional<Tessellation> tessellate(const Sketch& sketch, const ModelMesh& hu
   std::optional<Tessellation> best;
   double best_error = 1e300, prev_log_h = 0, prev_log_n = 0;
   for (int attempt = 0; attempt < 5; ++attempt) {
-    auto tess = tessellateHull(sketch, hull, h, result.diag);
+    auto tess = tessellateHull(sketch, hull, h, diag);
     if (!tess) return tess;
     const double n = static_cast<double>(tess->mesh.mesh.n_vertices());
     const double error = std::abs(std::log(n / goal));
@@ -49,6 +51,28 @@ std::optional<Tessellation> tessellate(const Sketch& sketch, const ModelMesh& hu
     h = std::exp(prev_log_h + (std::log(goal) - prev_log_n) / slope);
   }
   return best;
+}
+
+// A symmetric design's hull is split along x = 0 and its x >= 0 half meshed and mirrored
+// (hull/symmetry_plane.h, tessellate/mirror_halves.h). Where the split hull cannot be meshed, the
+// whole one is, as an asymmetric design's would be (its features are mirrored all the same), and
+// a warning says that the model is not exactly symmetric.
+std::optional<Tessellation> tessellateModel(const Sketch& sketch, const ModelMesh& hull, const PipelineOptions& options,
+                                            PipelineResult& result) {
+  if (sketch.symmetry != Symmetry::X) return tessellate(sketch, hull, options, result, result.diag);
+  ModelMesh split = hull;
+  hull::splitAtSymmetryPlane(split);
+  Diagnostics attempt;
+  if (auto tess = tessellate(sketch, split, options, result, attempt)) {
+    result.diag.append(attempt);
+    return tess;
+  }
+  result.diag.warning(Code::NotSymmetric, "The model is not exactly symmetric: its halves could not be meshed apart (" +
+                                              (attempt.errors.empty() ? std::string("no reason given") : attempt.errors.front().message) +
+                                              "), so it is meshed whole.");
+  Sketch whole = sketch;
+  whole.symmetry = Symmetry::None;
+  return tessellate(whole, hull, options, result, result.diag);
 }
 
 }  // namespace
@@ -95,7 +119,7 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
         std::to_string(hull.stats.removed_vertices) + " pass-through vertices removed");
 
     const auto tt = std::chrono::steady_clock::now();
-    auto tess = tessellate(sketch, hull.mesh, options, result);
+    auto tess = tessellateModel(sketch, hull.mesh, options, result);
     result.times.tessellate_s = secondsSince(tt);
     if (!tess || stopped()) return result;
     say("initialize: tessellation " + std::to_string(tess->mesh.mesh.n_vertices()) + " vertices at " +
@@ -105,6 +129,7 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     const auto ts = std::chrono::steady_clock::now();
     result.model = tess->mesh;
     taubinSmooth(result.model.mesh, tess->constraints);
+    symmetrize(result.model.mesh, tess->mirror);
     result.times.smooth_s = secondsSince(ts);
     result.tessellation = std::move(*tess);
     const double threshold = sketch.settings.developable_threshold_deg_per_m2;
@@ -115,6 +140,7 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
       return result;
     }
     result.folds = std::move(*folds);
+    symmetrize(result.model.mesh, result.tessellation.mirror);
     if (result.folds.fold_faces > 0) say("initialize: folds bend " + std::to_string(result.folds.fold_faces) + " triangles");
     result.developability = measureDevelopability(result.model, threshold);
     result.draft_percent_developable = result.developability.percent_developable;
@@ -152,6 +178,7 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
       if (options.time_budget_s > 0)  // the polish ends within what is left of the run's budget
         polish.time_budget_s = std::min(polish.time_budget_s, std::max(0.0, options.time_budget_s - secondsSince(t0)));
       result.polish = polishDevelopability(sketch, polished, result.tessellation.constraints, result.loop.selection, result.folds, polish);
+      symmetrize(polished.mesh, result.tessellation.mirror);
       if (result.polish.ran && !result.polish.folded) {
         const DevelopabilityFigures developability = measureDevelopability(polished, threshold);
         const ConstraintFigures constraints = measureConstraints(sketch, polished, result.loop.selection);

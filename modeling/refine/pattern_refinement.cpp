@@ -1,6 +1,7 @@
 #include "refine/pattern_refinement.h"
 
 #include "deform/as_2d_as_possible.h"
+#include "mesh/mirror_symmetry.h"
 #include "silhouette/silhouette_matching.h"
 
 #include <Eigen/Geometry>
@@ -97,6 +98,7 @@ RefinementResult refineTowardPatterns(const Sketch& sketch, const Tessellation& 
     result.iterations = it;
     setVertexPositions(model.mesh, *solved);
     pullBackProtrusions(solver, model.mesh, H, sketch, selection, tess.constraints, kPullBackTolerance_mm, kPullBackRounds);
+    symmetrize(model.mesh, tess.mirror);
     unfolding = unfold(model);
     const double error = meanEdgeError(unfolding);
     result.mean_edge_error.push_back(error);

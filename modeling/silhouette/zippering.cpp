@@ -5,6 +5,7 @@
 #include "tessellate/hull_sheets.h"
 
 #include <algorithm>
+#include <set>
 
 namespace sf {
 namespace {
@@ -101,6 +102,19 @@ std::vector<StrokeSelection> SilhouetteCandidates::select(const std::vector<Eige
     out.push_back(std::move(sel));
   }
   return out;
+}
+
+void addMirrorImages(std::vector<StrokeSelection>& selection, const std::vector<int>& mirror) {
+  if (mirror.empty()) return;
+  for (StrokeSelection& s : selection) {
+    std::set<std::pair<int, int>> have;
+    for (const SilhouetteEdge& e : s.edges) have.insert(std::minmax(e.a, e.b));
+    const size_t n = s.edges.size();
+    for (size_t i = 0; i < n; ++i) {
+      const SilhouetteEdge image{mirror[static_cast<size_t>(s.edges[i].a)], mirror[static_cast<size_t>(s.edges[i].b)]};
+      if (have.insert(std::minmax(image.a, image.b)).second) s.edges.push_back(image);
+    }
+  }
 }
 
 }  // namespace sf

@@ -28,6 +28,12 @@ struct StrokeSelection {
   double uncovered_mm = 0;  // arclength of the stroke no candidate edge spans
 };
 
+// `symmetry: x`: every s-edge's mirror image (mesh/mirror_symmetry.h) added to its stroke's
+// selection (a silhouette is its own mirror image), so that the selection is symmetric. The
+// marching line meets the two halves of a front or top outline in opposite directions and picks
+// different edges on each.
+void addMirrorImages(std::vector<StrokeSelection>& selection, const std::vector<int>& mirror);
+
 // The candidates depend on H alone and are found once; each selection then weighs them against
 // the current mesh.
 class SilhouetteCandidates {

@@ -755,6 +755,7 @@ void apexesToSeamEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>&
 Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& diag) {
   std::map<std::string, StrokeConditioning> log;
   smoothTraces(sketch, log, diag);
+  sketch = symmetrizeOutlines(std::move(sketch), diag);
   snapExtents(sketch, log, diag);
   snapVertexCoordinates(sketch, log);
   levelExtentRuns(sketch, log);

@@ -33,9 +33,11 @@ struct Stroke {
   Bulge bulge = Bulge::Out;             // folds only
   EdgeFinish edge = EdgeFinish::Raw;    // borders only
   std::optional<double> allowance_mm;   // borders and seams: overrides the default allowance (mm)
-  // Not in the file: a side-view feature's mirror under `symmetry: x` (mirrorForSymmetry) lies
-  // on the model's side away from the viewer, where the stroke it copies lies on the near one.
+  // Not in the file, set under `symmetry: x` (mirrorForSymmetry): a side-view feature's mirror
+  // lies on the model's side away from the viewer, where the stroke it copies lies on the near
+  // one; `mirror` is the id of the stroke that is this one's mirror image (empty: itself).
   bool far_side = false;
+  std::string mirror;
 
   // Number of segments: point i to i+1, plus the closing one for a closed stroke.
   int segmentCount() const {

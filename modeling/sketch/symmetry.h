@@ -1,9 +1,9 @@
 // `symmetry: x` (FORMAT.md): the design is mirror-symmetric about the plane x = 0, and the sketch
 // is modelled as such. Canvas millimetres; x is the front and top views' u (view_frame.h).
 //
-// - Front and top silhouettes are made exactly symmetric: the union (Clipper) of each one's
-//   x >= 0 half with its mirror image. Where an outline's point lies more than
-//   kSymmetryTolerance_mm from the symmetric one, a warning names the stroke.
+// - Front and top silhouettes are made exactly symmetric (symmetrizeOutlines): the union
+//   (Clipper) of each one's x >= 0 half with its mirror image. Where an outline's point lies
+//   more than kSymmetryTolerance_mm from the symmetric one, a warning names the stroke.
 // - A front- or top-view border, seam or fold that is not its own mirror image gets one (id
 //   "<id> (mirror)", u negated); a pair's mirror is the pair of the two mirror images.
 // - A side-view seam or fold that is not paired gets a copy on the model's far side (the side
@@ -19,7 +19,20 @@ namespace sf {
 inline constexpr double kSymmetryTolerance_mm = 1.0;
 inline constexpr const char* kMirrorSuffix = " (mirror)";
 
-// The sketch as a symmetric design models it (unchanged without `symmetry: x`).
+// The front and top silhouettes made exactly symmetric (above), outline points within a tenth
+// of the target edge of the axis left out. Conditioning does this first, so that what it snaps
+// onto an outline (a border drawn along it) lands on the symmetric one.
+Sketch symmetrizeOutlines(Sketch sketch, Diagnostics& diag);
+
+// The sketch as a symmetric design models it (unchanged without `symmetry: x`): its features
+// mirrored, its outlines as symmetrizeOutlines left them. The last step of conditioning, whose
+// steps in between keep a symmetric outline symmetric (where one does not, the model is meshed
+// whole: tessellate/mirror_halves.h).
 Sketch mirrorForSymmetry(Sketch sketch, Diagnostics& diag);
+
+// In a sketch as mirrorForSymmetry made it: the stroke that is `ref`'s mirror image (its copy,
+// or the stroke it copies), or `ref` itself when it is its own (silhouettes, strokes on the
+// plane, side-view borders). An invalid ref stays invalid.
+StrokeRef mirrorStroke(const Sketch& sketch, StrokeRef ref);
 
 }  // namespace sf

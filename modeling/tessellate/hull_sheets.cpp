@@ -1,5 +1,6 @@
 #include "tessellate/hull_sheets.h"
 
+#include "hull/symmetry_plane.h"
 #include "sketch/view_frame.h"
 
 #include <algorithm>
@@ -126,9 +127,13 @@ HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull, double corner
     const int last = s.segmentCount() - 1;
     return s.closed && last > 0 && ((a.segment == 0 && b.segment == last) || (a.segment == last && b.segment == 0));
   };
+  // A symmetric design's hull is split along x = 0 (hull/symmetry_plane.h): each side is meshed
+  // as its own sheets, and the x >= 0 half is mirrored onto the other (mirror_halves.h).
+  const bool symmetric = sketch.symmetry == Symmetry::X;
   auto sameSheet = [&](TriMesh::FaceHandle f, TriMesh::FaceHandle g) {
     const SegmentRef a = key(f), b = key(g);
-    return a.view == b.view && a.stroke == b.stroke && !acrossCut(a, b);
+    return a.view == b.view && a.stroke == b.stroke && !acrossCut(a, b) &&
+           (!symmetric || hull::sideOfSymmetryPlane(m, f) == hull::sideOfSymmetryPlane(m, g));
   };
   for (auto f : m.faces()) {
     if (out.sheet_of_face[f.idx()] >= 0) continue;

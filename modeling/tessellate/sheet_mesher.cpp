@@ -199,7 +199,8 @@ struct Triangulation {
   std::map<std::pair<int, int>, int> feature_of;
 };
 
-void triangulate(const SheetMeshInput& in, Triangulation& t) {
+// False when the input has no area (its points all on one line): there is no domain to mark.
+bool triangulate(const SheetMeshInput& in, Triangulation& t) {
   CDT& cdt = t.cdt;
   std::vector<CDT::Vertex_handle>& vh = t.vh;
   vh.resize(in.points.size());
@@ -240,7 +241,9 @@ void triangulate(const SheetMeshInput& in, Triangulation& t) {
     cdt.insert_constraint(vh[e[0]], vh[e[1]]);
     feature_of[key(vh[e[0]]->info().value, vh[e[1]]->info().value)] = in.feature_tag[k];
   }
+  if (cdt.dimension() < 2) return false;  // a sheet with no area: its points all on one line
   markDomain(cdt, boundary);
+  return true;
 }
 
 }  // namespace
@@ -251,7 +254,7 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
   std::unique_ptr<Triangulation> t;
   auto refineWith = [&](double shape_bound) {  // from scratch each time
     t = std::make_unique<Triangulation>();
-    triangulate(in, *t);
+    if (!triangulate(in, *t)) return Refinement::Failed;
     return in.split_constraints ? refine<SplittingMesher>(t->cdt, in.target_edge_mm, shape_bound, limit)
                                 : refine<FixedEdgeMesher>(t->cdt, in.target_edge_mm, shape_bound, limit);
   };

@@ -3,9 +3,11 @@
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 #include "tessellate/hull_sheets.h"
+#include "tessellate/mirror_halves.h"
 #include "tessellate/border_tags.h"
 #include "tessellate/panels.h"
 #include "tessellate/sheet_mesher.h"
+#include "hull/symmetry_plane.h"
 #include "hull/visual_hull.h"
 
 #include <algorithm>
@@ -339,7 +341,7 @@ class Builder {
       const auto& chain = feature_chain_[c];
       for (size_t k = 0; k + 1 < chain.ids.size(); ++k) {
         const int face = chain.face[k];
-        if (sheets_.sheet_of_face[static_cast<size_t>(face)] != s) continue;
+        if (sheets_.sheet_of_face[static_cast<size_t>(face)] != s || inSymmetryPlane(chain.ids, k)) continue;
         const int seg = segmentOf(face);
         const int a = localPoint(chain.ids[k], chart.toChart(table_.position[chain.ids[k]], seg));
         const int b = localPoint(chain.ids[k + 1], chart.toChart(table_.position[chain.ids[k + 1]], seg));
@@ -441,6 +443,7 @@ class Builder {
         const FeatureCurve& c = features_[static_cast<size_t>(fe[2])];
         model.feature(model.mesh.edge_handle(h)) = FeatureTag{c.stroke, c.partner, c.type};
       }
+    tagFeaturesInSymmetryPlane(model);
     tagBorderEdges(sketch_, model);
     // Vertex data.
     const size_t nv = model.mesh.n_vertices();
@@ -452,8 +455,53 @@ class Builder {
       t.constraints[v.idx()] = constraintOf(model, v, id);
     }
     labelPanels(model);
+    if (sketch_.symmetry == Symmetry::X)
+      if (const auto source = mirrorPositiveHalf(sketch_, t, diag_)) {
+        std::vector<int> global_of(source->size());
+        for (size_t i = 0; i < source->size(); ++i) global_of[i] = global_of_[static_cast<size_t>((*source)[i])];
+        global_of_ = std::move(global_of);
+      }
     measureAngles(model, t.stats);
     return true;
+  }
+
+  // A symmetric design's halves are meshed apart and meet along a chain of edges in the plane
+  // x = 0 (hull/symmetry_plane.h). A feature drawn in that plane (a seam down the boot's front at
+  // u = 0) runs along the chain: its pieces there go to no sheet's mesher, whose edge the chain is
+  // (with its own points), and tag instead the chain edges whose ends lie on them (within a tenth
+  // of the target edge: a piece cuts the chain's bends short).
+  bool inSymmetryPlane(const std::vector<int>& ids, size_t k) const {
+    return sketch_.symmetry == Symmetry::X && hull::sideOfSymmetryPlane(table_.position[static_cast<size_t>(ids[k])]) == 0 &&
+           hull::sideOfSymmetryPlane(table_.position[static_cast<size_t>(ids[k + 1])]) == 0;
+  }
+
+  void tagFeaturesInSymmetryPlane(ModelMesh& model) const {
+    if (sketch_.symmetry != Symmetry::X) return;
+    TriMesh& m = model.mesh;
+    const double tol = 0.1 * h_;
+    auto onCurve = [&](size_t c, const Eigen::Vector3d& p) {
+      const auto& chain = feature_chain_[c];
+      for (size_t k = 0; k + 1 < chain.ids.size(); ++k) {
+        if (!inSymmetryPlane(chain.ids, k)) continue;
+        const Eigen::Vector3d a = table_.position[static_cast<size_t>(chain.ids[k])], b = table_.position[static_cast<size_t>(chain.ids[k + 1])];
+        const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+        if ((a + t * (b - a) - p).norm() <= tol) return true;
+      }
+      return false;
+    };
+    for (size_t c = 0; c < feature_chain_.size(); ++c) {
+      const auto& chain = feature_chain_[c];
+      bool any = false;
+      for (size_t k = 0; k + 1 < chain.ids.size() && !any; ++k) any = inSymmetryPlane(chain.ids, k);
+      if (!any) continue;
+      const FeatureCurve& fc = features_[c];
+      for (auto e : m.edges()) {
+        const auto h = m.halfedge_handle(e, 0);
+        const Eigen::Vector3d p = toEigen(m.point(m.from_vertex_handle(h))), q = toEigen(m.point(m.to_vertex_handle(h)));
+        if (model.feature(e).valid() || hull::sideOfSymmetryPlane(p) != 0 || hull::sideOfSymmetryPlane(q) != 0) continue;
+        if (onCurve(c, p) && onCurve(c, q)) model.feature(e) = FeatureTag{fc.stroke, fc.partner, fc.type};
+      }
+    }
   }
 
   VertexConstraint constraintOf(const ModelMesh& model, TriMesh::VertexHandle v, int id) const {

@@ -41,6 +41,7 @@ struct Tessellation {
   std::vector<Eigen::Vector3d> hull_position;  // per vertex: its position on H (the mesh M starts equal)
   std::vector<VertexConstraint> constraints;   // per vertex
   std::vector<FeatureCurve> features;          // as laid on the hull
+  std::vector<int> mirror;  // `symmetry: x`: per vertex, its mirror image about x = 0 (mirror_halves.h); else empty
   TessellationStats stats;
 };
 

@@ -5,6 +5,7 @@
 #include "cutting/allowance.h"
 #include "cutting/cutting_pattern.h"
 #include "cutting/piece_names.h"
+#include "mesh/mirror_symmetry.h"
 #include "support/examples.h"
 #include "unfold/pattern_figures.h"
 
@@ -240,12 +241,42 @@ class TestCutting : public QObject {
     QCOMPARE(vamp->quantity, 2);
     QVERIFY(vamp->mirrored);
     QVERIFY(std::find(vamp->label.begin(), vamp->label.end(), "Cut 2 (1 pair)") != vamp->label.end());
-    // The other vamp is the pattern's mirror image: the same area within 1 %.
+    // The model is mirror-symmetric, so the other vamp is the same surface reflected.
+    QCOMPARE(r.tessellation.mirror.size(), r.model.mesh.n_vertices());
+    QVERIFY(asymmetry_mm(r.model.mesh, r.tessellation.mirror) <= 1e-6);
     std::vector<double> vamp_areas;
     for (const Pattern& p : r.unfolding.patterns)
       if (p.name == "vamp") vamp_areas.push_back(p.figures.area_3d_mm2);
     QCOMPARE(vamp_areas.size(), size_t(2));
-    QVERIFY(std::abs(vamp_areas[0] - vamp_areas[1]) < 0.01 * vamp_areas[0]);
+    QVERIFY(std::abs(vamp_areas[0] - vamp_areas[1]) < 1e-9 * vamp_areas[0]);
+  }
+
+  void aSymmetricBootWithACentreBackSeamCutsItsQuartersAsAPair() {
+    // The oracle: side seams and a centre-back seam (drawn in the top view on the axis,
+    // down the heel, whose back is made a straight slope the top view sees whole) give four
+    // pieces, two mirror-image pairs, on a model symmetric to 1e-6 mm with every silhouette met.
+    const PipelineResult r = runBoot([](Sketch& s) {
+      s.symmetry = Symmetry::X;
+      auto& sil = strokeNamed(s, "s-sil").points;
+      sil.erase(std::find(sil.begin(), sil.end(), Eigen::Vector2d(75, 200)) + 1, sil.end());
+      s.view(View::Top).present = true;
+      Stroke back;
+      back.id = "t-seam-back";
+      back.type = StrokeType::Seam;
+      back.points = {{0, 74}, {0, 111}};
+      s.view(View::Top).strokes.push_back(back);
+    });
+    QVERIFY(r.ok && r.diag.ok());
+    QVERIFY(asymmetry_mm(r.model.mesh, r.tessellation.mirror) <= 1e-6);
+    QVERIFY(r.constraints.silhouette_max_dev_mm <= 1e-6);
+    QVERIFY(r.constraints.silhouette_max_protrusion_mm <= kProtrusionTolerance_mm);
+    QCOMPARE(r.unfolding.patterns.size(), size_t(4));
+    QCOMPARE(r.cutting.pieces.size(), size_t(2));
+    for (const CuttingPiece& p : r.cutting.pieces) {
+      QVERIFY2(p.name == "vamp" || p.name == "quarter", p.name.c_str());
+      QCOMPARE(p.quantity, 2);
+      QVERIFY(p.mirrored);
+    }
   }
 
   void anAsymmetricOutlineIsMadeSymmetricWithAWarning() {

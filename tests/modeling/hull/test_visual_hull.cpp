@@ -1,5 +1,6 @@
 // Visual hull oracles: analytic boxes and cylinders, projections equal to the silhouettes,
 // and face provenance that covers every silhouette segment.
+#include "hull/symmetry_plane.h"
 #include "hull/visual_hull.h"
 #include "silhouette/projection.h"
 #include "sketch/outline.h"
@@ -126,6 +127,33 @@ class TestVisualHull : public QObject {
     QVERIFY(isEdgeManifold(model.mesh));
     QVERIFY(enclosedVolume(model.mesh) > 0);  // outward orientation
     for (auto f : model.mesh.faces()) QVERIFY2(model.hullSource(f).count >= 1, "a hull face without a source segment");
+  }
+
+  void aSymmetricHullIsSplitAlongItsPlane_data() { everyExampleHullIsClosedManifoldAndTagged_data(); }
+  void aSymmetricHullIsSplitAlongItsPlane() {
+    // `symmetry: x`: the same closed solid, with every face on one side of x = 0 and the edges
+    // where it crosses the plane split there (their new vertices exactly on it).
+    QFETCH(QString, name);
+    const HullResult whole = closedHull(loadExample(name.toStdString()));
+    QVERIFY(whole.ok);
+    ModelMesh split = whole.mesh;
+    QVERIFY(hull::splitAtSymmetryPlane(split) > 0);
+    const TriMesh& m = split.mesh;
+    QVERIFY(isClosed(m) && isEdgeManifold(m));
+    QVERIFY(relativelyEqual(enclosedVolume(m), enclosedVolume(whole.mesh.mesh), 1e-9));
+    QVERIFY(relativelyEqual(surfaceArea(m), surfaceArea(whole.mesh.mesh), 1e-9));
+    int on_plane = 0;
+    for (auto v : m.vertices()) on_plane += hull::sideOfSymmetryPlane(toEigen(m.point(v))) == 0 && m.point(v)[0] == 0;
+    QVERIFY(on_plane > 0);
+    for (auto f : m.faces()) {
+      int lo = 1, hi = -1;
+      for (auto v : m.fv_range(f)) {
+        const int s = hull::sideOfSymmetryPlane(toEigen(m.point(v)));
+        lo = std::min(lo, s), hi = std::max(hi, s);
+      }
+      QVERIFY(!(lo < 0 && hi > 0));
+      QVERIFY(split.hullSource(f).count >= 1);
+    }
   }
 
   void projectionEqualsSilhouette_data() { everyExampleHullIsClosedManifoldAndTagged_data(); }

@@ -1,9 +1,11 @@
 // The feature-aware tessellation and the draft model, over every example.
 #include "develop/angle_defect.h"
 #include "hull/visual_hull.h"
+#include "mesh/mirror_symmetry.h"
 #include "pipeline/pipeline.h"
 #include "sketch/conditioning.h"
 #include "sketch/outline.h"
+#include "sketch/symmetry.h"
 #include "sketch/view_frame.h"
 #include "support/examples.h"
 #include "tessellate/feature_curves.h"
@@ -116,6 +118,50 @@ class TestTessellation : public QObject {
                  qPrintable(QString("%1: %2 mm covered of %3 mm inside the outline").arg(s.id.c_str()).arg(covered).arg(needed)));
       }
     }
+  }
+
+  void aSymmetricDesignIsMeshedAsMirrorImages() {
+    // `symmetry: x`: the tessellation is its own mirror image, vertex for vertex: every vertex's
+    // image is its reflection exactly, every face's image is a face (turned to face out), every
+    // feature edge's image carries the mirror stroke; the draft model keeps the symmetry.
+    Sketch sketch = loadExample("boot");
+    sketch.symmetry = Symmetry::X;
+    PipelineOptions o;
+    o.initialize_only = true;
+    const PipelineResult r = runPipeline(sketch, o);
+    QVERIFY(r.ok && r.diag.ok());
+    const ModelMesh& T = r.tessellation.mesh;
+    const std::vector<int>& mirror = r.tessellation.mirror;
+    QCOMPARE(mirror.size(), T.mesh.n_vertices());
+    int on_plane = 0;
+    for (size_t i = 0; i < mirror.size(); ++i) {
+      QCOMPARE(static_cast<size_t>(mirror[static_cast<size_t>(mirror[i])]), i);
+      const Eigen::Vector3d p = toEigen(T.mesh.point(TriMesh::VertexHandle(static_cast<int>(i))));
+      QVERIFY(p == reflectedInX(toEigen(T.mesh.point(TriMesh::VertexHandle(mirror[i])))));
+      QVERIFY(r.tessellation.hull_position[i] == reflectedInX(r.tessellation.hull_position[static_cast<size_t>(mirror[i])]));
+      on_plane += mirror[i] == static_cast<int>(i);
+    }
+    QVERIFY(on_plane > 0);
+    auto image = [&](TriMesh::VertexHandle v) { return TriMesh::VertexHandle(mirror[static_cast<size_t>(v.idx())]); };
+    for (auto f : T.mesh.faces()) {
+      std::vector<TriMesh::VertexHandle> c;
+      for (auto v : T.mesh.fv_range(f)) c.push_back(v);
+      const auto h = T.mesh.find_halfedge(image(c[1]), image(c[0]));
+      QVERIFY(h.is_valid() && T.mesh.face_handle(h).is_valid());
+      QCOMPARE(T.mesh.to_vertex_handle(T.mesh.next_halfedge_handle(h)), image(c[2]));
+    }
+    int features = 0;
+    for (auto e : T.mesh.edges()) {
+      const FeatureTag& tag = T.feature(e);
+      if (!tag.valid()) continue;
+      ++features;
+      const auto h = T.mesh.halfedge_handle(e, 0);
+      const auto g = T.mesh.find_halfedge(image(T.mesh.from_vertex_handle(h)), image(T.mesh.to_vertex_handle(h)));
+      QVERIFY(g.is_valid());
+      QVERIFY(T.feature(T.mesh.edge_handle(g)).stroke == mirrorStroke(r.sketch, tag.stroke));
+    }
+    QVERIFY(features > 0);
+    QVERIFY(asymmetry_mm(r.model.mesh, mirror) <= 1e-9);
   }
 
   void everyBoundaryEdgeIsABorder_data() { examplesData(); }

@@ -20,8 +20,8 @@ struct RunOutputs {
   const std::vector<double>* defect = nullptr;  // D(V) per model vertex (deg/m^2)
   const UnfoldResult* unfolding = nullptr;
   const CuttingSheet* cutting = nullptr;
-  double threshold = 5;                         // developable_threshold_deg_per_m2
-  bool render_errormap = true;                  // false when no display could be found (see `why`)
+  double threshold = kDefaultDevelopableThreshold_deg_per_m2;  // developable_threshold_deg_per_m2
+  bool render_errormap = true;  // false when no display could be found (no_render_reason says why)
   std::string no_render_reason;
 };
 

@@ -1,4 +1,5 @@
-# The geometry pipeline: no Qt here. CGAL stays in the hull's .cpp files behind CGAL-free headers.
+# The geometry pipeline: no Qt here. CGAL stays in .cpp files (the hull, the tessellation, outlines
+# and projections, LSCM) behind CGAL-free headers, so that only those translation units pay for it.
 add_library(sketchfold_modeling STATIC
   diagnostics/diagnostic.cpp
   sketch/sketch.cpp

@@ -13,6 +13,14 @@
 namespace sf::cli {
 namespace {
 
+// The pipeline's budgets are this command's flags: an error for one says which flag raises it.
+void nameBudgetFlags(Diagnostics& diag) {
+  for (Diagnostic& d : diag.errors) {
+    if (d.code == Code::TimeBudgetExceeded) d.message += " (--time-limit SECONDS)";
+    if (d.code == Code::MemoryBudgetExceeded) d.message += " (--memory-limit MB)";
+  }
+}
+
 namespace fs = std::filesystem;
 
 // The project with the suggested seams added, its background images found from `out_dir`.
@@ -96,6 +104,7 @@ int runCommand(const RunArgs& args) {
   Diagnostics diag = load.diag;
   diag.append(result.diag);
   diag.append(saving);
+  nameBudgetFlags(diag);
   printDiagnostics(diag);
 
   // Outputs whenever there is a model, also when a panel could not be flattened (an error).

@@ -521,7 +521,7 @@ void MainWindow::exportOutputs() {
   out.defect = imported ? &flattened_->developability.defect_deg_per_m2 : &result_->developability.defect_deg_per_m2;
   out.unfolding = imported ? &flattened_->unfolding : &result_->unfolding;
   out.cutting = imported ? &flattened_->cutting : &result_->cutting;
-  out.threshold = imported ? 5.0 : doc_.sketch().settings.developable_threshold_deg_per_m2;
+  out.threshold = imported ? kDefaultDevelopableThreshold_deg_per_m2 : doc_.sketch().settings.developable_threshold_deg_per_m2;
   Diagnostics diag = imported ? flattened_->diag : result_->diag;
   std::string error;
   const bool written = io::writeRunOutputs(out, folder.toStdString(), diag);

@@ -18,11 +18,12 @@ namespace sf {
 inline constexpr double kMitreLimit = 2.0;
 
 // sew: the piece's outline, counter-clockwise, not repeating its first point; allowance_mm[i]:
-// the allowance of edge sew[i] -> sew[i + 1] (>= 0). Returns the cut line, counter-clockwise
-// (the sew line itself where every allowance is 0).
+// the allowance of edge sew[i] -> sew[i + 1] (>= 0; one per edge, sew.size() of them). Returns
+// the cut line, counter-clockwise, its points on Clipper's grid of 1e-4 mm. Cannot fail: with
+// fewer than three points, no allowance above 0, or an empty union, `sew` comes back as it is.
 std::vector<Eigen::Vector2d> cutOutline(const std::vector<Eigen::Vector2d>& sew, const std::vector<double>& allowance_mm);
 
-// Twice the signed area of a closed polygon (counter-clockwise positive).
+// Twice the signed area of a closed polygon (mm^2 for mm; counter-clockwise positive).
 double twiceSignedArea(const std::vector<Eigen::Vector2d>& polygon);
 
 }  // namespace sf

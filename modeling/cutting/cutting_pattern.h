@@ -36,8 +36,8 @@ struct Notch {
   Eigen::Vector2d at;      // on the cut line (sheet mm)
   Eigen::Vector2d inward;  // unit: the notch points this way, into the piece
   std::string seam;        // the seam or fold it marks
-  double seam_mm = 0;      // 3D arclength from the seam's start: equal on both pieces
-  double along_mm = 0;     // arclength along this piece's sew line from the seam's start
+  double seam_mm = 0;      // 3D arclength (mm) from the seam's start: equal on both pieces (0 for a fold)
+  double along_mm = 0;     // arclength (sheet mm) along this piece's sew line from the seam's start
 };
 
 struct CuttingPiece {
@@ -72,8 +72,11 @@ struct PieceName {
   bool mirrored = false;  // one of a left and right pair
 };
 
-// model: the final mesh; unfolding: its patterns; sketch: for allowances and labels (may be
-// null); names: per panel label (namePanels; a panel past its end keeps its pattern's name, 1).
+// model: the final mesh (world mm); unfolding: its patterns (unfoldModel of that same mesh: the
+// patterns' model vertices index it); sketch: for allowances and labels, the one the model's
+// stroke references index (PipelineResult::sketch; may be null); names: per panel label
+// (namePanels; a panel past its end keeps its pattern's name, 1). Cannot fail: a pattern with
+// no outline loop, or named with quantity 0, is left off the sheet.
 CuttingSheet buildCuttingSheet(const ModelMesh& model, const UnfoldResult& unfolding, const Sketch* sketch,
                                const std::vector<PieceName>& names, const CuttingOptions& options = {});
 

@@ -35,11 +35,11 @@
 
 namespace sf {
 
-// Which coordinates of which vertices are held, and at what value (world mm).
 // Whether a triangle enters the system: a sliver (height below 1e-9 of its longest edge) has no
 // usable deformation gradient and is left out; its vertices move with their other triangles.
 bool usableTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
+// Which coordinates of which vertices are held, and at what value (world mm).
 struct FixedCoordinates {
   std::vector<std::array<char, 3>> fixed;  // per vertex, per coordinate x, y, z
   std::vector<Eigen::Vector3d> value;      // per vertex; read only where fixed

@@ -19,7 +19,9 @@ struct DevelopabilityFigures {
 // A panel-interior vertex: not on the mesh boundary and not on a seam or border edge.
 bool isPanelInterior(const ModelMesh& model, TriMesh::VertexHandle v);
 
-// Panel-interior vertices: not on the mesh boundary and not on a seam or border edge.
+// The figures of every vertex of `model` (world mm; D(V) in deg/m^2); the summary figures over
+// its panel-interior vertices, those below `threshold_deg_per_m2` counted developable. Cannot
+// fail; a mesh without interior vertices gives zeros.
 DevelopabilityFigures measureDevelopability(const ModelMesh& model, double threshold_deg_per_m2);
 
 }  // namespace sf

@@ -16,7 +16,8 @@
 
 namespace sf {
 
-// One rotation per face (identity where the neighbourhood is flat or n_t is along A).
+// One rotation per face, in face order (identity where the face has no area, the neighbourhood
+// is flat or n_t is along A): the As-2D targets T^t. Positions in any unit; cannot fail.
 std::vector<Eigen::Matrix3d> coneFittingTargets(const TriMesh& mesh);
 
 }  // namespace sf

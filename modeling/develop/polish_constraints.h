@@ -15,9 +15,9 @@
 #pragma once
 
 #include "mesh/model_mesh.h"
+#include "mesh/vertex_constraint.h"
 #include "silhouette/zippering.h"
 #include "sketch/sketch.h"
-#include "tessellate/tessellation.h"
 
 #include <Eigen/Core>
 
@@ -43,8 +43,9 @@ struct PolishConstraints {
   std::vector<Eigen::Vector3d> freeDirections(int vertex) const;
 };
 
-// The features' constraints and the s-edge ends of `selection`, at the mesh's current positions
-// (the s-edge ends on their strokes, as silhouette matching left them).
+// The features' constraints (`constraints`, one per vertex of M) and the s-edge ends of
+// `selection`, at the mesh's current positions (the s-edge ends on their strokes, as silhouette
+// matching left them). `selection`'s strokes index `sketch`. Cannot fail.
 PolishConstraints polishConstraints(const Sketch& sketch, const TriMesh& M, const std::vector<VertexConstraint>& constraints,
                                     const std::vector<StrokeSelection>& selection);
 
@@ -63,8 +64,10 @@ struct OutlineSide {
 std::vector<OutlineSide> outlineSides(const Sketch& sketch, const TriMesh& M, double band_mm, double leeway_mm);
 
 // After a solve: brings back the s-edge ends that left their segment and the vertices that reach
-// beyond a silhouette by more than `tolerance_mm`, with the constraints that keep them there.
-// A vertex is moved only along its free directions. Returns the number of vertices moved.
+// beyond a silhouette by more than `tolerance_mm` (canvas mm), with the constraints that keep
+// them there. A vertex is moved only along its free directions: one that cannot reach its point
+// so stays where it is (an s-edge end is held on its canvas point all the same). Moves M's
+// positions in place, face normals updated; cannot fail. Returns the number of vertices moved.
 int activateConstraints(const Sketch& sketch, TriMesh& M, PolishConstraints& c, double tolerance_mm);
 
 }  // namespace sf

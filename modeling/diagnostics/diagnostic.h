@@ -85,7 +85,9 @@ struct Diagnostic {
   int panel = -1;      // the panel label, when the problem belongs to a panel
 };
 
-// Errors stop the run; warnings are reported and the run goes on.
+// Errors stop the run, but for those about one part that leave the rest standing (a panel that
+// cannot be flattened or is refused on import, a `pieces` entry that names no panel); warnings
+// are reported and the run goes on. ok(): no error at all.
 struct Diagnostics {
   std::vector<Diagnostic> errors;
   std::vector<Diagnostic> warnings;

@@ -14,8 +14,8 @@
 
 #include "deform/as_2d_as_possible.h"
 #include "mesh/model_mesh.h"
+#include "mesh/vertex_constraint.h"
 #include "sketch/sketch.h"
-#include "tessellate/tessellation.h"
 
 #include <Eigen/Core>
 
@@ -25,13 +25,16 @@
 namespace sf {
 
 struct FoldTargets {
-  std::vector<char> in_fold;                // per face: inside some fold's region of influence
+  std::vector<char> in_fold;                // per face: inside some fold's region of influence (empty: none)
   std::vector<Eigen::Vector3d> normal;      // per face in a fold: the unit normal it should keep
   int fold_faces = 0;
 };
 
-// Bends M (world mm) along the folds. Returns the fold targets the loop keeps, or nullopt when
-// the deformation system cannot be solved. Without folds, M is unchanged.
+// Bends M (world mm) along the folds, face normals updated. `sketch`: the one M's feature tags
+// index (its material's fold_angle_deg and thickness set the bend); `constraints`: one per vertex.
+// Returns the fold targets the loop keeps (per face of M), or nullopt, M unchanged, when the
+// deformation system cannot be solved (no diagnostic here; runPipeline reports Code::Internal).
+// Without folds, M is unchanged and no face is in a fold.
 std::optional<FoldTargets> initializeFolds(const Sketch& sketch, ModelMesh& M, const std::vector<VertexConstraint>& constraints,
                                            As2DAsPossibleSolver& solver);
 

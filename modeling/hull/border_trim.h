@@ -25,8 +25,11 @@ struct BorderCuts {
   std::vector<Side> removed_sides;
 };
 
-// Cuts `hull` along the extrusion of every border part that crosses a silhouette, and
-// returns what trimming removes. depth_range[axis] bounds the hull along each world axis (mm).
+// Cuts `hull` (corefined in place) along the extrusion of every border part that crosses a
+// silhouette, and returns what trimming removes. depth_range[axis] bounds the hull along each
+// world axis (mm). Never an error: a border in a view without silhouette, or one that neither
+// runs along its silhouette nor crosses it from edge to edge, trims nothing and gets a
+// Code::BorderEnclosesNothing warning naming it.
 BorderCuts cutAlongBorders(ExactMesh& hull, const Sketch& sketch, const std::array<ViewRegion, 3>& regions,
                            const std::array<std::array<double, 2>, 3>& depth_range, Diagnostics& diag);
 

@@ -37,6 +37,9 @@ struct ViewRegion {
   bool empty() const { return outlines.empty(); }
 };
 
+// The view's silhouette strokes as exact outlines (canvas mm), holes found by nesting; empty for
+// a view without silhouettes. Requires a sketch that passed validateSketch() (closed, simple
+// outlines); cannot fail.
 ViewRegion buildViewRegion(const Sketch& sketch, View view);
 
 inline EK::Point_3 toWorld(const ViewFrame& f, const EK::Point_2& uv, const EK::FT& depth) {
@@ -57,8 +60,8 @@ inline std::array<Eigen::Vector3d, 3> roundedCorners(const ExactMesh& mesh, Exac
   return p;
 }
 
-// The closed prism extruding a counter-clockwise canvas polygon along the view's depth axis
-// from depth d0 to d1 (world mm), triangulated, outward oriented.
+// The closed prism extruding a counter-clockwise, simple canvas polygon (mm) along the view's
+// depth axis from depth d0 to d1 (world mm, d0 != d1), triangulated, outward oriented.
 ExactMesh extrudeOutline(const ExactPolygon& polygon, const ViewFrame& frame, double d0, double d1);
 
 }  // namespace sf::hull

@@ -17,7 +17,8 @@ namespace sf::hull {
 
 // Returns the number of vertices removed. `tolerance_mm` bounds how far a removed vertex may lie
 // off the line or plane it is removed from (its position is rounded from exact coordinates);
-// `merge_mm` how close a neighbour must be to be merged into.
+// `merge_mm` how close a neighbour must be to be merged into. Garbage-collects the mesh (vertex,
+// edge and face indices change) and updates its normals; cannot fail.
 int removePassThroughVertices(ModelMesh& hull, double tolerance_mm, double merge_mm);
 
 }  // namespace sf::hull

@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include <optional>
+#include <stdexcept>
 
 namespace sf {
 namespace {
@@ -151,7 +152,13 @@ HullResult buildVisualHull(const Sketch& sketch, const HullOptions& options, Dia
       if (keep[f.idx()] && keep[g.idx()] && hull::isCutAlong(*hull, e, cuts)) cut[e.idx()] = 1, ++result.stats.cut_edges;
     }
   closedHullFigures(*hull, result.stats);
-  result.mesh = hull::toModelMesh(*hull, sources, keep, cut);
+  try {
+    result.mesh = hull::toModelMesh(*hull, sources, keep, cut);
+  } catch (const std::runtime_error& e) {  // the trimmed hull is not a manifold surface
+    diag.error(Code::HullFailed, std::string("The visual hull is not a proper surface (") + e.what() +
+                                     "); move the outlines so that the views overlap with some thickness.");
+    return result;
+  }
   result.stats.removed_vertices = hull::removePassThroughVertices(result.mesh, kPassThroughTolerance_mm,
                                                                    std::max(kPassThroughTolerance_mm, kMergeShare * diagonal(result.mesh.mesh)));
   result.ok = true;

@@ -48,7 +48,9 @@ struct HullResult {
   HullStats stats;
 };
 
-// Requires a sketch that passed validateSketch(). Errors (empty hull, failed Boolean) go to diag.
+// Requires a sketch that passed validateSketch(). Returns ok == false with an error in diag:
+// HullEmpty, HullFailed (a Boolean that fails, or a trimmed hull that is not a manifold surface)
+// or TrimRemovedEverything; border warnings (BorderEnclosesNothing) go there too.
 HullResult buildVisualHull(const Sketch& sketch, const HullOptions& options, Diagnostics& diag);
 
 }  // namespace sf

@@ -47,7 +47,10 @@ struct ImportedModel {
   ImportRepairs repairs;
 };
 
-// nullopt (with an error) when no panel is left; refused panels and repairs are in diag too.
+// `soup` as readMeshFile gives it (every index in range). Refused panels are errors in diag
+// (Code::NonManifoldEdge, Code::PanelNotOrientable) and the rest is still returned; what was
+// repaired is one Code::ModelRepaired warning. nullopt with a Code::ModelUnreadable error when no
+// panel is left, or with Code::Internal if a repaired face cannot be added. Never throws.
 std::optional<ImportedModel> repairMesh(const MeshSoup& soup, Diagnostics& diag);
 
 }  // namespace sf

@@ -20,11 +20,13 @@ inline Eigen::Vector3d reflectedInX(Eigen::Vector3d p) {
 }
 
 // Each vertex and its mirror image moved to their mean and its reflection (a vertex on the plane
-// onto it). No change for an empty map.
+// onto it). `mirror`: empty, or one entry per vertex, an involution (mirror[mirror[i]] == i);
+// no change for an empty map. The mesh form updates face normals. Cannot fail.
 void symmetrize(std::vector<Eigen::Vector3d>& positions, const std::vector<int>& mirror);
 void symmetrize(TriMesh& mesh, const std::vector<int>& mirror);
 
-// The largest distance between a vertex and the reflection of its mirror image (mm).
+// The largest distance between a vertex and the reflection of its mirror image (mm; 0 for an
+// empty map).
 double asymmetry_mm(const TriMesh& mesh, const std::vector<int>& mirror);
 
 }  // namespace sf

@@ -3,7 +3,7 @@
 // local flattening), (b) select the silhouette edges by zippering and match the silhouettes.
 // Every iteration ends with all constraints met; the best iteration is kept, its vertices beyond
 // an outline pulled back onto it (or, if that leaves one more than kProtrusionTolerance_mm out,
-// the most developable iteration for which it does not).
+// the most developable iteration for which it does not; if none, the best as far as it pulls).
 #pragma once
 
 #include "diagnostics/diagnostic.h"
@@ -22,7 +22,7 @@ namespace sf {
 
 struct LoopOptions {
   int max_iterations = 10;
-  double threshold_deg_per_m2 = 5;
+  double threshold_deg_per_m2 = kDefaultDevelopableThreshold_deg_per_m2;
   std::function<void(const std::string&)> progress;
   std::function<bool()> cancelled;  // polled before each iteration; true ends the loop with ok = false and no diagnostic
 };
@@ -49,7 +49,11 @@ struct LoopResult {
 };
 
 // M starts as the draft model and ends as the kept iteration's mesh (world mm). Fold triangles
-// keep their fold normals as targets in the developability step (§5.3).
+// keep their fold normals as targets in the developability step (§5.3). Requires M with the
+// connectivity of tess.mesh (H), `sketch` the one its tags index, `folds` from initializeFolds
+// (or empty). A system that cannot be solved ends the loop, not the run: a Code::LoopStopped
+// warning, and the model is the best iteration before it (the draft if none). ok is false only
+// when options.cancelled stopped it, with no diagnostic and M as the last iteration left it.
 LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, const FoldTargets& folds, ModelMesh& M,
                                const LoopOptions& options, Diagnostics& diag);
 

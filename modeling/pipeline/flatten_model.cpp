@@ -1,15 +1,12 @@
 #include "pipeline/flatten_model.h"
 
 #include "tessellate/tessellation.h"
+#include "timing/seconds_since.h"
 
 #include <chrono>
 
 namespace sf {
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // Panel boundaries and seams held at their positions; every other vertex free.
 Tessellation heldBoundaries(const ModelMesh& model) {

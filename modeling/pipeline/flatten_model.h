@@ -20,8 +20,8 @@
 namespace sf {
 
 struct FlattenOptions {
-  bool optimize = false;
-  double threshold_deg_per_m2 = 5;
+  bool optimize = false;  // run the loop and the Ceres polish (the polish has its own 120 s budget)
+  double threshold_deg_per_m2 = kDefaultDevelopableThreshold_deg_per_m2;
   int max_iterations = 10;
   int threads = 2;
   std::function<void(const std::string&)> progress;  // one line per stage; may be empty
@@ -32,15 +32,19 @@ struct FlattenResult {
   Diagnostics diag;
   ModelMesh model;     // the imported model, or the optimized one when that was kept
   DevelopabilityFigures developability;  // of `model`
-  double imported_percent_developable = 0;
+  double imported_percent_developable = 0;  // percent (0-100) of the imported model
   bool optimized = false;                // --optimize ran and its model was kept
   LoopResult loop;
   PolishResult polish;
   UnfoldResult unfolding;
   CuttingSheet cutting;  // the patterns as cut (cutting/cutting_pattern.h)
-  double optimize_s = 0, unfold_s = 0, total_s = 0;
+  double optimize_s = 0, unfold_s = 0, total_s = 0;  // seconds
 };
 
+// `imported`: repairMesh's result. Never throws: an exception inside (std::bad_alloc included)
+// becomes a Code::Internal error with ok = false. An optimization that does not raise
+// percent_developable is dropped with a Code::LoopStopped warning (the patterns are then of the
+// model as imported); unfolding errors and warnings are appended to diag with ok still true.
 FlattenResult flattenModel(const ImportedModel& imported, const FlattenOptions& options);
 
 }  // namespace sf

@@ -10,14 +10,15 @@ namespace sf {
 // heap, which is trimmed only past 512 MB free. For a process's main(), before the first run.
 void keepFreedMemoryForReuse();
 
-// Resident set size of this process in MB (Linux /proc/self/statm); 0 where unknown.
+// Resident set size of this process in MB (2^20 bytes; Linux /proc/self/statm); 0 where unknown.
 double residentMegabytes();
 
 // While it lives, allocations that would take the process's address space more than
 // `budget_mb` beyond its size at construction fail (std::bad_alloc, which runPipeline reports
 // as memory-budget-exceeded): a stage that runs away between two budget checks is stopped
 // too. Restores the previous limit on destruction. For one-run processes (the CLI): the limit
-// is process-wide.
+// is process-wide. Does nothing (and cannot fail) when budget_mb <= 0, the process's size is
+// unknown, the cap would pass the hard limit, or setrlimit refuses it.
 class AddressSpaceCap {
  public:
   explicit AddressSpaceCap(double budget_mb);

@@ -7,6 +7,7 @@
 #include "smooth/taubin_smoothing.h"
 #include "sketch/conditioning.h"
 #include "sketch/validate_sketch.h"
+#include "timing/seconds_since.h"
 
 #include <cmath>
 #include <optional>
@@ -19,11 +20,7 @@
 namespace sf {
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Tessellates at settings.target_edge_mm, or, for --target-vertices N, at the edge length that
+// Tessellates at settings.target_edge_mm, or, for options.target_vertices = N, at the edge length that
 // lands near N vertices: a first guess from the hull's area (equilateral triangles), then secant
 // steps on log(count) against log(edge), since the rims' fixed vertices make the count fall
 // slower than 1/edge^2. Keeps the closest of at most five tries.
@@ -79,8 +76,7 @@ std::optional<Tessellation> tessellateModel(const Sketch& sketch, const ModelMes
 
 PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) {
   PipelineResult result;
-  result.sketch = conditionSketch(withoutRepeatedPoints(drawn), result.conditioning, result.diag);
-  const Sketch& sketch = result.sketch;
+  const Sketch& sketch = result.sketch;  // the sketch as modelled, conditioned below
   const auto t0 = std::chrono::steady_clock::now();
   auto say = [&](const std::string& line) {
     if (options.progress) options.progress(line);
@@ -90,12 +86,12 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
   auto over_budget = [&] { return options.time_budget_s > 0 && secondsSince(t0) > options.time_budget_s; };
   auto over_memory = [&] { return options.memory_budget_mb > 0 && residentMegabytes() > options.memory_budget_mb; };
   auto halted = [&] { return over_budget() || over_memory() || (options.cancelled && options.cancelled()); };
-  const std::string memory_advice = "; raise --memory-limit or target_edge_mm.";
+  const std::string memory_advice = "; raise the memory budget or target_edge_mm.";
   auto stopped = [&] {
     if (!halted()) return false;
     if (over_budget())
       result.diag.error(Code::TimeBudgetExceeded, "The run took longer than its budget of " + std::to_string(options.time_budget_s) +
-                                                      " s and was stopped; raise --time-limit or target_edge_mm.");
+                                                      " s and was stopped; raise the time budget or target_edge_mm.");
     else if (over_memory())
       result.diag.error(Code::MemoryBudgetExceeded, "The run held " + std::to_string(static_cast<long>(residentMegabytes())) +
                                                         " MB, more than its budget of " +
@@ -105,8 +101,9 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
       result.diag.error(Code::Cancelled, "The run was cancelled.");
     return true;
   };
-  if (!validateSketch(sketch, result.diag)) return result;
   try {
+    result.sketch = conditionSketch(withoutRepeatedPoints(drawn), result.conditioning, result.diag);
+    if (!validateSketch(sketch, result.diag)) return result;
     say("initialize: visual hull");
     const auto th = std::chrono::steady_clock::now();
     HullResult hull = buildVisualHull(sketch, HullOptions{}, result.diag);

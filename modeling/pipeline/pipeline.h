@@ -54,7 +54,7 @@ struct StageTimes {
 };
 
 struct PipelineResult {
-  bool ok = false;
+  bool ok = false;  // a model was made; a panel that could not be unfolded, or a bad `pieces` entry, is still an error in diag
   Diagnostics diag;
   ConditioningReport conditioning;  // what input conditioning changed in the drawn strokes
   Sketch sketch;  // the sketch as modelled (conditioned; with `symmetry: x`, its mirror images too):
@@ -79,7 +79,8 @@ struct PipelineResult {
 
 // Conditions the sketch (its repeated points dropped: withoutRepeatedPoints; traced strokes
 // smoothed, nearly agreeing views made to agree: conditionSketch), validates it, then runs every
-// stage. Never throws: failures become diag errors.
+// stage. Never throws: failures become diag errors (std::bad_alloc: MemoryBudgetExceeded; any
+// other exception: Internal).
 PipelineResult runPipeline(const Sketch& sketch, const PipelineOptions& options);
 
 }  // namespace sf

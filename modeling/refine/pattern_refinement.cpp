@@ -3,6 +3,7 @@
 #include "deform/as_2d_as_possible.h"
 #include "mesh/mirror_symmetry.h"
 #include "silhouette/silhouette_matching.h"
+#include "timing/seconds_since.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -108,7 +109,7 @@ RefinementResult refineTowardPatterns(const Sketch& sketch, const Tessellation& 
   }
   setVertexPositions(model.mesh, best);
   unfolding = std::move(best_unfolding);
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.seconds = secondsSince(t0);
   return result;
 }
 

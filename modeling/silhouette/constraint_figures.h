@@ -40,14 +40,17 @@ constexpr double kExactMatch_mm = 1e-6;
 constexpr double kCoverageTolerance_mm = 0.05;
 constexpr double kProtrusionTolerance_mm = 0.05;
 
-// True when `a` breaks a constraint `b` keeps: deviations past 1e-6 mm where b is within it, less
-// coverage, or a protrusion past both b's and the report's 0.05 mm.
+// True when `a` is worse than `b` somewhere: a deviation larger than both b's and
+// kExactMatch_mm, less coverage, or a protrusion past both b's and kProtrusionTolerance_mm.
 bool worseConstraints(const ConstraintFigures& a, const ConstraintFigures& b);
 
 // A `constraint-not-met` warning for each figure outside its tolerance, naming the stroke at
 // fault, where on it (view, mm) and what to change in the sketch.
 void warnUnmetConstraints(const ConstraintFigures& figures, Diagnostics& diag);
 
+// The figures of `model` (world mm) against `sketch` (the one its feature tags and `selection`
+// index), outlines sampled every 0.5 mm; `selection`: the s-edges matched (empty: no silhouette
+// deviation is measured). Without silhouettes, coverage is 1 and protrusion 0. Cannot fail.
 ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& model, const std::vector<StrokeSelection>& selection);
 
 }  // namespace sf

@@ -8,7 +8,8 @@
 namespace sf {
 
 // Area in mm^2 of the union of the projections of all faces into the view's canvas, computed
-// exactly (CGAL Boolean set operations on Epeck) from the double coordinates.
+// exactly (CGAL Boolean set operations on Epeck) from the double coordinates (world mm). Faces
+// seen edge-on add nothing; cannot fail.
 double projectedArea(const TriMesh& mesh, View view);
 
 }  // namespace sf

@@ -4,19 +4,20 @@
 #pragma once
 
 #include "deform/as_2d_as_possible.h"
+#include "mesh/vertex_constraint.h"
 #include "silhouette/zippering.h"
-#include "tessellate/tessellation.h"
-
 #include "sketch/sketch.h"
 
 #include <optional>
 
 namespace sf {
 
-// The coordinates the features hold (VertexConstraint).
+// The coordinates the features hold (VertexConstraint; world mm), one entry per constraint.
 FixedCoordinates featureCoordinates(const std::vector<VertexConstraint>& constraints);
-// For a coordinate no vertex holds, holds vertex 0 where it is, so the solution is unique (the
-// translation gauge).
+// Per piece of the system (vertices joined by the triangles the solver uses, usableTriangle),
+// each coordinate no vertex of the piece holds is held at the piece's first vertex, where it is
+// in `current`, so the solution is unique (the translation gauge; an island or a part hanging on
+// slivers would be singular otherwise). `fixed` has one entry per vertex of `current`.
 void fixGauge(FixedCoordinates& fixed, const TriMesh& current);
 
 // Adds the s-edge ends: their view's two canvas coordinates at their hull positions H (a
@@ -24,7 +25,8 @@ void fixGauge(FixedCoordinates& fixed, const TriMesh& current);
 void holdSilhouetteEdges(const std::vector<StrokeSelection>& selection, const TriMesh& H, FixedCoordinates& fixed,
                          const FixedCoordinates& features);
 
-// One matching step: new positions, or nullopt if the system cannot be solved.
+// One matching step: new positions for M's vertices (world mm, same order), or nullopt if the
+// system cannot be solved. M and H have the same connectivity; `constraints`: one per vertex.
 std::optional<std::vector<Eigen::Vector3d>> matchSilhouettes(As2DAsPossibleSolver& solver, const TriMesh& M,
                                                              const TriMesh& H, const std::vector<StrokeSelection>& selection,
                                                              const std::vector<VertexConstraint>& constraints);
@@ -38,8 +40,10 @@ std::optional<std::vector<Eigen::Vector3d>> matchSilhouettes(As2DAsPossibleSolve
 // only, and if that collapses one too it is left free until a round without collapse has moved
 // the others. One still outside then is stuck, and from then on pulled to the nearest point with
 // the mesh within twice the pull carried along, then to its hull position H with the mesh around
-// it blended toward H, then left free again. Stops when nothing reaches beyond `tolerance_mm` or
-// after `rounds`. Returns the rounds run.
+// it blended toward H, then left free again. Stops when nothing reaches beyond `tolerance_mm`
+// (canvas mm) or after `rounds`; a system that cannot be solved ends it early, M as the last
+// accepted round left it. Moves M in place (face normals updated); cannot fail, writes no
+// diagnostic. Returns the rounds run.
 int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh& H, const Sketch& sketch,
                         const std::vector<StrokeSelection>& selection, const std::vector<VertexConstraint>& constraints,
                         double tolerance_mm, int rounds);

@@ -6,7 +6,8 @@
 // chart the sheets were meshed in); at each position the candidate crossing it whose counterpart
 // on the current mesh M protrudes most (eq. 1: the distance between the edge's midpoints on H and
 // on M, positive when M's midpoint lies outside S's outline in v) is selected, and the line
-// advances to that edge's far end. The selected edges overlap and cover S.
+// advances to that edge's far end. The selected edges overlap and cover S wherever candidates
+// span it; where none does, the line skips to the next one and the gap counts in uncovered_mm.
 #pragma once
 
 #include "mesh/model_mesh.h"
@@ -31,17 +32,18 @@ struct StrokeSelection {
 // `symmetry: x`: every s-edge's mirror image (mesh/mirror_symmetry.h) added to its stroke's
 // selection (a silhouette is its own mirror image), so that the selection is symmetric. The
 // marching line meets the two halves of a front or top outline in opposite directions and picks
-// different edges on each.
+// different edges on each. `mirror`: Tessellation::mirror (empty: nothing is added).
 void addMirrorImages(std::vector<StrokeSelection>& selection, const std::vector<int>& mirror);
 
 // The candidates depend on H alone and are found once; each selection then weighs them against
 // the current mesh.
 class SilhouetteCandidates {
  public:
-  // H: the tessellated hull (positions on the hull, world mm).
+  // H: the tessellated hull (positions on the hull, world mm) of `sketch`, the sketch as modelled.
   SilhouetteCandidates(const Sketch& sketch, const TriMesh& H);
 
-  // The s-edges against M: current positions (world mm), same connectivity as H.
+  // The s-edges against M: current positions (world mm), one per vertex of H, same
+  // connectivity. One selection per silhouette stroke, in view and stroke order; cannot fail.
   std::vector<StrokeSelection> select(const std::vector<Eigen::Vector3d>& M) const;
 
  private:

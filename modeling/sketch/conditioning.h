@@ -8,6 +8,9 @@
 //   held closer to the smoothed trace where that is needed to stay within kMaxMove_mm). How far
 //   a trace moved counts each sample by the middle of its own and its two neighbours' distances
 //   to the result: one sample the tremble threw off the line is not the stroke moving.
+// - With `symmetry: x`, the front and top outlines are then made exactly symmetric, before the
+//   steps below snap anything onto them, and as the last step the features get their mirror
+//   images (sketch/symmetry.h).
 // - Views whose silhouettes nearly agree on the axis they share (within the validation's
 //   tolerance) are made to agree exactly: both views' strokes are mapped linearly along that
 //   axis onto the extent halfway between their silhouette extents (which of the two is off is
@@ -41,8 +44,10 @@
 //   millimetres on) ends where the run ends. What is cut is reported as clipped, not moved.
 // - A seam's or border's end within kMaxMove_mm of a silhouette or another border of its view
 //   goes onto it, as the app's pens put it.
-// Nothing is moved more than kMaxMove_mm: a change that would move a stroke farther is not
-// made, and a warning names the stroke.
+// Nothing is moved more than kMaxMove_mm (but for the symmetric outlines of `symmetry: x`,
+// which warn past kSymmetryTolerance_mm): a change that would move a stroke farther is not made.
+// Where that leaves a trace unsmoothed, two views' extents apart or a border off its outline, a
+// warning names the stroke; the other steps are just not made there.
 #pragma once
 
 #include "diagnostics/diagnostic.h"
@@ -80,9 +85,11 @@ struct ConditioningReport {
   std::vector<StrokeConditioning> strokes;  // the strokes changed, in view and stroke order
 };
 
-// `sketch` conditioned; warnings (Code::ConditioningSkipped) for changes not made because they
-// would move a stroke more than kMaxMove_mm. Strokes with more points than validation accepts
-// are left for validation to refuse.
+// `sketch` conditioned (canvas mm), `report` refilled with the strokes changed; warnings
+// (Code::ConditioningSkipped) for changes not made because they would move a stroke more than
+// kMaxMove_mm, and with `symmetry: x` Code::NotSymmetric for an outline not symmetric within
+// kSymmetryTolerance_mm. Never an error: strokes with more points than validation accepts are
+// left for validation to refuse. Its callers drop repeated points first (withoutRepeatedPoints).
 Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& diag);
 
 // The sketch as the pipeline models it (repeated points dropped, conditioned), for the checks

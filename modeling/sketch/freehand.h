@@ -20,8 +20,9 @@ double turnAt(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::V
 // to the points two spacings before and after. The runs between corners (and ends) each get
 // three passes of neighbour averaging (their ends kept), points every `spacing_mm` along them
 // (their last point kept), then only those needed to stay within 2 % of the spacing
-// (Douglas-Peucker). A closed trace without corners is averaged all round. Fewer than three
-// distinct points: the distinct points as they are.
+// (Douglas-Peucker). A closed trace without corners is averaged all round. Non-finite and
+// repeated points are dropped first; with fewer than three distinct points left, or a spacing
+// not above 0, those points come back as they are. Cannot fail.
 std::vector<Eigen::Vector2d> smoothFreehand(const std::vector<Eigen::Vector2d>& trace, bool closed, double spacing_mm);
 
 // A traced stroke made fair: smoothing leaves a tablet's jitter at about a third of its size
@@ -32,7 +33,8 @@ std::vector<Eigen::Vector2d> smoothFreehand(const std::vector<Eigen::Vector2d>& 
 // (cubic Hermite spans, tangents along the neighbours' chords) is sampled about every
 // `spacing_mm`, corners (turns over 40°) kept sharp, and only the samples needed to stay within
 // a quarter of that noise (at least 2 % of the spacing) are kept.
-// Canvas millimetres; the ends of an open stroke stay.
+// Canvas millimetres; the ends of an open stroke stay. Where it cannot fair (an empty trace,
+// fewer than three smoothed points, a spacing not above 0), `smooth` comes back as it is.
 inline constexpr double kMaxFairing_mm = 0.6;
 std::vector<Eigen::Vector2d> fairTrace(const std::vector<Eigen::Vector2d>& trace, const std::vector<Eigen::Vector2d>& smooth, bool closed,
                                        double spacing_mm, double max_tolerance_mm = kMaxFairing_mm);

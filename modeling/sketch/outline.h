@@ -33,7 +33,8 @@ bool isSimplePolygon(const std::vector<Eigen::Vector2d>& polygon);
 // Where a point lies relative to a simple polygon.
 enum class Side { Inside, Boundary, Outside };
 Side locate(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& q);
-// True when the polyline (open, or closed when `closed`) meets the closed region of the polygon.
+// True when the polyline (open, or closed when `closed`; at least one point) meets the closed
+// region of the polygon.
 bool polylineMeetsRegion(const std::vector<Eigen::Vector2d>& polyline, bool closed,
                          const std::vector<Eigen::Vector2d>& polygon);
 // The point of a stroke closest to q (canvas mm): its arclength from the stroke's start and its
@@ -88,10 +89,11 @@ std::vector<Outline> silhouetteOutlines(const Sketch& sketch, View view);
 // Whether a closed polyline (canvas mm, no repeated points) has a corner at point i: it turns
 // there by more than kCornerTurn, as the pen keeps a corner (sketch/freehand.h).
 bool cornerAt(const std::vector<Eigen::Vector2d>& closed, size_t i);
-// Inside the region a view's outlines bound, or on one of them: an odd number of them contains
-// q (an outline inside another is a hole).
+// Inside the region a view's outlines bound: an odd number of them contains q, an outline
+// counting q on it as inside (so a point on a solid's outline is in, on a hole's it is out).
 bool insideOutlines(const std::vector<Outline>& outlines, const Eigen::Vector2d& q);
-// The point of a set of outlines closest to q: which outline, and there as nearestOnPolyline.
+// The point of a set of outlines closest to q: which outline, and there as nearestOnPolyline
+// (outline -1 and an infinite distance for no outlines).
 struct OutlinePoint {
   int outline = -1;
   PolylinePoint at;

@@ -78,10 +78,14 @@ struct Material {
   double foldRegionRadius_mm() const { return 15.0 * thickness_mm; }
 };
 
+// A vertex counts as developable below this angle defect per area (deg/m^2, FORMAT.md
+// `settings`): the default for a sketch, and for an imported model, which has no settings.
+inline constexpr double kDefaultDevelopableThreshold_deg_per_m2 = 5.0;
+
 struct Settings {
   double target_edge_mm = 6.0;
   int max_iterations = 10;
-  double developable_threshold_deg_per_m2 = 5.0;
+  double developable_threshold_deg_per_m2 = kDefaultDevelopableThreshold_deg_per_m2;
 };
 
 // A piece named by the panel visible at `point` (view mm) in `view` (FORMAT.md, `pieces`).

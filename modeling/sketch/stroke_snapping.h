@@ -31,8 +31,10 @@ int snapToCoordinates(std::vector<Eigen::Vector2d>& points, int axis, const std:
 // An open border drawn along a closed outline (every point of it within `tolerance_mm` of the
 // outline) becomes the outline's own run, from the outline point nearest its first point to
 // the one nearest its last, the way round the stroke goes: an open sole drawn along the bottom
-// of a wobbly freehand outline then lies exactly on it, as the hull's trimming needs. nullopt
-// when the stroke leaves the outline's band somewhere.
+// of a wobbly freehand outline then lies exactly on it, as the hull's trimming needs. Each end
+// goes onto the nearer outline vertex of its segment when that is within the tolerance. nullopt
+// when the stroke leaves the outline's band somewhere, the run comes out a single point, or the
+// input is too small (under two stroke points, under three outline points, tolerance <= 0).
 std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eigen::Vector2d>& stroke,
                                                           const std::vector<Eigen::Vector2d>& outline, double tolerance_mm);
 
@@ -41,8 +43,9 @@ std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eige
 // go onto the nearest point of the nearest: a seam that stops just short of the outline or the
 // border it was aimed at leaves a slit, or leaves a tube uncut, instead of cutting the panel.
 // Only ends inside `region` (the view's silhouette outlines; empty: anywhere) move: one drawn
-// past the outline already reaches it. Returns how far an end moved (the farther of the two; 0
-// when neither did).
+// past the outline already reaches it. `points` must be the stroke's own vector when the stroke
+// is among `view_strokes` (it is recognised by address). Returns how far an end moved (the
+// farther of the two; 0 when neither did).
 double snapEnds(std::vector<Eigen::Vector2d>& points, const std::vector<Stroke>& view_strokes, const std::vector<Outline>& region,
                 double tolerance_mm);
 

@@ -1,7 +1,7 @@
 // Checks of a sketch's geometry and consistency that FORMAT.md requires before modeling:
-// closed, simple, non-degenerate silhouettes in at least two views, views that agree on their
-// shared axes, symmetric pairs of the same type across views, features that meet their
-// view's silhouette.
+// strokes of 2 to kMaxStrokePoints points, closed, simple, non-degenerate silhouettes in at
+// least two views, views that agree on their shared axes, symmetric pairs of the same type
+// across views, features that meet their view's silhouette, folds with room to bend. Canvas mm.
 #pragma once
 
 #include "diagnostics/diagnostic.h"
@@ -25,10 +25,17 @@ inline double sharedAxisTolerance(double alo, double ahi, double blo, double bhi
 // The most points a stroke may have (more is refused: too-many-points).
 inline constexpr size_t kMaxStrokePoints = 10000;
 
-// Appends errors and warnings; returns true when no error was found.
+// Appends errors and warnings to `diag` (each with its stroke id and JSON path where it has
+// one): too-few-points / too-many-points (then nothing else is checked), silhouette-not-closed,
+// -zero-area, -self-intersecting, too-few-silhouette-views, the pair-* codes, and, when every
+// silhouette is sound, views-disagree (an error past sharedAxisTolerance, a warning below it),
+// feature-outside-silhouette and fold-no-room. Returns true when it added no error (errors
+// already in `diag` do not count). Judges the sketch as given: pass asModelled(drawn) to judge
+// what a run will model. Never throws.
 bool validateSketch(const Sketch& sketch, Diagnostics& diag);
 
-// Extent [min, max] of a view's silhouettes along a world axis the view shows; false if none.
+// Extent [min, max] (mm) of a view's silhouette points along a world axis the view shows; false
+// if the view has no silhouette or does not show the axis.
 bool silhouetteExtent(const Sketch& sketch, View view, int world_axis, double& lo, double& hi);
 
 }  // namespace sf

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "mesh/model_mesh.h"
-#include "tessellate/tessellation.h"
+#include "mesh/vertex_constraint.h"
 
 #include <vector>
 
@@ -16,11 +16,12 @@ struct TaubinOptions {
   double mu = -0.53;
 };
 
-// Moves model's vertices (world mm). `constraints` has one entry per vertex.
+// Moves `mesh`'s vertices in place (world mm), each put on its constraint first; face normals
+// updated. `constraints` has one entry per vertex. Cannot fail.
 void taubinSmooth(TriMesh& mesh, const std::vector<VertexConstraint>& constraints, const TaubinOptions& options = {});
 
 // Puts a vertex back on its constraint (Fixed: the target; SlideAlongDepth: the target's canvas
-// coordinates in that view, depth kept).
+// coordinates in that view, depth kept; Free: p as it is). World mm.
 Eigen::Vector3d applyConstraint(const VertexConstraint& c, const Eigen::Vector3d& p);
 
 }  // namespace sf

@@ -4,6 +4,7 @@
 #include "sketch/view_frame.h"
 #include "tessellate/curve_reconstruction.h"
 #include "tessellate/panels.h"
+#include "timing/seconds_since.h"
 #include "unfold/distortion_hint.h"
 #include "unfold/panel_paths.h"
 
@@ -253,7 +254,7 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
     s.pieces = std::move(pieces);
     s.cuts.push_back(std::move(cut));
   }
-  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.seconds = secondsSince(t0);
   return s;
 }
 

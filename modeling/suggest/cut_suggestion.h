@@ -4,7 +4,9 @@
 // from such a place along the shortest way, over surface its view sees, to the panel's edge (its
 // boundary, a seam, or an earlier cut): a dart when it ends inside the panel, a seam when it
 // splits it. Cuts are added one at a time to the worst piece, each measured by cutting the model
-// there and unfolding it again, until every piece is within tolerance or no place is left.
+// there and unfolding it again, and kept only if the cut model unfolds without an error and its
+// pieces' total excess over the tolerances falls by at least 1 %; until every piece is within
+// tolerance, no place is left, max_cuts are kept or 3 max_cuts tried.
 // Every cut is an ordinary seam stroke in the view that sees it (canvas mm), which, added to the
 // sketch, gives the same cut; a cut no view sees (a box's back corner, behind its front one in
 // the front view and edge-on in the side view) is a seam drawn in two views as a pair.
@@ -24,7 +26,7 @@ namespace sf {
 struct SuggestedCut {
   std::string id;                       // "auto-seam-1", ... (unique in the sketch)
   View view = View::Front;
-  std::vector<Eigen::Vector2d> points;  // the seam stroke, canvas mm, from the panel's edge inward
+  std::vector<Eigen::Vector2d> points;  // the seam stroke, canvas mm, from just past the panel's edge inward
   // The same cut in a second view, when `view` sees it only edge-on or from behind: the two
   // strokes are a pair, and their 3D curve is the cut.
   struct Partner {
@@ -53,8 +55,10 @@ struct SuggestionOptions {
   std::function<bool()> cancelled;  // polled before each cut is tried; true stops with the cuts so far
 };
 
-// model: the final mesh with its panels; unfolding: its patterns; defect: per model vertex D(V)
-// (for the unfolding's advice). Returns no cuts when every pattern is within tolerance.
+// model: the final mesh with its panels; unfolding: its patterns; sketch: the one the model's
+// tags index (the sketch as modelled); defect: per model vertex D(V) in deg/m^2 (for the
+// unfolding's advice). Returns no cuts when every pattern is within tolerance. Cannot fail and
+// writes no diagnostic (a tried cut whose unfolding has errors is dropped); ran is always true.
 CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding, const Sketch& sketch,
                            const std::vector<double>& defect, const SuggestionOptions& options = {});
 

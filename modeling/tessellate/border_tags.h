@@ -6,8 +6,9 @@
 
 namespace sf {
 
-// Tags every boundary edge with the border stroke it projects onto in that stroke's view (the
-// nearest within kBorderOnOutline_mm, the trimming tolerance), with its partner if paired.
+// Tags each boundary edge whose midpoint projects within kBorderOnOutline_mm (canvas mm, the
+// trimming tolerance) of a border stroke in that stroke's view with the nearest such border, and
+// its partner if paired; a boundary edge near no border keeps its tag. Cannot fail.
 void tagBorderEdges(const Sketch& sketch, ModelMesh& model);
 
 }  // namespace sf

@@ -6,7 +6,8 @@
 // coordinate from E_j. The 3D polyline merges the mapped V_i with the view-B vertices lying
 // between consecutive ones (their missing view-A coordinate interpolated from those V_i). The
 // mapping minimizing the total 3D length is found by dynamic programming over (i, j).
-// The result projects exactly onto both strokes.
+// The result projects exactly onto both strokes where they overlap on the shared axis (vertices
+// of A beyond B's extent there are dropped). The two views must differ.
 #pragma once
 
 #include "sketch/sketch.h"
@@ -38,12 +39,15 @@ std::optional<ReconstructedCurve> curveForMapping(const PairedCurveInput& in, co
 std::vector<int> feasibleEdges(const PairedCurveInput& in, int i);
 
 // The minimal-length mapping by dynamic programming (A and B as given; b already oriented).
+// nullopt when fewer than two vertices of a lie within b's extent or no monotone mapping exists.
 std::optional<ReconstructedCurve> minimalLengthCurve(const PairedCurveInput& in);
 
 // The naive mapping: each vertex to the first feasible edge not before the previous one.
 std::optional<ReconstructedCurve> greedyCurve(const PairedCurveInput& in);
 
-// What the pipeline calls: orients b like a, tries both strokes as A, keeps the shorter curve.
+// What the pipeline calls: orients b like a, tries both strokes as A, keeps the shorter curve,
+// reported in a's drawing direction. Both strokes need points; nullopt when neither way maps
+// (the strokes do not overlap on their shared axis). Cannot throw.
 std::optional<ReconstructedCurve> reconstructPairedCurve(const PairedCurveInput& in);
 
 }  // namespace sf

@@ -10,7 +10,9 @@
 // it is laid onto the hull along its first stroke's view, with the reconstructed curve's points
 // among the breakpoints, and every laid point remembers its position on the 3D curve (target).
 // A pair drawn level in both views (every point at one height on their shared axis) is the
-// hull's section at that height instead, all the way round within both strokes' extents.
+// hull's section at that height instead, all the way round within both strokes' extents. The
+// far side's copy of a symmetric design's feature (Stroke::far_side) is laid where its points
+// meet the hull farthest from its view's viewer.
 #pragma once
 
 #include "diagnostics/diagnostic.h"
@@ -41,8 +43,10 @@ struct FeatureCurve {
   std::vector<int> segment_face;  // per segment k (points k, k+1): the hull face holding it
 };
 
-// Lays every seam and fold (one curve per visible run). Strokes that miss the hull entirely, and
-// pairs whose 3D reconstruction fails, are reported as warnings.
+// Lays every seam and fold (one curve per visible run). `sheets`: findSheets of this sketch and
+// hull. Never an error: a pair whose 3D reconstruction fails is laid from its first stroke alone
+// (Code::PairNoOverlap warning), and a stroke that misses the hull entirely is left out
+// (Code::FeatureMissesModel warning).
 std::vector<FeatureCurve> layFeatureCurves(const Sketch& sketch, const ModelMesh& hull, const HullSheets& sheets,
                                            Diagnostics& diag);
 

@@ -17,6 +17,7 @@ namespace sf {
 // s = length() are the two sides of that cut).
 class StrokeChart {
  public:
+  // `stroke`: a silhouette of `view` (std::out_of_range for an index past its strokes).
   StrokeChart(const Sketch& sketch, View view, int stroke);
 
   // Chart coordinates of a world point on the wall of `segment` (the segment's line is used,
@@ -60,8 +61,11 @@ struct HullSheets {
   std::vector<char> inside_line;
 };
 
-// Requires a hull whose faces all have a HullSource. Corner lines closer together than the
-// spacing are not all kept: they would crowd the tessellation.
+// Requires a hull whose faces all have a HullSource and up-to-date face normals. With
+// `symmetry: x` no sheet crosses x = 0, so the hull should be split there (hull/symmetry_plane.h).
+// Throws std::runtime_error for a face without a source (tessellateHull turns it into
+// Code::TessellationFailed). Corner lines closer together than the spacing are not all kept:
+// they would crowd the tessellation.
 HullSheets findSheets(const Sketch& sketch, const ModelMesh& hull, double corner_spacing_mm);
 
 }  // namespace sf

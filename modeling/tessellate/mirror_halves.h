@@ -18,9 +18,12 @@
 
 namespace sf {
 
+// `t`: the tessellation of a hull split at x = 0, of the sketch as mirrorForSymmetry made it.
 // Returns, per vertex of the mirrored tessellation, the vertex of the given one it is or
-// reflects; nullopt, with a warning, when the halves cannot be mirrored (a face crosses the
-// plane, or an outline is not its own mirror image): the tessellation is then left as it was.
+// reflects (t.mirror is set; t.features, laid on the hull, are kept). nullopt, with a
+// Code::NotSymmetric warning, when the halves cannot be mirrored (a face crosses or lies in the
+// plane, the halves do not join along it, or an outline is not its own mirror image): the
+// tessellation is then left as it was.
 std::optional<std::vector<int>> mirrorPositiveHalf(const Sketch& sketch, Tessellation& t, Diagnostics& diag);
 
 }  // namespace sf

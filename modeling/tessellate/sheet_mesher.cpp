@@ -254,7 +254,11 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
   std::unique_ptr<Triangulation> t;
   auto refineWith = [&](double shape_bound) {  // from scratch each time
     t = std::make_unique<Triangulation>();
-    if (!triangulate(in, *t)) return Refinement::Failed;
+    try {  // CGAL's assertions stay on in this file: one failing while inserting the input ends here too
+      if (!triangulate(in, *t)) return Refinement::Failed;
+    } catch (const CGAL::Failure_exception&) {
+      return Refinement::Failed;
+    }
     return in.split_constraints ? refine<SplittingMesher>(t->cdt, in.target_edge_mm, shape_bound, limit)
                                 : refine<FixedEdgeMesher>(t->cdt, in.target_edge_mm, shape_bound, limit);
   };

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 namespace sf {
 namespace {
@@ -630,7 +631,14 @@ class Builder {
 
 std::optional<Tessellation> tessellateHull(const Sketch& sketch, const ModelMesh& hull, double target_edge_mm,
                                            Diagnostics& diag) {
-  return Builder(sketch, hull, target_edge_mm, diag).run();
+  // findSheets throws on a hull face without provenance (an inconsistent hull): this stage's
+  // contract is an error, not an exception.
+  try {
+    return Builder(sketch, hull, target_edge_mm, diag).run();
+  } catch (const std::runtime_error& e) {
+    diag.error(Code::TessellationFailed, std::string("The visual hull could not be tessellated: ") + e.what() + ".");
+    return std::nullopt;
+  }
 }
 
 }  // namespace sf

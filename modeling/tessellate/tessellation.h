@@ -9,6 +9,7 @@
 
 #include "diagnostics/diagnostic.h"
 #include "mesh/model_mesh.h"
+#include "mesh/vertex_constraint.h"
 #include "sketch/sketch.h"
 #include "tessellate/feature_curves.h"
 
@@ -18,14 +19,6 @@
 #include <vector>
 
 namespace sf {
-
-// How the draft model and the optimization may move a vertex.
-struct VertexConstraint {
-  enum class Kind { Free, SlideAlongDepth, Fixed };
-  Kind kind = Kind::Free;
-  View view = View::Front;  // SlideAlongDepth: the view whose canvas coordinates are fixed
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // Fixed: the position; SlideAlongDepth: canvas coordinates taken from it
-};
 
 struct TessellationStats {
   int sheets = 0;

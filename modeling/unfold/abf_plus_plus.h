@@ -19,7 +19,8 @@ struct AbfResult {
 };
 
 // V: 3D positions (any unit), F: triangles of a topological disk. Never throws; a factorization
-// failure or a non-finite step ends with converged = false.
+// failure, a non-finite residual or step, or max_iterations without reaching the tolerance
+// ends with converged = false, the angles and residual of the last iterate kept.
 AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const AbfOptions& options = {});
 
 // The corner angles of a mesh (radians), rows as F. Works for 2D (z = 0) and 3D positions.

@@ -25,7 +25,8 @@ struct DiskCut {
 
 // The cut joining every boundary loop of `panel` (cut from `model`) to its longest one, each
 // further loop by the shortest path from the loops and paths joined before it (a tree, so the
-// panel cut along it is a disk). Empty when the panel has handles or fewer than two loops.
+// panel cut along it is a disk). Empty when the panel has handles or fewer than two loops, or a
+// loop cannot be reached over the panel's edges. Cannot fail otherwise.
 DiskCut diskCut(const ModelMesh& model, const PanelMesh& panel);
 
 }  // namespace sf

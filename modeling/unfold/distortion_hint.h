@@ -28,7 +28,8 @@ std::vector<View> drawnViews(const Sketch* sketch);
 
 // The spots of the panel's interior curvature, largest first: the first, then each further one
 // that holds at least `min_share` of the whole (at most `max_spots`). The view is one of the
-// sketch's present ones (any of the three without a sketch).
+// sketch's present ones (any of the three without a sketch). None for a panel without interior
+// curvature; cannot fail.
 std::vector<CurvatureSpot> curvatureSpots(const PanelMesh& panel, const Sketch* sketch, int max_spots = 6, double min_share = 0.1);
 
 // "panel 0: the pattern is 6.9 % smaller than its surface ...; a dart or seam toward (x, y) mm

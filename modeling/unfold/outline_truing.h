@@ -23,16 +23,17 @@ struct OutlineTruing {
   int iterations = 0;              // steps taken
   double length_error_before = 0;  // max over those edges of |2D length / 3D length - 1|
   double length_error_after = 0;
-  bool kept = false;  // the refinement stands (each step shortened until it turned no triangle over
-                      // and kept the outline from crossing itself); false with edges > 0: even
-                      // the first step could not be, and uv is unchanged
+  bool kept = false;  // the refinement stands: its last iterate that turned no more triangles over
+                      // than the pattern had and did not make the outline cross itself (with steps
+                      // shortened where no full step gave one); false with edges > 0: no step did,
+                      // or the system could not be factored, and uv is unchanged
 };
 
 // V: the panel's 3D positions (mm); F: its triangles (a disk); loops: its boundary loops (vertex
 // ids in order, to check the outline); sewn: the outline edges to true
 // (pairs of vertex ids; the rest of the outline is free); uv: its pattern (mm, counter-clockwise
-// like F), refined in place. One vertex stays where it is; the rest may move and turn. Without
-// sewn edges the pattern is left as it is.
+// like F), refined in place. Vertex 0 stays where it is; the rest may move and turn. Without
+// sewn edges the pattern is left as it is. Cannot fail: see OutlineTruing::kept.
 OutlineTruing trueOutline(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const std::vector<std::vector<int>>& loops,
                           const std::vector<std::array<int, 2>>& sewn,
                           Eigen::MatrixX2d& uv);

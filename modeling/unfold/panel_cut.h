@@ -25,10 +25,11 @@ struct PanelMesh {
 };
 
 // Cuts every panel (ModelMesh::panel labels, see labelPanels) along the edges where
-// separatesPanels holds, and along the panel's boundary. Panels in label order.
+// separatesPanels holds, and along the panel's boundary. Panels in label order, 0 to the largest
+// label (a label no face has gives an empty PanelMesh). Cannot fail.
 std::vector<PanelMesh> cutPanels(const ModelMesh& model);
 
-// One panel cut out so, and also along the model edges `also_cut` (edge ids; see disk_cut).
+// One panel cut out so, and also along the model edges `also_cut` (model edge ids; see disk_cut).
 PanelMesh cutPanel(const ModelMesh& model, int panel, std::vector<int> also_cut = {});
 
 // Per panel vertex, the sum of its triangles' area normals (not normalized; zero for a vertex in

@@ -19,7 +19,8 @@ struct PanelPaths {
 PanelPaths panelShortestPaths(const PanelMesh& panel, const std::vector<int>& sources,
                               const std::function<double(int, int)>& cost = {});
 
-// The path from v to its nearest source: v first, the source last.
+// The path from v to its nearest source: v first, the source last (just {v} for a vertex that
+// cannot reach one: check its distance first).
 std::vector<int> pathToSource(const PanelPaths& paths, int v);
 
 }  // namespace sf

@@ -20,12 +20,13 @@ struct PatternFigures {
   int corner_count = 0;                     // to combine means
   double area_error = 0;                    // signed, unscaled: area_2d / area_3d - 1
   double edge_error_mean = 0, edge_error_p95 = 0, edge_error_max = 0;  // |2D / 3D length - 1| over mesh edges
-  double curvature_deg = 0;                 // sum of the angle defects of the interior vertices (degrees)
+  double curvature_deg = 0;                 // sum of |angle defect| over the interior vertices (degrees)
   int flipped_triangles = 0;                // pattern triangles with area <= 0 (counter-clockwise is up)
   bool self_overlap = false;                // the outline crosses itself or another loop
 };
 
 // V: 3D (mm), F: faces, uv: pattern (mm), loops: the pattern's boundary loops (vertex ids).
+// Errors are fractions (0.01: 1 %), angles degrees. Cannot fail.
 PatternFigures measurePattern(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const Eigen::MatrixX2d& uv,
                               const std::vector<std::vector<int>>& loops);
 

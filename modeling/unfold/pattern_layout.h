@@ -15,7 +15,8 @@ struct SheetExtent {
 inline constexpr double kSheetMarginMm = 20;   // around the sheet, room for the scale bar and legend below
 inline constexpr double kPatternGapMm = 15;    // between patterns, room for a label
 
-// Moves every Pattern::uv by a rotation and a translation.
+// Moves every Pattern::uv by a rotation and a translation (rows at most the wider of 1 m and the
+// widest pattern); returns the sheet's extent, margins included. Every pattern needs a uv.
 SheetExtent layOutPatterns(std::vector<Pattern>& patterns);
 
 }  // namespace sf

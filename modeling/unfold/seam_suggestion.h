@@ -17,13 +17,14 @@ namespace sf {
 // on the panel through its vertex of highest D(V), each boundary named by the strokes it runs
 // along (sketch may be null); a closed panel also names the borders that do not open it.
 // Coordinates in world mm. defect: per model vertex D(V) (deg/m^2). `stroke` gets the first
-// stroke named (empty when none is).
+// stroke named (empty when none is). `sketch` must be the one the model's tags index.
 std::string describeNonDiskPanel(const ModelMesh& model, const PanelMesh& panel, const std::vector<double>& defect,
                                  const std::string& name, const Sketch* sketch, std::string& stroke);
 
 // A border stroke two or more of the panel's boundary loops run along, loops along borders
 // only: the opening it draws came out in pieces (the hull trimmed in patches along it), which a
-// disk cut would join with bridges across the opening. Its id and the number of such holes.
+// disk cut would join with bridges across the opening. Its id and the number of such holes;
+// nullopt when there is none (always without a sketch, which names the borders).
 struct FragmentedOpening {
   std::string border;
   int holes = 0;

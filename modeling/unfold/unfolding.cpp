@@ -1,5 +1,6 @@
 #include "unfold/unfolding.h"
 
+#include "timing/seconds_since.h"
 #include "unfold/abf_plus_plus.h"
 #include "unfold/angles_to_positions.h"
 #include "unfold/disk_cut.h"
@@ -20,10 +21,6 @@
 
 namespace sf {
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // Which kind of line a model edge draws on a pattern, and the key of the seam it belongs to.
 struct EdgeRole {

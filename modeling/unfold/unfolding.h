@@ -27,7 +27,7 @@ struct PatternLine {
 };
 
 struct Pattern {
-  std::string name;         // "panel 0", ...
+  std::string name;         // its panel_names entry, else "panel N"
   PanelMesh panel;          // the 3D panel (mm)
   Eigen::MatrixX2d uv;      // its pattern on the sheet (mm)
   std::string method;       // "abf++" or "lscm"
@@ -51,15 +51,21 @@ struct UnfoldResult {
   std::vector<SeamFigures> seams;
   double sheet_width_mm = 0, sheet_height_mm = 0;  // the layout's extent, patterns from (0, 0)
   double l2_stretch = 1, linf_stretch = 1, angle_error_mean_deg = 0, angle_error_max_deg = 0;
-  double worst_area_error = 0, worst_edge_error_p95 = 0;  // over the patterns, absolute (the report's `fidelity`)
-  Diagnostics diag;                // errors: panels that are not disks and cannot be cut to one (handles);
-                                   // warnings: panels cut to disks (disk_cut), fallbacks, distorted patterns
+  double worst_area_error = 0, worst_edge_error_p95 = 0;  // largest |fraction| (the report's `fidelity`)
+  // Errors: panel-not-disk (a panel with handles or closed, one the disk cut could not open, or one
+  // whose opening came out in pieces) and unfold-failed (neither ABF++ nor LSCM flattened it);
+  // such a panel has no pattern.
+  // Warnings: panel-cut (cut to a disk), unfold-fallback (LSCM), outline-not-trued,
+  // pattern-distorted, pattern-overlaps, seam-sides-differ.
+  Diagnostics diag;
   double seconds = 0;
 };
 
 // model: the final mesh with panel labels; defect: per model vertex D(V) (deg/m^2), used to route
 // the seam suggested for a panel that is not a disk; sketch: for stroke ids (may be null);
-// panel_names: per panel label, the patterns' names (null: "panel 0", "panel 1", ...).
+// panel_names: per panel label, the patterns' names (null: "panel 0", "panel 1", ...). A
+// non-null sketch must be the one the model's tags index. Failures are errors in the result's
+// diag (the other panels still get patterns); nothing throws on a well-formed model.
 UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defect, const Sketch* sketch,
                          const std::vector<std::string>* panel_names = nullptr);
 

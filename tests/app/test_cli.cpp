@@ -379,6 +379,7 @@ class TestCli : public QObject {
              2);
     const Json r = readJson(out.filePath("report.json"));
     QCOMPARE(r["errors"][0]["code"].get<std::string>(), std::string("time-budget-exceeded"));
+    QVERIFY(QString::fromStdString(r["errors"][0]["message"].get<std::string>()).endsWith("(--time-limit SECONDS)"));
   }
 
   void memoryBudgetStopsTheRun() {
@@ -391,7 +392,7 @@ class TestCli : public QObject {
              2);
     const Json r = readJson(out.filePath("report.json"));
     QCOMPARE(r["errors"][0]["code"].get<std::string>(), std::string("memory-budget-exceeded"));
-    QVERIFY2(err.contains("150 MB"), qPrintable(err));
+    QVERIFY2(err.contains("150 MB") && err.contains("(--memory-limit MB)"), qPrintable(err));
     QCOMPARE(runCli({"run", QString::fromStdString(examplePath("boot")), "-o", out.path(), "--memory-limit", "12"}), 2);  // usage
   }
 

@@ -8,6 +8,9 @@ add_library(sketchfold_modeling STATIC
   sketch/validate_sketch.cpp
   sketch/freehand.cpp
   sketch/conditioning.cpp
+  sketch/conditioning_extents.cpp
+  sketch/conditioning_levels.cpp
+  sketch/conditioning_strokes.cpp
   sketch/symmetry.cpp
   sketch/stroke_snapping.cpp
   mesh/model_mesh.cpp

@@ -35,6 +35,7 @@ sketchfold_test(test_developability_polish modeling/develop/test_developability_
 sketchfold_test(test_pattern_refinement modeling/refine/test_pattern_refinement.cpp)
 sketchfold_test(test_unfolding modeling/unfold/test_unfolding.cpp)
 sketchfold_test(test_cut_suggestion modeling/suggest/test_cut_suggestion.cpp)
+sketchfold_test(test_mesh_repair modeling/import/test_mesh_repair.cpp)
 sketchfold_test(test_cutting modeling/cutting/test_cutting.cpp)
 sketchfold_test(test_cli app/test_cli.cpp)
 add_dependencies(test_cli sketchfold-cli)

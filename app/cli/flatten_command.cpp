@@ -1,7 +1,7 @@
 #include "app/cli/flatten_command.h"
 
 #include "app/cli/command_support.h"
-#include "io/read_mesh_file.h"
+#include "io/import_model.h"
 #include "io/write_report.h"
 #include "pipeline/flatten_model.h"
 
@@ -13,20 +13,19 @@ namespace sf::cli {
 int flattenCommand(const FlattenArgs& args) {
   const std::optional<std::string> report_path = prepareOutputFolder(args.out_dir);
   if (!report_path) return 1;
-  constexpr double kThreshold = 5;  // deg/m^2, the default of a project's settings
-  Diagnostics diag;
-  std::optional<ImportedModel> imported;
-  if (const std::optional<MeshSoup> soup = io::readMeshFile(args.model, diag)) imported = repairMesh(*soup, diag);
-  if (!imported) {
-    printDiagnostics(diag);
-    return finishWithReport(io::flattenReportJson(diag, nullptr, nullptr, kThreshold), *report_path, 2);
-  }
+  constexpr double kThreshold = kDefaultDevelopableThreshold_deg_per_m2;  // a model file has no settings
   FlattenOptions options;
   options.optimize = args.optimize;
   options.threshold_deg_per_m2 = kThreshold;
   if (!args.quiet) options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
-  FlattenResult result = flattenModel(*imported, options);
-  diag.append(result.diag);
+  io::ImportedFlattening run = io::importAndFlatten(args.model, options);
+  Diagnostics& diag = run.diag;
+  if (!run.imported) {
+    printDiagnostics(diag);
+    return finishWithReport(io::flattenReportJson(diag, nullptr, nullptr, kThreshold), *report_path, 2);
+  }
+  const std::optional<ImportedModel>& imported = run.imported;
+  FlattenResult& result = run.result;
   // Suggested seams; --auto-seams cuts the model along them (no sketch to draw them in: the
   // model file's panels are what the designer has).
   std::optional<CutSuggestions> suggestions;

@@ -1,11 +1,14 @@
+// Over 450 lines: the window wires every menu, toolbar action and dock to the document, the
+// canvases, the pipeline runner and the result views; each slot is a few lines, and grouping
+// them elsewhere would only move the wiring away from the widgets it connects.
 #include "app/gui/main_window.h"
 
 #include "app/gui/model_view.h"
 #include "app/gui/pattern_view.h"
 #include "cutting/piece_names.h"
 #include "app/gui/sketch_commands.h"
+#include "io/import_model.h"
 #include "io/pattern_sheet.h"
-#include "io/read_mesh_file.h"
 #include "io/write_outputs.h"
 #include "io/write_report.h"
 
@@ -434,25 +437,20 @@ void MainWindow::showProposals() {
 }
 
 bool MainWindow::importModel(const QString& path, QString& error) {
-  constexpr double kThreshold = 5;  // deg/m^2, a project's default
-  Diagnostics diag;
-  std::optional<ImportedModel> imported;
+  constexpr double kThreshold = kDefaultDevelopableThreshold_deg_per_m2;  // a model file has no settings
   QApplication::setOverrideCursor(Qt::WaitCursor);
-  if (const auto soup = io::readMeshFile(path.toStdString(), diag)) imported = repairMesh(*soup, diag);
-  std::shared_ptr<FlattenResult> flattened;
-  if (imported) flattened = std::make_shared<FlattenResult>(flattenModel(*imported, FlattenOptions{}));
+  io::ImportedFlattening run = io::importAndFlatten(path.toStdString(), FlattenOptions{});
   QApplication::restoreOverrideCursor();
-  if (!imported || !flattened->ok) {
-    if (flattened) diag.append(flattened->diag);
+  const Diagnostics& diag = run.diag;
+  if (!run.ok()) {
     error = "The model could not be imported:";
     for (const Diagnostic& d : diag.errors) error += "\n" + QString::fromStdString(d.message);
     return false;
   }
-  diag.append(flattened->diag);
-  flattened->diag = diag;  // the report lists the import's repairs and refusals too
+  run.result.diag = diag;  // the report lists the import's repairs and refusals too
   result_.reset();
-  imported_ = std::make_shared<const ImportedModel>(std::move(*imported));
-  flattened_ = std::move(flattened);
+  imported_ = std::make_shared<const ImportedModel>(std::move(*run.imported));
+  flattened_ = std::make_shared<FlattenResult>(std::move(run.result));
   showOutputs(&flattened_->model, imported_->sketch, flattened_->developability.defect_deg_per_m2, kThreshold, {}, &flattened_->unfolding,
               &flattened_->cutting, io::flattenReportJson(diag, imported_.get(), flattened_.get(), kThreshold));
   results_->setCurrentWidget(model_view_);

@@ -1,3 +1,5 @@
+// Over 450 lines: one canvas widget's painting (strokes, guides, mirror images, art) and its
+// pen, eraser and context-menu input, which share the view transform and the stroke in hand.
 #include "app/gui/sketch_canvas.h"
 
 #include "app/gui/sketch_commands.h"

@@ -1,3 +1,6 @@
+// Over 450 lines: laying a stroke on the hull is one walk (ray casting, breakpoints where the
+// stroke crosses a crease or a sheet boundary, bridges over what its view cannot see, level
+// pairs as sections) whose pieces share the Layer's projectors and the hull's section graph.
 #include "tessellate/feature_curves.h"
 
 #include "sketch/outline.h"

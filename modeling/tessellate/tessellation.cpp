@@ -1,3 +1,8 @@
+// Over 450 lines: one Builder, whose stages (features registered as shared points, sheet
+// boundaries split into chains, each sheet meshed until the sheets conform, the mesh assembled
+// with its tags and constraints) share one point table and the chains between them. Splitting
+// them into files would make that state a public struct; it stays one class until a stage is
+// needed on its own.
 #include "tessellate/tessellation.h"
 
 #include "sketch/outline.h"

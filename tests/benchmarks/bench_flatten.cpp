@@ -6,10 +6,8 @@
 // Without files it writes its own into a temporary folder: a cut cylinder and a cut cone
 // (developable: the angle error should be rounding) and spherical caps of 2k, 10k and 50k faces
 // (not developable). ctest runs it without files.
-#include "import/mesh_repair.h"
-#include "io/read_mesh_file.h"
+#include "io/import_model.h"
 #include "io/write_report.h"
-#include "pipeline/flatten_model.h"
 #include "support/grid_meshes.h"
 #include "pipeline/memory_use.h"
 
@@ -60,12 +58,9 @@ int main(int argc, char** argv) {
   std::printf("%-16s %8s %9s %7s %10s %9s %6s %9s\n", "model", "faces", "abf_ms", "newton", "mean_deg", "max_deg", "flips", "l2");
   int failures = 0;
   for (const std::string& file : files) {
-    Diagnostics diag;
-    std::optional<ImportedModel> imported;
-    if (auto soup = io::readMeshFile(file, diag)) imported = repairMesh(*soup, diag);
-    const FlattenResult result = imported ? flattenModel(*imported, FlattenOptions{}) : FlattenResult{};
-    diag.append(result.diag);
-    const auto report = io::flattenReportJson(diag, imported ? &*imported : nullptr, &result, 5);
+    const io::ImportedFlattening run = io::importAndFlatten(file, FlattenOptions{});
+    const auto report = io::flattenReportJson(run.diag, run.imported ? &*run.imported : nullptr, &run.result,
+                                              kDefaultDevelopableThreshold_deg_per_m2);
     const std::string name = file.substr(file.find_last_of('/') + 1);
     if (!report.contains("patterns")) {
       std::printf("%-16s not flattened: %s\n", name.c_str(), report["errors"].dump().c_str());

@@ -1,11 +1,13 @@
 // Benchmark of the initialization stage (hull + tessellation + smoothing) on the ankle boot at
-// about 2k, 8k and 32k vertices. Prints figures; asserts nothing about time.
+// about 2k, 8k and 32k vertices. Prints figures; asserts nothing about time, and fails (exit 1)
+// when a figure leaves the bounds below.
+#include "pipeline/memory_use.h"
 #include "pipeline/pipeline.h"
 #include "support/examples.h"
-#include "pipeline/memory_use.h"
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 using namespace sf;
 
@@ -39,7 +41,13 @@ int main() {
     std::printf("%8d %9zu %9zu %8.2f %9.1f %11.1f %9.1f %10.1f %7d\n", asked, r.model.mesh.n_vertices(),
                 r.model.mesh.n_faces(), r.target_edge_mm, 1e3 * r.times.hull_s, 1e3 * r.times.tessellate_s,
                 1e3 * r.times.smooth_s, 1e3 * r.times.initialize_s, r.tessellation.stats.mesh_rounds);
+    // Bounds: a vertex count within half of the one asked, and every triangle with an angle
+    // below 20 degrees forced by a constraint but a handful.
+    const int n = static_cast<int>(r.model.mesh.n_vertices());
+    if (std::abs(n - asked) > asked / 2 || r.tessellation.stats.unforced_small_angles > 10) {
+      std::fprintf(stderr, "%d vertices asked: %d made, %d unforced small angles\n", asked, n, r.tessellation.stats.unforced_small_angles);
+      return 1;
+    }
   }
-  std::printf("(the boot's rims and creases keep about 3k vertices at any edge length: 2k is out of reach)\n");
   return 0;
 }

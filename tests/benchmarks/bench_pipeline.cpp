@@ -2,11 +2,14 @@
 // about 2k, 8k and 32k vertices, each stage's time, the loop's time per iteration, the pipeline's
 // total, the whole `sketchfold-cli run` process (outputs written), and the pattern figures.
 // Median of 3 runs (by pipeline total); prints figures, asserts nothing about time. The growth
-// exponent of the pipeline time from 2k to 32k ends the table.
+// exponent of the pipeline time from 2k to 32k ends the table. It fails (exit 1) when a figure
+// leaves generous bounds: a constraint not met, a vertex count 25 % off the one asked, a worst
+// pattern area error over 25 % or an L2 stretch over 1.2 (the examples' are at most 20 % and 1.09).
 //   build/bin/bench_pipeline [--quick]   (--quick: one run each, no 32k; what ctest runs)
-#include "pipeline/pipeline.h"
-#include "support/examples.h"
 #include "pipeline/memory_use.h"
+#include "pipeline/pipeline.h"
+#include "silhouette/constraint_figures.h"
+#include "support/examples.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -57,6 +60,12 @@ int main(int argc, char** argv) {
               "smooth", "iters", "ms/iter", "unfold", "total", "process", "area_%", "p95_%", "L2", "pieces");
   double t2k = 0, t32k = 0;
   int v2k = 0, v32k = 0;
+  int out_of_bounds = 0;
+  auto check = [&](bool within, const Case& c, const char* what, double value) {
+    if (within) return;
+    std::fprintf(stderr, "%s at %d vertices: %s (%g)\n", c.example.c_str(), c.vertices, what, value);
+    ++out_of_bounds;
+  };
   for (const Case& c : cases) {
     const std::optional<Sketch> sketch = test::readExample(c.example);
     if (!sketch) return 1;
@@ -83,10 +92,18 @@ int main(int argc, char** argv) {
                 it.empty() ? 0.0 : 1e3 * loop_s / it.size(), 1e3 * r.times.unfold_s, 1e3 * r.times.total_s,
                 1e3 * process[process.size() / 2], 100 * r.unfolding.worst_area_error, 100 * r.unfolding.worst_edge_error_p95,
                 r.unfolding.l2_stretch, r.unfolding.patterns.size());
+    const ConstraintFigures& k = r.constraints;
+    check(k.silhouette_max_dev_mm <= 1e-6, c, "silhouette off its stroke, mm", k.silhouette_max_dev_mm);
+    check(k.silhouette_max_protrusion_mm <= kProtrusionTolerance_mm, c, "protrusion past an outline, mm", k.silhouette_max_protrusion_mm);
+    check(k.silhouette_coverage == 1.0, c, "silhouette coverage", k.silhouette_coverage);
+    check(k.feature_max_dev_mm <= 1e-6, c, "feature off its stroke, mm", k.feature_max_dev_mm);
+    check(c.vertices == 0 || std::abs(vertices - c.vertices) <= 0.25 * c.vertices, c, "vertices", vertices);
+    check(!r.unfolding.patterns.empty() && r.unfolding.worst_area_error <= 0.25, c, "worst pattern area error", r.unfolding.worst_area_error);
+    check(r.unfolding.l2_stretch <= 1.2, c, "L2 stretch", r.unfolding.l2_stretch);
     if (c.vertices == 2000) t2k = r.times.total_s, v2k = vertices;
     if (c.vertices == 32000) t32k = r.times.total_s, v32k = vertices;
   }
   if (t2k > 0 && t32k > 0)
     std::printf("growth from %d to %d vertices: time ~ V^%.2f\n", v2k, v32k, std::log(t32k / t2k) / std::log(double(v32k) / v2k));
-  return 0;
+  return out_of_bounds == 0 ? 0 : 1;
 }

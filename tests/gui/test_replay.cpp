@@ -1,6 +1,9 @@
 // GUI tests under xvfb-run: the boot and the doctor bag drawn from scratch through real input
 // events, and the single editing actions (undo/redo, snapping and pairing, eraser,
 // background art, cancel, suggested seams).
+//
+// Over 450 lines: two whole drawings replayed through real input events and one case per
+// editing action, sharing the event helpers and one application window.
 #include "app/gui/opengl_format.h"
 #include "app/gui/pattern_view.h"
 #include "app/gui/sketch_commands.h"

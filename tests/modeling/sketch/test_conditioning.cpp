@@ -6,6 +6,9 @@
 // ends that stop short are put on; a pair drawn level goes to one
 // height, and so does a traced outline's run along its views' shared extent; the examples are
 // left exactly as they are.
+//
+// Over 450 lines: one case per conditioning rule (README: the pen), each a small sketch built in
+// code with its oracle; they share the tracing and outline helpers at the top.
 #include "hull/visual_hull.h"
 #include "pipeline/pipeline.h"
 #include "silhouette/constraint_figures.h"

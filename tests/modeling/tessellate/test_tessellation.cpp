@@ -1,4 +1,7 @@
 // The feature-aware tessellation and the draft model, over every example.
+//
+// Over 450 lines: the tessellation's invariants over every example (data-driven cases) and one
+// case per feature-laying rule, sharing the examples' cached results.
 #include "develop/angle_defect.h"
 #include "hull/visual_hull.h"
 #include "mesh/mirror_symmetry.h"

@@ -1,5 +1,9 @@
 // Unfolding: ABF++ and its layout against analytic oracles, CGAL's LSCM as the reference,
 // and the figures of every example's patterns.
+//
+// Over 450 lines: analytic oracles (cylinder, planar panel, sphere cap), outline truing, the
+// warnings a pattern can get, and every example's pattern figures, sharing the grid meshes and
+// the examples' cached results.
 #include "pipeline/pipeline.h"
 #include "support/examples.h"
 #include "support/grid_meshes.h"

@@ -1,107 +1,24 @@
 #include "io/project_file.h"
 
+#include "io/project_json.h"
 #include "sketch/conditioning.h"
-
-#include "io/atomic_file.h"
 #include "sketch/validate_sketch.h"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 
 namespace sf::io {
 namespace {
 
+using detail::isOverflowMarker;
+using detail::ObjectReader;
+using detail::parseMarkingOverflows;
+using detail::typeName;
+
 // Sketches are leather goods: a coordinate beyond 100 m is a unit mistake, not a design.
 constexpr double kMaxCoordinate_mm = 1e5;
-
-// JSON has no infinity; a number too large for a double (1e999) is how one gets in. The parser
-// refuses such numbers without saying where they are, so they are replaced by this marker and
-// reported as non-finite where the reader meets them.
-const char* const kOverflowMarker = "\x01sketchfold-number-overflow";
-
-bool isOverflowMarker(const Json& j) { return j.is_string() && j.get<std::string>() == kOverflowMarker; }
-
-// Parses, replacing each number the parser finds out of range by the marker string.
-Json parseMarkingOverflows(std::string text) {
-  for (int attempt = 0;; ++attempt) {
-    try {
-      return Json::parse(text);
-    } catch (const Json::out_of_range& e) {
-      const std::string what = e.what();
-      const size_t a = what.find('\''), b = what.rfind('\'');
-      const std::string token = a != std::string::npos && b > a ? what.substr(a + 1, b - a - 1) : std::string();
-      const size_t at = token.empty() ? std::string::npos : text.find(token);
-      if (attempt > 10000 || at == std::string::npos) throw;
-      text.replace(at, token.size(), Json(kOverflowMarker).dump());
-    }
-  }
-}
-
-std::string typeName(const Json& j) {
-  if (j.is_object()) return "an object";
-  if (j.is_array()) return "a list";
-  if (j.is_string()) return "text";
-  if (j.is_boolean()) return "true/false";
-  if (j.is_null()) return "null";
-  return "a number";
-}
-
-// Reads one JSON object's known fields, records unknown ones, reports problems with their path.
-class ObjectReader {
- public:
-  ObjectReader(const Json& obj, std::string path, Diagnostics& diag, std::string stroke = {})
-      : obj_(obj), path_(std::move(path)), diag_(diag), stroke_(std::move(stroke)) {}
-
-  const Json* get(const char* key) {
-    known_.insert(key);
-    auto it = obj_.find(key);
-    return it == obj_.end() ? nullptr : &*it;
-  }
-  std::string at(const char* key) const { return path_ + "/" + key; }
-
-  void missing(const char* key, const std::string& what) {
-    diag_.error(Code::MissingField, what + " is missing the required field \"" + key + "\".", stroke_, at(key));
-  }
-  void wrongType(const char* key, const std::string& expected, const Json& got) {
-    diag_.error(Code::WrongType,
-                "\"" + std::string(key) + "\" at " + at(key) + " must be " + expected + ", not " + typeName(got) + ".",
-                stroke_, at(key));
-  }
-  void badValue(const char* key, const std::string& message) { diag_.error(Code::BadValue, message, stroke_, at(key)); }
-
-  // An optional number; `valid` checks its range and names the rule in `rule` when it fails.
-  template <class Valid>
-  void number(const char* key, double& out, Valid valid, const char* rule) {
-    const Json* j = get(key);
-    if (!j) return;
-    if (!j->is_number() && !isOverflowMarker(*j)) return wrongType(key, "a number", *j);
-    const double x = j->is_number() ? j->get<double>() : HUGE_VAL;
-    if (!std::isfinite(x) || !valid(x))
-      return badValue(key, "\"" + std::string(key) + "\" at " + at(key) + " is " + j->dump() + "; it must be " + rule + ".");
-    out = x;
-  }
-
-  // Unknown keys go to `sink`, each with a warning.
-  void keepUnknown(Json& sink) {
-    for (auto it = obj_.begin(); it != obj_.end(); ++it) {
-      if (known_.count(it.key())) continue;
-      sink[it.key()] = it.value();
-      diag_.warning(Code::UnknownField,
-                    "Unknown field \"" + it.key() + "\" at " + path_ + " is kept as it is but not used.", stroke_,
-                    path_ + "/" + it.key());
-    }
-  }
-
- private:
-  const Json& obj_;
-  std::string path_;
-  Diagnostics& diag_;
-  std::string stroke_;
-  std::set<std::string> known_;
-};
 
 bool validAllowance(double x) { return x >= 0 && x <= kMaxAllowance_mm; }
 constexpr const char* kAllowanceRule = "an allowance from 0 to 50 mm";
@@ -342,44 +259,6 @@ void checkUniqueIds(const Sketch& sketch, Diagnostics& diag) {
   }
 }
 
-// JSON text with objects one key per line and lists of numbers (points) kept on one line.
-void write(std::ostream& out, const Json& j, int indent) {
-  const std::string pad(static_cast<size_t>(indent), ' ');
-  const bool flat_list = j.is_array() && std::all_of(j.begin(), j.end(), [](const Json& e) {
-    return e.is_primitive() || (e.is_array() && std::all_of(e.begin(), e.end(), [](const Json& x) { return x.is_primitive(); }));
-  });
-  if (j.is_object() && !j.empty()) {
-    out << "{\n";
-    size_t i = 0;
-    for (auto it = j.begin(); it != j.end(); ++it, ++i) {
-      out << pad << "  " << Json(it.key()).dump() << ": ";
-      write(out, it.value(), indent + 2);
-      out << (i + 1 < j.size() ? ",\n" : "\n");
-    }
-    out << pad << "}";
-  } else if (j.is_array() && !j.empty() && !flat_list) {
-    out << "[\n";
-    for (size_t i = 0; i < j.size(); ++i) {
-      out << pad << "  ";
-      write(out, j[i], indent + 2);
-      out << (i + 1 < j.size() ? ",\n" : "\n");
-    }
-    out << pad << "]";
-  } else {
-    out << j.dump(-1, ' ', false, Json::error_handler_t::replace);
-  }
-}
-
-void appendUnknown(Json& obj, const Json& unknown) {
-  for (auto it = unknown.begin(); it != unknown.end(); ++it) obj[it.key()] = it.value();
-}
-
-Json pointsJson(const std::vector<Eigen::Vector2d>& pts) {
-  Json a = Json::array();
-  for (const auto& p : pts) a.push_back(Json::array({p.x(), p.y()}));
-  return a;
-}
-
 }  // namespace
 
 LoadResult parseProject(const std::string& text, SketchCheck check) {
@@ -499,83 +378,6 @@ void checkBackgroundImages(const Project& project, const std::string& project_pa
                        "' was not found; the model does not depend on it.",
                    {}, std::string("/views/") + viewName(v) + "/background/image");
   }
-}
-
-std::string serializeProject(const Project& project) {
-  const Sketch& sk = project.sketch;
-  const UnknownFields& u = project.unknown;
-  Json root = Json::object();
-  root["format"] = "sketchfold";
-  root["version"] = 1;
-  root["name"] = sk.name;
-  root["units"] = "mm";
-  Json material = {{"thickness_mm", sk.material.thickness_mm}, {"fold_angle_deg", sk.material.fold_angle_deg}};
-  if (!sk.material.name.empty()) material["name"] = sk.material.name;
-  material["seam_allowance_mm"] = sk.material.seam_allowance_mm;
-  material["folded_allowance_mm"] = sk.material.folded_allowance_mm;
-  material["lasting_allowance_mm"] = sk.material.lasting_allowance_mm;
-  appendUnknown(material, u.material);
-  root["material"] = material;
-  if (!sk.size.empty()) root["size"] = sk.size;
-  if (sk.symmetry == Symmetry::X) root["symmetry"] = "x";
-  if (!sk.pieces.empty()) {
-    Json pieces = Json::array();
-    for (const PieceLabel& piece : sk.pieces) {
-      Json pj = {{"name", piece.name}, {"view", viewName(piece.view)}, {"point", Json::array({piece.point.x(), piece.point.y()})},
-                 {"quantity", piece.quantity}};
-      if (auto it = u.piece.find(piece.name); it != u.piece.end()) appendUnknown(pj, it->second);
-      pieces.push_back(pj);
-    }
-    root["pieces"] = pieces;
-  }
-  Json settings = {{"target_edge_mm", sk.settings.target_edge_mm},
-                   {"max_iterations", sk.settings.max_iterations},
-                   {"developable_threshold_deg_per_m2", sk.settings.developable_threshold_deg_per_m2}};
-  appendUnknown(settings, u.settings);
-  root["settings"] = settings;
-  Json views = Json::object();
-  for (View v : kAllViews) {
-    const ViewSketch& vs = sk.view(v);
-    if (!vs.present && vs.strokes.empty() && !vs.background) continue;
-    Json view = Json::object();
-    if (vs.background) {
-      const Background& b = *vs.background;
-      Json bj = {{"image", b.image}, {"origin_mm", Json::array({b.origin_mm.x(), b.origin_mm.y()})},
-                 {"mm_per_px", b.mm_per_px}, {"opacity", b.opacity}};
-      appendUnknown(bj, u.background[static_cast<size_t>(v)]);
-      view["background"] = bj;
-    }
-    Json strokes = Json::array();
-    for (const Stroke& s : vs.strokes) {
-      Json sj = {{"id", s.id}, {"type", strokeTypeName(s.type)}, {"closed", s.closed}, {"points", pointsJson(s.points)}};
-      if (!s.pair.empty()) sj["pair"] = s.pair;
-      if (s.type == StrokeType::Border && s.edge != EdgeFinish::Raw) sj["edge"] = s.edge == EdgeFinish::Folded ? "folded" : "lasting";
-      if (s.allowance_mm) sj["allowance_mm"] = *s.allowance_mm;
-      auto fold_unknown = u.fold.find(s.id);
-      if (s.type == StrokeType::Fold || fold_unknown != u.fold.end()) {
-        Json fold = Json::object();
-        if (s.type == StrokeType::Fold) fold["bulge"] = s.bulge == Bulge::Out ? "out" : "in";
-        if (fold_unknown != u.fold.end()) appendUnknown(fold, fold_unknown->second);
-        sj["fold"] = fold;
-      }
-      if (auto it = u.stroke.find(s.id); it != u.stroke.end()) appendUnknown(sj, it->second);
-      strokes.push_back(sj);
-    }
-    view["strokes"] = strokes;
-    appendUnknown(view, u.view[static_cast<size_t>(v)]);
-    views[viewName(v)] = view;
-  }
-  appendUnknown(views, u.views);
-  root["views"] = views;
-  appendUnknown(root, u.root);
-  std::ostringstream out;
-  write(out, root, 0);
-  out << "\n";
-  return out.str();
-}
-
-bool writeProject(const Project& project, const std::string& path, std::string& error) {
-  return writeFileAtomically(path, serializeProject(project), error);
 }
 
 }  // namespace sf::io

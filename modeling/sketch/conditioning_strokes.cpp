@@ -1,0 +1,304 @@
+// The steps on single strokes: traces smoothed, borders made the runs of the outlines they are
+// drawn along, apexes met by the seams drawn up to them, stroke ends onto what they stop short of.
+#include "sketch/conditioning_steps.h"
+
+#include "sketch/freehand.h"
+#include "sketch/outline.h"
+#include "sketch/stroke_snapping.h"
+#include "sketch/validate_sketch.h"
+#include "sketch/view_frame.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+
+namespace sf::conditioning {
+namespace {
+
+// Whether a stroke is sampled as densely as a tablet traces: the median of its segment lengths
+// under kTraceSampling_mm, with enough points for smoothing to mean something. (The app's own
+// traces, resampled every 2 mm at its usual zoom, are smoothed again, by a few hundredths.)
+bool traced(const Stroke& s) {
+  if (s.points.size() < 8) return false;
+  std::vector<double> lengths;
+  for (int i = 0; i < s.segmentCount(); ++i) lengths.push_back((s.segmentEnd(i) - s.segmentStart(i)).norm());
+  std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+  return lengths[lengths.size() / 2] < kTraceSampling_mm;
+}
+
+// How far smoothing moved a trace: each sample counts by the middle one of its own distance to
+// the smoothed line and its two neighbours', so that a single sample the hand's tremble threw a
+// millimetre off the line it was drawing (the tail of a tablet's jitter, a few per thousand
+// samples) does not count as the stroke moving; a stretch of the line moving does.
+double movedTrace(const std::vector<Eigen::Vector2d>& trace, const std::vector<Eigen::Vector2d>& smooth, bool closed) {
+  const size_t n = trace.size();
+  std::vector<double> d(n);
+  for (size_t i = 0; i < n; ++i) d[i] = distanceToPolyline(smooth, closed, trace[i]);
+  double worst = 0;
+  for (size_t i = 0; i < n; ++i) {
+    // An open trace's ends count by themselves: they are where the stroke was aimed.
+    if (!closed && (i == 0 || i + 1 == n)) {
+      worst = std::max(worst, d[i]);
+      continue;
+    }
+    std::array<double, 3> three{d[(i + n - 1) % n], d[i], d[(i + 1) % n]};
+    std::sort(three.begin(), three.end());
+    worst = std::max(worst, three[1]);
+  }
+  return worst;
+}
+
+}  // namespace
+
+// Each traced stroke smoothed and resampled as the app's freehand pen does, then faired, where
+// that moves it at most kMaxMove_mm (conditioning.h).
+void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag) {
+  for (View v : kAllViews)
+    for (Stroke& s : sketch.view(v).strokes) {
+      if (s.points.size() > kMaxStrokePoints || !traced(s)) continue;
+      // Faired where that keeps within kMaxMove_mm (closer to the smoothed trace if need be: a
+      // point of a noisy trace can lie 0.8 mm off it, and the fairing's own half millimetre comes
+      // on top), else only smoothed.
+      const std::vector<Eigen::Vector2d> smooth = smoothFreehand(s.points, s.closed, kTracedSpacing_mm);
+      if (smooth.size() < 2) continue;
+      auto aimed = [&](std::vector<Eigen::Vector2d> p) {  // an open stroke's ends are where it was aimed
+        if (!s.closed) p.front() = s.points.front(), p.back() = s.points.back();
+        return p;
+      };
+      std::vector<Eigen::Vector2d> kept;
+      double d = kMaxMove_mm + 1;
+      for (double tolerance = kMaxFairing_mm; tolerance >= kMaxFairing_mm / 4 && d > kMaxMove_mm; tolerance /= 2)
+        d = movedTrace(s.points, kept = aimed(fairTrace(s.points, smooth, s.closed, kTracedSpacing_mm, tolerance)), s.closed);
+      if (d > kMaxMove_mm) d = movedTrace(s.points, kept = aimed(smooth), s.closed);
+      if (d > kMaxMove_mm) {
+        diag.warning(Code::ConditioningSkipped, "Stroke '" + s.id + "' is traced densely, but smoothing it would move it by " + mm(d) +
+                                                    " (more than " + mm(kMaxMove_mm) + "); it is modelled as drawn. Redraw it more smoothly.",
+                     s.id);
+        continue;
+      }
+      StrokeConditioning& e = entry(log, s);
+      s.points = std::move(kept);
+      e.smoothed = true;
+      e.moved_mm = std::max(e.moved_mm, d);
+    }
+}
+
+namespace {
+
+// Length (mm) of the polyline within `tolerance_mm` of the closed polygon, sampled every tenth
+// of the tolerance.
+double lengthNear(const std::vector<Eigen::Vector2d>& polyline, const std::vector<Eigen::Vector2d>& polygon, double tolerance_mm) {
+  double length = 0;
+  for (size_t i = 0; i + 1 < polyline.size(); ++i) {
+    const Eigen::Vector2d a = polyline[i], b = polyline[i + 1];
+    const int steps = std::max(1, static_cast<int>(std::ceil(10 * (b - a).norm() / tolerance_mm)));
+    for (int k = 0; k < steps; ++k)
+      if (distanceToPolyline(polygon, true, a + (b - a) * ((k + 0.5) / steps)) <= tolerance_mm) length += (b - a).norm() / steps;
+  }
+  return length;
+}
+
+// Whether the part of a border on a silhouette's region is most of its stretch along the outline:
+// what clipping drops within kMaxMove_mm of the outline (a corner's first millimetres) is at most
+// a quarter of what it keeps. A border traced just outside the outline, touching it once, is not
+// cut down to that touch.
+bool mostlyOn(const std::vector<Eigen::Vector2d>& drawn, const std::vector<Eigen::Vector2d>& inner,
+              const std::vector<Eigen::Vector2d>& outline) {
+  const double kept = PolylineArclength(inner, false).total();
+  return lengthNear(drawn, outline, kMaxMove_mm) - lengthNear(inner, outline, kMaxMove_mm) <= 0.25 * kept;
+}
+
+// How much of a traced border's end endOnLevelRuns may take off: the foot of a rounded corner
+// where a trace's few tenths of tremble leave it.
+constexpr double kMaxLevelTrim_mm = 5.0;
+
+// A traced border following an outline that ends past the end of one of the outline's level runs
+// at its extent, on a stretch within kMaxMove_mm of that level and kMaxLevelTrim_mm long at most
+// (the foot of a rounded corner), ends where the run ends. A bag's bottom opening traced straight
+// along a bottom that conditioning levelled a few tenths lower left the outline that far up the
+// corners, and the rim across the bag's ends sat above the side view's bottom, which the model
+// then did not reach. What it takes off counts in clipped_mm, not as a move.
+void endOnLevelRuns(std::vector<Eigen::Vector2d>& along, const std::vector<Eigen::Vector2d>& outline) {
+  auto trimBack = [&](int c, double level) {
+    double taken = 0;
+    for (size_t k = along.size() - 1; k >= 2 && std::abs(along[k][c] - level) <= kMaxMove_mm; --k) {
+      taken += (along[k] - along[k - 1]).norm();
+      if (taken > kMaxLevelTrim_mm) return;
+      if (along[k - 1][c] == level && along[k - 2][c] == level) {
+        along.resize(k);
+        return;
+      }
+    }
+  };
+  for (int c : {0, 1}) {
+    const auto [lo, hi] = span(outline, c);
+    for (double level : {lo, hi})
+      for (int end = 0; end < 2; ++end) {
+        if (along.size() >= 3 && along.back()[c] != level) trimBack(c, level);
+        std::reverse(along.begin(), along.end());
+      }
+  }
+}
+
+}  // namespace
+
+// A border drawn along a silhouette of its view (within kMaxMove_mm all along, or drawn on past
+// it at an end) becomes that run of the outline (stroke_snapping's followOutline), as the app's
+// border pen makes it: the hull is trimmed along the outline only where the border lies on it.
+void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag) {
+  for (View v : kAllViews) {
+    std::vector<const Stroke*> outlines;
+    for (const Stroke& s : sketch.view(v).strokes)
+      if (s.type == StrokeType::Silhouette && s.closed && s.points.size() >= 3) outlines.push_back(&s);
+    for (Stroke& s : sketch.view(v).strokes) {
+      if (s.type != StrokeType::Border || s.closed || s.points.size() < 2 || s.points.size() > kMaxStrokePoints) continue;
+      for (const Stroke* o : outlines) {
+        // Drawn on past the outline: the part on the silhouette follows it, and the rest, which
+        // trims nothing, goes; else the rounded corner's first facets, a few tenths under the
+        // border, would be opened too, and the rim would leave the border and the other views'
+        // outlines there. That is so even where the whole border lies within the band (a bottom
+        // drawn 4.5 mm on past where its corners begin: the rim along the sides sat 0.45 mm up),
+        // so an end outside is cut first, and the whole border followed only if that fails. A
+        // trace that leaves the outline at the foot of a corner ends where the level run ends.
+        const std::vector<Eigen::Vector2d>* drawn = &s.points;
+        std::optional<std::vector<Eigen::Vector2d>> inner, along;
+        if (locate(o->points, s.points.front()) == Side::Outside || locate(o->points, s.points.back()) == Side::Outside) {
+          inner = clipToRegion(s.points, o->points);
+          if (inner && mostlyOn(s.points, *inner, o->points)) along = followOutline(*inner, o->points, kMaxMove_mm);
+          if (along) drawn = &*inner;
+          else inner.reset();
+        }
+        if (!along) along = followOutline(s.points, o->points, kMaxMove_mm);
+        if (!along || along->size() < 2) continue;
+        // Both ways: an end carried on to the outline's corner (followOutline) leaves every drawn
+        // point on the run.
+        const double d = std::max(moved(*drawn, *along, false), moved(*along, *drawn, false));
+        const size_t followed = along->size();
+        if (smoothedTrace(log, s)) endOnLevelRuns(*along, o->points);
+        const bool cut = inner || along->size() < followed;
+        if (d <= 1e-9 && !cut) break;
+        if (d > kMaxMove_mm) {  // the run bulges away from a chord the border cuts
+          diag.warning(Code::ConditioningSkipped, "Border '" + s.id + "' runs along silhouette '" + o->id + "', but following it would move it by " +
+                                                      mm(d) + " (more than " + mm(kMaxMove_mm) + "); it is modelled as drawn.",
+                       s.id);
+          break;
+        }
+        StrokeConditioning& e = entry(log, s);
+        if (cut) e.clipped_mm = std::max(0.0, PolylineArclength(s.points, false).total() - PolylineArclength(*along, false).total());
+        s.points = std::move(*along);
+        e.onto_outline = true;
+        e.moved_mm = std::max(e.moved_mm, d);
+        break;
+      }
+    }
+  }
+}
+
+namespace {
+
+// How far across a traced apex may go to meet a seam drawn up to it: a cap's crown, level to a
+// tenth over several millimetres, puts its traced apex anywhere there.
+constexpr double kApexReach_mm = 5.0;
+
+// The tip of a closed outline at `level` (canvas coordinate c): its one point there, or two
+// neighbours there less than 2 kApexReach_mm apart (a rounded tip whose second point was
+// snapped to the other view's apex height). {first, count}, count 0 when there is none.
+std::pair<size_t, size_t> tipAt(const std::vector<Eigen::Vector2d>& points, int c, double level) {
+  const size_t n = points.size();
+  std::vector<size_t> at;
+  for (size_t i = 0; i < n; ++i)
+    if (points[i][c] == level) at.push_back(i);
+  if (at.size() == 1) return {at[0], 1};
+  if (at.size() != 2) return {0, 0};
+  for (size_t k : {size_t{0}, size_t{1}}) {
+    const size_t i = at[k], j = at[1 - k];
+    if ((i + 1) % n == j && (points[j] - points[i]).norm() < 2 * kApexReach_mm) return {i, 2};
+  }
+  return {0, 0};
+}
+
+}  // namespace
+
+// A traced silhouette's tip (tipAt) on an axis its view shares with another silhouetted view (a
+// cap's crown) becomes one point at its height, across at the end of a seam or fold drawn up to
+// it (within kApexReach_mm across and kMaxMove_mm of the height, between the tip's neighbours),
+// and the end goes onto it, where neither moves more than kMaxMove_mm. Gores drawn to the crown
+// in two views then meet there: traced, the front's apex lay 2.7 mm beside the gore drawn at
+// x = 0, the hull's top at x = 0 was 13 mm across, and the gore started on its side, missing
+// the side view's gore. The first seam end to qualify moves the tip; no other moves it again.
+void apexesToSeamEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
+  for (View v : kAllViews)
+    for (View other : kAllViews) {
+      if (other == v || silhouetteOutlines(sketch, other).empty()) continue;
+      const int c = ViewFrame::of(v).canvasCoordinate(sharedAxis(v, other));
+      auto& strokes = sketch.view(v).strokes;
+      for (Stroke& o : strokes) {
+        if (o.type != StrokeType::Silhouette || !o.closed || o.points.size() < 5 || !smoothedTrace(log, o)) continue;
+        const size_t n = o.points.size();
+        const auto [lo, hi] = span(o.points, c);
+        for (double level : {lo, hi}) {
+          const auto [first, count] = tipAt(o.points, c, level);
+          if (count == 0) continue;
+          const size_t last = (first + count - 1) % n;
+          const double before = o.points[(first + n - 1) % n][1 - c], after = o.points[(last + 1) % n][1 - c];
+          const double tip_lo = std::min(o.points[first][1 - c], o.points[last][1 - c]);
+          const double tip_hi = std::max(o.points[first][1 - c], o.points[last][1 - c]);
+          bool moved_tip = false;
+          for (Stroke& s : strokes) {
+            if ((s.type != StrokeType::Seam && s.type != StrokeType::Fold) || s.closed || !s.pair.empty() || s.points.size() < 2 ||
+                s.points.size() > kMaxStrokePoints)
+              continue;
+            for (Eigen::Vector2d* end : {&s.points.front(), &s.points.back()}) {
+              if (moved_tip) break;
+              Eigen::Vector2d to = o.points[first];
+              to[1 - c] = (*end)[1 - c];
+              const double across = std::max({0.0, tip_lo - to[1 - c], to[1 - c] - tip_hi});
+              const bool between = (before - to[1 - c]) * (after - to[1 - c]) < 0;
+              if ((count == 1 && to == o.points[first]) || across > kApexReach_mm || std::abs((*end)[c] - level) > kMaxMove_mm || !between)
+                continue;
+              std::vector<Eigen::Vector2d> outline;
+              for (size_t i = 0; i < n; ++i)
+                if (i == first) outline.push_back(to);
+                else if (i != last) outline.push_back(o.points[i]);
+              const double d = std::max(moved(o.points, outline, true), moved(outline, o.points, true));
+              const double e = (to - *end).norm();
+              if (d > kMaxMove_mm || e > kMaxMove_mm) continue;
+              o.points = std::move(outline);
+              *end = to;
+              moved_tip = true;
+              StrokeConditioning& eo = entry(log, o);
+              eo.apex_moved = true;
+              eo.moved_mm = std::max(eo.moved_mm, d);
+              StrokeConditioning& es = entry(log, s);
+              es.ends_snapped = true;
+              es.moved_mm = std::max(es.moved_mm, e);
+            }
+          }
+        }
+      }
+    }
+}
+
+// Seam and border ends within kMaxMove_mm of a silhouette or another border of their view go
+// onto it (stroke_snapping's snapEnds, as the app's pens do; ends drawn past the outline stay):
+// a traced seam that stops a few tenths short of the sole leaves the boot's shaft a tube, which
+// cannot be flattened.
+void snapStrokeEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
+  for (View v : kAllViews) {
+    const std::vector<Outline> region = silhouetteOutlines(sketch, v);
+    auto& strokes = sketch.view(v).strokes;
+    for (Stroke& s : strokes) {
+      if ((s.type != StrokeType::Seam && s.type != StrokeType::Border) || s.closed || s.points.size() < 2 ||
+          s.points.size() > kMaxStrokePoints)
+        continue;
+      const double d = snapEnds(s.points, strokes, region, kMaxMove_mm);
+      if (d <= 1e-9) continue;
+      StrokeConditioning& e = entry(log, s);
+      e.ends_snapped = true;
+      e.moved_mm = std::max(e.moved_mm, d);
+    }
+  }
+}
+
+}  // namespace sf::conditioning

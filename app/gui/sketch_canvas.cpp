@@ -88,12 +88,12 @@ void SketchCanvas::fitToDrawing() {
 }
 
 void SketchCanvas::follow(View from, double scale, double center_u, double center_v) {
-  const ViewFrame a = ViewFrame::of(from), b = ViewFrame::of(view_);
+  // The axis both views show keeps its centre; the other stays where this canvas has it.
+  const int world = sharedAxis(from, view_);
   scale_ = scale;
-  for (int k = 0; k < 2; ++k) {
-    const int axis = k == 0 ? b.u_axis : b.v_axis;
-    if (axis == a.u_axis) center_[k] = center_u;
-    if (axis == a.v_axis) center_[k] = center_v;
+  if (world >= 0) {
+    const double shared = ViewFrame::of(from).canvasCoordinate(world) == 0 ? center_u : center_v;
+    center_[ViewFrame::of(view_).canvasCoordinate(world)] = shared;
   }
   update();
 }
@@ -122,26 +122,22 @@ std::vector<SketchCanvas::Extent> SketchCanvas::partnerExtents(StrokeType type) 
   const ViewFrame mine = ViewFrame::of(view_);
   for (View other : kAllViews) {
     if (other == view_) continue;
-    const ViewFrame theirs = ViewFrame::of(other);
-    for (int a = 0; a < 2; ++a) {
-      const int world = a == 0 ? mine.u_axis : mine.v_axis;
-      const int b = theirs.u_axis == world ? 0 : theirs.v_axis == world ? 1 : -1;
-      if (b < 0) continue;
-      // A silhouette's partner is the whole of the other view's outline: all its silhouettes.
-      Extent outline{viewName(other), a, 1e300, -1e300, {}};
-      for (const Stroke& s : doc_->sketch().view(other).strokes) {
-        if (s.type != type || !s.pair.empty() || s.points.empty()) continue;
-        Extent e{s.id, a, 1e300, -1e300, {}};
-        for (const auto& p : s.points) {
-          e.lo = std::min(e.lo, p[b]), e.hi = std::max(e.hi, p[b]);
-          e.vertices.push_back(p[b]);
-        }
-        if (type != StrokeType::Silhouette) out.push_back(e);
-        outline.lo = std::min(outline.lo, e.lo), outline.hi = std::max(outline.hi, e.hi);
-        outline.vertices.insert(outline.vertices.end(), e.vertices.begin(), e.vertices.end());
+    const int world = sharedAxis(view_, other);
+    const int a = mine.canvasCoordinate(world), b = ViewFrame::of(other).canvasCoordinate(world);
+    // A silhouette's partner is the whole of the other view's outline: all its silhouettes.
+    Extent outline{viewName(other), a, 1e300, -1e300, {}};
+    for (const Stroke& s : doc_->sketch().view(other).strokes) {
+      if (s.type != type || !s.pair.empty() || s.points.empty()) continue;
+      Extent e{s.id, a, 1e300, -1e300, {}};
+      for (const auto& p : s.points) {
+        e.lo = std::min(e.lo, p[b]), e.hi = std::max(e.hi, p[b]);
+        e.vertices.push_back(p[b]);
       }
-      if (type == StrokeType::Silhouette && outline.lo <= outline.hi) out.push_back(outline);
+      if (type != StrokeType::Silhouette) out.push_back(e);
+      outline.lo = std::min(outline.lo, e.lo), outline.hi = std::max(outline.hi, e.hi);
+      outline.vertices.insert(outline.vertices.end(), e.vertices.begin(), e.vertices.end());
     }
+    if (type == StrokeType::Silhouette && outline.lo <= outline.hi) out.push_back(outline);
   }
   return out;
 }

@@ -389,6 +389,11 @@ class TestFlatten : public QObject {
       const int status = runCli({"flatten", dir.filePath(f), "-o", out.path(), "--quiet"});
       QVERIFY2(status == 0 || status == 2, qPrintable(f + ": exit " + QString::number(status)));
       QVERIFY2(QFile::exists(out.filePath("report.json")), qPrintable(f));
+      // A refusal says why; a success has patterns.
+      const Json report = readJson(out.filePath("report.json"));
+      QVERIFY2(report["errors"].empty() == (status == 0), qPrintable(f));
+      for (const auto& e : report["errors"]) QVERIFY2(!e["message"].get<std::string>().empty(), qPrintable(f));
+      if (status == 0) QVERIFY2(!report["patterns"].empty(), qPrintable(f));
       Diagnostics diag;  // and what the repair makes of them is a manifold mesh
       if (const auto soup = io::readMeshFile(dir.filePath(f).toStdString(), diag))
         if (const auto model = repairMesh(*soup, diag)) QVERIFY2(isEdgeManifold(model->model.mesh), qPrintable(f));

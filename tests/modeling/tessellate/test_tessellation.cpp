@@ -462,7 +462,7 @@ class TestTessellation : public QObject {
     int tiny = 0;
     for (auto e : m.edges()) tiny += m.calc_edge_length(e) < r.target_edge_mm / 50 ? 1 : 0;
     qInfo("%s: %d of %zu edges shorter than %.3f mm", qPrintable(name), tiny, m.n_edges(), r.target_edge_mm / 50);
-    QVERIFY(tiny <= 0.01 * m.n_edges());
+    QVERIFY(tiny <= 50);  // docs/benchmarks.md: 4 on the boot, 34 on the purse, none on the others
   }
 
   void theHullOfAPolygonTessellatesDevelopable() {

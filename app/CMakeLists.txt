@@ -1,3 +1,4 @@
+add_subdirectory(render)
 add_subdirectory(cli)
 add_subdirectory(concept_art)
 add_subdirectory(gui)

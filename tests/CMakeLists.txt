@@ -5,7 +5,7 @@ set(SKETCHFOLD_EXAMPLES ${CMAKE_SOURCE_DIR}/examples)
 
 function(sketchfold_test name source)
   add_executable(${name} ${source} ${ARGN})
-  target_link_libraries(${name} PRIVATE sketchfold_io Qt6::Test)
+  target_link_libraries(${name} PRIVATE sketchfold_render Qt6::Test)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     SKETCHFOLD_TEST_DATA="${SKETCHFOLD_TEST_DATA}" SKETCHFOLD_EXAMPLES="${SKETCHFOLD_EXAMPLES}"
@@ -47,7 +47,7 @@ target_link_libraries(test_cli PRIVATE Qt6::Gui)
 # bench_optimization's 32k case takes minutes and is run by hand.
 function(sketchfold_benchmark name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE sketchfold_io Qt6::Test)
+  target_link_libraries(${name} PRIVATE sketchfold_render Qt6::Test)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SKETCHFOLD_TEST_DATA="${SKETCHFOLD_TEST_DATA}" SKETCHFOLD_EXAMPLES="${SKETCHFOLD_EXAMPLES}")
 endfunction()

@@ -1,7 +1,7 @@
 #include "app/cli/command_support.h"
 
 #include "app/cli/headless_display.h"
-#include "io/write_outputs.h"
+#include "app/render/write_outputs.h"
 
 #include <filesystem>
 #include <iostream>
@@ -42,7 +42,7 @@ int exitStatus(const Diagnostics& diag, bool produced) {
 void writeModelOutputs(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect, const UnfoldResult& unfolding,
                        const CuttingSheet& cutting, double threshold, const std::string& out_dir, Diagnostics& diag) {
   HeadlessDisplay display;
-  io::RunOutputs outputs;
+  render::RunOutputs outputs;
   outputs.model = &model;
   outputs.sketch = &sketch;
   outputs.defect = &defect;
@@ -51,7 +51,7 @@ void writeModelOutputs(const ModelMesh& model, const Sketch& sketch, const std::
   outputs.threshold = threshold;
   outputs.render_errormap = display.ensure(outputs.no_render_reason);
   Diagnostics written;
-  io::writeRunOutputs(outputs, out_dir, written);
+  render::writeRunOutputs(outputs, out_dir, written);
   printDiagnostics(written);
   diag.append(written);
 }

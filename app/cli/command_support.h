@@ -26,7 +26,7 @@ int finishWithReport(const nlohmann::ordered_json& report, const std::string& pa
 // error (or no result without any error); 2 when the input was rejected.
 int exitStatus(const Diagnostics& diag, bool produced);
 
-// Every output file but report.json (io::writeRunOutputs), with a private X server for the error
+// Every output file but report.json (render::writeRunOutputs), with a private X server for the error
 // map; what happened is appended to diag (and printed).
 void writeModelOutputs(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect, const UnfoldResult& unfolding,
                        const CuttingSheet& cutting, double threshold, const std::string& out_dir, Diagnostics& diag);

@@ -1,6 +1,6 @@
 #include "app/cli/headless_display.h"
 
-#include "io/render_errormap.h"
+#include "app/render/render_errormap.h"
 
 #include <csignal>
 #include <optional>
@@ -16,7 +16,7 @@ bool HeadlessDisplay::ensure(std::string& why) {
   // can refuse a connection between our check and VTK's own, and VTK then aborts the process.
   std::string private_why;
   if (startPrivateXvfb(private_why)) return true;
-  if (io::displayAvailable()) return true;
+  if (render::displayAvailable()) return true;
   why = "no X display, and " + private_why;
   return false;
 }
@@ -56,7 +56,7 @@ bool HeadlessDisplay::startPrivateXvfb(std::string& why) {
   const std::optional<std::string> previous = given ? std::optional<std::string>(given) : std::nullopt;
   if (!number.empty()) {
     setenv("DISPLAY", (":" + number).c_str(), 1);
-    if (io::displayAvailable()) return true;
+    if (render::displayAvailable()) return true;
   }
   why = number.empty() ? "Xvfb (from the xvfb package) did not start" : "the private Xvfb on :" + number + " does not answer";
   if (previous) setenv("DISPLAY", previous->c_str(), 1);

@@ -12,7 +12,7 @@ add_library(sketchfold_gui STATIC
   main_window.cpp
 )
 target_include_directories(sketchfold_gui PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(sketchfold_gui PUBLIC sketchfold_io Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})
+target_link_libraries(sketchfold_gui PUBLIC sketchfold_render Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})
 add_executable(sketchfold main.cpp)
 target_link_libraries(sketchfold PRIVATE sketchfold_gui)
 vtk_module_autoinit(TARGETS sketchfold_gui MODULES ${VTK_LIBRARIES})

@@ -9,7 +9,7 @@
 #include "app/gui/sketch_commands.h"
 #include "io/import_model.h"
 #include "io/pattern_sheet.h"
-#include "io/write_outputs.h"
+#include "app/render/write_outputs.h"
 #include "io/write_report.h"
 
 #include <QActionGroup>
@@ -513,7 +513,7 @@ void MainWindow::exportOutputs() {
   }
   const QString folder = QFileDialog::getExistingDirectory(this, "Export into");
   if (folder.isEmpty()) return;
-  io::RunOutputs out;
+  render::RunOutputs out;
   out.model = imported ? &flattened_->model : &result_->model;
   out.sketch = imported ? &imported_->sketch : &result_->sketch;
   out.defect = imported ? &flattened_->developability.defect_deg_per_m2 : &result_->developability.defect_deg_per_m2;
@@ -522,7 +522,7 @@ void MainWindow::exportOutputs() {
   out.threshold = imported ? kDefaultDevelopableThreshold_deg_per_m2 : doc_.sketch().settings.developable_threshold_deg_per_m2;
   Diagnostics diag = imported ? flattened_->diag : result_->diag;
   std::string error;
-  const bool written = io::writeRunOutputs(out, folder.toStdString(), diag);
+  const bool written = render::writeRunOutputs(out, folder.toStdString(), diag);
   const auto report = imported ? io::flattenReportJson(diag, imported_.get(), flattened_.get(), out.threshold) : io::reportJson(diag, result_.get(), out.threshold);
   const bool ok = written && io::writeReport(report, (folder + "/report.json").toStdString(), error);
   statusBar()->showMessage(ok ? "Exported to " + folder : "Export failed: " + QString::fromStdString(error));

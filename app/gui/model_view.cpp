@@ -1,6 +1,6 @@
 #include "app/gui/model_view.h"
 
-#include "io/errormap_scene.h"
+#include "app/render/errormap_scene.h"
 #include "io/write_vtp.h"
 
 #include <QMouseEvent>
@@ -86,7 +86,7 @@ void ModelView::showModel(const ModelMesh* model, const Sketch& sketch, const st
   renderer_->RemoveAllViewProps();
   silhouette_edges_ = features_ = nullptr;
   if (model) {
-    io::addErrorMapScene(renderer_, io::modelPolyData(*model, sketch, defect), threshold);
+    render::addErrorMapScene(renderer_, io::modelPolyData(*model, sketch, defect), threshold);
     const TriMesh& m = model->mesh;
     std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> s_edges, feature_edges;
     for (const StrokeSelection& s : selection)

@@ -1,7 +1,7 @@
 #include "app/gui/pattern_view.h"
 
 #include "io/cutting_drawing.h"
-#include "io/pattern_painter.h"
+#include "app/render/pattern_painter.h"
 
 #include <QContextMenuEvent>
 
@@ -63,7 +63,7 @@ void PatternView::paintEvent(QPaintEvent*) {
   QPointF origin;
   fit(*sheet, size(), dots, origin);
   p.translate(origin);
-  io::paintPatternSheet(p, *sheet, dots);
+  render::paintPatternSheet(p, *sheet, dots);
 }
 
 const CuttingPiece* PatternView::pieceAt(const QPoint& position) const {

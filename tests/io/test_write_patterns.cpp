@@ -2,6 +2,7 @@
 // 1e-3 mm), both at 1:1 with a 100 mm scale bar; the PDF page is the sheet's size, and its
 // scale bar, printed (rasterized by poppler's pdftoppm), is 100 mm long.
 #include "io/pattern_sheet.h"
+#include "app/render/write_pdf.h"
 #include "io/write_patterns.h"
 #include "support/examples.h"
 
@@ -92,7 +93,7 @@ class TestWritePatterns : public QObject {
     std::string error;
     QVERIFY2(io::writePatternsSvg(sheet_, dir_.filePath("p.svg").toStdString(), error), error.c_str());
     QVERIFY2(io::writePatternsDxf(r.cutting, dir_.filePath("p.dxf").toStdString(), error), error.c_str());
-    QVERIFY2(io::writePatternsPdf(sheet_, dir_.filePath("p.pdf").toStdString(), error), error.c_str());
+    QVERIFY2(render::writePatternsPdf(sheet_, dir_.filePath("p.pdf").toStdString(), error), error.c_str());
   }
 
   void outlinesReadBackAlike() {

@@ -1,4 +1,4 @@
-#include "io/errormap_scene.h"
+#include "app/render/errormap_scene.h"
 
 #include "io/pattern_sheet.h"
 
@@ -15,7 +15,9 @@
 
 #include <cmath>
 
-namespace sf::io {
+namespace sf::render {
+
+using namespace io;  // the sheets, colours and writers drawn here are io's
 
 void addErrorMapScene(vtkRenderer* renderer, vtkPolyData* poly, double threshold) {
   poly->GetPointData()->SetActiveScalars("defect_deg_per_m2");
@@ -71,4 +73,4 @@ void addErrorMapScene(vtkRenderer* renderer, vtkPolyData* poly, double threshold
 
 }
 
-}  // namespace sf::io
+}  // namespace sf::render

@@ -1,6 +1,6 @@
-#include "io/render_errormap.h"
+#include "app/render/render_errormap.h"
 
-#include "io/errormap_scene.h"
+#include "app/render/errormap_scene.h"
 #include "io/write_vtp.h"
 
 #include <X11/Xlib.h>
@@ -13,7 +13,9 @@
 #include <filesystem>
 #include <memory>
 
-namespace sf::io {
+namespace sf::render {
+
+using namespace io;  // the sheets, colours and writers drawn here are io's
 
 bool displayAvailable() {
   Display* display = XOpenDisplay(nullptr);
@@ -58,4 +60,4 @@ bool renderErrorMap(const ModelMesh& model, const Sketch& sketch, const std::vec
   return true;
 }
 
-}  // namespace sf::io
+}  // namespace sf::render

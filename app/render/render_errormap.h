@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace sf::io {
+namespace sf::render {
 
 // True when an X display can be opened (DISPLAY set and the server answers).
 bool displayAvailable();
@@ -18,4 +18,4 @@ bool displayAvailable();
 bool renderErrorMap(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect_deg_per_m2,
                     double threshold, const std::string& path, std::string& error);
 
-}  // namespace sf::io
+}  // namespace sf::render

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace sf::io {
+namespace sf::render {
 
 struct RunOutputs {
   const ModelMesh* model = nullptr;
@@ -29,4 +29,4 @@ struct RunOutputs {
 // error map is a warning (Code::ErrorMapNotRendered).
 bool writeRunOutputs(const RunOutputs& run, const std::string& out_dir, Diagnostics& diag);
 
-}  // namespace sf::io
+}  // namespace sf::render

@@ -1,5 +1,5 @@
-#include "io/pattern_painter.h"
-#include "io/write_patterns.h"
+#include "app/render/pattern_painter.h"
+#include "app/render/write_pdf.h"
 
 #include <QFile>
 #include <QPageSize>
@@ -7,7 +7,9 @@
 #include <QPdfWriter>
 #include <QSaveFile>
 
-namespace sf::io {
+namespace sf::render {
+
+using namespace io;  // the sheets, colours and writers drawn here are io's
 
 bool writePatternsPdf(const PatternSheet& sheet, const std::string& path, std::string& error) {
   // Written to a temporary file and renamed, like every other output.
@@ -37,4 +39,4 @@ bool writePatternsPdf(const PatternSheet& sheet, const std::string& path, std::s
   return true;
 }
 
-}  // namespace sf::io
+}  // namespace sf::render

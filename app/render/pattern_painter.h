@@ -6,10 +6,10 @@
 
 #include <QPainter>
 
-namespace sf::io {
+namespace sf::render {
 
 // Draws the sheet with its lower left corner at the painter's origin, `dots_per_mm` device
 // units per sheet millimetre (y flipped so the sheet's y points up on the page).
-void paintPatternSheet(QPainter& painter, const PatternSheet& sheet, double dots_per_mm);
+void paintPatternSheet(QPainter& painter, const io::PatternSheet& sheet, double dots_per_mm);
 
-}  // namespace sf::io
+}  // namespace sf::render

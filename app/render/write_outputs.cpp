@@ -1,8 +1,9 @@
-#include "io/write_outputs.h"
+#include "app/render/write_outputs.h"
 
+#include "app/render/render_errormap.h"
+#include "app/render/write_pdf.h"
 #include "io/cutting_drawing.h"
 #include "io/pattern_sheet.h"
-#include "io/render_errormap.h"
 #include "io/write_mesh.h"
 #include "io/write_patterns.h"
 #include "io/write_vtp.h"
@@ -10,7 +11,9 @@
 #include <filesystem>
 #include <future>
 
-namespace sf::io {
+namespace sf::render {
+
+using namespace io;  // the sheets, colours and writers drawn here are io's
 
 bool writeRunOutputs(const RunOutputs& run, const std::string& out_dir, Diagnostics& diag) {
   const std::filesystem::path out(out_dir);
@@ -43,4 +46,4 @@ bool writeRunOutputs(const RunOutputs& run, const std::string& out_dir, Diagnost
   return true;
 }
 
-}  // namespace sf::io
+}  // namespace sf::render

@@ -1,10 +1,12 @@
-#include "io/pattern_painter.h"
+#include "app/render/pattern_painter.h"
 
 #include <QPainterPath>
 
 #include <cmath>
 
-namespace sf::io {
+namespace sf::render {
+
+using namespace io;  // the sheets, colours and writers drawn here are io's
 namespace {
 
 QPen penFor(SheetPolyline::Style s) {
@@ -65,4 +67,4 @@ void paintPatternSheet(QPainter& p, const PatternSheet& sheet, double dots_per_m
   p.restore();
 }
 
-}  // namespace sf::io
+}  // namespace sf::render

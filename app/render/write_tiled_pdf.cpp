@@ -1,5 +1,5 @@
-#include "io/pattern_painter.h"
-#include "io/write_patterns.h"
+#include "app/render/pattern_painter.h"
+#include "app/render/write_pdf.h"
 
 #include <QPageSize>
 #include <QPainter>
@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cmath>
 
-namespace sf::io {
+namespace sf::render {
+
+using namespace io;  // the sheets, colours and writers drawn here are io's
 namespace {
 
 constexpr double kMargin_mm = 10;    // unprinted border of the page (printers' own margin)
@@ -133,4 +135,4 @@ bool writeTiledPdf(const PatternSheet& sheet, Paper paper, const std::string& pa
   return true;
 }
 
-}  // namespace sf::io
+}  // namespace sf::render

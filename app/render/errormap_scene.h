@@ -6,8 +6,8 @@
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 
-namespace sf::io {
+namespace sf::render {
 
 void addErrorMapScene(vtkRenderer* renderer, vtkPolyData* poly, double threshold);
 
-}  // namespace sf::io
+}  // namespace sf::render

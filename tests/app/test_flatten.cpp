@@ -1,5 +1,8 @@
 // Flattening an existing 3D model: `sketchfold-cli flatten` and the library under it, on model
 // files the test writes (a cylinder of radius 40 mm and height 100 mm as a 48-gon prism, 20 rings).
+//
+// Over 450 lines: one case per model-file format, repair and refusal, sharing the writers of the
+// test's model files.
 #include "import/mesh_repair.h"
 #include "io/read_mesh_file.h"
 #include "pipeline/flatten_model.h"

@@ -12,6 +12,11 @@ add_library(sketchfold_io STATIC
   write_patterns_svg.cpp
   write_patterns_dxf.cpp
   cutting_drawing.cpp
+  mesh_file_reader.cpp
+  read_obj.cpp
+  read_ply.cpp
+  read_off.cpp
+  read_stl.cpp
   read_mesh_file.cpp
   import_model.cpp
 )

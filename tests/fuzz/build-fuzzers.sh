@@ -4,7 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 mkdir -p build-fuzz
 clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -I . -I modeling -I /usr/include/eigen3 \
-  tests/fuzz/fuzz_model_reader.cpp io/read_mesh_file.cpp modeling/import/mesh_repair.cpp modeling/mesh/model_mesh.cpp \
+  tests/fuzz/fuzz_model_reader.cpp io/read_mesh_file.cpp io/mesh_file_reader.cpp io/read_obj.cpp io/read_ply.cpp \
+  io/read_off.cpp io/read_stl.cpp modeling/import/mesh_repair.cpp modeling/mesh/model_mesh.cpp \
   modeling/diagnostics/diagnostic.cpp modeling/sketch/sketch.cpp \
   -lOpenMeshCore -o build-fuzz/fuzz_model_reader
 # The project-reader and pipeline targets link the release build's modeling library

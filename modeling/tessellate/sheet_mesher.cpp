@@ -103,7 +103,7 @@ constexpr double kRelaxedShapeBound = 0.01;
 // shape (Criteria).
 constexpr double kShapeFloor = 0.5;
 
-enum class Refinement { Done, Cascaded, Failed };
+enum class Refinement { Done, Cascaded, Failed, NoArea };
 
 // Refines until the criteria hold, or gives up past `max_vertices` or as many steps (Cascaded:
 // where input points or lines lie closer together than the mesher can separate, the shape
@@ -255,7 +255,7 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
   auto refineWith = [&](double shape_bound) {  // from scratch each time
     t = std::make_unique<Triangulation>();
     try {  // CGAL's assertions stay on in this file: one failing while inserting the input ends here too
-      if (!triangulate(in, *t)) return Refinement::Failed;
+      if (!triangulate(in, *t)) return Refinement::NoArea;
     } catch (const CGAL::Failure_exception&) {
       return Refinement::Failed;
     }
@@ -269,6 +269,7 @@ SheetMeshOutput meshSheet(const SheetMeshInput& in) {
     if (const Refinement r = refineWith(kRelaxedShapeBound); r != Refinement::Done) {
       out.refinement_stopped = true;
       out.mesher_failed = r == Refinement::Failed;
+      out.no_area = r == Refinement::NoArea;
       return out;
     }
   }

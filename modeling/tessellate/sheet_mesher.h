@@ -38,8 +38,8 @@ struct SheetMeshOutput {
   std::vector<int> dropped_feature_tags;  // feature segments left out: they cross a constraint where no point was given
   bool shape_relaxed = false;       // the angle bound cascaded (crowded input): meshed to a 5.7 degree bound
   bool refinement_stopped = false;  // the mesher would not finish (input too fine to separate): no triangles
-  bool mesher_failed = false;       // ... because one of CGAL's assertions failed in it, or the input has
-                                    // no area (its points all on one line)
+  bool mesher_failed = false;       // ... because one of CGAL's assertions failed in it
+  bool no_area = false;             // ... because the input has no area (its points all on one line)
 };
 
 // Never an error of its own: failure is refinement_stopped (no points or triangles), which

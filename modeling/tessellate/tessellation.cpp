@@ -360,7 +360,9 @@ class Builder {
     const SheetMeshOutput out = meshSheet(in);
     const std::string silhouette = strokeAt(sketch_, {sheet.view, sheet.stroke}).id;
     if (out.refinement_stopped) {
-      const std::string why = out.mesher_failed
+      const std::string why = out.no_area ? "it has no area (its points lie on one line, where outlines of two views meet along an "
+                                            "edge). Move that silhouette slightly so the views overlap with some thickness."
+                              : out.mesher_failed
                                   ? "CGAL's mesher failed on a configuration of its lines it cannot refine (seen where silhouettes "
                                     "meet at sharp corners). Change that silhouette slightly, e.g. round its corners."
                                   : "the mesher kept refining between lines or points closer together than it can separate. "

@@ -86,7 +86,7 @@ class TestDevelopabilityPolish : public QObject {
   void cylinderImprovesWithinItsConstraints() {
     // Issue 4's target, 99 % (it measures 100: the hull's corner lines are mesh edges, so the
     // polish can keep the prism's creases). The boot's polish (95.3 %, the paper's 94.5) takes
-    // half a minute: bench_pipeline --polish measures it.
+    // half a minute: `sketchfold-cli run --polish` measures it (report.json timing_s.polish).
     PipelineOptions options;
     options.polish = true;
     const PipelineResult r = runPipeline(loadExample("cylinder"), options);

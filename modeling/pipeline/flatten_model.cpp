@@ -4,6 +4,7 @@
 #include "timing/seconds_since.h"
 
 #include <chrono>
+#include <new>
 
 namespace sf {
 namespace {
@@ -81,6 +82,8 @@ FlattenResult flattenModel(const ImportedModel& imported, const FlattenOptions& 
     result.cutting = buildCuttingSheet(result.model, result.unfolding, &imported.sketch, {});  // default allowances, the file's names
     say("unfold: " + std::to_string(result.unfolding.patterns.size()) + " pattern(s), L2 stretch " + std::to_string(result.unfolding.l2_stretch));
     result.ok = true;
+  } catch (const std::bad_alloc&) {  // as runPipeline reports it
+    result.diag.error(Code::MemoryBudgetExceeded, "Flattening the model ran out of memory and was stopped; simplify the model.");
   } catch (const std::exception& e) {
     result.diag.error(Code::Internal, std::string("Internal failure while flattening: ") + e.what());
   }

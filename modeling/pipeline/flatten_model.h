@@ -41,8 +41,8 @@ struct FlattenResult {
   double optimize_s = 0, unfold_s = 0, total_s = 0;  // seconds
 };
 
-// `imported`: repairMesh's result. Never throws: an exception inside (std::bad_alloc included)
-// becomes a Code::Internal error with ok = false. An optimization that does not raise
+// `imported`: repairMesh's result. Never throws: std::bad_alloc inside becomes a
+// Code::MemoryBudgetExceeded error, any other exception a Code::Internal one, with ok = false. An optimization that does not raise
 // percent_developable is dropped with a Code::LoopStopped warning (the patterns are then of the
 // model as imported); unfolding errors and warnings are appended to diag with ok still true.
 FlattenResult flattenModel(const ImportedModel& imported, const FlattenOptions& options);

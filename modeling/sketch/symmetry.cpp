@@ -1,5 +1,7 @@
 #include "sketch/symmetry.h"
 
+#include "sketch/outline.h"
+
 #include <clipper.hpp>
 
 #include <algorithm>
@@ -22,19 +24,11 @@ ClipperLib::Path toPath(const std::vector<Eigen::Vector2d>& points, double u_sig
   return path;
 }
 
-double distanceToPolyline(const std::vector<Eigen::Vector2d>& line, bool closed, const Eigen::Vector2d& q) {
-  double d = 1e300;
-  const size_t n = line.size(), segments = closed ? n : n - 1;
-  for (size_t i = 0; i < segments; ++i) {
-    const Eigen::Vector2d a = line[i], b = line[(i + 1) % n];
-    const double len2 = (b - a).squaredNorm();
-    const double t = len2 > 0 ? std::clamp((q - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
-    d = std::min(d, (a + t * (b - a) - q).norm());
-  }
-  return d;
-}
-
 Eigen::Vector2d mirrored(const Eigen::Vector2d& p) { return {-p.x(), p.y()}; }
+std::vector<Eigen::Vector2d> mirrored(std::vector<Eigen::Vector2d> points) {
+  for (auto& p : points) p = mirrored(p);
+  return points;
+}
 
 // The symmetric outline: the x >= 0 half of `outline` united with its mirror image; empty when
 // nothing of it lies at x >= 0.
@@ -112,8 +106,7 @@ std::vector<Eigen::Vector2d> symmetricPolyline(const std::vector<Eigen::Vector2d
 // that are paired differently (one paired, the other not) are not taken for each other.
 Stroke* drawnMirror(std::vector<Stroke>& strokes, size_t i) {
   const Stroke& s = strokes[i];
-  std::vector<Eigen::Vector2d> image = s.points;
-  for (auto& p : image) p = mirrored(p);
+  const std::vector<Eigen::Vector2d> image = mirrored(s.points);
   auto near = [&](const std::vector<Eigen::Vector2d>& from, const std::vector<Eigen::Vector2d>& to) {
     return std::all_of(from.begin(), from.end(),
                        [&](const Eigen::Vector2d& p) { return distanceToPolyline(to, s.closed, p) <= kSymmetryTolerance_mm; });
@@ -173,15 +166,14 @@ Sketch mirrorForSymmetry(Sketch sketch, Diagnostics& diag) {
       // Both sides drawn (a bag's left and right gussets): the other is made s's exact mirror
       // image; a copy beside it would be a second seam a hair's breadth away.
       if (Stroke* other = drawnMirror(strokes, i)) {
-        other->points = s.points;
-        for (auto& p : other->points) p = mirrored(p);
+        other->points = mirrored(s.points);
         other->mirror = s.id;
         s.mirror = other->id;
         continue;
       }
       Stroke copy = s;
       copy.id = s.id + kMirrorSuffix;
-      for (auto& p : copy.points) p = mirrored(p);
+      copy.points = mirrored(s.points);
       if (!s.pair.empty()) copy.pair = s.pair + kMirrorSuffix;
       copy.mirror = s.id;
       s.mirror = copy.id;

@@ -6,6 +6,7 @@
 #include "cutting/cutting_pattern.h"
 #include "cutting/piece_names.h"
 #include "mesh/mirror_symmetry.h"
+#include "sketch/outline.h"
 #include "support/examples.h"
 #include "unfold/pattern_figures.h"
 
@@ -26,16 +27,6 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> extent(const Polygon& p) {
   Eigen::Vector2d lo = p.front(), hi = p.front();
   for (const auto& q : p) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
   return {lo, hi};
-}
-
-double distanceToOutline(const Polygon& p, const Eigen::Vector2d& q) {
-  double d = 1e300;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector2d a = p[i], b = p[(i + 1) % p.size()];
-    const double t = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-    d = std::min(d, (a + t * (b - a) - q).norm());
-  }
-  return d;
 }
 
 bool inside(const Polygon& p, const Eigen::Vector2d& q) {
@@ -84,7 +75,7 @@ class TestCutting : public QObject {
     QVERIFY(std::abs(lo.y()) < 1e-4);  // the bottom edge is its own cut line
     QVERIFY((hi - Eigen::Vector2d(126, 86)).norm() < 1e-4 && std::abs(lo.x() + 6) < 1e-4);
     QVERIFY(std::abs(twiceSignedArea(cut) / 2 - 132.0 * 86.0) < 1e-2);
-    for (double x : {0.0, 30.0, 120.0}) QVERIFY(distanceToOutline(cut, {x, 0}) < 1e-4);
+    for (double x : {0.0, 30.0, 120.0}) QVERIFY(distanceToPolyline(cut, true, {x, 0}) < 1e-4);
     // Every allowance 0: the cut line is the sew line.
     const Polygon none = cutOutline(rectangleOutline(120, 80), std::vector<double>(4, 0.0));
     QCOMPARE(none.size(), size_t{4});
@@ -109,8 +100,8 @@ class TestCutting : public QObject {
     const Polygon sew{{0, 0}, {100, 0}, {100, 60}, {55, 60}, {50, 30}, {45, 60}, {0, 60}};
     const Polygon cut = cutOutline(sew, {6, 6, 6, 0, 0, 6, 6});
     QVERIFY(!selfCrossing(cut));
-    QVERIFY(distanceToOutline(cut, {50, 30}) < 1e-4);   // its tip is on the cut line
-    QVERIFY(distanceToOutline(cut, {52.5, 45}) < 1e-4);  // and so are its sides
+    QVERIFY(distanceToPolyline(cut, true, {50, 30}) < 1e-4);   // its tip is on the cut line
+    QVERIFY(distanceToPolyline(cut, true, {52.5, 45}) < 1e-4);  // and so are its sides
     QVERIFY(!inside(cut, {50, 50}));                     // it stays open
     QVERIFY(inside(cut, {-3, 30}) && inside(cut, {50, -3}));
   }
@@ -148,7 +139,7 @@ class TestCutting : public QObject {
     // A notch is on its piece's cut line and points into it.
     for (const CuttingPiece& piece : r.cutting.pieces)
       for (const Notch& n : piece.notches) {
-        QVERIFY(distanceToOutline(piece.cut_line, n.at) < 0.05);
+        QVERIFY(distanceToPolyline(piece.cut_line, true, n.at) < 0.05);
         // Between a seam's ends it points into the piece (at an end, where the cut line turns a
         // corner, it may run along it).
         if (n.seam != "fold" && n.seam_mm > 0 && n.seam_mm < seam_length.at(n.seam) - 1e-9)
@@ -175,7 +166,7 @@ class TestCutting : public QObject {
         const Eigen::Vector2d a = piece.sew_line[k], b = piece.sew_line[(k + 1) % n], d = (b - a).normalized();
         const Eigen::Vector2d out(d.y(), -d.x()), mid = 0.5 * (a + b);
         if (w > 0) QVERIFY2(inside(piece.cut_line, mid + out * (w - 1e-3)), qPrintable(QString("%1 edge %2").arg(piece.name.c_str()).arg(k)));
-        if (distanceToOutline(piece.cut_line, mid + out * w) < 1e-3) ++met[w];
+        if (distanceToPolyline(piece.cut_line, true, mid + out * w) < 1e-3) ++met[w];
       }
     }
     for (double w : {0.0, 10.0, 18.0}) QVERIFY2(met.count(w), qPrintable(QString::number(w)));
@@ -227,7 +218,7 @@ class TestCutting : public QObject {
     for (View v : {View::Front, View::Top})
       for (const Stroke& st : r.sketch.view(v).strokes)
         if (st.type == StrokeType::Silhouette)
-          for (const auto& p : st.points) QVERIFY(distanceToOutline(st.points, {-p.x(), p.y()}) < 1e-9);
+          for (const auto& p : st.points) QVERIFY(distanceToPolyline(st.points, true, {-p.x(), p.y()}) < 1e-9);
     // Both side seams are sewn, at lengths within 0.5 % of each other.
     std::map<std::string, const SeamFigures*> seams;
     for (const SeamFigures& seam : r.unfolding.seams) seams[seam.id] = &seam;

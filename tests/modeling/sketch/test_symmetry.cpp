@@ -5,6 +5,7 @@
 #include "mesh/mirror_symmetry.h"
 #include "pipeline/pipeline.h"
 #include "sketch/conditioning.h"
+#include "sketch/outline.h"
 #include "sketch/symmetry.h"
 #include "support/examples.h"
 
@@ -32,17 +33,9 @@ bool hasStroke(const Sketch& s, const std::string& id) { return findStroke(s, id
 
 // Every point's mirror image lies on `other` (within 1e-9 mm).
 bool mirrorsExactly(const Stroke& a, const Stroke& other) {
-  for (const Eigen::Vector2d& p : a.points) {
-    const Eigen::Vector2d q(-p.x(), p.y());
-    double d = 1e300;
-    for (int k = 0; k < other.segmentCount(); ++k) {
-      const Eigen::Vector2d s = other.segmentStart(k), e = other.segmentEnd(k);
-      const double t = std::clamp((q - s).dot(e - s) / (e - s).squaredNorm(), 0.0, 1.0);
-      d = std::min(d, (s + t * (e - s) - q).norm());
-    }
-    if (d > 1e-9) return false;
-  }
-  return true;
+  return std::all_of(a.points.begin(), a.points.end(), [&](const Eigen::Vector2d& p) {
+    return distanceToPolyline(other.points, other.closed, Eigen::Vector2d(-p.x(), p.y())) <= 1e-9;
+  });
 }
 
 }  // namespace

@@ -5,31 +5,31 @@
 
 namespace sf::io {
 
-bool writeFileAtomically(const std::string& path, const std::string& content, std::string& error) {
+bool cannotWrite(Diagnostics& diag, const std::string& path, const std::string& reason) {
+  diag.error(Code::Io, "Cannot write '" + path + "': " + reason + ".");
+  return false;
+}
+
+bool writeFileAtomically(const std::string& path, const std::string& content, Diagnostics& diag) {
   namespace fs = std::filesystem;
   fs::path tmp(path);
   tmp += ".saving";
   std::error_code ec;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = "Cannot write '" + tmp.string() + "'.";
-      return false;
-    }
+    if (!out) return cannotWrite(diag, path, "the folder does not exist or is not writable");
     out << content;
     out.flush();
     if (!out) {
-      error = "Writing '" + tmp.string() + "' failed (disk full?).";
       out.close();
       fs::remove(tmp, ec);
-      return false;
+      return cannotWrite(diag, path, "the write failed (disk full?)");
     }
   }
   fs::rename(tmp, path, ec);
   if (ec) {
-    error = "Cannot replace '" + path + "': " + ec.message();
     fs::remove(tmp, ec);
-    return false;
+    return cannotWrite(diag, path, ec.message());
   }
   return true;
 }

@@ -51,7 +51,8 @@ void checkBackgroundImages(const Project& project, const std::string& project_pa
 
 // The project as JSON text, known fields in FORMAT.md's order, unknown ones after them.
 std::string serializeProject(const Project& project);
-// Writes atomically: a temporary file in the same folder, then a rename. False and a message on failure.
-bool writeProject(const Project& project, const std::string& path, std::string& error);
+// Writes atomically: a temporary file in the same folder, then a rename. False, with a
+// Code::Io error naming the file, on failure (diagnostics/diagnostic.h).
+bool writeProject(const Project& project, const std::string& path, Diagnostics& diag);
 
 }  // namespace sf::io

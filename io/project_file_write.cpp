@@ -121,8 +121,8 @@ std::string serializeProject(const Project& project) {
   return out.str();
 }
 
-bool writeProject(const Project& project, const std::string& path, std::string& error) {
-  return writeFileAtomically(path, serializeProject(project), error);
+bool writeProject(const Project& project, const std::string& path, Diagnostics& diag) {
+  return writeFileAtomically(path, serializeProject(project), diag);
 }
 
 }  // namespace sf::io

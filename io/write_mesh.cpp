@@ -29,7 +29,7 @@ std::vector<std::pair<std::string, std::vector<TriMesh::EdgeHandle>>> featureEdg
   return {by_id.begin(), by_id.end()};
 }
 
-bool writeObj(const ModelMesh& model, const Sketch& sketch, const std::string& path, std::string& error) {
+bool writeObj(const ModelMesh& model, const Sketch& sketch, const std::string& path, Diagnostics& diag) {
   const TriMesh& m = model.mesh;
   std::ostringstream out;
   out.precision(17);
@@ -55,11 +55,11 @@ bool writeObj(const ModelMesh& model, const Sketch& sketch, const std::string& p
       out << "l " << m.from_vertex_handle(h).idx() + 1 << ' ' << m.to_vertex_handle(h).idx() + 1 << '\n';
     }
   }
-  return writeFileAtomically(path, out.str(), error);
+  return writeFileAtomically(path, out.str(), diag);
 }
 
 bool writePly(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect_deg_per_m2,
-              const std::string& path, std::string& error) {
+              const std::string& path, Diagnostics& diag) {
   const TriMesh& m = model.mesh;
   const auto vpanel = vertexPanels(model);
   const auto features = featureEdges(model, sketch);
@@ -88,7 +88,7 @@ bool writePly(const ModelMesh& model, const Sketch& sketch, const std::vector<do
       const auto h = m.halfedge_handle(e, 0);
       out << m.from_vertex_handle(h).idx() << ' ' << m.to_vertex_handle(h).idx() << ' ' << i << '\n';
     }
-  return writeFileAtomically(path, out.str(), error);
+  return writeFileAtomically(path, out.str(), diag);
 }
 
 }  // namespace sf::io

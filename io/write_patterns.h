@@ -6,17 +6,18 @@
 //   inserted at the origin; the cut line as one closed POLYLINE on layer 1, the sew line as a
 //   closed POLYLINE on layer 14, notches on layer 4, the grainline on layer 7, fold lines on
 //   layer 8, and the texts "Piece Name:", "Size:", "Quantity:", "Material:" on layer 1.
-// Each returns false with `error` set on failure; files are written atomically.
+// Each returns false, with a Code::Io error naming the file, on failure; files are written atomically.
 #pragma once
 
 #include "cutting/cutting_pattern.h"
+#include "diagnostics/diagnostic.h"
 #include "io/pattern_sheet.h"
 
 #include <string>
 
 namespace sf::io {
 
-bool writePatternsSvg(const PatternSheet& sheet, const std::string& path, std::string& error);
-bool writePatternsDxf(const CuttingSheet& cutting, const std::string& path, std::string& error);
+bool writePatternsSvg(const PatternSheet& sheet, const std::string& path, Diagnostics& diag);
+bool writePatternsDxf(const CuttingSheet& cutting, const std::string& path, Diagnostics& diag);
 
 }  // namespace sf::io

@@ -59,7 +59,7 @@ std::string blockName(size_t index, const std::string& piece) {
 
 }  // namespace
 
-bool writePatternsDxf(const CuttingSheet& cutting, const std::string& path, std::string& error) {
+bool writePatternsDxf(const CuttingSheet& cutting, const std::string& path, Diagnostics& diag) {
   Dxf d;
   d.pair(0, "SECTION");
   d.pair(2, "HEADER");
@@ -115,7 +115,7 @@ bool writePatternsDxf(const CuttingSheet& cutting, const std::string& path, std:
   }
   d.pair(0, "ENDSEC");
   d.pair(0, "EOF");
-  return writeFileAtomically(path, d.s.str(), error);
+  return writeFileAtomically(path, d.s.str(), diag);
 }
 
 }  // namespace sf::io

@@ -33,7 +33,7 @@ std::string escaped(const std::string& text) {
 
 }  // namespace
 
-bool writePatternsSvg(const PatternSheet& sheet, const std::string& path, std::string& error) {
+bool writePatternsSvg(const PatternSheet& sheet, const std::string& path, Diagnostics& diag) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(4);
   const double h = sheet.height_mm;
@@ -77,7 +77,7 @@ bool writePatternsSvg(const PatternSheet& sheet, const std::string& path, std::s
       << "</text>\n";
   }
   s << "</g>\n</svg>\n";
-  return writeFileAtomically(path, s.str(), error);
+  return writeFileAtomically(path, s.str(), diag);
 }
 
 }  // namespace sf::io

@@ -240,8 +240,8 @@ std::string reportText(const Json& report) {
   return report.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
-bool writeReport(const Json& report, const std::string& path, std::string& error) {
-  return writeFileAtomically(path, reportText(report), error);
+bool writeReport(const Json& report, const std::string& path, Diagnostics& diag) {
+  return writeFileAtomically(path, reportText(report), diag);
 }
 
 }  // namespace sf::io

@@ -29,6 +29,7 @@ nlohmann::ordered_json piecesFidelityJson(const UnfoldResult& unfolding);
 void addSuggestionsJson(const CutSuggestions& suggestions, nlohmann::ordered_json& report);
 // The report as JSON text (what writeReport writes).
 std::string reportText(const nlohmann::ordered_json& report);
-bool writeReport(const nlohmann::ordered_json& report, const std::string& path, std::string& error);
+// False, with a Code::Io error naming the file, on failure; written atomically.
+bool writeReport(const nlohmann::ordered_json& report, const std::string& path, Diagnostics& diag);
 
 }  // namespace sf::io

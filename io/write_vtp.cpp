@@ -1,5 +1,7 @@
 #include "io/write_vtp.h"
 
+#include "io/atomic_file.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -74,7 +76,7 @@ vtkSmartPointer<vtkPolyData> modelPolyData(const ModelMesh& model, const Sketch&
 }
 
 bool writeVtp(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect_deg_per_m2,
-              const std::string& path, std::string& error) {
+              const std::string& path, Diagnostics& diag) {
   const vtkSmartPointer<vtkPolyData> poly = modelPolyData(model, sketch, defect_deg_per_m2);
 
   // VTK writes in place; write beside the target and rename so a failed write leaves nothing half done.
@@ -85,15 +87,13 @@ bool writeVtp(const ModelMesh& model, const Sketch& sketch, const std::vector<do
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   if (writer->Write() != 1) {
-    error = "Cannot write '" + path + "'.";
-    return false;
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    return cannotWrite(diag, path, "VTK's XML writer failed");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    error = "Cannot replace '" + path + "': " + ec.message();
-    return false;
-  }
+  if (ec) return cannotWrite(diag, path, ec.message());
   return true;
 }
 

@@ -3,6 +3,7 @@
 // for none, see the field array `feature_ids`), cell array `panel`; coordinates in world mm.
 #pragma once
 
+#include "diagnostics/diagnostic.h"
 #include "mesh/model_mesh.h"
 
 #include <vtkPolyData.h>
@@ -17,7 +18,8 @@ namespace sf::io {
 vtkSmartPointer<vtkPolyData> modelPolyData(const ModelMesh& model, const Sketch& sketch,
                                            const std::vector<double>& defect_deg_per_m2);
 
+// False, with a Code::Io error naming the file, on failure; written beside and renamed.
 bool writeVtp(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect_deg_per_m2,
-              const std::string& path, std::string& error);
+              const std::string& path, Diagnostics& diag);
 
 }  // namespace sf::io

@@ -26,9 +26,9 @@ std::optional<std::string> prepareOutputFolder(const std::string& out_dir) {
 }
 
 int finishWithReport(const nlohmann::ordered_json& report, const std::string& path, int status) {
-  std::string error;
-  if (io::writeReport(report, path, error)) return status;
-  std::cerr << "error: " << error << "\n";
+  Diagnostics diag;
+  if (io::writeReport(report, path, diag)) return status;
+  std::cerr << "error: " << diag.errors.front().message << "\n";
   return 1;
 }
 

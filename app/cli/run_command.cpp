@@ -87,9 +87,7 @@ int runCommand(const RunArgs& args) {
         return std::count_if(r.diag.warnings.begin(), r.diag.warnings.end(), [](const Diagnostic& d) { return d.code == Code::PanelCut; });
       };
       if (!again.ok || again.diag.errors.size() > result.diag.errors.size() || cuts_on(again) > cuts_on(result)) continue;
-      std::string error;
-      if (!io::writeProject(with, (fs::path(args.out_dir) / "with-seams.sfold").string(), error))
-        saving.error(Code::Io, "with-seams.sfold could not be written: " + error);
+      io::writeProject(with, (fs::path(args.out_dir) / "with-seams.sfold").string(), saving);
       auto_seams["added"] = count;
       auto_seams["project"] = "with-seams.sfold";
       auto_seams["after"] = io::piecesFidelityJson(again.unfolding);

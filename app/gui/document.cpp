@@ -53,9 +53,9 @@ bool Document::save(const QString& path, QString& error) {
 }
 
 bool Document::writeCopy(const QString& path, QString& error) const {
-  std::string message;
-  if (io::writeProject(project_, path.toStdString(), message)) return true;
-  error = QString::fromStdString(message);
+  Diagnostics diag;
+  if (io::writeProject(project_, path.toStdString(), diag)) return true;
+  error = QString::fromStdString(diag.errors.front().message);
   return false;
 }
 

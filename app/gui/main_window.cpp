@@ -521,11 +521,11 @@ void MainWindow::exportOutputs() {
   out.cutting = imported ? &flattened_->cutting : &result_->cutting;
   out.threshold = imported ? kDefaultDevelopableThreshold_deg_per_m2 : doc_.sketch().settings.developable_threshold_deg_per_m2;
   Diagnostics diag = imported ? flattened_->diag : result_->diag;
-  std::string error;
   const bool written = render::writeRunOutputs(out, folder.toStdString(), diag);
   const auto report = imported ? io::flattenReportJson(diag, imported_.get(), flattened_.get(), out.threshold) : io::reportJson(diag, result_.get(), out.threshold);
-  const bool ok = written && io::writeReport(report, (folder + "/report.json").toStdString(), error);
-  statusBar()->showMessage(ok ? "Exported to " + folder : "Export failed: " + QString::fromStdString(error));
+  // A failed write is the last error in diag (the writers add a Code::Io error naming the file).
+  const bool ok = written && io::writeReport(report, (folder + "/report.json").toStdString(), diag);
+  statusBar()->showMessage(ok ? "Exported to " + folder : "Export failed: " + QString::fromStdString(diag.errors.back().message));
 }
 
 void MainWindow::loadBackgroundFor(View view) {

@@ -25,12 +25,12 @@ bool displayAvailable() {
 }
 
 bool renderErrorMap(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect, double threshold,
-                    const std::string& path, std::string& error) {
+                    const std::string& path, Diagnostics& diag) {
   // Held open while VTK renders: an X server resets when its last client leaves and refuses
   // connections meanwhile, and VTK aborts the process on a refused one.
   const std::unique_ptr<Display, int (*)(Display*)> held(XOpenDisplay(nullptr), XCloseDisplay);
   if (!held) {
-    error = "errormap.png not written: no X display can be opened for VTK";
+    diag.warning(Code::ErrorMapNotRendered, "errormap.png not written: no X display can be opened for VTK.");
     return false;
   }
   vtkNew<vtkRenderer> renderer;
@@ -54,7 +54,7 @@ bool renderErrorMap(const ModelMesh& model, const Sketch& sketch, const std::vec
   std::filesystem::rename(tmp, path, ec);
   if (writer->GetErrorCode() != 0 || ec) {
     std::filesystem::remove(tmp, ec);
-    error = "cannot write " + path;
+    diag.warning(Code::ErrorMapNotRendered, "Cannot write '" + path + "': VTK's PNG writer failed.");
     return false;
   }
   return true;

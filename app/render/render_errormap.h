@@ -5,6 +5,7 @@
 // VTK aborts the process in that case.
 #pragma once
 
+#include "diagnostics/diagnostic.h"
 #include "mesh/model_mesh.h"
 
 #include <string>
@@ -15,7 +16,9 @@ namespace sf::render {
 // True when an X display can be opened (DISPLAY set and the server answers).
 bool displayAvailable();
 
+// False, with a Code::ErrorMapNotRendered warning in `diag`, when no display can be opened or the
+// PNG cannot be written: the map shows the model, the patterns do not depend on it.
 bool renderErrorMap(const ModelMesh& model, const Sketch& sketch, const std::vector<double>& defect_deg_per_m2,
-                    double threshold, const std::string& path, std::string& error);
+                    double threshold, const std::string& path, Diagnostics& diag);
 
 }  // namespace sf::render

@@ -21,29 +21,24 @@ bool writeRunOutputs(const RunOutputs& run, const std::string& out_dir, Diagnost
   // The files are written on a second thread while the error map renders on this one (VTK's
   // OpenGL context and X connection stay on the thread that opened them): the render is half
   // of the outputs' time.
-  std::string error;
+  Diagnostics file_diag;  // the writers' own: this thread appends to diag meanwhile
   auto files = std::async(std::launch::async, [&] {
     const PatternSheet sheet = buildPatternSheet(*run.unfolding, *run.defect, run.threshold);
     const PatternSheet cutting = drawCuttingSheet(*run.cutting);
-    return writeObj(*run.model, *run.sketch, file("model.obj"), error) &&
-           writePly(*run.model, *run.sketch, *run.defect, file("model.ply"), error) &&
-           writeVtp(*run.model, *run.sketch, *run.defect, file("model.vtp"), error) &&
-           writePatternsSvg(sheet, file("patterns.svg"), error) && writePatternsPdf(sheet, file("patterns.pdf"), error) &&
-           writePatternsSvg(cutting, file("cutting.svg"), error) && writePatternsPdf(cutting, file("cutting.pdf"), error) &&
-           writeTiledPdf(cutting, Paper::A4, file("cutting-a4.pdf"), error) &&
-           writeTiledPdf(cutting, Paper::Letter, file("cutting-letter.pdf"), error) &&
-           writePatternsDxf(*run.cutting, file("patterns.dxf"), error);
+    return writeObj(*run.model, *run.sketch, file("model.obj"), file_diag) &&
+           writePly(*run.model, *run.sketch, *run.defect, file("model.ply"), file_diag) &&
+           writeVtp(*run.model, *run.sketch, *run.defect, file("model.vtp"), file_diag) &&
+           writePatternsSvg(sheet, file("patterns.svg"), file_diag) && writePatternsPdf(sheet, file("patterns.pdf"), file_diag) &&
+           writePatternsSvg(cutting, file("cutting.svg"), file_diag) && writePatternsPdf(cutting, file("cutting.pdf"), file_diag) &&
+           writeTiledPdf(cutting, Paper::A4, file("cutting-a4.pdf"), file_diag) &&
+           writeTiledPdf(cutting, Paper::Letter, file("cutting-letter.pdf"), file_diag) &&
+           writePatternsDxf(*run.cutting, file("patterns.dxf"), file_diag);
   });
-  std::string render_error;
-  const bool rendered = run.render_errormap &&
-                        renderErrorMap(*run.model, *run.sketch, *run.defect, run.threshold, file("errormap.png"), render_error);
-  if (!files.get()) {
-    diag.error(Code::Io, error);
-    return false;
-  }
-  if (!run.render_errormap) diag.warning(Code::ErrorMapNotRendered, "errormap.png not written: " + run.no_render_reason);
-  else if (!rendered) diag.warning(Code::ErrorMapNotRendered, render_error);
-  return true;
+  if (run.render_errormap) renderErrorMap(*run.model, *run.sketch, *run.defect, run.threshold, file("errormap.png"), diag);
+  else diag.warning(Code::ErrorMapNotRendered, "errormap.png not written: " + run.no_render_reason);
+  const bool written = files.get();
+  diag.append(file_diag);
+  return written;
 }
 
 }  // namespace sf::render

@@ -1,5 +1,6 @@
 #include "app/render/pattern_painter.h"
 #include "app/render/write_pdf.h"
+#include "io/atomic_file.h"
 
 #include <QPageSize>
 #include <QPainter>
@@ -57,7 +58,7 @@ bool drawsIn(const PatternSheet& sheet, const Eigen::Vector2d& lo, const Eigen::
 
 }  // namespace
 
-bool writeTiledPdf(const PatternSheet& sheet, Paper paper, const std::string& path, std::string& error) {
+bool writeTiledPdf(const PatternSheet& sheet, Paper paper, const std::string& path, Diagnostics& diag) {
   const QPageSize size(paper == Paper::A4 ? QPageSize::A4 : QPageSize::Letter);
   const QSizeF page = size.size(QPageSize::Millimeter);
   const double cw = page.width() - 2 * kMargin_mm, ch = page.height() - 2 * kMargin_mm - kBand_mm;
@@ -75,10 +76,7 @@ bool writeTiledPdf(const PatternSheet& sheet, Paper paper, const std::string& pa
       if (drawsIn(sheet, {x0, y1 - ch}, {x0 + cw, y1})) tiles.push_back({r, c, x0, y1});
     }
   QSaveFile file(QString::fromStdString(path));
-  if (!file.open(QIODevice::WriteOnly)) {
-    error = "cannot write " + path + ": " + file.errorString().toStdString();
-    return false;
-  }
+  if (!file.open(QIODevice::WriteOnly)) return cannotWrite(diag, path, file.errorString().toStdString());
   {
     QPdfWriter pdf(&file);
     pdf.setTitle(QString::fromStdString(sheet.title) + (paper == Paper::A4 ? ", A4 tiles" : ", letter tiles"));
@@ -88,10 +86,7 @@ bool writeTiledPdf(const PatternSheet& sheet, Paper paper, const std::string& pa
     pdf.setResolution(1200);
     const double dpm = pdf.resolution() / 25.4;
     QPainter p(&pdf);
-    if (!p.isActive()) {
-      error = "cannot draw the PDF " + path;
-      return false;
-    }
+    if (!p.isActive()) return cannotWrite(diag, path, "Qt cannot draw a PDF on it");
     auto mm = [&](double x, double y) { return QPointF(x * dpm, y * dpm); };  // page mm from the top left
     QFont font("Sans");
     for (size_t i = 0; i < tiles.size(); ++i) {
@@ -128,10 +123,7 @@ bool writeTiledPdf(const PatternSheet& sheet, Paper paper, const std::string& pa
       for (int k = 0; k < 3; ++k) p.drawText(mm(kMargin_mm + kTestSquare_mm + 10, band_top + 26 + 7 * k), lines[k]);
     }
   }
-  if (!file.commit()) {
-    error = "cannot write " + path + ": " + file.errorString().toStdString();
-    return false;
-  }
+  if (!file.commit()) return cannotWrite(diag, path, file.errorString().toStdString());
   return true;
 }
 

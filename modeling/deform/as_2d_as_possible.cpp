@@ -94,7 +94,7 @@ TriangleSystem triangleSystem(const TriMesh& mesh, TriMesh::FaceHandle f) {
 
 std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const TriMesh& rest,
                                                                         const std::vector<Eigen::Matrix3d>& targets,
-                                                                        const FixedCoordinates& fixed) {
+                                                                        const FixedCoordinates& fixed, Diagnostics& diag) {
   const int n = static_cast<int>(rest.n_vertices());
   std::vector<TriangleSystem> tris;
   tris.reserve(rest.n_faces());
@@ -105,7 +105,8 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
     const auto& q = rest.point(v);
     out[static_cast<size_t>(v.idx())] = {q[0], q[1], q[2]};
   }
-  auto solveCoordinate = [&](int k) {
+  // Each coordinate's system: nullptr when solved, else why not.
+  auto solveCoordinate = [&](int k) -> const char* {
     Coordinate& c = *coordinate_[static_cast<size_t>(k)];
     std::vector<char> mask(static_cast<size_t>(n));
     for (int v = 0; v < n; ++v) mask[static_cast<size_t>(v)] = fixed.fixed[static_cast<size_t>(v)][static_cast<size_t>(k)];
@@ -132,7 +133,7 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
     }
     for (int v = 0; v < n; ++v)
       if (mask[static_cast<size_t>(v)]) out[static_cast<size_t>(v)][k] = fixed.value[static_cast<size_t>(v)][k];
-    if (c.free_count == 0) return true;
+    if (c.free_count == 0) return nullptr;
 
     // A triangle usable now that the pattern has no entries for: the pattern is made anew (an
     // analysed system always has one).
@@ -207,23 +208,28 @@ std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const Tr
     c.llt.factorize(N);
     if (c.llt.info() != Eigen::Success) {
       c.analysed = false;
-      return false;
+      return "cannot be factored (not positive definite: a part of the mesh leaves the coordinate free)";
     }
     const Eigen::VectorXd x = c.llt.solve(rhs);
-    if (c.llt.info() != Eigen::Success || !x.allFinite()) return false;
+    if (c.llt.info() != Eigen::Success || !x.allFinite()) return "has no finite solution";
     for (int v = 0; v < n; ++v) {
       const int i = c.free_index[static_cast<size_t>(v)];
       if (i >= 0 && !mask[static_cast<size_t>(v)]) out[static_cast<size_t>(v)][k] = x[i];  // a held one keeps its value bit for bit
     }
-    return true;
+    return nullptr;
   };
   // The three coordinates' systems are independent (each its own factorization and its own
   // component of `out`): solved side by side.
   auto y = std::async(std::launch::async, solveCoordinate, 1);
   auto z = std::async(std::launch::async, solveCoordinate, 2);
-  const bool x_ok = solveCoordinate(0);
-  const bool y_ok = y.get(), z_ok = z.get();
-  if (!x_ok || !y_ok || !z_ok) return std::nullopt;
+  const std::array<const char*, 3> why = {solveCoordinate(0), y.get(), z.get()};
+  bool solved = true;
+  for (int k = 0; k < 3; ++k)
+    if (why[static_cast<size_t>(k)]) {
+      diag.error(Code::Internal, std::string("The As-2D-as-possible system of the ") + "xyz"[k] + " coordinates " + why[static_cast<size_t>(k)] + ".");
+      solved = false;
+    }
+  if (!solved) return std::nullopt;
   return out;
 }
 

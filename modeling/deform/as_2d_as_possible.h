@@ -23,6 +23,7 @@
 // All positions are world millimetres.
 #pragma once
 
+#include "diagnostics/diagnostic.h"
 #include "mesh/model_mesh.h"
 
 #include <Eigen/Core>
@@ -57,10 +58,13 @@ class As2DAsPossibleSolver {
   ~As2DAsPossibleSolver();
 
   // New positions for the vertices of `rest` (same order). `targets` holds T^t per face
-  // (identity or a rotation). nullopt when a system cannot be factored (e.g. a coordinate with
-  // no fixed value in a component: the solution would not be unique).
+  // (identity or a rotation). nullopt, with a Code::Internal error in `diag` naming the
+  // coordinate and why, when a system cannot be factored (e.g. a coordinate with no fixed value
+  // in a component: the solution would not be unique) or its solution is not finite. A caller
+  // that can go on without the step (the loop, refinement) passes its own Diagnostics and
+  // decides what to report.
   std::optional<std::vector<Eigen::Vector3d>> solve(const TriMesh& rest, const std::vector<Eigen::Matrix3d>& targets,
-                                                    const FixedCoordinates& fixed);
+                                                    const FixedCoordinates& fixed, Diagnostics& diag);
 
   // Times a system had to be analysed anew (the rest of the solves reused the analysis).
   int symbolicAnalyses() const { return analyses_.load(); }

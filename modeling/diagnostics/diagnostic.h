@@ -1,5 +1,15 @@
 // Problems found in a sketch or during a run, for the designer: a stable code (report.json),
 // a sentence naming the values at fault, and the stroke id or JSON path it concerns.
+//
+// The one way failure is reported in modeling/ and io/: a function that can fail takes a
+// `Diagnostics& diag` (its last parameter) and appends what went wrong, and returns its product:
+// a std::optional, a bool (a file written) or a result struct that says whether it is usable.
+// An empty product always comes with an error in `diag`. The entry points a caller starts from
+// (runPipeline, flattenModel, readProject, importAndFlatten) return a result that owns its
+// Diagnostics. Nothing is thrown past a header that does not say so, and messages name strokes,
+// fields and files, never a CLI flag or a menu: the CLI and the app add their own advice.
+// A pure query (findStroke, a curve that may not exist) returns an empty optional without a
+// diagnostic; its header says when.
 #pragma once
 
 #include <string>

@@ -67,7 +67,7 @@ Eigen::Matrix3d rotationBetween(const Eigen::Vector3d& a, const Eigen::Vector3d&
 }
 
 std::optional<FoldTargets> initializeFolds(const Sketch& sketch, ModelMesh& M, const std::vector<VertexConstraint>& constraints,
-                                           As2DAsPossibleSolver& solver) {
+                                           As2DAsPossibleSolver& solver, Diagnostics& diag) {
   TriMesh& m = M.mesh;
   FoldTargets targets;
   targets.in_fold.assign(m.n_faces(), 0);
@@ -153,7 +153,7 @@ std::optional<FoldTargets> initializeFolds(const Sketch& sketch, ModelMesh& M, c
   }
   FixedCoordinates fixed = featureCoordinates(constraints);
   fixGauge(fixed, m);
-  const auto bent = solver.solve(m, T, fixed);
+  const auto bent = solver.solve(m, T, fixed, diag);
   if (!bent) return std::nullopt;
   for (auto v : m.vertices()) m.set_point(v, {(*bent)[v.idx()].x(), (*bent)[v.idx()].y(), (*bent)[v.idx()].z()});
   m.update_normals();

@@ -60,9 +60,10 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
     const std::vector<Eigen::Vector3d> before = vertexPositions(M.mesh);
     // A system that cannot be factored ends the loop, not the run: the model stays the best
     // iteration so far (or the draft), and the report says so.
+    Diagnostics unsolved;  // the solver's reason, reported as the loop's warning
     auto stopHere = [&](const char* system) {
       diag.warning(Code::LoopStopped, std::string("The ") + system + " system could not be solved at iteration " + std::to_string(it + 1) +
-                                          "; the model is the best before it.");
+                                          " (" + unsolved.errors.front().message + "); the model is the best before it.");
       setVertexPositions(M.mesh, before);
     };
     StageClock clock;
@@ -77,7 +78,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       targets[f.idx()] = rotationBetween(Eigen::Vector3d(n[0], n[1], n[2]).normalized(), folds.normal[f.idx()]);
     }
     clock.lap(st.cone_fitting);
-    auto developed = solver.solve(M.mesh, targets, fixed);
+    auto developed = solver.solve(M.mesh, targets, fixed, unsolved);
     clock.lap(st.developability);
     if (!developed) {
       stopHere("developability");
@@ -91,7 +92,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
     auto selection = silhouette_candidates.select(vertexPositions(M.mesh));
     addMirrorImages(selection, tess.mirror);
     clock.lap(st.zippering);
-    auto matched = matchSilhouettes(solver, M.mesh, H, selection, tess.constraints);
+    auto matched = matchSilhouettes(solver, M.mesh, H, selection, tess.constraints, unsolved);
     clock.lap(st.matching);
     if (!matched) {
       stopHere("silhouette matching");

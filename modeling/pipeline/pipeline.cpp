@@ -131,11 +131,8 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
     result.tessellation = std::move(*tess);
     const double threshold = sketch.settings.developable_threshold_deg_per_m2;
     As2DAsPossibleSolver fold_solver;
-    auto folds = initializeFolds(sketch, result.model, result.tessellation.constraints, fold_solver);
-    if (!folds) {
-      result.diag.error(Code::Internal, "The fold deformation could not be solved.");
-      return result;
-    }
+    auto folds = initializeFolds(sketch, result.model, result.tessellation.constraints, fold_solver, result.diag);
+    if (!folds) return result;
     result.folds = std::move(*folds);
     symmetrize(result.model.mesh, result.tessellation.mirror);
     if (result.folds.fold_faces > 0) say("initialize: folds bend " + std::to_string(result.folds.fold_faces) + " triangles");

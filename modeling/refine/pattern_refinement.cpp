@@ -94,7 +94,8 @@ RefinementResult refineTowardPatterns(const Sketch& sketch, const Tessellation& 
             if (!fixed.fixed[static_cast<size_t>(v)][static_cast<size_t>(c)]) fixed.fix(v, c, x[c]);
         }
     fixGauge(fixed, model.mesh);
-    const auto solved = solver.solve(model.mesh, patternTargets(model.mesh, unfolding), fixed);
+    Diagnostics unsolved;  // a step that cannot be solved ends the refinement; the best iterate stands
+    const auto solved = solver.solve(model.mesh, patternTargets(model.mesh, unfolding), fixed, unsolved);
     if (!solved) break;
     result.iterations = it;
     setVertexPositions(model.mesh, *solved);

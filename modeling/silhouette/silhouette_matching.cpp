@@ -70,12 +70,12 @@ void holdSilhouetteEdges(const std::vector<StrokeSelection>& selection, const Tr
 
 std::optional<std::vector<Eigen::Vector3d>> matchSilhouettes(As2DAsPossibleSolver& solver, const TriMesh& M,
                                                              const TriMesh& H, const std::vector<StrokeSelection>& selection,
-                                                             const std::vector<VertexConstraint>& constraints) {
+                                                             const std::vector<VertexConstraint>& constraints, Diagnostics& diag) {
   const FixedCoordinates features = featureCoordinates(constraints);
   FixedCoordinates fixed = features;
   holdSilhouetteEdges(selection, H, fixed, features);
   fixGauge(fixed, M);
-  return solver.solve(M, std::vector<Eigen::Matrix3d>(M.n_faces(), Eigen::Matrix3d::Identity()), fixed);
+  return solver.solve(M, std::vector<Eigen::Matrix3d>(M.n_faces(), Eigen::Matrix3d::Identity()), fixed, diag);
 }
 
 namespace {
@@ -275,7 +275,8 @@ int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh&
     const std::vector<int> carried_by = carryAlong(M, H, carriers, base, pulled_now, round);
     FixedCoordinates fixed = round;
     fixGauge(fixed, M);
-    const auto out = solver.solve(M, std::vector<Eigen::Matrix3d>(M.n_faces(), Eigen::Matrix3d::Identity()), fixed);
+    Diagnostics unsolved;  // a round that cannot be solved ends the pulling; the rounds before it stand
+    const auto out = solver.solve(M, std::vector<Eigen::Matrix3d>(M.n_faces(), Eigen::Matrix3d::Identity()), fixed, unsolved);
     if (!out) break;
     // A triangle whose area collapses (to under a hundredth) or whose normal turns over moves
     // the vertices this round pulled to the next way of pulling, and the round is tried again.

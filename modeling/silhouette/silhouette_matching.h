@@ -25,11 +25,12 @@ void fixGauge(FixedCoordinates& fixed, const TriMesh& current);
 void holdSilhouetteEdges(const std::vector<StrokeSelection>& selection, const TriMesh& H, FixedCoordinates& fixed,
                          const FixedCoordinates& features);
 
-// One matching step: new positions for M's vertices (world mm, same order), or nullopt if the
-// system cannot be solved. M and H have the same connectivity; `constraints`: one per vertex.
+// One matching step: new positions for M's vertices (world mm, same order), or nullopt, with the
+// solver's Code::Internal error in `diag`, if the system cannot be solved. M and H have the same
+// connectivity; `constraints`: one per vertex.
 std::optional<std::vector<Eigen::Vector3d>> matchSilhouettes(As2DAsPossibleSolver& solver, const TriMesh& M,
                                                              const TriMesh& H, const std::vector<StrokeSelection>& selection,
-                                                             const std::vector<VertexConstraint>& constraints);
+                                                             const std::vector<VertexConstraint>& constraints, Diagnostics& diag);
 
 // After matching, parts of the model may still reach beyond an outline. Each round holds every
 // vertex found outside a view's silhouettes where it is projected inside all of them (each view

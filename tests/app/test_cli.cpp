@@ -349,8 +349,8 @@ class TestCli : public QObject {
       top[0].points = {{-60, -40}, {-0.25, -40}, {-0.25, 20}, {0.25, 20}, {0.25, -40}, {60, -40}, {60, 40}, {-60, 40}};
     }
     QTemporaryDir out;
-    std::string error;
-    QVERIFY2(io::writeProject(project, out.filePath("degenerate.sfold").toStdString(), error), error.c_str());
+    Diagnostics diag;
+    QVERIFY(io::writeProject(project, out.filePath("degenerate.sfold").toStdString(), diag));
     QString err;
     const int status = runCli({"run", out.filePath("degenerate.sfold"), "-o", out.filePath("o"), "--quiet"}, &err);
     QVERIFY2(status == 0 || (!must_work && status == 2), qPrintable(QString("exit %1: %2").arg(status).arg(err)));

@@ -216,14 +216,19 @@ class TestProjectFile : public QObject {
     QTemporaryDir dir;
     const std::string path = dir.filePath("p.sfold").toStdString();
     const io::LoadResult a = io::parseProject(baseProject().dump());
-    std::string error;
-    QVERIFY(io::writeProject(*a.project, path, error));
+    Diagnostics diag;
+    QVERIFY(io::writeProject(*a.project, path, diag));
+    QVERIFY(diag.ok());
     QVERIFY(!QFile::exists(QString::fromStdString(path + ".saving")));
     const io::LoadResult b = io::readProject(path);
     QVERIFY(b.project.has_value());
     QVERIFY(sameSketch(a.project->sketch, b.project->sketch));
-    QVERIFY(!io::writeProject(*a.project, dir.filePath("no/such/folder/p.sfold").toStdString(), error));
-    QVERIFY(!error.empty());
+    const std::string nowhere = dir.filePath("no/such/folder/p.sfold").toStdString();
+    QVERIFY(!io::writeProject(*a.project, nowhere, diag));
+    QCOMPARE(diag.errors.size(), size_t(1));
+    QCOMPARE(diag.errors[0].code, Code::Io);
+    QVERIFY2(diag.errors[0].message.find(nowhere) != std::string::npos, diag.errors[0].message.c_str());
+    QVERIFY(!QFile::exists(QString::fromStdString(nowhere + ".saving")));
   }
 
   void missingFileIsAnError() {

@@ -90,10 +90,11 @@ class TestWritePatterns : public QObject {
     QVERIFY(r.ok);
     QVERIFY(dir_.isValid());
     sheet_ = io::buildPatternSheet(r.unfolding, r.developability.defect_deg_per_m2, 5);
-    std::string error;
-    QVERIFY2(io::writePatternsSvg(sheet_, dir_.filePath("p.svg").toStdString(), error), error.c_str());
-    QVERIFY2(io::writePatternsDxf(r.cutting, dir_.filePath("p.dxf").toStdString(), error), error.c_str());
-    QVERIFY2(render::writePatternsPdf(sheet_, dir_.filePath("p.pdf").toStdString(), error), error.c_str());
+    Diagnostics diag;
+    QVERIFY(io::writePatternsSvg(sheet_, dir_.filePath("p.svg").toStdString(), diag));
+    QVERIFY(io::writePatternsDxf(r.cutting, dir_.filePath("p.dxf").toStdString(), diag));
+    QVERIFY(render::writePatternsPdf(sheet_, dir_.filePath("p.pdf").toStdString(), diag));
+    QVERIFY(diag.errors.empty() && diag.warnings.empty());
   }
 
   void outlinesReadBackAlike() {

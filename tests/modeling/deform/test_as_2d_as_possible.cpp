@@ -36,6 +36,12 @@ Eigen::Vector3d pos(const TriMesh& m, int v) {
 class TestAs2DAsPossible : public QObject {
   Q_OBJECT
  private slots:
+  // A solve the test expects to succeed reports nothing.
+  void cleanup() {
+    QVERIFY2(diag_.errors.empty(), diag_.errors.empty() ? "" : diag_.errors.front().message.c_str());
+    diag_ = {};
+  }
+
   void identityTargetsKeepTheMesh() {
     // A curved sheet (a quarter cylinder of radius 40 mm, 100 mm long).
     const TriMesh m = grid(12, 10, [](double u, double v) {
@@ -45,7 +51,7 @@ class TestAs2DAsPossible : public QObject {
     FixedCoordinates fixed(m.n_vertices());
     for (int k = 0; k < 3; ++k) fixed.fix(0, k, pos(m, 0)[k]);  // removes the translation
     As2DAsPossibleSolver solver;
-    const auto out = solver.solve(m, std::vector<Eigen::Matrix3d>(m.n_faces(), Eigen::Matrix3d::Identity()), fixed);
+    const auto out = solver.solve(m, std::vector<Eigen::Matrix3d>(m.n_faces(), Eigen::Matrix3d::Identity()), fixed, diag_);
     QVERIFY(out.has_value());
     double worst = 0;
     for (auto v : m.vertices()) worst = std::max(worst, ((*out)[v.idx()] - pos(m, v.idx())).norm());
@@ -59,7 +65,7 @@ class TestAs2DAsPossible : public QObject {
     const Eigen::Vector3d pivot = pos(m, 20);
     for (int k = 0; k < 3; ++k) fixed.fix(20, k, pivot[k]);
     As2DAsPossibleSolver solver;
-    const auto out = solver.solve(m, std::vector<Eigen::Matrix3d>(m.n_faces(), R), fixed);
+    const auto out = solver.solve(m, std::vector<Eigen::Matrix3d>(m.n_faces(), R), fixed, diag_);
     QVERIFY(out.has_value());
     double worst = 0;
     for (auto v : m.vertices()) worst = std::max(worst, ((*out)[v.idx()] - (pivot + R * (pos(m, v.idx()) - pivot))).norm());
@@ -80,7 +86,7 @@ class TestAs2DAsPossible : public QObject {
     for (size_t t = 0; t < targets.size(); t += 3) targets[t] = R;
     As2DAsPossibleSolver solver;
     for (int round = 0; round < 2; ++round) {
-      const auto out = solver.solve(m, targets, fixed);
+      const auto out = solver.solve(m, targets, fixed, diag_);
       QVERIFY(out.has_value());
       for (auto v : m.vertices())
         for (int k = 0; k < 3; ++k)
@@ -105,9 +111,9 @@ class TestAs2DAsPossible : public QObject {
     As2DAsPossibleSolver solver;
     for (int call = 0; call < 6; ++call) {
       const FixedCoordinates fixed = heldRow(call % 2 ? 3 : 7);
-      const auto out = solver.solve(m, targets, fixed);
+      const auto out = solver.solve(m, targets, fixed, diag_);
       As2DAsPossibleSolver fresh;
-      const auto expected = fresh.solve(m, targets, fixed);
+      const auto expected = fresh.solve(m, targets, fixed, diag_);
       QVERIFY(out && expected);
       double worst = 0;
       for (auto v : m.vertices()) {
@@ -124,7 +130,7 @@ class TestAs2DAsPossible : public QObject {
     FixedCoordinates half = heldRow(3);
     for (int v = 0; v < 60; ++v) half.fix(v, 2, pos(m, v).z());
     for (int call = 0; call < 2; ++call) {
-      const auto out = solver.solve(m, targets, half);
+      const auto out = solver.solve(m, targets, half, diag_);
       QVERIFY(out.has_value());
       for (int v = 0; v < 60; ++v) QCOMPARE((*out)[static_cast<size_t>(v)].z(), pos(m, v).z());
     }
@@ -134,9 +140,20 @@ class TestAs2DAsPossible : public QObject {
   void anUndeterminedSystemIsReported() {
     const TriMesh m = grid(3, 3, [](double u, double v) { return Eigen::Vector3d(u, v, 0); });
     As2DAsPossibleSolver solver;
-    const auto out = solver.solve(m, std::vector<Eigen::Matrix3d>(m.n_faces(), Eigen::Matrix3d::Identity()), FixedCoordinates(m.n_vertices()));
+    Diagnostics diag;
+    const auto out = solver.solve(m, std::vector<Eigen::Matrix3d>(m.n_faces(), Eigen::Matrix3d::Identity()), FixedCoordinates(m.n_vertices()), diag);
     QVERIFY(!out.has_value());
+    // Nothing holds any coordinate: each of the three systems is singular, and says so.
+    QCOMPARE(diag.errors.size(), size_t(3));
+    for (int k = 0; k < 3; ++k) {
+      QCOMPARE(diag.errors[static_cast<size_t>(k)].code, Code::Internal);
+      const std::string& message = diag.errors[static_cast<size_t>(k)].message;
+      QVERIFY2(message.find(std::string(" ") + "xyz"[k] + " coordinates cannot be factored") != std::string::npos, message.c_str());
+    }
   }
+
+ private:
+  Diagnostics diag_;  // the solves expected to succeed
 };
 
 QTEST_APPLESS_MAIN(TestAs2DAsPossible)

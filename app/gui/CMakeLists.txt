@@ -9,6 +9,7 @@ add_library(sketchfold_gui STATIC
   pipeline_runner.cpp
   live_preview.cpp
   seam_proposals.cpp
+  model_importer.cpp
   main_window.cpp
 )
 target_include_directories(sketchfold_gui PUBLIC ${CMAKE_SOURCE_DIR})

@@ -34,12 +34,21 @@ int main(int argc, char** argv) {
   sf::gui::MainWindow window;
   window.show();
   const bool model = QRegularExpression(R"(\.(obj|ply|off|stl)$)", QRegularExpression::CaseInsensitiveOption).match(project).hasMatch();
-  if (!project.isEmpty()) {
+  if (!project.isEmpty() && !model) {
     QString error;
-    if (!(model ? window.importModel(project, error) : window.openProject(project, error))) {
+    if (!window.openProject(project, error)) {
       std::fprintf(stderr, "error: %s\n", qPrintable(error));
       if (!screenshot.isEmpty()) return 2;
     }
+  }
+  if (model) {
+    // The import runs in the background; its refusal is told here as a project's would be.
+    QObject::connect(&window, &sf::gui::MainWindow::importFinished, &window, [&](bool ok, const QString& error) {
+      if (ok) return;
+      std::fprintf(stderr, "error: %s\n", qPrintable(error));
+      if (!screenshot.isEmpty()) QApplication::exit(2);
+    });
+    window.importModel(project);
   }
   if (!screenshot.isEmpty()) {
     // Let the views repaint with the result before grabbing the window.
@@ -52,8 +61,10 @@ int main(int argc, char** argv) {
       });
     };
     QObject::connect(&window, &sf::gui::MainWindow::runFinished, &window, grab);
-    QTimer::singleShot(300, &window, [&] {
-      if (model) return grab();  // imported: nothing to run
+    QObject::connect(&window, &sf::gui::MainWindow::importFinished, &window, [grab](bool ok) {
+      if (ok) grab();  // imported: nothing to run
+    });
+    if (!model) QTimer::singleShot(300, &window, [&] {
       window.fitCanvases();
       window.runModel();
     });

@@ -135,6 +135,8 @@ MainWindow::MainWindow() {
     else if (line.startsWith("initialize") || line.startsWith("unfold")) progress_->setValue(progress_->value() + 1);
   });
   connect(&runner_, &PipelineRunner::finished, this, &MainWindow::onFinished);
+  connect(&importer_, &ModelImporter::progress, this, [this](QString line) { statusBar()->showMessage(line); });
+  connect(&importer_, &ModelImporter::finished, this, &MainWindow::onImported);
   connect(&preview_, &LivePreview::ready, this, &MainWindow::onPreview);
   auto* timer = new QTimer(this);
   connect(timer, &QTimer::timeout, this, &MainWindow::autosave);
@@ -156,8 +158,14 @@ void MainWindow::buildMenus() {
   file->addAction("Save &as…", QKeySequence::SaveAs, this, &MainWindow::saveAs);
   file->addAction("&Import model…", this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, "Import a 3D model", doc_.folder(), "3D models (*.obj *.ply *.off *.stl)");
-    QString error;
-    if (!path.isEmpty() && !importModel(path, error)) QMessageBox::warning(this, "Import model", error);
+    if (path.isEmpty()) return;
+    if (!importModel(path)) return statusBar()->showMessage("An import is going on; try again when it has ended.");
+    connect(
+        this, &MainWindow::importFinished, this,
+        [this](bool ok, const QString& error) {
+          if (!ok) QMessageBox::warning(this, "Import model", error);
+        },
+        Qt::SingleShotConnection);
   });
   file->addAction("&Export outputs…", this, &MainWindow::exportOutputs);
   QMenu* backgrounds = file->addMenu("&Background image");
@@ -436,21 +444,26 @@ void MainWindow::showProposals() {
   }
 }
 
-bool MainWindow::importModel(const QString& path, QString& error) {
+bool MainWindow::importModel(const QString& path) {
+  if (!importer_.start(path)) return false;
+  statusBar()->showMessage("Importing " + QFileInfo(path).fileName() + "…");
+  return true;
+}
+
+void MainWindow::onImported(const QString& path, std::shared_ptr<io::ImportedFlattening> run) {
   constexpr double kThreshold = kDefaultDevelopableThreshold_deg_per_m2;  // a model file has no settings
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  io::ImportedFlattening run = io::importAndFlatten(path.toStdString(), FlattenOptions{});
-  QApplication::restoreOverrideCursor();
-  const Diagnostics& diag = run.diag;
-  if (!run.ok()) {
-    error = "The model could not be imported:";
+  const Diagnostics& diag = run->diag;
+  if (!run->ok()) {
+    QString error = "The model could not be imported:";
     for (const Diagnostic& d : diag.errors) error += "\n" + QString::fromStdString(d.message);
-    return false;
+    statusBar()->showMessage("Import of " + QFileInfo(path).fileName() + " failed");
+    emit importFinished(false, error);
+    return;
   }
-  run.result.diag = diag;  // the report lists the import's repairs and refusals too
+  run->result.diag = diag;  // the report lists the import's repairs and refusals too
   result_.reset();
-  imported_ = std::make_shared<const ImportedModel>(std::move(*run.imported));
-  flattened_ = std::make_shared<FlattenResult>(std::move(run.result));
+  imported_ = std::make_shared<const ImportedModel>(std::move(*run->imported));
+  flattened_ = std::make_shared<FlattenResult>(std::move(run->result));
   showOutputs(&flattened_->model, imported_->sketch, flattened_->developability.defect_deg_per_m2, kThreshold, {}, &flattened_->unfolding,
               &flattened_->cutting, io::flattenReportJson(diag, imported_.get(), flattened_.get(), kThreshold));
   results_->setCurrentWidget(model_view_);
@@ -459,7 +472,7 @@ bool MainWindow::importModel(const QString& path, QString& error) {
   if (!diag.errors.empty()) message += ": " + QString::fromStdString(diag.errors.front().message);
   else if (!diag.warnings.empty()) message += ": " + QString::fromStdString(diag.warnings.front().message);
   statusBar()->showMessage(message);
-  return true;
+  emit importFinished(true, {});
 }
 
 bool MainWindow::confirmDiscard() {

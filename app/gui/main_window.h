@@ -5,6 +5,7 @@
 
 #include "app/gui/document.h"
 #include "app/gui/live_preview.h"
+#include "app/gui/model_importer.h"
 #include "app/gui/pipeline_runner.h"
 #include "app/gui/seam_proposals.h"
 #include "app/gui/sketch_canvas.h"
@@ -48,9 +49,10 @@ class MainWindow : public QMainWindow {
   bool openProject(const QString& path, QString& error);
   bool saveProject(const QString& path, QString& error);
   bool setBackground(View view, const QString& image_path, QString& error);
-  // Reads, repairs and flattens a 3D model (OBJ, PLY, OFF, STL) and shows it in the 3D, pattern
-  // and report views; false with the reasons when the file gives no model.
-  bool importModel(const QString& path, QString& error);
+  // Reads, repairs and flattens a 3D model (OBJ, PLY, OFF, STL) in the background and shows it
+  // in the 3D, pattern and report views; importFinished follows. False (nothing started) while
+  // another import is going on.
+  bool importModel(const QString& path);
   void selectTool(Tool tool);
   void runModel();
   // Names the piece cut from `panel` of the model on show and sets how many to cut (one undoable
@@ -71,6 +73,9 @@ class MainWindow : public QMainWindow {
  signals:
   void runFinished();
   void previewFinished();  // a preview of the drawing as it is now is on show
+  // An import has ended: ok, its model is on show; else `error` gives the reasons (the model
+  // on show before stays).
+  void importFinished(bool ok, QString error);
 
  protected:
   void closeEvent(QCloseEvent*) override;
@@ -87,6 +92,7 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void toggleMaximised(QWidget* quarter);
   void onFinished(std::shared_ptr<const PipelineResult> result);
+  void onImported(const QString& path, std::shared_ptr<io::ImportedFlattening> run);
   // The result views: a model (null clears them), its patterns and cutting sheet (null: none) and
   // its report.
   void showOutputs(const ModelMesh* model, const Sketch& sketch, const std::vector<double>& defect, double threshold,
@@ -100,6 +106,7 @@ class MainWindow : public QMainWindow {
 
   Document doc_;
   PipelineRunner runner_;
+  ModelImporter importer_;
   SeamProposals proposals_{&doc_};
   LivePreview preview_{&doc_};
   std::shared_ptr<const PipelineResult> result_;

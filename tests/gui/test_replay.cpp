@@ -282,8 +282,12 @@ class TestReplay : public QObject {
         obj << "f " << a << " " << b << " " << d << "\nf " << a << " " << d << " " << c << "\n";
       }
     obj.close();
-    QString error;
-    QVERIFY2(window_->importModel(dir_.filePath("tube.obj"), error), qPrintable(error));
+    // It runs in the background: the window answers meanwhile, and a second import waits its turn.
+    QSignalSpy imported(window_.get(), &gui::MainWindow::importFinished);
+    QVERIFY(window_->importModel(dir_.filePath("tube.obj")));
+    QVERIFY(!window_->importModel(dir_.filePath("tube.obj")));
+    QVERIFY(imported.wait(60000));
+    QVERIFY2(imported.at(0).at(0).toBool(), qPrintable(imported.at(0).at(1).toString()));
     const FlattenResult* r = window_->lastFlattening();
     QVERIFY(r && r->ok && !window_->lastResult());
     QCOMPARE(r->unfolding.patterns.size(), size_t(1));
@@ -292,7 +296,10 @@ class TestReplay : public QObject {
     QVERIFY(std::abs(r->unfolding.patterns[0].figures.area_2d_mm2 - width * 100) <= 1e-3 * width * 100);
     // A broken file is refused with the line at fault, and the shown model stays.
     std::ofstream(dir_.filePath("broken.obj").toStdString()) << "v 0 0 0\nf 1 2 3\n";
-    QVERIFY(!window_->importModel(dir_.filePath("broken.obj"), error));
+    QVERIFY(window_->importModel(dir_.filePath("broken.obj")));
+    QVERIFY(imported.wait(60000));
+    QVERIFY(!imported.at(1).at(0).toBool());
+    const QString error = imported.at(1).at(1).toString();
     QVERIFY2(error.contains("line 2"), qPrintable(error));
     QCOMPARE(window_->lastFlattening(), r);
   }

@@ -1,5 +1,3 @@
-// Over 450 lines: one canvas widget's painting (strokes, guides, mirror images, art) and its
-// pen, eraser and context-menu input, which share the view transform and the stroke in hand.
 #include "app/gui/sketch_canvas.h"
 
 #include "app/gui/sketch_commands.h"
@@ -117,31 +115,6 @@ int SketchCanvas::strokeAt(const QPointF& px, double radius_px) const {
   return best;
 }
 
-std::vector<SketchCanvas::Extent> SketchCanvas::partnerExtents(StrokeType type) const {
-  std::vector<Extent> out;
-  const ViewFrame mine = ViewFrame::of(view_);
-  for (View other : kAllViews) {
-    if (other == view_) continue;
-    const int world = sharedAxis(view_, other);
-    const int a = mine.canvasCoordinate(world), b = ViewFrame::of(other).canvasCoordinate(world);
-    // A silhouette's partner is the whole of the other view's outline: all its silhouettes.
-    Extent outline{viewName(other), a, 1e300, -1e300, {}};
-    for (const Stroke& s : doc_->sketch().view(other).strokes) {
-      if (s.type != type || !s.pair.empty() || s.points.empty()) continue;
-      Extent e{s.id, a, 1e300, -1e300, {}};
-      for (const auto& p : s.points) {
-        e.lo = std::min(e.lo, p[b]), e.hi = std::max(e.hi, p[b]);
-        e.vertices.push_back(p[b]);
-      }
-      if (type != StrokeType::Silhouette) out.push_back(e);
-      outline.lo = std::min(outline.lo, e.lo), outline.hi = std::max(outline.hi, e.hi);
-      outline.vertices.insert(outline.vertices.end(), e.vertices.begin(), e.vertices.end());
-    }
-    if (type == StrokeType::Silhouette && outline.lo <= outline.hi) out.push_back(outline);
-  }
-  return out;
-}
-
 const QImage* SketchCanvas::backgroundImage() {
   const auto& bg = doc_->sketch().view(view_).background;
   if (!bg) return nullptr;
@@ -209,7 +182,7 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
   // views' outlines), to end it on.
   if (isPen(tool_) && !trace_.empty()) {
     p.setPen(QPen(QColor(80, 140, 255), 1, Qt::DotLine));
-    for (const Extent& e : partnerExtents(typeOf(tool_)))
+    for (const PartnerExtent& e : partnerExtents(doc_->sketch(), view_, typeOf(tool_)))
       for (double c : {e.lo, e.hi}) {
         Eigen::Vector2d mm = Eigen::Vector2d::Zero();
         mm[e.canvas_axis] = c;
@@ -362,14 +335,7 @@ void SketchCanvas::finishTrace() {
   // A silhouette spans the shared axis as the other views' outlines do, its points within half a
   // pixel of their vertices' coordinates there; a feature's ends snap onto a candidate partner's
   // extent, so that a pairing (context menu) matches.
-  for (const Extent& e : partnerExtents(type))
-    if (type == StrokeType::Silhouette) {
-      snapExtent(s.points, e.canvas_axis, e.lo, e.hi, kSnapPx / scale_);
-      snapToCoordinates(s.points, e.canvas_axis, e.vertices, kVertexSnapPx / scale_);
-    } else
-      for (Eigen::Vector2d* end : {&s.points.front(), &s.points.back()})
-        for (double c : {e.lo, e.hi})
-          if (std::abs((*end)[e.canvas_axis] - c) * scale_ < kSnapPx) (*end)[e.canvas_axis] = c;
+  snapToPartners(s.points, type, partnerExtents(doc_->sketch(), view_, type), kSnapPx / scale_, kVertexSnapPx / scale_);
   // A border drawn along a silhouette is that part of the outline (an open sole or top).
   if (type == StrokeType::Border)
     for (const Stroke& other : doc_->sketch().view(view_).strokes)
@@ -443,7 +409,7 @@ void SketchCanvas::contextMenuEvent(QContextMenuEvent* e) {
                    [&] { doc_->undoStack()->push(new PairStrokesCommand(doc_, s.id, s.pair, false)); });
   else if (s.type != StrokeType::Silhouette) {
     QMenu* pair = menu.addMenu("Pair with");
-    for (const Extent& x : partnerExtents(s.type))
+    for (const PartnerExtent& x : partnerExtents(doc_->sketch(), view_, s.type))
       pair->addAction(QString::fromStdString(x.id), [&, id = x.id] { doc_->undoStack()->push(new PairStrokesCommand(doc_, s.id, id, true)); });
     pair->setEnabled(!pair->isEmpty());
   }

@@ -78,13 +78,6 @@ class SketchCanvas : public QWidget {
   void dropEvent(QDropEvent*) override;
 
  private:
-  struct Extent {  // a candidate partner's extent along the axis this view shares with it
-    std::string id;
-    int canvas_axis;  // 0: u, 1: v of this canvas
-    double lo, hi;
-    std::vector<double> vertices;  // its points' coordinates on that axis
-  };
-  std::vector<Extent> partnerExtents(StrokeType type) const;
   void finishTrace();
   void zoomAt(const QPointF& px, double factor);
   void moved();  // repaints and emits viewMoved

@@ -1,6 +1,7 @@
 #include "sketch/stroke_snapping.h"
 
 #include "sketch/outline.h"
+#include "sketch/view_frame.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,48 @@ bool snapExtent(std::vector<Eigen::Vector2d>& points, int axis, double lo, doubl
   for (auto& p : points) p[axis] = lo + (p[axis] - a) * (hi - lo) / (b - a);
   for (auto& p : points) p[axis] = std::clamp(p[axis], lo, hi);  // the ends exactly, past rounding
   return true;
+}
+
+std::vector<PartnerExtent> partnerExtents(const Sketch& sketch, View view, StrokeType type) {
+  std::vector<PartnerExtent> out;
+  const ViewFrame mine = ViewFrame::of(view);
+  for (View other : kAllViews) {
+    if (other == view) continue;
+    const int world = sharedAxis(view, other);
+    const int a = mine.canvasCoordinate(world), b = ViewFrame::of(other).canvasCoordinate(world);
+    PartnerExtent outline{viewName(other), other, a, 1e300, -1e300, {}};
+    for (const Stroke& s : sketch.view(other).strokes) {
+      if (s.type != type || !s.pair.empty() || s.points.empty()) continue;
+      PartnerExtent e{s.id, other, a, 1e300, -1e300, {}};
+      for (const auto& p : s.points) {
+        e.lo = std::min(e.lo, p[b]), e.hi = std::max(e.hi, p[b]);
+        e.vertices.push_back(p[b]);
+      }
+      if (type != StrokeType::Silhouette) out.push_back(e);
+      outline.lo = std::min(outline.lo, e.lo), outline.hi = std::max(outline.hi, e.hi);
+      outline.vertices.insert(outline.vertices.end(), e.vertices.begin(), e.vertices.end());
+    }
+    if (type == StrokeType::Silhouette && outline.lo <= outline.hi) out.push_back(std::move(outline));
+  }
+  return out;
+}
+
+int snapToPartners(std::vector<Eigen::Vector2d>& points, StrokeType type, const std::vector<PartnerExtent>& partners,
+                   double tolerance_mm, double vertex_tolerance_mm) {
+  if (points.empty()) return 0;
+  const std::vector<Eigen::Vector2d> before = points;
+  for (const PartnerExtent& e : partners)
+    if (type == StrokeType::Silhouette) {
+      snapExtent(points, e.canvas_axis, e.lo, e.hi, tolerance_mm);
+      snapToCoordinates(points, e.canvas_axis, e.vertices, vertex_tolerance_mm);
+    } else {
+      for (Eigen::Vector2d* end : {&points.front(), &points.back()})
+        for (double c : {e.lo, e.hi})
+          if (std::abs((*end)[e.canvas_axis] - c) < tolerance_mm) (*end)[e.canvas_axis] = c;
+    }
+  int moved = 0;
+  for (size_t i = 0; i < points.size(); ++i) moved += points[i] != before[i] ? 1 : 0;
+  return moved;
 }
 
 int snapToCoordinates(std::vector<Eigen::Vector2d>& points, int axis, const std::vector<double>& coordinates,

@@ -4,10 +4,12 @@
 #pragma once
 
 #include "sketch/outline.h"
+#include "sketch/sketch.h"
 
 #include <Eigen/Core>
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace sf {
@@ -18,6 +20,27 @@ namespace sf {
 // agree exactly (a hand misses by a little, and the model would then follow the narrower
 // view). Returns whether it snapped; otherwise the points are unchanged.
 bool snapExtent(std::vector<Eigen::Vector2d>& points, int axis, double lo, double hi, double tolerance_mm);
+
+// What a stroke of `type` drawn in `view` must agree with in the other two views, along the axis
+// it shares with each (view_frame.h's sharedAxis), in `view`'s canvas mm: for a silhouette, each
+// other view's whole outline (all its silhouettes; `id` is that view's name); for a feature,
+// each unpaired stroke of that type there (a candidate partner; `id` is the stroke's).
+struct PartnerExtent {
+  std::string id;
+  View view;                     // the view it is drawn in
+  int canvas_axis;               // the shared axis as a coordinate of `view`'s canvas: 0 u, 1 v
+  double lo, hi;                 // its extent along it
+  std::vector<double> vertices;  // its points' coordinates along it
+};
+std::vector<PartnerExtent> partnerExtents(const Sketch& sketch, View view, StrokeType type);
+
+// A stroke of `type` just drawn meets the extents partnerExtents gives: a silhouette is mapped
+// onto each outline's extent (snapExtent, within `tolerance_mm`) and its points go onto that
+// outline's vertex coordinates (snapToCoordinates, within `vertex_tolerance_mm`); each end of a
+// feature within `tolerance_mm` of a partner's lo or hi goes exactly there, so that pairing them
+// matches. Returns how many points moved.
+int snapToPartners(std::vector<Eigen::Vector2d>& points, StrokeType type, const std::vector<PartnerExtent>& partners,
+                   double tolerance_mm, double vertex_tolerance_mm);
 
 // A silhouette drawn in a second view puts each of its points whose coordinate along canvas axis
 // `axis` lies within `tolerance_mm` of one of `coordinates` (the other view's outline vertices on

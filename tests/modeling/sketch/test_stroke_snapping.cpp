@@ -1,8 +1,9 @@
 // The freehand drawing aids: smoothing that keeps corners, fairing, silhouette extents snapped across
-// views, borders following outlines.
+// views, feature ends onto their candidate partners', borders following outlines.
 #include "sketch/freehand.h"
 #include "sketch/outline.h"
 #include "sketch/stroke_snapping.h"
+#include "sketch/view_frame.h"
 
 #include <QtTest/QtTest>
 
@@ -131,6 +132,51 @@ class TestStrokeSnapping : public QObject {
     QCOMPARE(s[3].y(), 40.0);   // already there: not counted
     QCOMPARE(s[1].x(), 5.0);    // the other axis is left alone
     QCOMPARE(snapToCoordinates(s, 1, {}, 1.0), 0);
+  }
+
+  void partnersAreTheOtherViewsOutlinesAndUnpairedFeatures() {
+    // The front view: an 80 x 80 mm outline and two seams, one of them already paired.
+    Sketch sketch;
+    auto& front = sketch.view(View::Front).strokes;
+    front.push_back({"outline", StrokeType::Silhouette, true, {{-40, 0}, {40, 0}, {40, 80}, {-40, 80}}});
+    front.push_back({"seam-a", StrokeType::Seam, false, {{-30, 50}, {0, 52}, {30, 50}}});
+    front.push_back({"seam-b", StrokeType::Seam, false, {{-30, 20}, {30, 20}}});
+    front.back().pair = "seam-b-top";
+    // Drawn in the top view: the axis it shares with the front is world x.
+    const int axis = ViewFrame::of(View::Top).canvasCoordinate(sharedAxis(View::Top, View::Front));
+    const auto outlines = partnerExtents(sketch, View::Top, StrokeType::Silhouette);
+    QCOMPARE(outlines.size(), size_t(1));  // the side view has no outline
+    QCOMPARE(outlines[0].id, std::string("front"));
+    QCOMPARE(outlines[0].canvas_axis, axis);
+    QCOMPARE(outlines[0].lo, -40.0);
+    QCOMPARE(outlines[0].hi, 40.0);
+    QCOMPARE(outlines[0].vertices.size(), size_t(4));
+    const auto seams = partnerExtents(sketch, View::Top, StrokeType::Seam);
+    QCOMPARE(seams.size(), size_t(1));  // seam-b is paired already
+    QCOMPARE(seams[0].id, std::string("seam-a"));
+    QCOMPARE(seams[0].lo, -30.0);
+    QCOMPARE(seams[0].hi, 30.0);
+    QVERIFY(partnerExtents(sketch, View::Top, StrokeType::Fold).empty());
+    QVERIFY(partnerExtents(sketch, View::Front, StrokeType::Silhouette).empty());  // its own view does not count
+
+    // A seam drawn in the top view whose ends miss seam-a's by under the tolerance: they go onto
+    // it exactly, the middle stays; one drawn 3 mm short keeps its end.
+    std::vector<Eigen::Vector2d> top(3, Eigen::Vector2d::Zero());
+    top[0][axis] = -29.4, top[1][axis] = 1, top[2][axis] = 30.8;
+    QCOMPARE(snapToPartners(top, StrokeType::Seam, seams, 1.0, 0.25), 2);
+    QCOMPARE(top[0][axis], -30.0);
+    QCOMPARE(top[1][axis], 1.0);
+    QCOMPARE(top[2][axis], 30.0);
+    std::vector<Eigen::Vector2d> short_one(2, Eigen::Vector2d::Zero());
+    short_one[0][axis] = -27, short_one[1][axis] = 30.5;
+    QCOMPARE(snapToPartners(short_one, StrokeType::Seam, seams, 1.0, 0.25), 1);
+    QCOMPARE(short_one[0][axis], -27.0);
+    QCOMPARE(short_one[1][axis], 30.0);
+    // A silhouette drawn in the top view spans the front's outline: mapped onto [-40, 40].
+    std::vector<Eigen::Vector2d> outline(4, Eigen::Vector2d::Zero());
+    outline[0][axis] = -40.6, outline[1][axis] = 39.5, outline[2][axis] = 39.5, outline[3][axis] = -40.6;
+    QCOMPARE(snapToPartners(outline, StrokeType::Silhouette, outlines, 1.0, 0.25), 4);
+    for (const auto& p : outline) QCOMPARE(std::abs(p[axis]), 40.0);
   }
 
   void borderAlongTheBottomBecomesTheOutlinesRun() {

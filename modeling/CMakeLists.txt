@@ -30,6 +30,9 @@ add_library(sketchfold_modeling STATIC
   tessellate/sheet_mesher.cpp
   tessellate/panels.cpp
   tessellate/border_tags.cpp
+  tessellate/constraint_chains.cpp
+  tessellate/sheet_on_chains.cpp
+  tessellate/assemble_tessellation.cpp
   tessellate/tessellation.cpp
   tessellate/mirror_halves.cpp
   smooth/taubin_smoothing.cpp

@@ -11,6 +11,8 @@ add_library(sketchfold_gui STATIC
   seam_proposals.cpp
   model_importer.cpp
   main_window.cpp
+  main_window_files.cpp
+  fidelity_summary.cpp
 )
 target_include_directories(sketchfold_gui PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sketchfold_gui PUBLIC sketchfold_render Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})

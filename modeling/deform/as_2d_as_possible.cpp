@@ -1,5 +1,7 @@
 #include "deform/as_2d_as_possible.h"
 
+#include "diagnostics/expects.h"
+
 #include <Eigen/CholmodSupport>
 
 #include <algorithm>
@@ -95,6 +97,8 @@ TriangleSystem triangleSystem(const TriMesh& mesh, TriMesh::FaceHandle f) {
 std::optional<std::vector<Eigen::Vector3d>> As2DAsPossibleSolver::solve(const TriMesh& rest,
                                                                         const std::vector<Eigen::Matrix3d>& targets,
                                                                         const FixedCoordinates& fixed, Diagnostics& diag) {
+  SF_EXPECTS(targets.size() == rest.n_faces());
+  SF_EXPECTS(fixed.fixed.size() == rest.n_vertices() && fixed.value.size() == rest.n_vertices());
   const int n = static_cast<int>(rest.n_vertices());
   std::vector<TriangleSystem> tris;
   tris.reserve(rest.n_faces());

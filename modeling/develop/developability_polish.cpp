@@ -2,6 +2,7 @@
 
 #include "develop/angle_defect.h"
 #include "develop/polish_constraints.h"
+#include "diagnostics/expects.h"
 #include "sketch/view_frame.h"
 
 #include <ceres/ceres.h>
@@ -361,6 +362,7 @@ std::vector<char> activeRegion(const ModelMesh& model, double threshold_deg_per_
 PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const std::vector<VertexConstraint>& constraints,
                                   const std::vector<StrokeSelection>& selection, const FoldTargets& folds,
                                   const PolishOptions& options) {
+  SF_EXPECTS(constraints.size() == model.mesh.n_vertices());
   TriMesh& m = model.mesh;
   PolishResult result;
   int interior = 0;

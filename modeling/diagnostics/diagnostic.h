@@ -10,6 +10,8 @@
 // fields and files, never a CLI flag or a menu: the CLI and the app add their own advice.
 // A pure query (findStroke, a curve that may not exist) returns an empty optional without a
 // diagnostic; its header says when.
+// A precondition a header states (sizes that must agree, one entry per vertex) is a programming
+// error, not a failure: builds without NDEBUG check it (diagnostics/expects.h).
 #pragma once
 
 #include <string>

@@ -1,5 +1,6 @@
 #include "folds/fold_initialization.h"
 
+#include "diagnostics/expects.h"
 #include "silhouette/silhouette_matching.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
@@ -68,6 +69,7 @@ Eigen::Matrix3d rotationBetween(const Eigen::Vector3d& a, const Eigen::Vector3d&
 
 std::optional<FoldTargets> initializeFolds(const Sketch& sketch, ModelMesh& M, const std::vector<VertexConstraint>& constraints,
                                            As2DAsPossibleSolver& solver, Diagnostics& diag) {
+  SF_EXPECTS(constraints.size() == M.mesh.n_vertices());
   TriMesh& m = M.mesh;
   FoldTargets targets;
   targets.in_fold.assign(m.n_faces(), 0);

@@ -4,6 +4,7 @@
 #include "develop/angle_defect.h"
 #include "develop/cone_fitting.h"
 #include "develop/local_flattening.h"
+#include "diagnostics/expects.h"
 #include "mesh/mirror_symmetry.h"
 #include "silhouette/constraint_figures.h"
 #include "silhouette/silhouette_matching.h"
@@ -39,6 +40,8 @@ class StageClock {
 
 LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, const FoldTargets& folds, ModelMesh& M,
                                const LoopOptions& options, Diagnostics& diag) {
+  SF_EXPECTS(M.mesh.n_vertices() == tess.mesh.mesh.n_vertices() && M.mesh.n_faces() == tess.mesh.mesh.n_faces());
+  SF_EXPECTS(tess.constraints.size() == M.mesh.n_vertices());
   LoopResult result;
   const TriMesh& H = tess.mesh.mesh;
   // One solver for the developability, matching and pull-back systems: their held sets differ

@@ -1,6 +1,7 @@
 #include "refine/pattern_refinement.h"
 
 #include "deform/as_2d_as_possible.h"
+#include "diagnostics/expects.h"
 #include "mesh/mirror_symmetry.h"
 #include "silhouette/silhouette_matching.h"
 #include "timing/seconds_since.h"
@@ -73,6 +74,7 @@ double meanEdgeError(const UnfoldResult& unfolding) {
 RefinementResult refineTowardPatterns(const Sketch& sketch, const Tessellation& tess, const std::vector<StrokeSelection>& selection,
                                       const std::function<UnfoldResult(const ModelMesh&)>& unfold, int iterations, ModelMesh& model,
                                       UnfoldResult& unfolding) {
+  SF_EXPECTS(model.mesh.n_vertices() == tess.mesh.mesh.n_vertices() && model.mesh.n_faces() == tess.mesh.mesh.n_faces());
   const auto t0 = std::chrono::steady_clock::now();
   RefinementResult result;
   const TriMesh& H = tess.mesh.mesh;

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <set>
 
+#include "diagnostics/expects.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 
@@ -26,6 +27,7 @@ FixedCoordinates featureCoordinates(const std::vector<VertexConstraint>& constra
 }
 
 void fixGauge(FixedCoordinates& fixed, const TriMesh& current) {
+  SF_EXPECTS(fixed.fixed.size() == current.n_vertices());
   // Per piece of the system (vertices joined by the triangles the solver uses): a piece with no
   // held coordinate, e.g. an island of the hull or one hanging on slivers, would be singular.
   std::vector<int> parent(current.n_vertices());
@@ -57,6 +59,7 @@ void fixGauge(FixedCoordinates& fixed, const TriMesh& current) {
 
 void holdSilhouetteEdges(const std::vector<StrokeSelection>& selection, const TriMesh& H, FixedCoordinates& fixed,
                          const FixedCoordinates& features) {
+  SF_EXPECTS(fixed.fixed.size() == H.n_vertices() && features.fixed.size() == H.n_vertices());
   for (const StrokeSelection& s : selection) {
     const ViewFrame f = ViewFrame::of(s.stroke.view);
     for (const SilhouetteEdge& e : s.edges)
@@ -71,6 +74,7 @@ void holdSilhouetteEdges(const std::vector<StrokeSelection>& selection, const Tr
 std::optional<std::vector<Eigen::Vector3d>> matchSilhouettes(As2DAsPossibleSolver& solver, const TriMesh& M,
                                                              const TriMesh& H, const std::vector<StrokeSelection>& selection,
                                                              const std::vector<VertexConstraint>& constraints, Diagnostics& diag) {
+  SF_EXPECTS(M.n_vertices() == H.n_vertices() && M.n_faces() == H.n_faces() && constraints.size() == M.n_vertices());
   const FixedCoordinates features = featureCoordinates(constraints);
   FixedCoordinates fixed = features;
   holdSilhouetteEdges(selection, H, fixed, features);
@@ -176,6 +180,7 @@ std::vector<int> carryAlong(const TriMesh& M, const TriMesh& H, const std::vecto
 int pullBackProtrusions(As2DAsPossibleSolver& solver, TriMesh& M, const TriMesh& H, const Sketch& sketch,
                         const std::vector<StrokeSelection>& selection, const std::vector<VertexConstraint>& constraints,
                         double tolerance_mm, int rounds) {
+  SF_EXPECTS(M.n_vertices() == H.n_vertices() && M.n_faces() == H.n_faces() && constraints.size() == M.n_vertices());
   const FixedCoordinates features = featureCoordinates(constraints);
   FixedCoordinates base = features;
   holdSilhouetteEdges(selection, H, base, features);

@@ -1,5 +1,6 @@
 #include "smooth/taubin_smoothing.h"
 
+#include "diagnostics/expects.h"
 #include "sketch/view_frame.h"
 
 namespace sf {
@@ -17,6 +18,7 @@ Eigen::Vector3d applyConstraint(const VertexConstraint& c, const Eigen::Vector3d
 }
 
 void taubinSmooth(TriMesh& mesh, const std::vector<VertexConstraint>& constraints, const TaubinOptions& options) {
+  SF_EXPECTS(constraints.size() == mesh.n_vertices());
   const size_t n = mesh.n_vertices();
   std::vector<Eigen::Vector3d> p(n), next(n);
   for (auto v : mesh.vertices()) {

@@ -1,5 +1,6 @@
 #include "tessellate/curve_reconstruction.h"
 
+#include "diagnostics/expects.h"
 #include "sketch/view_frame.h"
 
 #include <algorithm>
@@ -162,6 +163,7 @@ std::optional<ReconstructedCurve> greedyCurve(const PairedCurveInput& in_all) {
 }
 
 std::optional<ReconstructedCurve> reconstructPairedCurve(const PairedCurveInput& input) {
+  SF_EXPECTS(input.view_a != input.view_b);
   // Run b in a's direction along the shared axis (designers may draw the two the other way round).
   auto oriented = [](PairedCurveInput in) {
     const Frames f(in);

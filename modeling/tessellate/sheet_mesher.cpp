@@ -1,5 +1,7 @@
 #include "tessellate/sheet_mesher.h"
 
+#include "diagnostics/expects.h"
+
 #include <Eigen/Geometry>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -249,6 +251,8 @@ bool triangulate(const SheetMeshInput& in, Triangulation& t) {
 }  // namespace
 
 SheetMeshOutput meshSheet(const SheetMeshInput& in) {
+  SF_EXPECTS(in.boundary_tag.size() == in.boundary.size() && in.boundary_inside.size() == in.boundary.size());
+  SF_EXPECTS(in.feature_tag.size() == in.features.size());
   SheetMeshOutput out;
   const size_t limit = vertexLimit(in);
   std::unique_ptr<Triangulation> t;

@@ -258,9 +258,10 @@ class TestCli : public QObject {
     QFETCH(QString, file);
     QTemporaryDir out;
     const int rc = runCli({"run", QString(SKETCHFOLD_TEST_DATA) + "/regression/" + file, "-o", out.path(), "--max-iterations", "1", "--quiet"});
-    QVERIFY2(rc == 0 || rc == 2, qPrintable(QString("exit status %1").arg(rc)));
+    QCOMPARE(rc, 0);  // each is modelled now, its patterns written
     const Json r = readJson(out.filePath("report.json"));
-    QCOMPARE(r["errors"].empty(), rc == 0);  // a rejection says why
+    QVERIFY(r["errors"].empty());
+    QVERIFY(!r["patterns"].empty());
     std::ifstream in((QString(SKETCHFOLD_TEST_DATA) + "/regression/" + file).toStdString());
     std::set<std::string> ids;
     const Json design = Json::parse(in);

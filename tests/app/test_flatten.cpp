@@ -17,8 +17,8 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <map>
 #include <functional>
+#include <map>
 #include <sstream>
 
 using namespace sf;
@@ -381,26 +381,42 @@ class TestFlatten : public QObject {
       if (!isPanelInterior(r.model, v)) QCOMPARE(r.model.mesh.point(v), imported.model.mesh.point(v));
   }
 
-  void foundCrashesStayFixed() {
+  void foundCrashesStayFixed_data() {
     // Inputs that once crashed or hung flatten or broke the repair (tests/data/regression-models/,
-    // from fuzzing): each ends with a report and exit status 0 or 2.
-    const QDir dir(QString(SKETCHFOLD_TEST_DATA) + "/regression-models");
-    const QStringList files = dir.entryList(QDir::Files);
-    QVERIFY(!files.isEmpty());
-    for (const QString& f : files) {
-      QTemporaryDir out;
-      const int status = runCli({"flatten", dir.filePath(f), "-o", out.path(), "--quiet"});
-      QVERIFY2(status == 0 || status == 2, qPrintable(f + ": exit " + QString::number(status)));
-      QVERIFY2(QFile::exists(out.filePath("report.json")), qPrintable(f));
-      // A refusal says why; a success has patterns.
-      const Json report = readJson(out.filePath("report.json"));
-      QVERIFY2(report["errors"].empty() == (status == 0), qPrintable(f));
-      for (const auto& e : report["errors"]) QVERIFY2(!e["message"].get<std::string>().empty(), qPrintable(f));
-      if (status == 0) QVERIFY2(!report["patterns"].empty(), qPrintable(f));
-      Diagnostics diag;  // and what the repair makes of them is a manifold mesh
-      if (const auto soup = io::readMeshFile(dir.filePath(f).toStdString(), diag))
-        if (const auto model = repairMesh(*soup, diag)) QVERIFY2(isEdgeManifold(model->model.mesh), qPrintable(f));
+    // from fuzzing), and what each gives now: refused as unreadable, naming the file and line, or
+    // flattened.
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("refused");  // the error code; empty: flattened
+    const std::map<QString, QString> outcome = {{"obj-invalid-utf8-index.obj", "model-unreadable"},
+                                                {"off-header-only.off", "model-unreadable"},
+                                                {"ply-invalid-utf8-type.ply", "model-unreadable"},
+                                                {"stl-fans-meeting-at-a-vertex.stl", ""}};
+    // Every file there has its outcome here: a new finding gets a row.
+    const QStringList files = QDir(QString(SKETCHFOLD_TEST_DATA) + "/regression-models").entryList(QDir::Files);
+    QCOMPARE(static_cast<size_t>(files.size()), outcome.size());
+    for (const QString& f : files) QTest::newRow(qPrintable(f)) << f << outcome.at(f);
+  }
+  void foundCrashesStayFixed() {
+    QFETCH(QString, file);
+    QFETCH(QString, refused);
+    const QString path = QString(SKETCHFOLD_TEST_DATA) + "/regression-models/" + file;
+    QTemporaryDir out;
+    const int status = runCli({"flatten", path, "-o", out.path(), "--quiet"});
+    const Json report = readJson(out.filePath("report.json"));
+    if (refused.isEmpty()) {
+      QCOMPARE(status, 0);
+      QVERIFY(report["errors"].empty());
+      QVERIFY(!report["patterns"].empty());
+    } else {
+      QCOMPARE(status, 2);
+      QCOMPARE(report["errors"].size(), size_t(1));
+      QCOMPARE(QString::fromStdString(report["errors"][0]["code"].get<std::string>()), refused);
+      const QString message = QString::fromStdString(report["errors"][0]["message"].get<std::string>());
+      QVERIFY2(message.startsWith(file + ", line "), qPrintable(message));
     }
+    Diagnostics diag;  // and what the repair makes of any of them is a manifold mesh
+    if (const auto soup = io::readMeshFile(path.toStdString(), diag))
+      if (const auto model = repairMesh(*soup, diag)) QVERIFY(isEdgeManifold(model->model.mesh));
   }
 
   void brokenFilesAreRejectedWithTheirReason_data() {

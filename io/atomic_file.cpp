@@ -1,7 +1,9 @@
 #include "io/atomic_file.h"
 
 #include <filesystem>
+#include <cerrno>
 #include <fstream>
+#include <system_error>
 
 namespace sf::io {
 
@@ -16,8 +18,9 @@ bool writeFileAtomically(const std::string& path, const std::string& content, Di
   tmp += ".saving";
   std::error_code ec;
   {
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return cannotWrite(diag, path, "the folder does not exist or is not writable");
+    if (!out) return cannotWrite(diag, path, errno ? std::generic_category().message(errno) : "it cannot be opened");
     out << content;
     out.flush();
     if (!out) {

@@ -132,7 +132,9 @@ MainWindow::~MainWindow() { runner_.cancel(); }
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("&New", QKeySequence::New, this, [this] {
-    if (confirmDiscard()) doc_.reset();
+    if (!confirmDiscard()) return;
+    doc_.reset();
+    ++projects_opened_;
   });
   file->addAction("&Open…", QKeySequence::Open, this, &MainWindow::open);
   recent_ = file->addMenu("Open &recent");

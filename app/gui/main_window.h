@@ -74,7 +74,7 @@ class MainWindow : public QMainWindow {
   void runFinished();
   void previewFinished();  // a preview of the drawing as it is now is on show
   // An import has ended: ok, its model is on show; else `error` gives the reasons (the model
-  // on show before stays).
+  // on show before stays; so does a project opened while it ran, the import then dropped).
   void importFinished(bool ok, QString error);
 
  protected:
@@ -107,6 +107,8 @@ class MainWindow : public QMainWindow {
   Document doc_;
   PipelineRunner runner_;
   ModelImporter importer_;
+  int projects_opened_ = 0;    // projects opened or begun: an import that ends after one is not shown
+  int import_started_at_ = 0;  // projects_opened_ when the import going on began
   SeamProposals proposals_{&doc_};
   LivePreview preview_{&doc_};
   std::shared_ptr<const PipelineResult> result_;

@@ -51,13 +51,13 @@ bool renderErrorMap(const ModelMesh& model, const Sketch& sketch, const std::vec
   writer->SetInputConnection(grab->GetOutputPort());
   writer->Write();
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (writer->GetErrorCode() != 0 || ec) {
-    std::filesystem::remove(tmp, ec);
-    diag.warning(Code::ErrorMapNotRendered, "Cannot write '" + path + "': VTK's PNG writer failed.");
-    return false;
-  }
-  return true;
+  std::string failed;
+  if (writer->GetErrorCode() != 0) failed = "VTK's PNG writer failed";
+  else if (std::filesystem::rename(tmp, path, ec); ec) failed = ec.message();
+  if (failed.empty()) return true;
+  std::filesystem::remove(tmp, ec);
+  diag.warning(Code::ErrorMapNotRendered, "Cannot write '" + path + "': " + failed + ".");
+  return false;
 }
 
 }  // namespace sf::render

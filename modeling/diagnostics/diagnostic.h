@@ -2,9 +2,10 @@
 // a sentence naming the values at fault, and the stroke id or JSON path it concerns.
 //
 // The one way failure is reported in modeling/ and io/: a function that can fail takes a
-// `Diagnostics& diag` (its last parameter) and appends what went wrong, and returns its product:
-// a std::optional, a bool (a file written) or a result struct that says whether it is usable.
-// An empty product always comes with an error in `diag`. The entry points a caller starts from
+// `Diagnostics& diag` and appends what went wrong, and returns its product: a std::optional, a
+// bool (a file written) or a result struct that says whether it is usable. An empty product
+// always comes with an error in `diag`, or with a warning where the run goes on without it (the
+// error map image). The entry points a caller starts from
 // (runPipeline, flattenModel, readProject, importAndFlatten) return a result that owns its
 // Diagnostics. Nothing is thrown past a header that does not say so, and messages name strokes,
 // fields and files, never a CLI flag or a menu: the CLI and the app add their own advice.
@@ -119,5 +120,9 @@ struct Diagnostics {
     warnings.insert(warnings.end(), other.warnings.begin(), other.warnings.end());
   }
 };
+
+// The first error's message, for a caller that reports another stage's failure in its own words
+// ("" when there is none).
+inline std::string firstMessage(const Diagnostics& diag) { return diag.errors.empty() ? std::string() : diag.errors.front().message; }
 
 }  // namespace sf

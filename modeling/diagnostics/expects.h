@@ -2,7 +2,9 @@
 // per segment"), checked where that costs next to nothing. Breaking one is a programming error,
 // not bad input: input is refused with a Diagnostic before it reaches a stage. Builds without
 // NDEBUG (Debug, the sanitizer build of docs/testing.md) stop at it, naming the condition and its
-// file and line; Release builds do not check.
+// file and line; Release builds do not check, except in tessellate/sheet_mesher.cpp, which is
+// always compiled without NDEBUG for CGAL's own assertions (its checks hold by construction:
+// its one caller builds the tags with the segments).
 #pragma once
 
 #include <cassert>

@@ -155,8 +155,12 @@ std::optional<FoldTargets> initializeFolds(const Sketch& sketch, ModelMesh& M, c
   }
   FixedCoordinates fixed = featureCoordinates(constraints);
   fixGauge(fixed, m);
-  const auto bent = solver.solve(m, T, fixed, diag);
-  if (!bent) return std::nullopt;
+  Diagnostics unsolved;
+  const auto bent = solver.solve(m, T, fixed, unsolved);
+  if (!bent) {
+    diag.error(Code::Internal, "The fold deformation could not be solved. " + firstMessage(unsolved));
+    return std::nullopt;
+  }
   for (auto v : m.vertices()) m.set_point(v, {(*bent)[v.idx()].x(), (*bent)[v.idx()].y(), (*bent)[v.idx()].z()});
   m.update_normals();
   return targets;

@@ -32,8 +32,9 @@ struct FoldTargets {
 
 // Bends M (world mm) along the folds, face normals updated. `sketch`: the one M's feature tags
 // index (its material's fold_angle_deg and thickness set the bend); `constraints`: one per vertex.
-// Returns the fold targets the loop keeps (per face of M), or nullopt, M unchanged and the
-// solver's Code::Internal error in `diag`, when the deformation system cannot be solved.
+// Returns the fold targets the loop keeps (per face of M), or nullopt, M unchanged, with a
+// Code::Internal error in `diag` giving the solver's reason, when the deformation system cannot
+// be solved.
 // Without folds, M is unchanged and no face is in a fold.
 std::optional<FoldTargets> initializeFolds(const Sketch& sketch, ModelMesh& M, const std::vector<VertexConstraint>& constraints,
                                            As2DAsPossibleSolver& solver, Diagnostics& diag);

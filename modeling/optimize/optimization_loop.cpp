@@ -66,7 +66,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
     Diagnostics unsolved;  // the solver's reason, reported as the loop's warning
     auto stopHere = [&](const char* system) {
       diag.warning(Code::LoopStopped, std::string("The ") + system + " system could not be solved at iteration " + std::to_string(it + 1) +
-                                          " (" + unsolved.errors.front().message + "); the model is the best before it.");
+                                          "; the model is the best before it. " + firstMessage(unsolved));
       setVertexPositions(M.mesh, before);
     };
     StageClock clock;

@@ -27,8 +27,8 @@ bool snapExtent(std::vector<Eigen::Vector2d>& points, int axis, double lo, doubl
 // each unpaired stroke of that type there (a candidate partner; `id` is the stroke's).
 struct PartnerExtent {
   std::string id;
-  View view;                     // the view it is drawn in
-  int canvas_axis;               // the shared axis as a coordinate of `view`'s canvas: 0 u, 1 v
+  View view;                     // the other view, where the partner is drawn
+  int canvas_axis;               // the shared axis as a coordinate of the drawing view's canvas: 0 u, 1 v
   double lo, hi;                 // its extent along it
   std::vector<double> vertices;  // its points' coordinates along it
 };

@@ -394,7 +394,10 @@ class TestFlatten : public QObject {
     // Every file there has its outcome here: a new finding gets a row.
     const QStringList files = QDir(QString(SKETCHFOLD_TEST_DATA) + "/regression-models").entryList(QDir::Files);
     QCOMPARE(static_cast<size_t>(files.size()), outcome.size());
-    for (const QString& f : files) QTest::newRow(qPrintable(f)) << f << outcome.at(f);
+    for (const QString& f : files) {
+      QVERIFY2(outcome.count(f), qPrintable(f + " has no row"));
+      QTest::newRow(qPrintable(f)) << f << outcome.at(f);
+    }
   }
   void foundCrashesStayFixed() {
     QFETCH(QString, file);
@@ -402,6 +405,7 @@ class TestFlatten : public QObject {
     const QString path = QString(SKETCHFOLD_TEST_DATA) + "/regression-models/" + file;
     QTemporaryDir out;
     const int status = runCli({"flatten", path, "-o", out.path(), "--quiet"});
+    QVERIFY(QFile::exists(out.filePath("report.json")));
     const Json report = readJson(out.filePath("report.json"));
     if (refused.isEmpty()) {
       QCOMPARE(status, 0);

@@ -302,6 +302,14 @@ class TestReplay : public QObject {
     const QString error = imported.at(1).at(1).toString();
     QVERIFY2(error.contains("line 2"), qPrintable(error));
     QCOMPARE(window_->lastFlattening(), r);
+    // A project opened while a model is imported is what stays on show: the import is dropped.
+    QVERIFY(window_->importModel(dir_.filePath("tube.obj")));
+    QString open_error;
+    QVERIFY2(window_->openProject(QString::fromStdString(test::examplePath("box")), open_error), qPrintable(open_error));
+    QVERIFY(imported.wait(60000));
+    QVERIFY(!imported.at(2).at(0).toBool());
+    QVERIFY2(imported.at(2).at(1).toString().contains("Another project was opened"), qPrintable(imported.at(2).at(1).toString()));
+    QVERIFY(!window_->lastFlattening());
   }
 
   void undoRedo() {

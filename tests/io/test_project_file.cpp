@@ -228,7 +228,15 @@ class TestProjectFile : public QObject {
     QCOMPARE(diag.errors.size(), size_t(1));
     QCOMPARE(diag.errors[0].code, Code::Io);
     QVERIFY2(diag.errors[0].message.find(nowhere) != std::string::npos, diag.errors[0].message.c_str());
-    QVERIFY(!QFile::exists(QString::fromStdString(nowhere + ".saving")));
+    // A target that cannot be replaced (a folder of that name): the temporary file is written
+    // and then removed, and the folder stays.
+    const QString folder = dir.filePath("taken.sfold");
+    QVERIFY(QDir().mkdir(folder));
+    QVERIFY(!io::writeProject(*a.project, folder.toStdString(), diag));
+    QCOMPARE(diag.errors.size(), size_t(2));
+    QVERIFY2(diag.errors[1].message.find(folder.toStdString()) != std::string::npos, diag.errors[1].message.c_str());
+    QVERIFY(!QFile::exists(folder + ".saving"));
+    QVERIFY(QFileInfo(folder).isDir());
   }
 
   void missingFileIsAnError() {

@@ -202,7 +202,9 @@ class TestOptimizationLoop : public QObject {
     QVERIFY(loop.history.empty());
     QCOMPARE(diag.warnings.size(), size_t(1));
     QCOMPARE(std::string(codeName(diag.warnings[0].code)), std::string("loop-stopped"));
-    QVERIFY(diag.warnings[0].message.find("iteration 1") != std::string::npos);
+    const std::string& message = diag.warnings[0].message;
+    QVERIFY2(message.find("iteration 1") != std::string::npos, message.c_str());
+    QVERIFY2(message.find("has no finite solution") != std::string::npos, message.c_str());  // the solver's reason
     for (auto v : model.mesh.vertices()) QCOMPARE(model.mesh.point(v), r.tessellation.mesh.mesh.point(v));
   }
 };

@@ -1,7 +1,7 @@
 // The silhouette stages on their own, on the tessellated hull of a box [-30, 30] x [-20, 20] x
 // [0, 30] (x right, y depth, z up), where every outline and every hull position is known exactly: the projection's area,
-// zippering's s-edges (on their outline, the most protruding chosen), silhouette matching (the
-// s-edges back on their outlines to 1e-6 mm, the held vertices where they were), the pull-back
+// zippering's s-edges (on their outline, the most protruding chosen), silhouette matching (a
+// moved model back onto the hull to 1e-6 mm, free vertices too), the pull-back
 // of a protrusion and the solver's gauge.
 #include "hull/visual_hull.h"
 #include "silhouette/projection.h"
@@ -13,6 +13,8 @@
 #include "tessellate/tessellation.h"
 
 #include <QtTest/QtTest>
+
+#include <set>
 
 using namespace sf;
 using namespace sf::test;
@@ -138,36 +140,38 @@ class TestSilhouetteMatching : public QObject {
   }
 
   void matchingPutsTheSEdgesBackOnTheirOutlines() {
-    // The draft grown by 10 % about the box's centre: everything lies beyond the outlines.
+    // The draft moved by (3, -2, 4) mm: the s-edges go back to their hull positions in their
+    // views' coordinates, and as the moved mesh has the hull's shape (the identity targets' rest),
+    // every other vertex follows them onto the hull too, to 1e-6 mm.
     const Tessellation& t = boxTessellation();
     const TriMesh& H = t.mesh.mesh;
-    std::vector<Eigen::Vector3d> grown = t.hull_position;
-    const Eigen::Vector3d centre(0, 0, kH / 2);
-    for (auto& p : grown) p = centre + 1.1 * (p - centre);
-    const TriMesh M = withPositions(H, grown);
-    const auto selection = SilhouetteCandidates(box(), H).select(grown);
+    std::vector<Eigen::Vector3d> moved = t.hull_position;
+    for (auto& p : moved) p += Eigen::Vector3d(3, -2, 4);
+    const TriMesh M = withPositions(H, moved);
+    const auto selection = SilhouetteCandidates(box(), H).select(moved);
     As2DAsPossibleSolver solver;
     Diagnostics diag;
     const auto matched = matchSilhouettes(solver, M, H, selection, t.constraints, diag);
     QVERIFY(matched.has_value());
     QVERIFY(diag.errors.empty());
-    // Each s-edge end has its view's two canvas coordinates of the hull, to 1e-6 mm.
-    double worst = 0;
+    std::set<int> held;
     for (const StrokeSelection& s : selection)
-      for (const SilhouetteEdge& e : s.edges)
-        for (int v : {e.a, e.b}) {
-          const ViewFrame frame = ViewFrame::of(s.stroke.view);
-          worst = std::max(worst, (frame.toCanvas((*matched)[static_cast<size_t>(v)]) - frame.toCanvas(t.hull_position[static_cast<size_t>(v)])).norm());
-        }
-    QVERIFY2(worst <= 1e-6, qPrintable(QString::number(worst)));
-    // A vertex the tessellation fixes (the box's corner lines) is at its target.
-    int fixed = 0;
-    for (size_t v = 0; v < t.constraints.size(); ++v)
-      if (t.constraints[v].kind == VertexConstraint::Kind::Fixed) {
-        QVERIFY(((*matched)[v] - t.constraints[v].target).norm() <= 1e-9);
-        ++fixed;
-      }
-    QVERIFY(fixed > 0);
+      for (const SilhouetteEdge& e : s.edges) held.insert(e.a), held.insert(e.b);
+    double worst_free = 0;
+    int free = 0;
+    for (size_t v = 0; v < moved.size(); ++v) {
+      if (held.count(static_cast<int>(v)) || t.constraints[v].kind != VertexConstraint::Kind::Free) continue;
+      worst_free = std::max(worst_free, ((*matched)[v] - t.hull_position[v]).norm());
+      ++free;
+    }
+    QVERIFY(free > 20);
+    QVERIFY2(worst_free <= 1e-6, qPrintable(QString::number(worst_free)));
+    // With no s-edge and no constraint, only the gauge holds it (one vertex where it is): the
+    // mesh stays where it was moved: the pull above comes from the s-edges and the corner lines.
+    std::vector<VertexConstraint> none(t.constraints.size());
+    const auto adrift = matchSilhouettes(solver, M, H, {}, none, diag);
+    QVERIFY(adrift.has_value());
+    for (size_t v = 0; v < moved.size(); ++v) QVERIFY(((*adrift)[v] - moved[v]).norm() <= 1e-6);
   }
 
   void aProtrusionIsPulledBackInside() {

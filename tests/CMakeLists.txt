@@ -41,6 +41,7 @@ sketchfold_test(test_cutting modeling/cutting/test_cutting.cpp)
 sketchfold_test(test_cli app/test_cli.cpp)
 add_dependencies(test_cli sketchfold-cli)
 sketchfold_test(test_flatten app/test_flatten.cpp)
+sketchfold_test(test_headless_display app/test_headless_display.cpp ${CMAKE_SOURCE_DIR}/app/cli/headless_display.cpp)
 add_dependencies(test_flatten sketchfold-cli)
 target_link_libraries(test_cli PRIVATE Qt6::Gui)
 

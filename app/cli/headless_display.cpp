@@ -6,6 +6,7 @@
 #include <optional>
 #include <cstdlib>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -27,8 +28,12 @@ bool HeadlessDisplay::startPrivateXvfb(std::string& why) {
     why = "no pipe to start Xvfb";
     return false;
   }
+  const pid_t parent = getpid();
   xvfb_ = fork();
   if (xvfb_ == 0) {
+    // A CLI that dies without its destructor (killed, aborted) takes its Xvfb with it.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(127);  // it died before the line above
     close(fds[0]);
     const std::string fd = std::to_string(fds[1]);
     // Xvfb's own messages would only confuse the CLI's stderr.

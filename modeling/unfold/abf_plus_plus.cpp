@@ -21,6 +21,11 @@ using Sparse = Eigen::SparseMatrix<double>;
 // at the edge of the feasible range, where the Newton steps stall.
 constexpr double kMinOptimalAngle = M_PI / 180;
 
+// A damped step shorter than this is a stall (see the Newton loop), and the angles a full step
+// takes instead are kept this far (radians) inside (0, pi).
+constexpr double kStalledStep = 1e-2;
+constexpr double kClampedAngle = 1e-3;
+
 struct Wheel {
   std::vector<int> interior;  // interior vertex -> mesh vertex
   std::vector<int> row_of;    // mesh vertex -> interior index, or -1
@@ -242,7 +247,7 @@ class ReducedSystem {
 
 // The longest step along dalpha (at most 1) by which no angle loses more than 90 % of its
 // distance to 0 or to pi: sin stays positive and the wheel constraint smooth on badly shaped
-// triangles.
+// triangles. (A stall below kStalledStep is handled by the Newton loop.)
 double dampedStep(const Eigen::VectorXd& alpha, const Eigen::VectorXd& dalpha) {
   double step = 1;
   for (Eigen::Index a = 0; a < alpha.size(); ++a) {
@@ -324,8 +329,15 @@ AbfResult abfPlusPlus(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, cons
       dlambda1(f) = (y.segment<3>(3 * f).sum() + c1(f) - u.segment<3>(3 * f).sum()) / d(f);
       dalpha.segment<3>(3 * f) = y.segment<3>(3 * f) - inv_hessian.segment<3>(3 * f) * dlambda1(f) - u.segment<3>(3 * f);
     }
-    const double step = dampedStep(alpha, dalpha);
+    // Where the direction drives an angle through 0 or pi, the damped steps shrink tenfold each
+    // time and the iteration stalls (a pouch sat at a residual of 1 for 300 steps and fell back
+    // to LSCM, which turned 43 triangles over): the full step is taken instead, the angles
+    // clamped inside (0, pi).
+    double step = dampedStep(alpha, dalpha);
+    const bool stalled = step < kStalledStep;
+    if (stalled) step = 1;
     alpha += step * dalpha;
+    if (stalled) alpha = alpha.cwiseMax(kClampedAngle).cwiseMin(M_PI - kClampedAngle);
     lambda_tri += step * dlambda1;
     lambda2 += step * dlambda2;
   }

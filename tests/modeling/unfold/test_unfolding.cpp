@@ -257,9 +257,10 @@ class TestUnfolding : public QObject {
   }
 
   void nearlyConvergedAbfIsLaidOut() {
-    // A generated backpack (from the corpus): ABF++ stops after 14 Newton steps at a residual of
-    // 2e-6 rad, its system singular where a sliver's angle heads for zero. Its angles are laid
-    // out: CGAL's LSCM, which took over, turned 48 triangles over.
+    // A generated backpack (from the corpus): ABF++ used to stop after 14 Newton steps at a
+    // residual of 2e-6 rad, its system singular where a sliver's angle heads for zero, and CGAL's
+    // LSCM, which took over, turned 48 triangles over. Its angles are laid out: nearly converged
+    // ones by the residual allowed for layout, and now (a stalled step taken whole) converged.
     const PipelineResult r = runPipeline(test::loadRegression("backpack-abf-stops-short.sfold"), {});
     QVERIFY(r.ok);
     for (const Diagnostic& d : r.unfolding.diag.warnings) QVERIFY2(d.code != Code::UnfoldFallback, d.message.c_str());
@@ -268,6 +269,22 @@ class TestUnfolding : public QObject {
     qInfo("%s: %d Newton steps, %d triangles turned over", p.name.c_str(), p.newton_iterations, p.figures.flipped_triangles);
     QCOMPARE(p.method, std::string("abf++"));
     QVERIFY(p.figures.flipped_triangles <= 1);
+  }
+
+  void aStalledAbfStepIsTakenWholeAndClamped() {
+    // A generated clutch (from the corpus): its Newton direction drove an angle through 0, the
+    // damped steps shrank to nothing (residual 0.97 for 300 steps), and CGAL's LSCM, which took
+    // over, turned 52 triangles over. With the stalled step taken whole and the angles clamped,
+    // ABF++ converges and no triangle turns over.
+    const PipelineResult r = runPipeline(test::loadRegression("clutch-abf-stall.sfold"), {});
+    QVERIFY(r.ok);
+    for (const Diagnostic& d : r.unfolding.diag.warnings) QVERIFY2(d.code != Code::UnfoldFallback, d.message.c_str());
+    QCOMPARE(r.unfolding.patterns.size(), size_t(1));
+    const Pattern& p = r.unfolding.patterns[0];
+    qInfo("%s: %d Newton steps", p.name.c_str(), p.newton_iterations);
+    QCOMPARE(p.method, std::string("abf++"));
+    QCOMPARE(p.figures.flipped_triangles, 0);
+    QCOMPARE(p.figures.self_overlap, false);
   }
 
   void examplesGiveCleanPatterns() {

@@ -256,35 +256,29 @@ class TestUnfolding : public QObject {
     }
   }
 
-  void nearlyConvergedAbfIsLaidOut() {
-    // A generated backpack (from the corpus): ABF++ used to stop after 14 Newton steps at a
-    // residual of 2e-6 rad, its system singular where a sliver's angle heads for zero, and CGAL's
-    // LSCM, which took over, turned 48 triangles over. Its angles are laid out: nearly converged
-    // ones by the residual allowed for layout, and now (a stalled step taken whole) converged.
-    const PipelineResult r = runPipeline(test::loadRegression("backpack-abf-stops-short.sfold"), {});
+  void corpusPanelsThatFellBackAreFlattenedByAbf_data() {
+    // Generated designs (from the corpus) whose one panel ABF++ once left to CGAL's LSCM, which
+    // turned triangles over.
+    QTest::addColumn<QString>("file");
+    // ABF++ stopped after 14 Newton steps at a residual of 2e-6 rad, its system singular where a
+    // sliver's angle heads for zero (LSCM: 48 triangles over). Angles that close are laid out;
+    // with stalled steps taken whole (below) it now converges.
+    QTest::newRow("backpack, nearly converged") << "backpack-abf-stops-short.sfold";
+    // The Newton direction drove an angle through 0 and the damped steps shrank to nothing
+    // (residual 0.97 for 300 steps; LSCM: 52 over). The stalled step is taken whole, clamped.
+    QTest::newRow("clutch, stalled") << "clutch-abf-stall.sfold";
+  }
+  void corpusPanelsThatFellBackAreFlattenedByAbf() {
+    QFETCH(QString, file);
+    const PipelineResult r = runPipeline(test::loadRegression(file.toStdString()), {});
     QVERIFY(r.ok);
     for (const Diagnostic& d : r.unfolding.diag.warnings) QVERIFY2(d.code != Code::UnfoldFallback, d.message.c_str());
     QCOMPARE(r.unfolding.patterns.size(), size_t(1));
     const Pattern& p = r.unfolding.patterns[0];
     qInfo("%s: %d Newton steps, %d triangles turned over", p.name.c_str(), p.newton_iterations, p.figures.flipped_triangles);
     QCOMPARE(p.method, std::string("abf++"));
-    QVERIFY(p.figures.flipped_triangles <= 1);
-  }
-
-  void aStalledAbfStepIsTakenWholeAndClamped() {
-    // A generated clutch (from the corpus): its Newton direction drove an angle through 0, the
-    // damped steps shrank to nothing (residual 0.97 for 300 steps), and CGAL's LSCM, which took
-    // over, turned 52 triangles over. With the stalled step taken whole and the angles clamped,
-    // ABF++ converges and no triangle turns over.
-    const PipelineResult r = runPipeline(test::loadRegression("clutch-abf-stall.sfold"), {});
-    QVERIFY(r.ok);
-    for (const Diagnostic& d : r.unfolding.diag.warnings) QVERIFY2(d.code != Code::UnfoldFallback, d.message.c_str());
-    QCOMPARE(r.unfolding.patterns.size(), size_t(1));
-    const Pattern& p = r.unfolding.patterns[0];
-    qInfo("%s: %d Newton steps", p.name.c_str(), p.newton_iterations);
-    QCOMPARE(p.method, std::string("abf++"));
     QCOMPARE(p.figures.flipped_triangles, 0);
-    QCOMPARE(p.figures.self_overlap, false);
+    QVERIFY(!p.figures.self_overlap);
   }
 
   void examplesGiveCleanPatterns() {

@@ -22,7 +22,8 @@ using Sparse = Eigen::SparseMatrix<double>;
 constexpr double kMinOptimalAngle = M_PI / 180;
 
 // A damped step shorter than this is a stall (see the Newton loop), and the angles a full step
-// takes instead are kept this far (radians) inside (0, pi).
+// takes instead are kept this far (radians) inside (0, pi): clamped at 1 degree, like the
+// optimal angles, two of the five corpus panels it rescues fell back to LSCM again.
 constexpr double kStalledStep = 1e-2;
 constexpr double kClampedAngle = 1e-3;
 

@@ -1,7 +1,7 @@
 #include "io/atomic_file.h"
 
-#include <filesystem>
 #include <cerrno>
+#include <filesystem>
 #include <fstream>
 #include <system_error>
 
@@ -29,12 +29,16 @@ bool writeFileAtomically(const std::string& path, const std::string& content, Di
       return cannotWrite(diag, path, "the write failed (disk full?)");
     }
   }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return cannotWrite(diag, path, ec.message());
-  }
-  return true;
+  return replaceWithTemporary(tmp.string(), path, diag);
+}
+
+bool replaceWithTemporary(const std::string& tmp, const std::string& path, Diagnostics& diag) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (!ec) return true;
+  const std::string why = ec.message();
+  std::filesystem::remove(tmp, ec);
+  return cannotWrite(diag, path, why);
 }
 
 }  // namespace sf::io

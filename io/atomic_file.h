@@ -13,6 +13,10 @@ namespace sf::io {
 // `path` or beside it then (an earlier file at `path` is kept as it was).
 bool writeFileAtomically(const std::string& path, const std::string& content, Diagnostics& diag);
 
+// Moves the finished temporary file `tmp` over `path`. False, `tmp` removed and a Code::Io error
+// in `diag`, when the rename fails (writers that cannot write through a stream, VTK's, use it).
+bool replaceWithTemporary(const std::string& tmp, const std::string& path, Diagnostics& diag);
+
 // Adds the Code::Io error "Cannot write '<path>': <reason>." and returns false.
 bool cannotWrite(Diagnostics& diag, const std::string& path, const std::string& reason);
 

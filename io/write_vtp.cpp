@@ -91,10 +91,7 @@ bool writeVtp(const ModelMesh& model, const Sketch& sketch, const std::vector<do
     std::filesystem::remove(tmp, ec);
     return cannotWrite(diag, path, "VTK's XML writer failed");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return cannotWrite(diag, path, ec.message());
-  return true;
+  return replaceWithTemporary(tmp, path, diag);
 }
 
 }  // namespace sf::io

@@ -1,6 +1,7 @@
 #include "app/render/render_errormap.h"
 
 #include "app/render/errormap_scene.h"
+#include "io/atomic_file.h"
 #include "io/write_vtp.h"
 
 #include <X11/Xlib.h>
@@ -50,13 +51,16 @@ bool renderErrorMap(const ModelMesh& model, const Sketch& sketch, const std::vec
   writer->SetCompressionLevel(1);  // zlib's fastest: 2x the bytes of level 5 and a tenth of its time
   writer->SetInputConnection(grab->GetOutputPort());
   writer->Write();
-  std::error_code ec;
-  std::string failed;
-  if (writer->GetErrorCode() != 0) failed = "VTK's PNG writer failed";
-  else if (std::filesystem::rename(tmp, path, ec); ec) failed = ec.message();
-  if (failed.empty()) return true;
-  std::filesystem::remove(tmp, ec);
-  diag.warning(Code::ErrorMapNotRendered, "Cannot write '" + path + "': " + failed + ".");
+  // The writers' Code::Io error, reported as this optional output's warning.
+  Diagnostics failed;
+  if (writer->GetErrorCode() != 0) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    io::cannotWrite(failed, path, "VTK's PNG writer failed");
+  } else if (io::replaceWithTemporary(tmp, path, failed)) {
+    return true;
+  }
+  diag.warning(Code::ErrorMapNotRendered, firstMessage(failed));
   return false;
 }
 

@@ -4,6 +4,7 @@
 #include "io/pattern_sheet.h"
 #include "app/render/write_pdf.h"
 #include "io/write_patterns.h"
+#include "io/write_vtp.h"
 #include "support/examples.h"
 
 #include <QGuiApplication>
@@ -184,6 +185,27 @@ class TestWritePatterns : public QObject {
     // Points (1/72 inch); Qt rounds the page to whole points, 0.35 mm at most.
     QVERIFY2(std::abs(m.captured(1).toDouble() / 72 * 25.4 - sheet_.width_mm) < 0.36, qPrintable(m.captured(1)));
     QVERIFY2(std::abs(m.captured(2).toDouble() / 72 * 25.4 - sheet_.height_mm) < 0.36, qPrintable(m.captured(2)));
+  }
+
+  void aFailedWriteLeavesNoTemporaryFile() {
+    // Targets that cannot be replaced (a folder of that name): every writer refuses with a
+    // Code::Io error naming the target, and nothing is left beside it.
+    const PipelineResult& r = test::exampleResult("boot");
+    for (const char* name : {"taken.vtp", "taken.svg", "taken.pdf"}) {
+      const QString target = dir_.filePath(name);
+      QVERIFY(QDir().mkdir(target));
+      Diagnostics diag;
+      const std::string path = target.toStdString();
+      const bool written = QString(name).endsWith(".vtp") ? io::writeVtp(r.model, r.sketch, r.developability.defect_deg_per_m2, path, diag)
+                           : QString(name).endsWith(".svg") ? io::writePatternsSvg(sheet_, path, diag)
+                                                            : render::writePatternsPdf(sheet_, path, diag);
+      QVERIFY2(!written, name);
+      QCOMPARE(diag.errors.size(), size_t(1));
+      QCOMPARE(diag.errors[0].code, Code::Io);
+      QVERIFY2(diag.errors[0].message.find(path) != std::string::npos, diag.errors[0].message.c_str());
+      QVERIFY2(QDir(dir_.path()).entryList({QString(name) + "*"}, QDir::Files | QDir::Hidden).isEmpty(), name);
+      QVERIFY(QFileInfo(target).isDir());
+    }
   }
 
  private:

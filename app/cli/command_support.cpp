@@ -28,7 +28,7 @@ std::optional<std::string> prepareOutputFolder(const std::string& out_dir) {
 int finishWithReport(const nlohmann::ordered_json& report, const std::string& path, int status) {
   Diagnostics diag;
   if (io::writeReport(report, path, diag)) return status;
-  std::cerr << "error: " << diag.errors.front().message << "\n";
+  std::cerr << "error: " << firstMessage(diag) << "\n";
   return 1;
 }
 

@@ -18,6 +18,7 @@ void Document::reset() {
   for (View v : kAllViews) project_.sketch.view(v).present = true;
   path_.clear();
   undo_.clear();
+  ++generation_;
   emit changed();
 }
 
@@ -32,6 +33,7 @@ bool Document::load(const QString& path, QString& error) {
   for (View v : kAllViews) project_.sketch.view(v).present = true;
   path_ = path;
   undo_.clear();
+  ++generation_;
   emit changed();
   return true;
 }
@@ -55,7 +57,7 @@ bool Document::save(const QString& path, QString& error) {
 bool Document::writeCopy(const QString& path, QString& error) const {
   Diagnostics diag;
   if (io::writeProject(project_, path.toStdString(), diag)) return true;
-  error = QString::fromStdString(diag.errors.front().message);
+  error = QString::fromStdString(firstMessage(diag));
   return false;
 }
 

@@ -26,6 +26,9 @@ class Document : public QObject {
   bool load(const QString& path, QString& error);      // error names the field or stroke at fault
   bool save(const QString& path, QString& error);      // atomic; the stack is marked clean
   bool writeCopy(const QString& path, QString& error) const;  // autosave: the document stays as it is
+  // How many projects this document has held: reset() and a load() that succeeds begin another
+  // (work started on one, such as an import, is not shown over the next).
+  int generation() const { return generation_; }
 
   // For the undo commands only: the sketch to change, then notify().
   Sketch& editableSketch() { return project_.sketch; }
@@ -41,6 +44,7 @@ class Document : public QObject {
   io::Project project_;
   QString path_;
   QUndoStack undo_;
+  int generation_ = 0;
 };
 
 }  // namespace sf::gui

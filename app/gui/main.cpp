@@ -41,30 +41,29 @@ int main(int argc, char** argv) {
       if (!screenshot.isEmpty()) return 2;
     }
   }
+  // Let the views repaint with the result before grabbing the window.
+  auto grab = [&] {
+    QTimer::singleShot(500, &window, [&] {
+      const bool saved = window.grab().save(screenshot);
+      if (!saved) std::fprintf(stderr, "error: cannot write %s\n", qPrintable(screenshot));
+      window.document()->undoStack()->setClean();
+      QApplication::exit(saved ? 0 : 1);
+    });
+  };
   if (model) {
     // The import runs in the background; its refusal is told here as a project's would be.
-    QObject::connect(&window, &sf::gui::MainWindow::importFinished, &window, [&](bool ok, const QString& error) {
-      if (ok) return;
+    QObject::connect(&window, &sf::gui::MainWindow::importFinished, &window, [&, grab](bool ok, const QString& error) {
+      if (ok) {
+        if (!screenshot.isEmpty()) grab();  // imported: nothing to run
+        return;
+      }
       std::fprintf(stderr, "error: %s\n", qPrintable(error));
       if (!screenshot.isEmpty()) QApplication::exit(2);
     });
     window.importModel(project);
-  }
-  if (!screenshot.isEmpty()) {
-    // Let the views repaint with the result before grabbing the window.
-    auto grab = [&] {
-      QTimer::singleShot(500, &window, [&] {
-        const bool saved = window.grab().save(screenshot);
-        if (!saved) std::fprintf(stderr, "error: cannot write %s\n", qPrintable(screenshot));
-        window.document()->undoStack()->setClean();
-        QApplication::exit(saved ? 0 : 1);
-      });
-    };
+  } else if (!screenshot.isEmpty()) {
     QObject::connect(&window, &sf::gui::MainWindow::runFinished, &window, grab);
-    QObject::connect(&window, &sf::gui::MainWindow::importFinished, &window, [grab](bool ok) {
-      if (ok) grab();  // imported: nothing to run
-    });
-    if (!model) QTimer::singleShot(300, &window, [&] {
+    QTimer::singleShot(300, &window, [&] {
       window.fitCanvases();
       window.runModel();
     });

@@ -132,9 +132,7 @@ MainWindow::~MainWindow() { runner_.cancel(); }
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("&New", QKeySequence::New, this, [this] {
-    if (!confirmDiscard()) return;
-    doc_.reset();
-    ++projects_opened_;
+    if (confirmDiscard()) doc_.reset();
   });
   file->addAction("&Open…", QKeySequence::Open, this, &MainWindow::open);
   recent_ = file->addMenu("Open &recent");

@@ -107,8 +107,7 @@ class MainWindow : public QMainWindow {
   Document doc_;
   PipelineRunner runner_;
   ModelImporter importer_;
-  int projects_opened_ = 0;    // projects opened or begun: an import that ends after one is not shown
-  int import_started_at_ = 0;  // projects_opened_ when the import going on began
+  int import_generation_ = 0;  // the document's generation when the import going on began
   SeamProposals proposals_{&doc_};
   LivePreview preview_{&doc_};
   std::shared_ptr<const PipelineResult> result_;

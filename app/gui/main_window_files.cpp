@@ -21,7 +21,6 @@ namespace sf::gui {
 
 bool MainWindow::openProject(const QString& path, QString& error) {
   if (!doc_.load(path, error)) return false;
-  ++projects_opened_;
   result_.reset();
   imported_.reset();
   flattened_.reset();
@@ -57,14 +56,14 @@ bool MainWindow::setBackground(View view, const QString& image_path, QString& er
 
 bool MainWindow::importModel(const QString& path) {
   if (!importer_.start(path)) return false;
-  import_started_at_ = projects_opened_;
+  import_generation_ = doc_.generation();
   statusBar()->showMessage("Importing " + QFileInfo(path).fileName() + "…");
   return true;
 }
 
 void MainWindow::onImported(const QString& path, std::shared_ptr<io::ImportedFlattening> run) {
   constexpr double kThreshold = kDefaultDevelopableThreshold_deg_per_m2;  // a model file has no settings
-  if (projects_opened_ != import_started_at_) {
+  if (doc_.generation() != import_generation_) {
     // A project opened (or a new one begun) while the model was imported: it is what the
     // designer works on now, and the import is not shown over it.
     statusBar()->showMessage("Import of " + QFileInfo(path).fileName() + " dropped: another project was opened meanwhile");

@@ -21,7 +21,6 @@ class ModelImporter : public QObject {
 
   // Starts importing `path`; false (nothing started) while an import is going on.
   bool start(const QString& path);
-  bool busy() const { return worker_ != nullptr; }
 
  signals:
   void progress(QString line);

@@ -286,7 +286,7 @@ class TestReplay : public QObject {
     QSignalSpy imported(window_.get(), &gui::MainWindow::importFinished);
     QVERIFY(window_->importModel(dir_.filePath("tube.obj")));
     QVERIFY(!window_->importModel(dir_.filePath("tube.obj")));
-    QVERIFY(imported.wait(60000));
+    QVERIFY(imported.wait(test::waitMs(60000)));
     QVERIFY2(imported.at(0).at(0).toBool(), qPrintable(imported.at(0).at(1).toString()));
     const FlattenResult* r = window_->lastFlattening();
     QVERIFY(r && r->ok && !window_->lastResult());
@@ -297,7 +297,7 @@ class TestReplay : public QObject {
     // A broken file is refused with the line at fault, and the shown model stays.
     std::ofstream(dir_.filePath("broken.obj").toStdString()) << "v 0 0 0\nf 1 2 3\n";
     QVERIFY(window_->importModel(dir_.filePath("broken.obj")));
-    QVERIFY(imported.wait(60000));
+    QVERIFY(imported.wait(test::waitMs(60000)));
     QVERIFY(!imported.at(1).at(0).toBool());
     const QString error = imported.at(1).at(1).toString();
     QVERIFY2(error.contains("line 2"), qPrintable(error));
@@ -306,7 +306,7 @@ class TestReplay : public QObject {
     QVERIFY(window_->importModel(dir_.filePath("tube.obj")));
     QString open_error;
     QVERIFY2(window_->openProject(QString::fromStdString(test::examplePath("box")), open_error), qPrintable(open_error));
-    QVERIFY(imported.wait(60000));
+    QVERIFY(imported.wait(test::waitMs(60000)));
     QVERIFY(!imported.at(2).at(0).toBool());
     QVERIFY2(imported.at(2).at(1).toString().contains("Another project was opened"), qPrintable(imported.at(2).at(1).toString()));
     QVERIFY(!window_->lastFlattening());

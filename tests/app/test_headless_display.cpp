@@ -1,6 +1,7 @@
 // The CLI's private X server: started for the rendering, gone with the object, and gone too when
 // the process dies without running its destructors (a killed or aborted CLI).
 #include "app/cli/headless_display.h"
+#include "support/time_scale.h"
 
 #include <QtTest/QtTest>
 
@@ -17,13 +18,9 @@ namespace {
 // The socket an X server on DISPLAY `display` (":N") listens on.
 QString socketOf(const std::string& display) { return "/tmp/.X11-unix/X" + QString::fromStdString(display.substr(1)); }
 
-// Waits up to `ms` for the file to be gone.
+// Waits up to `ms` (scaled like every wait of the tests) for the file to be gone.
 bool goneWithin(const QString& file, int ms) {
-  for (int waited = 0; waited < ms; waited += 50) {
-    if (!QFile::exists(file)) return true;
-    QThread::msleep(50);
-  }
-  return !QFile::exists(file);
+  return QTest::qWaitFor([&] { return !QFile::exists(file); }, test::waitMs(ms));
 }
 
 }  // namespace

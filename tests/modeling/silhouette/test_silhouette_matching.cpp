@@ -40,18 +40,6 @@ const Tessellation& boxTessellation() {
   return t;
 }
 
-std::vector<Eigen::Vector3d> positions(const TriMesh& m) {
-  std::vector<Eigen::Vector3d> out;
-  for (auto v : m.vertices()) out.push_back(toEigen(m.point(v)));
-  return out;
-}
-
-TriMesh withPositions(TriMesh m, const std::vector<Eigen::Vector3d>& p) {
-  for (auto v : m.vertices()) m.set_point(v, {p[v.idx()].x(), p[v.idx()].y(), p[v.idx()].z()});
-  m.update_normals();
-  return m;
-}
-
 // How far outside the stroke's outline a point projects in the stroke's view (canvas mm; <= 0
 // inside).
 double beyondOutline(const StrokeRef& stroke, const Eigen::Vector3d& p) {
@@ -106,8 +94,7 @@ class TestSilhouetteMatching : public QObject {
                        .norm();
       }
       // The edges overlap and cover the outline: together at least its perimeter.
-      double perimeter = 0;
-      for (size_t k = 0; k < stroke.points.size(); ++k) perimeter += (stroke.points[(k + 1) % stroke.points.size()] - stroke.points[k]).norm();
+      const double perimeter = PolylineArclength(stroke.points, true).total();
       QVERIFY2(spanned >= perimeter - 1e-6, qPrintable(QString("%1: %2 of %3 mm").arg(id.c_str()).arg(spanned).arg(perimeter)));
     }
   }
@@ -147,7 +134,8 @@ class TestSilhouetteMatching : public QObject {
     const TriMesh& H = t.mesh.mesh;
     std::vector<Eigen::Vector3d> moved = t.hull_position;
     for (auto& p : moved) p += Eigen::Vector3d(3, -2, 4);
-    const TriMesh M = withPositions(H, moved);
+    TriMesh M = H;
+    setVertexPositions(M, moved);
     const auto selection = SilhouetteCandidates(box(), H).select(moved);
     As2DAsPossibleSolver solver;
     Diagnostics diag;
@@ -195,14 +183,15 @@ class TestSilhouetteMatching : public QObject {
     QVERIFY(pushed >= 0);
     std::vector<Eigen::Vector3d> draft = t.hull_position;
     draft[static_cast<size_t>(pushed)].x() += 2;
-    TriMesh M = withPositions(H, draft);
+    TriMesh M = H;
+    setVertexPositions(M, draft);
     const StrokeRef front{View::Front, 0}, top{View::Top, 0};
     QVERIFY(beyondOutline(front, draft[static_cast<size_t>(pushed)]) > 1.9);
     As2DAsPossibleSolver solver;
     const int rounds = pullBackProtrusions(solver, M, H, box(), selection, t.constraints, 0.01, 8);
     QVERIFY(rounds >= 1);
     double worst = -1e300;
-    for (const auto& p : positions(M)) worst = std::max({worst, beyondOutline(front, p), beyondOutline(top, p)});
+    for (const auto& p : vertexPositions(M)) worst = std::max({worst, beyondOutline(front, p), beyondOutline(top, p)});
     QVERIFY2(worst <= 0.01, qPrintable(QString::number(worst)));
   }
 

@@ -4,6 +4,7 @@
 #include "sketch/freehand.h"
 #include "sketch/outline.h"
 #include "sketch/stroke_snapping.h"
+#include "sketch/symmetry.h"
 #include "sketch/view_frame.h"
 
 #include <QContextMenuEvent>
@@ -170,7 +171,7 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
   // strokes lie on both sides already, seen through).
   if (doc_->sketch().symmetry == Symmetry::X && view_ != View::Side)
     for (Stroke s : doc_->sketch().view(view_).strokes) {
-      for (auto& q : s.points) q.x() = -q.x();
+      s.points = mirrored(std::move(s.points));
       QPen pen(colourOf(s.type).lighter(160), 1.2, Qt::DotLine);
       p.setPen(pen);
       p.setBrush(Qt::NoBrush);

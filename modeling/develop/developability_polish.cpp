@@ -4,6 +4,7 @@
 #include "develop/polish_constraints.h"
 #include "diagnostics/expects.h"
 #include "sketch/view_frame.h"
+#include "timing/seconds_since.h"
 
 #include <ceres/ceres.h>
 
@@ -377,7 +378,7 @@ PolishResult polishDevelopability(const Sketch& sketch, ModelMesh& model, const 
   const int scales = static_cast<int>(kDefectScales_rad.size());
   int retries = 0, used = 0;  // `used`: iterations of the rounds that stood, against the budget
   for (int round = 0; round < kMaxRounds; ++round) {
-    const double left = options.time_budget_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double left = options.time_budget_s - secondsSince(start);
     if (left <= 0) break;
     const bool last_scale = round >= scales - 1;
     const int iterations = std::min(budget - used, std::max(10, budget / (scales + 1)));

@@ -8,6 +8,7 @@
 #include "mesh/mirror_symmetry.h"
 #include "silhouette/constraint_figures.h"
 #include "silhouette/silhouette_matching.h"
+#include "timing/seconds_since.h"
 
 #include <algorithm>
 #include <chrono>
@@ -101,11 +102,11 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       stopHere("silhouette matching");
       break;
     }
+    symmetrize(*matched, tess.mirror);
     setVertexPositions(M.mesh, *matched);
-    symmetrize(M.mesh, tess.mirror);
     const double percent = measureDevelopability(M, options.threshold_deg_per_m2).percent_developable;
     clock.lap(st.measuring);
-    result.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    result.seconds.push_back(secondsSince(t0));
     result.history.push_back(percent);
     result.iterations = it + 1;
     if (options.progress) {
@@ -113,7 +114,7 @@ LoopResult runOptimizationLoop(const Sketch& sketch, const Tessellation& tess, c
       std::snprintf(line, sizeof line, "iteration %d: %.2f %% developable (%.3f s)", it + 1, percent, result.seconds.back());
       options.progress(line);
     }
-    iterates.push_back({percent, vertexPositions(M.mesh), std::move(selection)});
+    iterates.push_back({percent, std::move(*matched), std::move(selection)});
     if (percent <= best_percent) break;  // stopped improving: keep the best iteration
     best_percent = percent;
   }

@@ -65,7 +65,7 @@ std::optional<Tessellation> tessellateModel(const Sketch& sketch, const ModelMes
     return tess;
   }
   result.diag.warning(Code::NotSymmetric, "The model is not exactly symmetric: its halves could not be meshed apart (" +
-                                              (attempt.errors.empty() ? std::string("no reason given") : attempt.errors.front().message) +
+                                              (attempt.ok() ? std::string("no reason given") : firstMessage(attempt)) +
                                               "), so it is meshed whole.");
   Sketch whole = sketch;
   whole.symmetry = Symmetry::None;
@@ -172,8 +172,8 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
       if (options.time_budget_s > 0)  // the polish ends within what is left of the run's budget
         polish.time_budget_s = std::min(polish.time_budget_s, std::max(0.0, options.time_budget_s - secondsSince(t0)));
       result.polish = polishDevelopability(sketch, polished, result.tessellation.constraints, result.loop.selection, result.folds, polish);
-      symmetrize(polished.mesh, result.tessellation.mirror);
       if (result.polish.ran && !result.polish.folded) {
+        symmetrize(polished.mesh, result.tessellation.mirror);
         const DevelopabilityFigures developability = measureDevelopability(polished, threshold);
         const ConstraintFigures constraints = measureConstraints(sketch, polished, result.loop.selection);
         if (developability.percent_developable > result.loop_percent_developable && !worseConstraints(constraints, result.constraints)) {

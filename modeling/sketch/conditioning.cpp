@@ -53,7 +53,7 @@ Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& d
   conditioning::bordersOntoOutlines(sketch, log, diag);
   conditioning::apexesToSeamEnds(sketch, log);
   conditioning::snapStrokeEnds(sketch, log);
-  sketch = mirrorForSymmetry(std::move(sketch), diag);
+  sketch = mirrorForSymmetry(std::move(sketch));
   report.strokes.clear();
   for (View v : kAllViews)
     for (const Stroke& s : sketch.view(v).strokes) {

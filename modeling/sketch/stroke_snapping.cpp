@@ -25,10 +25,10 @@ std::vector<PartnerExtent> partnerExtents(const Sketch& sketch, View view, Strok
     if (other == view) continue;
     const int world = sharedAxis(view, other);
     const int a = mine.canvasCoordinate(world), b = ViewFrame::of(other).canvasCoordinate(world);
-    PartnerExtent outline{viewName(other), other, a, 1e300, -1e300, {}};
+    PartnerExtent outline{viewName(other), a, 1e300, -1e300, {}};
     for (const Stroke& s : sketch.view(other).strokes) {
       if (s.type != type || !s.pair.empty() || s.points.empty()) continue;
-      PartnerExtent e{s.id, other, a, 1e300, -1e300, {}};
+      PartnerExtent e{s.id, a, 1e300, -1e300, {}};
       for (const auto& p : s.points) {
         e.lo = std::min(e.lo, p[b]), e.hi = std::max(e.hi, p[b]);
         e.vertices.push_back(p[b]);

@@ -27,7 +27,6 @@ bool snapExtent(std::vector<Eigen::Vector2d>& points, int axis, double lo, doubl
 // each unpaired stroke of that type there (a candidate partner; `id` is the stroke's).
 struct PartnerExtent {
   std::string id;
-  View view;                     // the other view, where the partner is drawn
   int canvas_axis;               // the shared axis as a coordinate of the drawing view's canvas: 0 u, 1 v
   double lo, hi;                 // its extent along it
   std::vector<double> vertices;  // its points' coordinates along it

@@ -24,12 +24,6 @@ ClipperLib::Path toPath(const std::vector<Eigen::Vector2d>& points, double u_sig
   return path;
 }
 
-Eigen::Vector2d mirrored(const Eigen::Vector2d& p) { return {-p.x(), p.y()}; }
-std::vector<Eigen::Vector2d> mirrored(std::vector<Eigen::Vector2d> points) {
-  for (auto& p : points) p = mirrored(p);
-  return points;
-}
-
 // The symmetric outline: the x >= 0 half of `outline` united with its mirror image; empty when
 // nothing of it lies at x >= 0.
 std::vector<Eigen::Vector2d> symmetricOutline(const std::vector<Eigen::Vector2d>& outline, double axis_gap_mm) {
@@ -65,10 +59,12 @@ std::vector<Eigen::Vector2d> symmetricOutline(const std::vector<Eigen::Vector2d>
   return out;
 }
 
-bool mirrorWithin(const Stroke& s, double tolerance_mm) {
-  return std::all_of(s.points.begin(), s.points.end(),
-                     [&](const Eigen::Vector2d& p) { return distanceToPolyline(s.points, s.closed, mirrored(p)) <= tolerance_mm; });
+// Every point of `from` within `tolerance_mm` of polyline `to` (closed or open).
+bool allWithin(const std::vector<Eigen::Vector2d>& from, const std::vector<Eigen::Vector2d>& to, bool closed, double tolerance_mm) {
+  return std::all_of(from.begin(), from.end(), [&](const Eigen::Vector2d& p) { return distanceToPolyline(to, closed, p) <= tolerance_mm; });
 }
+
+bool mirrorWithin(const Stroke& s, double tolerance_mm) { return allWithin(mirrored(s.points), s.points, s.closed, tolerance_mm); }
 bool ownMirror(const Stroke& s) { return mirrorWithin(s, kSelfSymmetric_mm); }
 bool nearOwnMirror(const Stroke& s) { return mirrorWithin(s, kSymmetryTolerance_mm); }
 
@@ -108,8 +104,7 @@ Stroke* drawnMirror(std::vector<Stroke>& strokes, size_t i) {
   const Stroke& s = strokes[i];
   const std::vector<Eigen::Vector2d> image = mirrored(s.points);
   auto near = [&](const std::vector<Eigen::Vector2d>& from, const std::vector<Eigen::Vector2d>& to) {
-    return std::all_of(from.begin(), from.end(),
-                       [&](const Eigen::Vector2d& p) { return distanceToPolyline(to, s.closed, p) <= kSymmetryTolerance_mm; });
+    return allWithin(from, to, s.closed, kSymmetryTolerance_mm);
   };
   for (size_t j = 0; j < strokes.size(); ++j) {
     Stroke& t = strokes[j];
@@ -144,7 +139,7 @@ Sketch symmetrizeOutlines(Sketch sketch, Diagnostics& diag) {
   return sketch;
 }
 
-Sketch mirrorForSymmetry(Sketch sketch, Diagnostics& diag) {
+Sketch mirrorForSymmetry(Sketch sketch) {
   if (sketch.symmetry != Symmetry::X) return sketch;
   const double axis_gap = kAxisGap * sketch.settings.target_edge_mm;
   for (View v : {View::Front, View::Top}) {

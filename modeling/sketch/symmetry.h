@@ -21,6 +21,14 @@ namespace sf {
 inline constexpr double kSymmetryTolerance_mm = 1.0;
 inline constexpr const char* kMirrorSuffix = " (mirror)";
 
+// A front or top canvas point's mirror image about u = 0 (world x = 0), and a polyline's, point
+// by point; canvas mm.
+inline Eigen::Vector2d mirrored(const Eigen::Vector2d& p) { return {-p.x(), p.y()}; }
+inline std::vector<Eigen::Vector2d> mirrored(std::vector<Eigen::Vector2d> points) {
+  for (auto& p : points) p = mirrored(p);
+  return points;
+}
+
 // The front and top silhouettes made exactly symmetric (above), outline points within a tenth
 // of the target edge of the axis left out. Conditioning does this right after smoothing traces,
 // so that what it snaps onto an outline (a border drawn along it) lands on the symmetric one. A
@@ -31,8 +39,8 @@ Sketch symmetrizeOutlines(Sketch sketch, Diagnostics& diag);
 // The sketch as a symmetric design models it (unchanged without `symmetry: x`): its features
 // mirrored, its outlines as symmetrizeOutlines left them. The last step of conditioning, whose
 // steps in between keep a symmetric outline symmetric (where one does not, the model is meshed
-// whole: tessellate/mirror_halves.h). Cannot fail; writes nothing to `diag`.
-Sketch mirrorForSymmetry(Sketch sketch, Diagnostics& diag);
+// whole: tessellate/mirror_halves.h). Cannot fail.
+Sketch mirrorForSymmetry(Sketch sketch);
 
 // In a sketch as mirrorForSymmetry made it: the stroke that is `ref`'s mirror image (its copy,
 // or the stroke it copies), or `ref` itself when it is its own (silhouettes, strokes on the

@@ -74,13 +74,15 @@ class Assembler {
       t.hull_position[v.idx()] = points_.position[id];
       t.constraints[v.idx()] = constraintOf(model, v, id);
     }
-    labelPanels(model);
-    if (in_.sketch.symmetry == Symmetry::X)
-      if (const auto source = mirrorPositiveHalf(in_.sketch, t, diag_)) {
-        std::vector<int> global_of(source->size());
-        for (size_t i = 0; i < source->size(); ++i) global_of[i] = global_of_[static_cast<size_t>((*source)[i])];
-        global_of_ = std::move(global_of);
-      }
+    // The mirrored mesh replaces `model` with its own panels; a mesh kept whole is labelled here.
+    const auto source = in_.sketch.symmetry == Symmetry::X ? mirrorPositiveHalf(in_.sketch, t, diag_) : std::nullopt;
+    if (source) {
+      std::vector<int> global_of(source->size());
+      for (size_t i = 0; i < source->size(); ++i) global_of[i] = global_of_[static_cast<size_t>((*source)[i])];
+      global_of_ = std::move(global_of);
+    } else {
+      labelPanels(model);
+    }
     measureAngles(model, t.stats);
     return true;
   }
@@ -93,27 +95,27 @@ class Assembler {
     if (in_.sketch.symmetry != Symmetry::X) return;
     TriMesh& m = model.mesh;
     const double tol = 0.1 * in_.h;
-    auto onCurve = [&](size_t c, const Eigen::Vector3d& p) {
-      const auto& chain = chains_.feature[c];
-      for (size_t k = 0; k + 1 < chain.ids.size(); ++k) {
-        if (!inSymmetryPlane(in_, points_, chain.ids, k)) continue;
-        const Eigen::Vector3d a = points_.position[static_cast<size_t>(chain.ids[k])], b = points_.position[static_cast<size_t>(chain.ids[k + 1])];
+    using Piece = std::pair<Eigen::Vector3d, Eigen::Vector3d>;
+    auto onCurve = [&](const std::vector<Piece>& pieces, const Eigen::Vector3d& p) {
+      return std::any_of(pieces.begin(), pieces.end(), [&](const Piece& ab) {
+        const auto& [a, b] = ab;
         const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
-        if ((a + t * (b - a) - p).norm() <= tol) return true;
-      }
-      return false;
+        return (a + t * (b - a) - p).norm() <= tol;
+      });
     };
     for (size_t c = 0; c < chains_.feature.size(); ++c) {
       const auto& chain = chains_.feature[c];
-      bool any = false;
-      for (size_t k = 0; k + 1 < chain.ids.size() && !any; ++k) any = inSymmetryPlane(in_, points_, chain.ids, k);
-      if (!any) continue;
+      std::vector<Piece> pieces;  // the curve's pieces in the plane
+      for (size_t k = 0; k + 1 < chain.ids.size(); ++k)
+        if (inSymmetryPlane(in_, points_, chain.ids, k))
+          pieces.emplace_back(points_.position[static_cast<size_t>(chain.ids[k])], points_.position[static_cast<size_t>(chain.ids[k + 1])]);
+      if (pieces.empty()) continue;
       const FeatureCurve& fc = in_.features[c];
       for (auto e : m.edges()) {
         const auto h = m.halfedge_handle(e, 0);
         const Eigen::Vector3d p = toEigen(m.point(m.from_vertex_handle(h))), q = toEigen(m.point(m.to_vertex_handle(h)));
         if (model.feature(e).valid() || hull::sideOfSymmetryPlane(p) != 0 || hull::sideOfSymmetryPlane(q) != 0) continue;
-        if (onCurve(c, p) && onCurve(c, q)) model.feature(e) = FeatureTag{fc.stroke, fc.partner, fc.type};
+        if (onCurve(pieces, p) && onCurve(pieces, q)) model.feature(e) = FeatureTag{fc.stroke, fc.partner, fc.type};
       }
     }
   }

@@ -28,12 +28,11 @@ class SegmentMirror {
  private:
   static std::vector<int> imagesOf(const Stroke& st) {
     constexpr double kSame_mm = 1e-9;
-    auto reflected = [](Eigen::Vector2d p) { return Eigen::Vector2d(-p.x(), p.y()); };
     std::vector<int> image(static_cast<size_t>(st.segmentCount()), -1);
     for (int k = 0; k < st.segmentCount(); ++k)
       for (int j = 0; j < st.segmentCount() && image[static_cast<size_t>(k)] < 0; ++j)
-        if ((st.segmentStart(j) - reflected(st.segmentEnd(k))).norm() <= kSame_mm &&
-            (st.segmentEnd(j) - reflected(st.segmentStart(k))).norm() <= kSame_mm)
+        if ((st.segmentStart(j) - mirrored(st.segmentEnd(k))).norm() <= kSame_mm &&
+            (st.segmentEnd(j) - mirrored(st.segmentStart(k))).norm() <= kSame_mm)
           image[static_cast<size_t>(k)] = j;
     return image;
   }

@@ -3,6 +3,7 @@
 # offscreen errormap.png), and the run's output files, drawn ones included.
 add_library(sketchfold_render STATIC
   pattern_painter.cpp
+  pdf_file.cpp
   write_pdf.cpp
   write_tiled_pdf.cpp
   errormap_scene.cpp

@@ -1,11 +1,7 @@
-#include "app/render/pattern_painter.h"
 #include "app/render/write_pdf.h"
-#include "io/atomic_file.h"
 
-#include <QPageSize>
-#include <QPainter>
-#include <QPdfWriter>
-#include <QSaveFile>
+#include "app/render/pattern_painter.h"
+#include "app/render/pdf_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -75,18 +71,9 @@ bool writeTiledPdf(const PatternSheet& sheet, Paper paper, const std::string& pa
       const double x0 = c * sx, y1 = sheet.height_mm - r * sy;
       if (drawsIn(sheet, {x0, y1 - ch}, {x0 + cw, y1})) tiles.push_back({r, c, x0, y1});
     }
-  QSaveFile file(QString::fromStdString(path));
-  if (!file.open(QIODevice::WriteOnly)) return cannotWrite(diag, path, file.errorString().toStdString());
-  {
-    QPdfWriter pdf(&file);
-    pdf.setTitle(QString::fromStdString(sheet.title) + (paper == Paper::A4 ? ", A4 tiles" : ", letter tiles"));
-    pdf.setCreator("sketchfold");
-    pdf.setPageSize(size);
-    pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-    pdf.setResolution(1200);
+  const QString title = QString::fromStdString(sheet.title) + (paper == Paper::A4 ? ", A4 tiles" : ", letter tiles");
+  return writePdfFile(path, title, size, diag, [&](QPdfWriter& pdf, QPainter& p) {
     const double dpm = pdf.resolution() / 25.4;
-    QPainter p(&pdf);
-    if (!p.isActive()) return cannotWrite(diag, path, "Qt cannot draw a PDF on it");
     auto mm = [&](double x, double y) { return QPointF(x * dpm, y * dpm); };  // page mm from the top left
     QFont font("Sans");
     for (size_t i = 0; i < tiles.size(); ++i) {
@@ -122,9 +109,7 @@ bool writeTiledPdf(const PatternSheet& sheet, Paper paper, const std::string& pa
           "Overlap the pages along the dashed lines (10 mm) and tape them."};
       for (int k = 0; k < 3; ++k) p.drawText(mm(kMargin_mm + kTestSquare_mm + 10, band_top + 26 + 7 * k), lines[k]);
     }
-  }
-  if (!file.commit()) return cannotWrite(diag, path, file.errorString().toStdString());
-  return true;
+  });
 }
 
 }  // namespace sf::render

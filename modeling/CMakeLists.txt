@@ -1,5 +1,6 @@
 # The geometry pipeline: no Qt here. CGAL stays in .cpp files (the hull, the tessellation, outlines
-# and projections, LSCM) behind CGAL-free headers, so that only those translation units pay for it.
+# and projections, LSCM) behind CGAL-free public headers (the hull's own exact_mesh.h is the one
+# header with CGAL, included inside hull/ only), so that only those translation units pay for it.
 add_library(sketchfold_modeling STATIC
   diagnostics/diagnostic.cpp
   sketch/sketch.cpp

@@ -235,8 +235,47 @@ def purse():
     })
 
 
+def tote():
+    # A tote as a bag maker builds one: front and back panels joined by a U-shaped gusset strip
+    # that runs down one side, across the bottom and up the other. The gusset seam is drawn along
+    # the front outline, so it cuts the outline's sides and bottom (the gusset's wall) from the
+    # front and back panels along both of its edges.
+    wb, wt, d, h = 150.0, 180.0, 55.0, 300.0
+    front = [(-wb, 0), (wb, 0), (wt, h), (-wt, h)]
+    return project("U-gusset tote", {
+        "front": {"background": art("front", "tote", (-210, -20, 210, 320)), "strokes": [
+            stroke("f-sil", "silhouette", front, closed=True),
+            stroke("f-opening", "border", [(-wt, h), (wt, h)], edge="folded"),
+            stroke("f-gusset", "seam", [(-wt, h), (-wb, 0), (wb, 0), (wt, h)]),
+        ]},
+        "side": {"background": art("side", "tote", (-80, -20, 80, 320)), "strokes": [
+            stroke("s-sil", "silhouette", [(-d, 0), (d, 0), (d, h), (-d, h)], closed=True),
+        ]},
+    }, material={"thickness_mm": 1.2, "fold_angle_deg": 60, "name": "veg-tan 1.2 mm"})
+
+
+def duffel():
+    # A duffel: a tube closed by two round ends and opened by a zip along its top. The side view
+    # sees the round end; the closed seam drawn along its outline cuts the tube from both ends.
+    # The zip runs along the top of the front outline, where the tube touches it along one line.
+    rad, half = 110.0, 230.0
+    circle = [(rad * math.cos(2 * math.pi * k / 96 - math.pi / 2), rad + rad * math.sin(2 * math.pi * k / 96 - math.pi / 2))
+              for k in range(96)]
+    return project("duffel with round ends", {
+        "front": {"background": art("front", "duffel", (-260, -20, 260, 240)), "strokes": [
+            stroke("f-sil", "silhouette", [(-half, 0), (half, 0), (half, 2 * rad), (-half, 2 * rad)], closed=True),
+            stroke("f-zip", "seam", [(-half, 2 * rad), (half, 2 * rad)]),
+        ]},
+        "side": {"background": art("side", "duffel", (-140, -20, 140, 240)), "strokes": [
+            stroke("s-sil", "silhouette", circle, closed=True),
+            stroke("s-ends", "seam", circle, closed=True),
+        ]},
+    }, material={"thickness_mm": 1.2, "fold_angle_deg": 60, "name": "waxed canvas"})
+
+
 def main():
-    for name, make in [("cylinder", cylinder), ("box", box), ("boot", boot), ("doctor-bag", doctor_bag), ("purse", purse)]:
+    for name, make in [("cylinder", cylinder), ("box", box), ("boot", boot), ("doctor-bag", doctor_bag), ("purse", purse),
+                       ("tote", tote), ("duffel", duffel)]:
         folder = os.path.join(HERE, name)
         os.makedirs(os.path.join(folder, "art"), exist_ok=True)
         with open(os.path.join(folder, name + ".sfold"), "w") as f:

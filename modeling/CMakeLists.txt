@@ -14,6 +14,7 @@ add_library(sketchfold_modeling STATIC
   sketch/conditioning_strokes.cpp
   sketch/symmetry.cpp
   sketch/stroke_snapping.cpp
+  sketch/outline_seams.cpp
   mesh/model_mesh.cpp
   mesh/mirror_symmetry.cpp
   hull/view_region.cpp
@@ -28,6 +29,7 @@ add_library(sketchfold_modeling STATIC
   tessellate/curve_reconstruction.cpp
   tessellate/hull_sheets.cpp
   tessellate/feature_curves.cpp
+  tessellate/crease_seams.cpp
   tessellate/sheet_mesher.cpp
   tessellate/panels.cpp
   tessellate/border_tags.cpp

@@ -35,6 +35,7 @@ const char* codeName(Code code) {
     case Code::BorderEnclosesNothing: return "border-encloses-nothing";
     case Code::PairNoOverlap: return "pair-no-overlap";
     case Code::FeatureMissesModel: return "feature-misses-model";
+    case Code::SeamSeparatesNothing: return "seam-separates-nothing";
     case Code::TessellationFailed: return "tessellation-failed";
     case Code::MeshQualityRelaxed: return "mesh-quality-relaxed";
     case Code::TrimRemovedEverything: return "trim-removed-everything";

@@ -56,6 +56,7 @@ enum class Code {
   BorderEnclosesNothing,  // warning
   PairNoOverlap,          // warning
   FeatureMissesModel,     // warning
+  SeamSeparatesNothing,   // warning: a seam along an outline whose wall no other view's wall meets
   TessellationFailed,
   MeshQualityRelaxed,  // warning
   TrimRemovedEverything,

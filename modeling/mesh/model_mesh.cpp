@@ -12,6 +12,11 @@ constexpr const char* kPanel = "sf:panel";
 constexpr const char* kEdgeFeature = "sf:edge_feature";
 }  // namespace
 
+std::string featureId(const Sketch& sketch, const FeatureTag& tag) {
+  const std::string& id = strokeAt(sketch, tag.stroke).id;
+  return tag.crease == CreaseSide::Far ? id + " (far)" : id;
+}
+
 ModelMesh::ModelMesh() { addProperties(); }
 
 ModelMesh::ModelMesh(const ModelMesh& other) : mesh(other.mesh) { findProperties(); }

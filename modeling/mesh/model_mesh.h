@@ -8,6 +8,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace sf {
@@ -42,12 +43,21 @@ struct HullSource {
 };
 
 // What a feature edge or vertex belongs to (filled by the tessellation stage).
+// Which crease of its wall a seam along an outline cuts (sketch/outline_seams.h): the wall's edge
+// toward its view's viewer, or the one away from it; None for every other feature edge.
+enum class CreaseSide { None, Near, Far };
+
 struct FeatureTag {
   StrokeRef stroke;   // invalid when the element is on no feature
   StrokeRef partner;  // the same feature in a second view, if paired
   StrokeType type = StrokeType::Border;
+  CreaseSide crease = CreaseSide::None;
   bool valid() const { return stroke.valid(); }
 };
+
+// A valid tag's feature as the report names it: its stroke's id, "<id> (far)" on the far crease
+// of a seam along an outline. `sketch` is the one the tag indexes.
+std::string featureId(const Sketch& sketch, const FeatureTag& tag);
 
 // The mesh and handles to its properties. Copying keeps the properties (OpenMesh copies them).
 class ModelMesh {

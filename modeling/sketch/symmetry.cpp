@@ -1,5 +1,7 @@
 #include "sketch/symmetry.h"
 
+#include "sketch/outline_seams.h"
+
 #include "sketch/outline.h"
 
 #include <clipper.hpp>
@@ -195,8 +197,8 @@ Sketch mirrorForSymmetry(Sketch sketch) {
         continue;
       }
       copy.pair = image;
-    } else if (s.type == StrokeType::Border) {
-      continue;
+    } else if (s.type == StrokeType::Border || isOutlineSeam(sketch, View::Side, s)) {
+      continue;  // a border trims, and a seam along the outline cuts, through the whole depth
     } else {
       copy.far_side = true;
     }

@@ -64,6 +64,7 @@ class Assembler {
         model.feature(model.mesh.edge_handle(h)) = FeatureTag{c.stroke, c.partner, c.type};
       }
     tagFeaturesInSymmetryPlane(model);
+    tagCreaseSeams(model, vh);
     tagBorderEdges(in_.sketch, model);
     // Vertex data.
     const size_t nv = model.mesh.n_vertices();
@@ -83,11 +84,26 @@ class Assembler {
     } else {
       labelPanels(model);
     }
+    holdPanelsOnTheirWalls(t.mesh, t.constraints);
     measureAngles(model, t.stats);
     return true;
   }
 
  private:
+  // The creases seamed along an outline (crease_seams.h): the edges of their hull edges' chains.
+  void tagCreaseSeams(ModelMesh& model, const std::vector<TriMesh::VertexHandle>& vh) const {
+    for (const CreaseSeam& c : in_.creases)
+      for (int e : c.hull_edges) {
+        const auto& chain = chains_.boundary.at(e);
+        for (size_t k = 0; k + 1 < chain.size(); ++k) {
+          const auto a = vh[static_cast<size_t>(chain[k].second)], b = vh[static_cast<size_t>(chain[k + 1].second)];
+          if (!a.is_valid() || !b.is_valid()) continue;
+          if (const auto h = model.mesh.find_halfedge(a, b); h.is_valid())
+            model.feature(model.mesh.edge_handle(h)) = FeatureTag{c.stroke, c.partner, StrokeType::Seam, c.side};
+        }
+      }
+  }
+
   // A feature drawn in the symmetry plane (inSymmetryPlane) was given to no sheet's mesher: it
   // tags the chain edges between the halves whose ends lie on it (within a tenth of the target
   // edge: a piece cuts the chain's bends short).
@@ -128,7 +144,8 @@ class Assembler {
     bool fixed = false;
     auto consider = [&](const FeatureTag& tag) {
       if (!tag.valid()) return;
-      if (tag.partner.valid()) fixed = true;
+      // A paired feature's point is on its 3D curve; a crease's on the walls of two views.
+      if (tag.partner.valid() || tag.crease != CreaseSide::None) fixed = true;
       if (std::find(views.begin(), views.end(), tag.stroke.view) == views.end()) views.push_back(tag.stroke.view);
     };
     if (auto it = points_.features.find(id); it != points_.features.end())

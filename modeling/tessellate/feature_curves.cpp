@@ -4,6 +4,7 @@
 #include "tessellate/feature_curves.h"
 
 #include "sketch/outline.h"
+#include "sketch/outline_seams.h"
 #include "sketch/view_frame.h"
 #include "tessellate/curve_reconstruction.h"
 
@@ -239,8 +240,10 @@ class Layer {
  public:
   Layer(const Sketch& sketch, const ModelMesh& hull, const HullSheets& sheets) : sketch_(sketch), hull_(hull), sheets_(sheets) {}
 
-  // Lays the stroke `ref` along its view; `curve3d`, when given, supplies targets and breakpoints.
-  std::vector<FeatureCurve> lay(StrokeRef ref, StrokeRef partner, const std::vector<Eigen::Vector3d>* curve3d) {
+  // Lays the stroke `ref` along its view; `curve3d`, when given, supplies targets and breakpoints;
+  // `part`, when given, is the open polyline (canvas mm) of the stroke to lay instead of all of it.
+  std::vector<FeatureCurve> lay(StrokeRef ref, StrokeRef partner, const std::vector<Eigen::Vector3d>* curve3d,
+                                const std::vector<Eigen::Vector2d>* part = nullptr) {
     const Stroke& stroke = strokeAt(sketch_, ref);
     const TriMesh& m = hull_.mesh;
     const ViewFrame frame = ViewFrame::of(ref.view);
@@ -262,8 +265,8 @@ class Layer {
     }
 
     std::vector<Breakpoint> all;
-    std::vector<Eigen::Vector2d> pts = stroke.points;
-    if (stroke.closed) pts.push_back(pts.front());
+    std::vector<Eigen::Vector2d> pts = part ? *part : stroke.points;
+    if (!part && stroke.closed) pts.push_back(pts.front());
     for (size_t i = 0; i + 1 < pts.size(); ++i) {
       const Eigen::Vector2d a = pts[i], b = pts[i + 1], ab = b - a;
       std::vector<Breakpoint> seg;
@@ -521,6 +524,16 @@ std::vector<FeatureCurve> layFeatureCurves(const Sketch& sketch, const ModelMesh
       if (s.type != StrokeType::Seam && s.type != StrokeType::Fold) continue;
       const StrokeRef ref{v, i};
       std::optional<StrokeRef> partner = s.pair.empty() ? std::nullopt : findStroke(sketch, s.pair);
+      // Along an outline the seam is a crease of the hull (crease_seams.h), and so is its
+      // partner; only its parts off the outline are laid, as seams of its own view.
+      if (const SeamAlongOutlines along = seamAlongOutlines(sketch, v, s); along.alongOutline()) {
+        for (const auto& piece : along.off) {
+          const auto laid = layer.lay(ref, {}, nullptr, &piece);
+          out.insert(out.end(), laid.begin(), laid.end());
+        }
+        continue;
+      }
+      if (partner && isOutlineSeam(sketch, partner->view, strokeAt(sketch, *partner))) continue;
       if (partner && static_cast<int>(partner->view) < static_cast<int>(v)) continue;  // laid with its partner
       std::vector<FeatureCurve> runs;
       const std::optional<double> level = partner ? levelOf(s, v, strokeAt(sketch, *partner), partner->view) : std::nullopt;

@@ -108,8 +108,12 @@ std::optional<std::vector<int>> mirrorPositiveHalf(const Sketch& sketch, Tessell
     const auto kh = out.mesh.find_halfedge(TriMesh::VertexHandle(kept[static_cast<size_t>(a)]), TriMesh::VertexHandle(kept[static_cast<size_t>(b)]));
     const auto rh = out.mesh.find_halfedge(TriMesh::VertexHandle(image(a)), TriMesh::VertexHandle(image(b)));
     if (kh.is_valid()) out.feature(out.mesh.edge_handle(kh)) = tag;
-    if (rh.is_valid() && rh != kh)
-      out.feature(out.mesh.edge_handle(rh)) = FeatureTag{mirrorStroke(sketch, tag.stroke), mirrorStroke(sketch, tag.partner), tag.type};
+    if (rh.is_valid() && rh != kh) {
+      // The side view looks along x: the mirror image of a crease on its near side is its far one.
+      CreaseSide crease = tag.crease;
+      if (tag.stroke.view == View::Side && crease != CreaseSide::None) crease = crease == CreaseSide::Near ? CreaseSide::Far : CreaseSide::Near;
+      out.feature(out.mesh.edge_handle(rh)) = FeatureTag{mirrorStroke(sketch, tag.stroke), mirrorStroke(sketch, tag.partner), tag.type, crease};
+    }
   }
   labelPanels(out);
 

@@ -11,6 +11,7 @@
 #include "diagnostics/diagnostic.h"
 #include "mesh/model_mesh.h"
 #include "sketch/sketch.h"
+#include "tessellate/crease_seams.h"
 #include "tessellate/feature_curves.h"
 #include "tessellate/hull_sheets.h"
 #include "tessellate/tessellation.h"
@@ -26,12 +27,15 @@
 
 namespace sf::tessellate {
 
-// What the steps read: the sketch, the hull with its sheets, the feature curves laid on it.
+// What the steps read: the sketch, the hull with its sheets, the feature curves laid on it, the
+// creases cut by seams along an outline (their hull edges are sheet boundaries or inside lines,
+// so each has a chain).
 struct HullInput {
   const Sketch& sketch;
   const ModelMesh& hull;
   const HullSheets& sheets;
   const std::vector<FeatureCurve>& features;
+  const std::vector<CreaseSeam>& creases;
   double h;  // the target edge length (mm)
 };
 

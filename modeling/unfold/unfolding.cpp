@@ -43,7 +43,7 @@ EdgeRole roleOf(const ModelMesh& model, TriMesh::EdgeHandle e, const Sketch* ske
   if (sewn) {
     role.kind = PatternLine::Kind::Sew;
     role.drawn = true;
-    if (tag.valid() && sketch) role.seam = strokeAt(*sketch, tag.stroke).id;
+    if (tag.valid() && sketch) role.seam = featureId(*sketch, tag);
     else role.seam = "panels-" + std::to_string(std::min(p0, p1)) + "-" + std::to_string(std::max(p0, p1));
   } else if (tag.valid() && tag.type == StrokeType::Fold) {
     role.kind = PatternLine::Kind::Fold;

@@ -63,7 +63,10 @@ class TestOptimizationLoop : public QObject {
           r.developability.percent_developable, r.draft_percent_developable, c.silhouette_max_protrusion_mm);
     QVERIFY(r.loop.iterations >= 1);
     QCOMPARE(r.loop.history.size(), static_cast<size_t>(r.loop.iterations));
-    QVERIFY(r.developability.percent_developable > r.draft_percent_developable);
+    // The cylinder's one panel lies on the top outline's extrusion and is held there
+    // (panels.h): the loop has nothing to gain on it, and must lose nothing.
+    if (name == "cylinder") QVERIFY(r.developability.percent_developable >= r.draft_percent_developable);
+    else QVERIFY(r.developability.percent_developable > r.draft_percent_developable);
   }
 
   void foldsBulgeOutOrIn() {

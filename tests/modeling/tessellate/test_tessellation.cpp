@@ -11,6 +11,7 @@
 #include "sketch/symmetry.h"
 #include "sketch/view_frame.h"
 #include "support/examples.h"
+#include "tessellate/crease_seams.h"
 #include "tessellate/feature_curves.h"
 #include "tessellate/hull_sheets.h"
 #include "tessellate/panels.h"
@@ -312,11 +313,11 @@ class TestTessellation : public QObject {
     QCOMPARE(gores, 2);  // the front's and the side's, one curve each
   }
 
-  void aPairedSeamLiesOnItsCurveSeenOrNot() {
+  void aPairedSeamAlongTheOutlineCutsItsOwnCorner() {
     // A box's four vertical corners, each drawn as a pair: a front stroke at x = ±60 and a side
-    // stroke at y = ±40. The front view sees only the corners at y = -40; the ones behind
-    // were laid on them (where the front viewer's ray hits first), so two corners were cut
-    // twice and two not at all. Each curve lies on its own corner, every point of it.
+    // stroke at y = ±40. The front strokes run along the front outline's sides, whose walls
+    // (x = ±60) meet the side view's walls at two corners each, the near one (y = -40) and the
+    // far one; the pair says which. Each stroke cuts its own corner, every edge of it.
     Sketch s = boxSketch(60, 40, 60);
     for (const double x : {60.0, -60.0})
       for (const double y : {40.0, -40.0})
@@ -325,18 +326,25 @@ class TestTessellation : public QObject {
     Diagnostics diag;
     const HullResult hull = buildVisualHull(s, HullOptions{}, diag);
     QVERIFY(hull.ok);
-    const std::vector<FeatureCurve> curves = layFeatureCurves(s, hull.mesh, findSheets(s, hull.mesh, 4.0), diag);
-    QCOMPARE(curves.size(), size_t(4));
+    const std::vector<CreaseSeam> creases = findCreaseSeams(s, hull.mesh, diag);
+    QCOMPARE(creases.size(), size_t(4));
     std::set<std::pair<int, int>> corners;
-    for (const FeatureCurve& c : curves) {
+    const TriMesh& m = hull.mesh.mesh;
+    for (const CreaseSeam& c : creases) {
       const Stroke& front = strokeAt(s, c.stroke);
       const Stroke& side = strokeAt(s, c.partner);
+      QCOMPARE(c.side, side.points[0].x() < 0 ? CreaseSide::Near : CreaseSide::Far);
       const Eigen::Vector2d corner(front.points[0].x(), side.points[0].x());
       corners.insert({int(corner.x()), int(corner.y())});
-      QVERIFY(c.points.size() >= 2);
-      for (const FeaturePoint& p : c.points)
-        QVERIFY2((p.position.head<2>() - corner).norm() <= 1e-9 && (p.target - p.position).norm() <= 1e-9,
-                 qPrintable(QString("%1 at (%2, %3, %4)").arg(QString::fromStdString(front.id)).arg(p.position.x()).arg(p.position.y()).arg(p.position.z())));
+      QVERIFY(!c.hull_edges.empty());
+      double length = 0;
+      for (int e : c.hull_edges) {
+        const auto h = m.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+        for (auto v : {m.from_vertex_handle(h), m.to_vertex_handle(h)})
+          QVERIFY2((toEigen(m.point(v)).head<2>() - corner).norm() <= 1e-9, front.id.c_str());
+        length += m.calc_edge_length(TriMesh::EdgeHandle(e));
+      }
+      QVERIFY2(std::abs(length - 60) <= 1e-9, qPrintable(QString("%1: %2 mm").arg(front.id.c_str()).arg(length)));
     }
     QCOMPARE(corners.size(), size_t(4));
   }

@@ -1,0 +1,141 @@
+#include "tessellate/crease_seams.h"
+
+#include "sketch/outline.h"
+#include "sketch/outline_seams.h"
+#include "sketch/view_frame.h"
+
+#include <algorithm>
+#include <set>
+
+namespace sf {
+namespace {
+
+// The hull faces of one run's wall, and of its whole outline's prism.
+class Wall {
+ public:
+  Wall(const ModelMesh& hull, View view, const OutlineRun& run) : hull_(hull), view_(view), outline_(run.outline) {
+    for (int k : run.segments) covered_.insert(k);
+  }
+  bool onRun(TriMesh::FaceHandle f) const { return f.is_valid() && any(f, true); }
+  bool onOutline(TriMesh::FaceHandle f) const { return f.is_valid() && any(f, false); }
+
+ private:
+  bool any(TriMesh::FaceHandle f, bool covered_only) const {
+    const HullSource& s = hull_.hullSource(f);
+    for (int i = 0; i < s.count; ++i) {
+      const SegmentRef& seg = s.segments[static_cast<size_t>(i)];
+      if (seg.view == view_ && seg.stroke == outline_ && (!covered_only || covered_.count(seg.segment))) return true;
+    }
+    return false;
+  }
+  const ModelMesh& hull_;
+  View view_;
+  int outline_;
+  std::set<int> covered_;
+};
+
+Eigen::Vector3d midpoint(const TriMesh& m, TriMesh::EdgeHandle e) {
+  const auto h = m.halfedge_handle(e, 0);
+  return 0.5 * (toEigen(m.point(m.from_vertex_handle(h))) + toEigen(m.point(m.to_vertex_handle(h))));
+}
+
+Eigen::Vector3d centroid(const TriMesh& m, TriMesh::FaceHandle f) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (auto v : m.fv_range(f)) c += toEigen(m.point(v)) / 3.0;
+  return c;
+}
+
+// The run's creases: edges between a face of its wall and a face on no wall of its outline,
+// near or far by where the wall lies from the edge along the view's depth.
+void wallCreases(const TriMesh& m, const Wall& wall, View view, std::vector<int>& near, std::vector<int>& far) {
+  const ViewFrame frame = ViewFrame::of(view);
+  const double toward = frame.towardViewer()[frame.depth_axis];
+  for (auto e : m.edges()) {
+    const auto f0 = m.face_handle(m.halfedge_handle(e, 0)), f1 = m.face_handle(m.halfedge_handle(e, 1));
+    if (!f0.is_valid() || !f1.is_valid()) continue;
+    TriMesh::FaceHandle on;
+    if (wall.onRun(f0) && !wall.onOutline(f1)) on = f0;
+    else if (wall.onRun(f1) && !wall.onOutline(f0)) on = f1;
+    else continue;
+    // The edge is nearer the viewer than its wall face: the wall's near edge.
+    const bool is_near = (frame.depthOf(midpoint(m, e)) - frame.depthOf(centroid(m, on))) * toward > 0;
+    (is_near ? near : far).push_back(e.idx());
+  }
+}
+
+// Where the run's wall has no face: the edges whose ends both project onto a covered segment (the
+// hull touches the extrusion along them), on no face of the outline's prism.
+std::vector<int> touchLine(const ModelMesh& hull, const Wall& wall, View view, const Stroke& outline, const OutlineRun& run) {
+  const TriMesh& m = hull.mesh;
+  const ViewFrame frame = ViewFrame::of(view);
+  std::vector<int> out;
+  for (auto e : m.edges()) {
+    const auto h = m.halfedge_handle(e, 0);
+    if (m.is_boundary(e) || wall.onOutline(m.face_handle(h)) || wall.onOutline(m.opposite_face_handle(h))) continue;
+    const Eigen::Vector3d p = toEigen(m.point(m.from_vertex_handle(h))), q = toEigen(m.point(m.to_vertex_handle(h)));
+    const double tol = 1e-9 * std::max({1.0, p.cwiseAbs().maxCoeff(), q.cwiseAbs().maxCoeff()});
+    const Eigen::Vector2d a = frame.toCanvas(p), b = frame.toCanvas(q);
+    for (int k : run.segments) {
+      const std::vector<Eigen::Vector2d> seg{outline.segmentStart(k), outline.segmentEnd(k)};
+      if (distanceToPolyline(seg, false, a) <= tol && distanceToPolyline(seg, false, b) <= tol && (a - b).norm() > tol) {
+        out.push_back(e.idx());
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+// Mean distance (partner canvas mm) of the crease's edge midpoints from the partner stroke.
+double distanceFromPartner(const TriMesh& m, const std::vector<int>& edges, const Stroke& partner, View partner_view) {
+  const ViewFrame frame = ViewFrame::of(partner_view);
+  double sum = 0;
+  for (int e : edges) sum += distanceToPolyline(partner.points, partner.closed, frame.toCanvas(midpoint(m, TriMesh::EdgeHandle(e))));
+  return edges.empty() ? 1e300 : sum / static_cast<double>(edges.size());
+}
+
+}  // namespace
+
+std::vector<CreaseSeam> findCreaseSeams(const Sketch& sketch, const ModelMesh& hull, Diagnostics& diag) {
+  const TriMesh& m = hull.mesh;
+  std::vector<CreaseSeam> out;
+  std::set<std::pair<int, int>> done;  // (view, stroke) of the seams handled, partners included
+  for (View v : kAllViews) {
+    const auto& strokes = sketch.view(v).strokes;
+    for (int i = 0; i < static_cast<int>(strokes.size()); ++i) {
+      const Stroke& s = strokes[static_cast<size_t>(i)];
+      if (s.type != StrokeType::Seam || done.count({static_cast<int>(v), i})) continue;
+      const SeamAlongOutlines along = seamAlongOutlines(sketch, v, s);
+      if (!along.alongOutline()) continue;
+      const StrokeRef partner = s.pair.empty() ? StrokeRef{} : findStroke(sketch, s.pair).value_or(StrokeRef{});
+      done.insert({static_cast<int>(v), i});
+      if (partner.valid()) done.insert({static_cast<int>(partner.view), partner.stroke});
+      std::vector<int> near, far;
+      for (const OutlineRun& run : along.runs) {
+        const Wall wall(hull, v, run);
+        wallCreases(m, wall, v, near, far);
+        if (near.empty() && far.empty()) {
+          const auto line = touchLine(hull, wall, v, strokes[static_cast<size_t>(run.outline)], run);
+          near.insert(near.end(), line.begin(), line.end());
+        }
+      }
+      if (partner.valid() && !near.empty() && !far.empty()) {
+        const Stroke& p = strokeAt(sketch, partner);
+        (distanceFromPartner(m, near, p, partner.view) <= distanceFromPartner(m, far, p, partner.view) ? far : near).clear();
+      }
+      if (near.empty() && far.empty()) {
+        diag.warning(Code::SeamSeparatesNothing,
+                     "The seam '" + s.id + "' runs along the " + viewName(v) +
+                         " outline, but no wall of another view meets the wall it runs along there, so it separates nothing; "
+                         "draw it where two walls of the model meet, or off the outline.",
+                     s.id);
+        continue;
+      }
+      if (!near.empty()) out.push_back({{v, i}, partner, CreaseSide::Near, std::move(near)});
+      if (!far.empty()) out.push_back({{v, i}, partner, CreaseSide::Far, std::move(far)});
+    }
+  }
+  return out;
+}
+
+}  // namespace sf

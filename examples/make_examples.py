@@ -170,6 +170,10 @@ def boot():
 
 
 def doctor_bag():
+    # Built as a doctor bag is: a body that wraps from the frame down the front, across the bottom
+    # and up the back, and two end gussets. The closed seam along the whole side outline (arch
+    # and bottom) cuts the body (the side outline's wall) from both ends (the front outline's
+    # sides' walls); the top opening is where the frame goes.
     front = polyline(
         catmull_rom([(-172, 0), (172, 0)], 1),
         catmull_rom([(172, 0), (180, 8), (170, 110), (150, 215)], 6),
@@ -184,55 +188,55 @@ def doctor_bag():
     )
     front = clamp(front, -180, 0, 180, 250)
     side = clamp(side, -90, 0, 90, 250)
-    rr = 30.0
-    top = []
-    for (cx, cy, a0) in [(180 - rr, -90 + rr, -90), (180 - rr, 90 - rr, 0), (-180 + rr, 90 - rr, 90), (-180 + rr, -90 + rr, 180)]:
-        for k in range(7):
-            a = math.radians(a0 + 15 * k)
-            top.append((cx + rr * math.cos(a), cy + rr * math.sin(a)))
     front_top = catmull_rom([(150, 215), (90, 240), (0, 250), (-90, 240), (-150, 215)], 6)
-    return project("doctor bag", {
+    bag = project("doctor bag", {
         "front": {"background": art("front", "doctor-bag", (-200, -20, 200, 270)), "strokes": [
             stroke("f-sil", "silhouette", front, closed=True),
-            stroke("f-opening", "border", front_top),
-            stroke("f-seam-left", "seam", catmull_rom([(-119, 240), (-128, 110), (-130, 0)], 6)),
-            stroke("f-seam-right", "seam", catmull_rom([(119, 240), (128, 110), (130, 0)], 6)),
+            stroke("f-opening", "border", front_top, edge="folded"),
         ]},
-        "side": {"strokes": [stroke("s-sil", "silhouette", side, closed=True)]},
-        "top": {"strokes": [stroke("t-sil", "silhouette", top, closed=True)]},
-    })
+        "side": {"background": art("side", "doctor-bag", (-110, -20, 110, 270)), "strokes": [
+            stroke("s-sil", "silhouette", side, closed=True),
+            stroke("s-gussets", "seam", side, closed=True),
+        ]},
+    }, material={"thickness_mm": 1.6, "fold_angle_deg": 60, "name": "calf 1.6 mm"})
+    bag["symmetry"] = "x"
+    bag["pieces"] = [{"name": "body", "view": "front", "point": [0, 120], "quantity": 1},
+                     {"name": "end gusset", "view": "side", "point": [0, 120], "quantity": 1}]
+    return bag
 
 
 def purse():
+    # Seamed as a purse maker seams one: a front and a back panel (the side outline's walls) joined
+    # by a gusset that runs round the rim, down one side, under the rounded bottom and up the
+    # other (the front outline's U, drawn along it). The flap is a seam across the front panel.
     rim = catmull_rom([(-110, 140), (-106, 70), (-80, 22), (-40, 3), (0, 0), (40, 3), (80, 22), (106, 70), (110, 140)], 5)
     front = polyline([(-110, 140), (110, 140)][::-1], rim)
+    # Seen from the side the purse swells to 70 mm and stands on a 36 mm wide bottom: the gusset
+    # is that wide under the purse and narrows to the opening.
     side = polyline(
         [(8, 140), (-8, 140)],
-        catmull_rom([(-8, 140), (-30, 90), (-35, 50), (-26, 14), (0, 0), (26, 14), (35, 50), (30, 90), (8, 140)], 5),
+        catmull_rom([(-8, 140), (-30, 90), (-35, 50), (-27, 14), (-18, 0)], 5),
+        [(-18, 0), (18, 0)],
+        catmull_rom([(18, 0), (27, 14), (35, 50), (30, 90), (8, 140)], 5),
     )
     front = clamp(front, -110, 0, 110, 140)
     side = clamp(side, -35, 0, 35, 140)
-    top = [(110 * math.cos(2 * math.pi * k / 64), 35 * math.sin(2 * math.pi * k / 64)) for k in range(64)]
-    # The front panel's seam, 12 mm inside the rim and drawn across the opening: a pouch closed at
-    # the bottom cannot be cut from one flat piece, so the front is sewn to a body that wraps the
-    # rim and the back (cut as one piece, it came out 27 % stretched and its seams 53 % apart).
-    front_seam = inset(rim, 12, (0, 70))
-    front_seam = [(u, min(v, 141)) for u, v in front_seam]
-    front_seam[0], front_seam[-1] = (front_seam[0][0], 141), (front_seam[-1][0], 141)
-    return project("purse", {
+    gusset = [p for p in front if p[1] < 140 or abs(p[0]) >= 110]
+    gusset = [(-110, 140)] + [p for p in gusset if p != (-110, 140) and p != (110, 140)] + [(110, 140)]
+    purse = project("purse", {
         "front": {"background": art("front", "purse", (-130, -20, 130, 160)), "strokes": [
             stroke("f-sil", "silhouette", front, closed=True),
-            stroke("f-opening", "border", [(-110, 140), (110, 140)], pair="s-opening"),
+            stroke("f-opening", "border", [(-110, 140), (110, 140)], pair="s-opening", edge="folded"),
             # The flap: a seam from the opening down, across and back up, so both panels are disks.
             stroke("f-flap-seam", "seam", catmull_rom([(-77, 140), (-80, 104), (-40, 84), (0, 80), (40, 84), (80, 104), (77, 140)], 6)),
-            stroke("f-front-seam", "seam", front_seam),
+            stroke("f-gusset", "seam", gusset),
         ]},
         "side": {"background": art("side", "purse", (-50, -20, 50, 160)), "strokes": [
             stroke("s-sil", "silhouette", side, closed=True),
             stroke("s-opening", "border", [(-8, 140), (8, 140)], pair="f-opening"),
         ]},
-        "top": {"strokes": [stroke("t-sil", "silhouette", top, closed=True)]},
-    })
+    }, material={"thickness_mm": 1.2, "fold_angle_deg": 60, "name": "lamb nappa 1.2 mm"})
+    return purse
 
 
 def tote():
@@ -240,15 +244,15 @@ def tote():
     # that runs down one side, across the bottom and up the other. The gusset seam is drawn along
     # the front outline, so it cuts the outline's sides and bottom (the gusset's wall) from the
     # front and back panels along both of its edges.
-    wb, wt, d, h = 150.0, 180.0, 55.0, 300.0
-    front = [(-wb, 0), (wb, 0), (wt, h), (-wt, h)]
+    wb, wt, d, h = 140.0, 170.0, 55.0, 250.0
+    front = [(0, 0), (wb, 0), (wt, h), (-wt, h), (-wb, 0)]  # drawn from the middle of the bottom
     return project("U-gusset tote", {
-        "front": {"background": art("front", "tote", (-210, -20, 210, 320)), "strokes": [
+        "front": {"background": art("front", "tote", (-200, -20, 200, 270)), "strokes": [
             stroke("f-sil", "silhouette", front, closed=True),
             stroke("f-opening", "border", [(-wt, h), (wt, h)], edge="folded"),
-            stroke("f-gusset", "seam", [(-wt, h), (-wb, 0), (wb, 0), (wt, h)]),
+            stroke("f-gusset", "seam", [(-wt, h), (-wb, 0), (0, 0), (wb, 0), (wt, h)]),
         ]},
-        "side": {"background": art("side", "tote", (-80, -20, 80, 320)), "strokes": [
+        "side": {"background": art("side", "tote", (-80, -20, 80, 270)), "strokes": [
             stroke("s-sil", "silhouette", [(-d, 0), (d, 0), (d, h), (-d, h)], closed=True),
         ]},
     }, material={"thickness_mm": 1.2, "fold_angle_deg": 60, "name": "veg-tan 1.2 mm"})

@@ -4,6 +4,7 @@ add_library(sketchfold_gui STATIC
   document.cpp
   sketch_commands.cpp
   sketch_canvas.cpp
+  outline_seam_drawing.cpp
   model_view.cpp
   pattern_view.cpp
   pipeline_runner.cpp

@@ -1,8 +1,10 @@
 #include "app/gui/sketch_canvas.h"
 
+#include "app/gui/outline_seam_drawing.h"
 #include "app/gui/sketch_commands.h"
 #include "sketch/freehand.h"
 #include "sketch/outline.h"
+#include "sketch/outline_seams.h"
 #include "sketch/stroke_snapping.h"
 #include "sketch/symmetry.h"
 #include "sketch/view_frame.h"
@@ -22,7 +24,8 @@ namespace {
 constexpr double kSnapPx = 12;        // endpoints this close to a partner's extent snap onto it
 constexpr double kVertexSnapPx = 0.5;  // silhouette points this close to another view's vertex heights go there
 constexpr double kOutlineSnapPx = 4;  // seam and border ends this close to an outline end on it
-constexpr double kFollowOutlinePx = 6;  // a border this close to an outline all along follows it
+constexpr double kFollowOutlinePx = 6;  // a border or seam this close to an outline all along follows it
+constexpr double kOutlineSeamInsetPx = 3;  // a seam along the outline is drawn this far inside it
 
 QColor colourOf(StrokeType t) {
   switch (t) {
@@ -146,7 +149,11 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
   p.drawText(8, 18, QString(viewName(view_)));
   for (const Stroke& s : doc_->sketch().view(view_).strokes) {
     if (s.points.empty()) continue;
-    const QPainterPath path = strokePath(s);
+    // A seam along the outline is drawn just inside it, so that both lines show.
+    const bool along_outline = isOutlineSeam(doc_->sketch(), view_, s);
+    Stroke shown = s;
+    if (along_outline) shown.points = insetIntoOutlines(doc_->sketch(), view_, s.points, kOutlineSeamInsetPx / scale_);
+    const QPainterPath path = strokePath(shown);
     QPen pen(colourOf(s.type), s.type == StrokeType::Silhouette ? 2.2 : 2.0);
     if (s.type == StrokeType::Seam) pen.setStyle(Qt::DashLine);
     p.setPen(pen);
@@ -166,6 +173,13 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
       }
     }
     if (!s.pair.empty()) p.drawText(toWidget(s.points.front()) + QPointF(4, 12), QString::fromStdString("↔ " + s.pair));
+    if (along_outline) {  // centred on the seam's middle, inside the outline
+      const PolylineArclength arc(shown.points, shown.closed);
+      const QString label = QString::fromStdString(s.id) + ": " + outlineSeamLabel(doc_->sketch(), view_);
+      const Eigen::Vector2d mid = arc.pointAt(arc.total() / 2);
+      const Eigen::Vector2d inward = insetIntoOutlines(doc_->sketch(), view_, {mid}, 16 / scale_)[0];
+      p.drawText(toWidget(inward) - QPointF(p.fontMetrics().horizontalAdvance(label) / 2.0, -4), label);
+    }
   }
   // A symmetric design's mirror images (the front and top views show x as u; the side view's
   // strokes lie on both sides already, seen through).
@@ -337,12 +351,19 @@ void SketchCanvas::finishTrace() {
   // pixel of their vertices' coordinates there; a feature's ends snap onto a candidate partner's
   // extent, so that a pairing (context menu) matches.
   snapToPartners(s.points, type, partnerExtents(doc_->sketch(), view_, type), kSnapPx / scale_, kVertexSnapPx / scale_);
-  // A border drawn along a silhouette is that part of the outline (an open sole or top).
-  if (type == StrokeType::Border)
+  // A border or a seam drawn along a silhouette is that part of the outline (an open sole or
+  // top; a gusset's seam, or drawn all the way round, a round end's).
+  if (type == StrokeType::Border || type == StrokeType::Seam)
     for (const Stroke& other : doc_->sketch().view(view_).strokes)
       if (other.type == StrokeType::Silhouette)
-        if (auto along = followOutline(s.points, other.points, kFollowOutlinePx / scale_)) {
-          s.points = std::move(*along);
+        if (type == StrokeType::Border) {
+          if (auto along = followOutline(s.points, other.points, kFollowOutlinePx / scale_)) {
+            s.points = std::move(*along);
+            break;
+          }
+        } else if (auto along = followOutlineAround(s.points, other.points, kFollowOutlinePx / scale_)) {
+          s.points = std::move(along->points);
+          s.closed = along->closed;
           break;
         }
   // Seam and border ends snap onto this view's silhouettes and borders when they end a few pixels

@@ -12,7 +12,10 @@ using Points = std::vector<Eigen::Vector2d>;
 
 // The trace's corners: at each point, the turn between the chords to the points `window` mm
 // before and after it; every run of points above kCornerTurn is one corner, at its sharpest
-// point. On open traces only points a window away from both ends count (a pen's lift hooks).
+// point. Points whose windows do not overlap (more than two windows apart) are in different
+// runs: a rectangle drawn from a corner and closed on release has a corner at each end of its
+// closing chord. On open traces
+// only points a window away from both ends count (a pen's lift hooks).
 std::vector<size_t> sharpCorners(const Points& p, bool closed, double window) {
   const PolylineArclength a(p, closed);
   const size_t n = p.size();
@@ -30,6 +33,7 @@ std::vector<size_t> sharpCorners(const Points& p, bool closed, double window) {
   for (size_t k = 1; k <= n; ++k) {
     const size_t i = (start + k) % n;
     if (turn[i] > kCornerTurn) {
+      if (sharpest != n && (p[i] - p[(i + n - 1) % n]).norm() > 2 * window) corners.push_back(sharpest), sharpest = n;
       if (sharpest == n || turn[i] > turn[sharpest]) sharpest = i;
     } else if (sharpest != n) {
       corners.push_back(sharpest);

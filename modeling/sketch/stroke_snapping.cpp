@@ -141,6 +141,16 @@ std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eige
   return run;
 }
 
+std::optional<FollowedOutline> followOutlineAround(const std::vector<Eigen::Vector2d>& stroke,
+                                                   const std::vector<Eigen::Vector2d>& outline, double tolerance_mm) {
+  auto run = followOutline(stroke, outline, tolerance_mm);
+  if (!run) return std::nullopt;
+  const bool round = (stroke.front() - stroke.back()).norm() <= tolerance_mm &&
+                     PolylineArclength(stroke, false).total() > 0.5 * PolylineArclength(outline, true).total();
+  if (round) return FollowedOutline{outline, true};
+  return FollowedOutline{std::move(*run), false};
+}
+
 double snapEnds(std::vector<Eigen::Vector2d>& points, const std::vector<Stroke>& view_strokes, const std::vector<Outline>& region,
                 double tolerance_mm) {
   if (points.size() < 2) return 0;

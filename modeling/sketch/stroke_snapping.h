@@ -60,6 +60,17 @@ int snapToCoordinates(std::vector<Eigen::Vector2d>& points, int axis, const std:
 std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eigen::Vector2d>& stroke,
                                                           const std::vector<Eigen::Vector2d>& outline, double tolerance_mm);
 
+// A seam drawn along a closed outline (every point within `tolerance_mm`) becomes the outline's
+// run, as followOutline makes it; one drawn all the way round (its ends within `tolerance_mm` of
+// each other, its length over half the outline's) becomes the whole outline, closed: the duffel's
+// round end, a doctor bag's end gussets. nullopt when it does not follow the outline.
+struct FollowedOutline {
+  std::vector<Eigen::Vector2d> points;
+  bool closed = false;
+};
+std::optional<FollowedOutline> followOutlineAround(const std::vector<Eigen::Vector2d>& stroke,
+                                                   const std::vector<Eigen::Vector2d>& outline, double tolerance_mm);
+
 // An open seam's or border's ends that stop within `tolerance_mm` of one of its view's
 // silhouettes or borders (`view_strokes`; the stroke itself, when among them, does not count)
 // go onto the nearest point of the nearest: a seam that stops just short of the outline or the

@@ -16,17 +16,19 @@ class Wall {
   Wall(const ModelMesh& hull, View view, const OutlineRun& run) : hull_(hull), view_(view), outline_(run.outline) {
     for (int k : run.segments) covered_.insert(k);
   }
-  bool onRun(TriMesh::FaceHandle f) const { return f.is_valid() && any(f, true); }
-  bool onOutline(TriMesh::FaceHandle f) const { return f.is_valid() && any(f, false); }
+  bool onRun(TriMesh::FaceHandle f) const { return f.is_valid() && segment(f, true) >= 0; }
+  bool onOutline(TriMesh::FaceHandle f) const { return f.is_valid() && segment(f, false) >= 0; }
+  // The covered segment a face of the wall lies on.
+  int segmentOf(TriMesh::FaceHandle f) const { return segment(f, true); }
 
  private:
-  bool any(TriMesh::FaceHandle f, bool covered_only) const {
+  int segment(TriMesh::FaceHandle f, bool covered_only) const {
     const HullSource& s = hull_.hullSource(f);
     for (int i = 0; i < s.count; ++i) {
       const SegmentRef& seg = s.segments[static_cast<size_t>(i)];
-      if (seg.view == view_ && seg.stroke == outline_ && (!covered_only || covered_.count(seg.segment))) return true;
+      if (seg.view == view_ && seg.stroke == outline_ && (!covered_only || covered_.count(seg.segment))) return seg.segment;
     }
-    return false;
+    return -1;
   }
   const ModelMesh& hull_;
   View view_;
@@ -39,27 +41,41 @@ Eigen::Vector3d midpoint(const TriMesh& m, TriMesh::EdgeHandle e) {
   return 0.5 * (toEigen(m.point(m.from_vertex_handle(h))) + toEigen(m.point(m.to_vertex_handle(h))));
 }
 
-Eigen::Vector3d centroid(const TriMesh& m, TriMesh::FaceHandle f) {
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (auto v : m.fv_range(f)) c += toEigen(m.point(v)) / 3.0;
-  return c;
+// Whether a crease edge is its wall's edge toward the view's viewer. In the wall face's own
+// unrolled chart (arclength along its outline segment, depth) the crease is a line and the face
+// lies on one side of it: the deeper side (away from the viewer) makes the edge the near one. A
+// face's corners along a curving crease may all lie at about one depth, so the side is read at
+// the third corner's arclength, not from the depths alone.
+bool nearEdge(const TriMesh& m, TriMesh::HalfedgeHandle h, const Eigen::Vector2d& tangent, const ViewFrame& frame) {
+  const Eigen::Vector3d a = toEigen(m.point(m.from_vertex_handle(h))), b = toEigen(m.point(m.to_vertex_handle(h)));
+  const Eigen::Vector3d c = toEigen(m.point(m.to_vertex_handle(m.next_halfedge_handle(h))));
+  auto chart = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d(frame.toCanvas(p).dot(tangent), frame.depthOf(p)); };
+  const Eigen::Vector2d ca = chart(a), cb = chart(b), cc = chart(c);
+  const double toward = frame.towardViewer()[frame.depth_axis];
+  double wall_depth_side;  // > 0: the face lies deeper than the crease
+  if (std::abs(cb.x() - ca.x()) > 1e-9 * (cb - ca).norm())
+    wall_depth_side = cc.y() - (ca.y() + (cb.y() - ca.y()) * (cc.x() - ca.x()) / (cb.x() - ca.x()));
+  else
+    wall_depth_side = cc.y() - 0.5 * (ca.y() + cb.y());  // a crease along the depth: no side to speak of
+  return wall_depth_side * toward < 0;
 }
 
 // The run's creases: edges between a face of its wall and a face on no wall of its outline,
-// near or far by where the wall lies from the edge along the view's depth.
-void wallCreases(const TriMesh& m, const Wall& wall, View view, std::vector<int>& near, std::vector<int>& far) {
+// near or far (nearEdge).
+void wallCreases(const ModelMesh& hull, const Wall& wall, const Stroke& outline, View view, std::vector<int>& near, std::vector<int>& far) {
+  const TriMesh& m = hull.mesh;
   const ViewFrame frame = ViewFrame::of(view);
-  const double toward = frame.towardViewer()[frame.depth_axis];
   for (auto e : m.edges()) {
-    const auto f0 = m.face_handle(m.halfedge_handle(e, 0)), f1 = m.face_handle(m.halfedge_handle(e, 1));
+    const auto h0 = m.halfedge_handle(e, 0), h1 = m.halfedge_handle(e, 1);
+    const auto f0 = m.face_handle(h0), f1 = m.face_handle(h1);
     if (!f0.is_valid() || !f1.is_valid()) continue;
-    TriMesh::FaceHandle on;
-    if (wall.onRun(f0) && !wall.onOutline(f1)) on = f0;
-    else if (wall.onRun(f1) && !wall.onOutline(f0)) on = f1;
+    TriMesh::HalfedgeHandle on;
+    if (wall.onRun(f0) && !wall.onOutline(f1)) on = h0;
+    else if (wall.onRun(f1) && !wall.onOutline(f0)) on = h1;
     else continue;
-    // The edge is nearer the viewer than its wall face: the wall's near edge.
-    const bool is_near = (frame.depthOf(midpoint(m, e)) - frame.depthOf(centroid(m, on))) * toward > 0;
-    (is_near ? near : far).push_back(e.idx());
+    const int segment = wall.segmentOf(m.face_handle(on));
+    const Eigen::Vector2d tangent = (outline.segmentEnd(segment) - outline.segmentStart(segment)).normalized();
+    (nearEdge(m, on, tangent, frame) ? near : far).push_back(e.idx());
   }
 }
 
@@ -113,7 +129,7 @@ std::vector<CreaseSeam> findCreaseSeams(const Sketch& sketch, const ModelMesh& h
       std::vector<int> near, far;
       for (const OutlineRun& run : along.runs) {
         const Wall wall(hull, v, run);
-        wallCreases(m, wall, v, near, far);
+        wallCreases(hull, wall, strokes[static_cast<size_t>(run.outline)], v, near, far);
         if (near.empty() && far.empty()) {
           const auto line = touchLine(hull, wall, v, strokes[static_cast<size_t>(run.outline)], run);
           near.insert(near.end(), line.begin(), line.end());

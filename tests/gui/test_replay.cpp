@@ -72,6 +72,7 @@ class TestReplay : public QObject {
     QTest::addColumn<QString>("name");
     QTest::newRow("boot") << "boot";
     QTest::newRow("doctor-bag") << "doctor-bag";
+    QTest::newRow("tote") << "tote";
   }
   void replayExamples() {
     QFETCH(QString, name);
@@ -126,6 +127,8 @@ class TestReplay : public QObject {
     for (auto f : gui->model.mesh.faces()) panels.insert(gui->model.panel(f));
     QCOMPARE(cli["mesh"]["panels"].get<size_t>(), panels.size());
     QCOMPARE(cli["patterns"].size(), gui->unfolding.patterns.size());
+    // The tote's U seam, drawn along the front outline, snapped onto it: front, back and gusset.
+    if (name == "tote") QCOMPARE(gui->unfolding.patterns.size(), size_t(3));
     // A sketch gives the same model in any process (theSameSketchGivesTheSameDraft), so the
     // window's figures are the CLI's.
     QCOMPARE(cli["mesh"]["vertices"].get<size_t>(), gui->model.mesh.n_vertices());

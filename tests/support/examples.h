@@ -15,7 +15,7 @@
 namespace sf::test {
 
 inline const std::vector<std::string>& exampleNames() {
-  static const std::vector<std::string> names{"cylinder", "box", "boot", "doctor-bag", "purse"};
+  static const std::vector<std::string> names{"cylinder", "box", "boot", "doctor-bag", "purse", "tote", "duffel"};
   return names;
 }
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes replay files (tests/gui/REPLAY.md) that draw the boot and the doctor bag from scratch."""
+"""Writes replay files (tests/gui/REPLAY.md) that draw the boot, the doctor bag and the tote from scratch."""
 import json
 import os
 
@@ -39,7 +39,7 @@ def replay(name):
     return {"example": name, "actions": actions}
 
 
-for name in ["boot", "doctor-bag"]:
+for name in ["boot", "doctor-bag", "tote"]:
     with open(os.path.join(HERE, name + ".json"), "w") as f:
         json.dump(replay(name), f, indent=1)
         f.write("\n")

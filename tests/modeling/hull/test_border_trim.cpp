@@ -208,17 +208,19 @@ class TestBorderTrim : public QObject {
     QVERIFY2(std::abs(on_ridge - 40) < 1e-9, qPrintable(QString::number(on_ridge, 'g', 12)));
   }
 
-  void everyExampleIsAManifoldSurfaceWithBoundary_data() {
+  void everyExampleIsAManifoldSurface_data() {
     QTest::addColumn<QString>("name");
     for (const auto& n : exampleNames()) QTest::newRow(n.c_str()) << QString::fromStdString(n);
   }
-  void everyExampleIsAManifoldSurfaceWithBoundary() {
+  void everyExampleIsAManifoldSurface() {
     QFETCH(QString, name);
     const HullResult hull = trimmedHull(loadExample(name.toStdString()));
     QVERIFY(hull.ok);
     QVERIFY(isEdgeManifold(hull.mesh.mesh));
-    QVERIFY(boundaryLoopCount(hull.mesh.mesh) >= 1);
-    QVERIFY(hull.stats.removed_faces > 0);
+    // The duffel, closed by its zip, has no border to open it: its hull stays closed.
+    const bool bordered = name != "duffel";
+    QCOMPARE(boundaryLoopCount(hull.mesh.mesh) >= 1, bordered);
+    QCOMPARE(hull.stats.removed_faces > 0, bordered);
   }
 };
 

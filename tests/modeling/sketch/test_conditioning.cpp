@@ -85,8 +85,14 @@ class TestConditioning : public QObject {
       const Sketch out = conditionSketch(drawn, report, diag);
       QVERIFY2(report.strokes.empty(), name.c_str());
       QVERIFY(diag.warnings.empty());
+      // A symmetric design's front and top outlines are remade from their x >= 0 halves
+      // (sketch/symmetry.h); every other stroke is left as drawn.
       for (View v : kAllViews)
-        for (size_t i = 0; i < drawn.view(v).strokes.size(); ++i) QVERIFY(out.view(v).strokes[i].points == drawn.view(v).strokes[i].points);
+        for (size_t i = 0; i < drawn.view(v).strokes.size(); ++i) {
+          const Stroke& st = drawn.view(v).strokes[i];
+          if (drawn.symmetry == Symmetry::X && v != View::Side && st.type == StrokeType::Silhouette) continue;
+          QVERIFY2(out.view(v).strokes[i].points == st.points, (name + ": " + st.id).c_str());
+        }
     }
   }
 

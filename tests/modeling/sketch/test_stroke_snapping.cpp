@@ -51,6 +51,21 @@ class TestStrokeSnapping : public QObject {
     QVERIFY2(s.size() <= 6, qPrintable(QString::number(s.size())));
   }
 
+  void freehandClosedOnReleaseKeepsBothCornersOfItsClosingChord() {
+    // A rectangle drawn from a corner round three sides and closed by the lift of the pen: the
+    // fourth side is one long chord with a corner at each end, and both stay (they were one
+    // corner, and the start was rounded off by 5 mm).
+    const std::vector<Eigen::Vector2d> box{{-55, 0}, {55, 0}, {55, 250}, {-55, 250}};
+    std::vector<Eigen::Vector2d> drawn = trace(box, false, 1.0);
+    const auto s = smoothFreehand(drawn, true, 2.0);
+    for (const Eigen::Vector2d& corner : box) {
+      double nearest = 1e9;
+      for (const auto& p : s) nearest = std::min(nearest, (p - corner).norm());
+      QVERIFY2(nearest < 0.5, qPrintable(QString("(%1, %2): %3 mm").arg(corner.x()).arg(corner.y()).arg(nearest)));
+    }
+    for (const auto& p : s) QVERIFY(distanceToPolyline(box, true, p) < 0.3);
+  }
+
   void freehandCurvesStaySmooth() {
     // A circle of 40 mm radius has no corner: it is smoothed all round, every turn small.
     std::vector<Eigen::Vector2d> circle;

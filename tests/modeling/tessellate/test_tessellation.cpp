@@ -240,12 +240,13 @@ class TestTessellation : public QObject {
     for (auto f : boot.mesh.faces()) panels.insert(boot.panel(f));
     QCOMPARE(panels.size(), size_t(2));
     for (const PanelMesh& p : cutPanels(boot)) QVERIFY(p.isDisk());
-    // The doctor bag: its two seams end at the bottom, open slits in one panel (still a disk).
+    // The doctor bag: its closed seam along the side outline cuts the body from the two end
+    // gussets, three disks (the body opened at the top).
     const ModelMesh& bag = resultFor("doctor-bag").model;
     panels.clear();
     for (auto f : bag.mesh.faces()) panels.insert(bag.panel(f));
-    QCOMPARE(panels.size(), size_t(1));
-    QVERIFY(cutPanels(bag).at(0).isDisk());
+    QCOMPARE(panels.size(), size_t(3));
+    for (const PanelMesh& p : cutPanels(bag)) QVERIFY(p.isDisk());
   }
 
   void seamEndingOnALevelSoleReachesIt() {

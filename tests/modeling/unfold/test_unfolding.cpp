@@ -283,7 +283,8 @@ class TestUnfolding : public QObject {
 
   void examplesGiveCleanPatterns() {
     // Every example with its seams: disks only, no flips, no overlap, the sides of each seam agree.
-    for (const char* name : {"cylinder", "boot", "doctor-bag", "box", "purse"}) {
+    for (const std::string& example : test::exampleNames()) {
+      const char* name = example.c_str();
       const PipelineResult& r = test::exampleResult(name);
       QVERIFY2(r.ok, name);
       const UnfoldResult& u = r.unfolding;
@@ -302,6 +303,26 @@ class TestUnfolding : public QObject {
       // developable (without the truing the sides of the boot's front seam differ by 5 %).
       for (const Diagnostic& d : u.diag.warnings) QVERIFY2(d.code != Code::OutlineNotTrued, qPrintable(QString("%1: %2").arg(name).arg(d.message.c_str())));
       QVERIFY2(worst <= 0.005, qPrintable(QString("%1: seam sides differ by %2 %").arg(name).arg(100 * worst)));
+    }
+  }
+
+  void examplesAreWithinTolerance() {
+    // Every example's pieces sew into the drawn shape: |area error| <= 1 %, edge p95 <= 2 %, the
+    // sides of every seam within 0.2 mm, no flip or overlap. The bags are built of panels
+    // seamed along their outlines, each on one extrusion of the hull. The boot's lasted pieces
+    // are judged by the lasting rule, which this leaves out.
+    for (const std::string& name : test::exampleNames()) {
+      if (name == "boot") continue;
+      const UnfoldResult& u = test::exampleResult(name).unfolding;
+      for (const Pattern& p : u.patterns) {
+        const QString where = QString("%1 %2").arg(name.c_str()).arg(p.name.c_str());
+        QVERIFY2(std::abs(p.figures.area_error) <= 0.01, qPrintable(where + QString(": area %1").arg(p.figures.area_error)));
+        QVERIFY2(p.figures.edge_error_p95 <= 0.02, qPrintable(where + QString(": edge p95 %1").arg(p.figures.edge_error_p95)));
+        QVERIFY2(p.figures.flipped_triangles == 0 && !p.figures.self_overlap, qPrintable(where));
+      }
+      for (const SeamFigures& s : u.seams)
+        QVERIFY2(std::abs(s.length_a_mm - s.length_b_mm) <= kSeamSidesTolerance_mm,
+                 qPrintable(QString("%1 %2: %3 vs %4 mm").arg(name.c_str()).arg(s.id.c_str()).arg(s.length_a_mm).arg(s.length_b_mm)));
     }
   }
 

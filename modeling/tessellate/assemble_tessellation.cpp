@@ -2,7 +2,6 @@
 // panels and vertex constraints (tessellation_steps.h).
 #include "tessellate/tessellation_steps.h"
 
-#include "hull/symmetry_plane.h"
 #include "sketch/outline.h"
 #include "sketch/view_frame.h"
 #include "tessellate/border_tags.h"
@@ -63,7 +62,7 @@ class Assembler {
         const FeatureCurve& c = in_.features[static_cast<size_t>(fe[2])];
         model.feature(model.mesh.edge_handle(h)) = FeatureTag{c.stroke, c.partner, c.type};
       }
-    tagFeaturesInSymmetryPlane(model);
+    tagFeaturesAlongChains(model, vh);
     tagCreaseSeams(model, vh);
     tagBorderEdges(in_.sketch, model);
     // Vertex data.
@@ -104,35 +103,34 @@ class Assembler {
       }
   }
 
-  // A feature drawn in the symmetry plane (inSymmetryPlane) was given to no sheet's mesher: it
-  // tags the chain edges between the halves whose ends lie on it (within a tenth of the target
-  // edge: a piece cuts the chain's bends short).
-  void tagFeaturesInSymmetryPlane(ModelMesh& model) const {
-    if (in_.sketch.symmetry != Symmetry::X) return;
-    TriMesh& m = model.mesh;
-    const double tol = 0.1 * in_.h;
+  // Feature pieces along chain edges (Chains::Feature::along) went to no sheet's mesher: they
+  // tag the chain edges they cover (a micron is the pipeline's tolerance for a point on a line).
+  void tagFeaturesAlongChains(ModelMesh& model, const std::vector<TriMesh::VertexHandle>& vh) const {
+    constexpr double kOnLine_mm = 1e-6;
     using Piece = std::pair<Eigen::Vector3d, Eigen::Vector3d>;
-    auto onCurve = [&](const std::vector<Piece>& pieces, const Eigen::Vector3d& p) {
-      return std::any_of(pieces.begin(), pieces.end(), [&](const Piece& ab) {
-        const auto& [a, b] = ab;
-        const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
-        return (a + t * (b - a) - p).norm() <= tol;
-      });
+    auto onPiece = [&](const Piece& ab, const Eigen::Vector3d& p) {
+      const auto& [a, b] = ab;
+      const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+      return (a + t * (b - a) - p).norm() <= kOnLine_mm;
     };
     for (size_t c = 0; c < chains_.feature.size(); ++c) {
       const auto& chain = chains_.feature[c];
-      std::vector<Piece> pieces;  // the curve's pieces in the plane
+      std::vector<Piece> pieces;
       for (size_t k = 0; k + 1 < chain.ids.size(); ++k)
-        if (inSymmetryPlane(in_, points_, chain.ids, k))
-          pieces.emplace_back(points_.position[static_cast<size_t>(chain.ids[k])], points_.position[static_cast<size_t>(chain.ids[k + 1])]);
+        if (chain.along[k]) pieces.emplace_back(points_.position[static_cast<size_t>(chain.ids[k])], points_.position[static_cast<size_t>(chain.ids[k + 1])]);
       if (pieces.empty()) continue;
       const FeatureCurve& fc = in_.features[c];
-      for (auto e : m.edges()) {
-        const auto h = m.halfedge_handle(e, 0);
-        const Eigen::Vector3d p = toEigen(m.point(m.from_vertex_handle(h))), q = toEigen(m.point(m.to_vertex_handle(h)));
-        if (model.feature(e).valid() || hull::sideOfSymmetryPlane(p) != 0 || hull::sideOfSymmetryPlane(q) != 0) continue;
-        if (onCurve(pieces, p) && onCurve(pieces, q)) model.feature(e) = FeatureTag{fc.stroke, fc.partner, fc.type};
-      }
+      for (const auto& [edge, line] : chains_.boundary)
+        for (size_t k = 0; k + 1 < line.size(); ++k) {
+          const int a = line[k].second, b = line[k + 1].second;
+          const Eigen::Vector3d &pa = points_.position[static_cast<size_t>(a)], &pb = points_.position[static_cast<size_t>(b)];
+          if (!vh[static_cast<size_t>(a)].is_valid() || !vh[static_cast<size_t>(b)].is_valid() ||
+              std::none_of(pieces.begin(), pieces.end(), [&](const Piece& ab) { return onPiece(ab, pa) && onPiece(ab, pb); }))
+            continue;
+          const auto h = model.mesh.find_halfedge(vh[static_cast<size_t>(a)], vh[static_cast<size_t>(b)]);
+          if (h.is_valid() && !model.feature(model.mesh.edge_handle(h)).valid())
+            model.feature(model.mesh.edge_handle(h)) = FeatureTag{fc.stroke, fc.partner, fc.type};
+        }
     }
   }
 

@@ -1,7 +1,6 @@
 // The chains of shared points the sheets are meshed on (tessellation_steps.h).
 #include "tessellate/tessellation_steps.h"
 
-#include "hull/symmetry_plane.h"
 #include "sketch/view_frame.h"
 
 #include <algorithm>
@@ -34,11 +33,6 @@ Eigen::Vector3d SharedPoints::targetOf(int id) const {
   return it == features.end() ? position[static_cast<size_t>(id)] : it->second.target;
 }
 
-bool inSymmetryPlane(const HullInput& in, const SharedPoints& points, const std::vector<int>& ids, size_t k) {
-  return in.sketch.symmetry == Symmetry::X && hull::sideOfSymmetryPlane(points.position[static_cast<size_t>(ids[k])]) == 0 &&
-         hull::sideOfSymmetryPlane(points.position[static_cast<size_t>(ids[k + 1])]) == 0;
-}
-
 namespace {
 
 int pieces(double length, double h) { return std::max(1, static_cast<int>(std::ceil(length / h - 1e-9))); }
@@ -66,10 +60,57 @@ double edgeParameter(const TriMesh& m, int edge, const Eigen::Vector3d& p) {
   return (p - p0).dot(p1 - p0) / (p1 - p0).squaredNorm();
 }
 
-// Feature points become global points (hull vertices and edge points shared), and feature
-// segments are split to the target length.
+// The hull edges that have chains (sheet boundaries and inside lines), to find the one a point
+// lies on. Within a micron: the pipeline's own tolerance for a point on a line.
+class ChainLines {
+ public:
+  explicit ChainLines(const HullInput& in) : m_(in.hull.mesh) {
+    for (auto e : m_.edges())
+      if (in.sheets.sheet_boundary[e.idx()] || in.sheets.inside_line[e.idx()]) edges_.push_back(e.idx());
+  }
+  // A chain edge p lies on (its ends included), or -1.
+  int holding(const Eigen::Vector3d& p) const {
+    for (int e : edges_) {
+      const auto [a, b] = ends(e);
+      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      if ((a + t * (b - a) - p).norm() <= kOnLine_mm) return e;
+    }
+    return -1;
+  }
+  // Whether the segment a-b runs along chain edges: its ends and its middle each on one, the
+  // middle's parallel to it.
+  bool along(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+    if ((b - a).norm() <= kOnLine_mm || holding(a) < 0 || holding(b) < 0) return false;
+    const int e = holding(0.5 * (a + b));
+    if (e < 0) return false;
+    const auto [p, q] = ends(e);
+    return (q - p).normalized().cross((b - a).normalized()).norm() <= 1e-9;
+  }
+  // The global point for p on chain edge e: its end vertex, or a point of the edge.
+  int pointOn(int e, const Eigen::Vector3d& p, SharedPoints& points) const {
+    const auto h = m_.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    const auto [a, b] = ends(e);
+    if ((p - a).norm() <= kOnLine_mm) return m_.from_vertex_handle(h).idx();
+    if ((p - b).norm() <= kOnLine_mm) return m_.to_vertex_handle(h).idx();
+    return points.edgePoint(e, edgeParameter(m_, e, p), p);
+  }
+
+ private:
+  static constexpr double kOnLine_mm = 1e-6;
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> ends(int e) const {
+    const auto h = m_.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    return {toEigen(m_.point(m_.from_vertex_handle(h))), toEigen(m_.point(m_.to_vertex_handle(h)))};
+  }
+  const TriMesh& m_;
+  std::vector<int> edges_;
+};
+
+// Feature points become global points (hull vertices and edge points shared, also where the
+// layer found a point on a chain edge by its ray), and feature segments are split to the target
+// length.
 void registerFeatures(const HullInput& in, SharedPoints& points, Chains& chains) {
   const TriMesh& m = in.hull.mesh;
+  const ChainLines lines(in);
   chains.feature.resize(in.features.size());
   for (size_t c = 0; c < in.features.size(); ++c) {
     const FeatureCurve& fc = in.features[c];
@@ -78,24 +119,38 @@ void registerFeatures(const HullInput& in, SharedPoints& points, Chains& chains)
       int id;
       if (p.hull_vertex >= 0) id = p.hull_vertex;
       else if (p.hull_edge >= 0) id = points.edgePoint(p.hull_edge, p.edge_t, p.position);
+      else if (const int e = lines.holding(p.position); e >= 0) id = lines.pointOn(e, p.position, points);
       else id = points.add(p.position);
       ids.push_back(id);
       points.noteFeature(id, static_cast<int>(c), p.target);
     }
-    // Split each segment; remember, per piece, the face of its segment.
+    // Split each segment; remember, per piece, the face of its segment and whether it runs along
+    // chain edges.
     auto& chain = chains.feature[c];
     chain.ids.push_back(ids[0]);
     for (size_t k = 0; k + 1 < ids.size(); ++k) {
       const auto &a = fc.points[k], &b = fc.points[k + 1];
       const int n = pieces((b.position - a.position).norm(), in.h);
-      const int along = hullEdgeAlong(m, a, b);
+      // Where it runs along chain edges, every point it is split at lies on one.
+      std::vector<int> holder(static_cast<size_t>(n), -1);
+      bool on_lines = lines.along(a.position, b.position);
+      for (int j = 1; j < n && on_lines; ++j) {
+        holder[static_cast<size_t>(j)] = lines.holding(a.position + (static_cast<double>(j) / n) * (b.position - a.position));
+        on_lines = holder[static_cast<size_t>(j)] >= 0;
+      }
+      const int along = on_lines ? -1 : hullEdgeAlong(m, a, b);
       for (int j = 1; j <= n; ++j) {
         const double t = static_cast<double>(j) / n;
         const Eigen::Vector3d p = a.position + t * (b.position - a.position);
-        const int id = j == n ? ids[k + 1] : along >= 0 ? points.edgePoint(along, edgeParameter(m, along, p), p) : points.add(p);
+        int id = ids[k + 1];
+        if (j < n)
+          id = on_lines    ? lines.pointOn(holder[static_cast<size_t>(j)], p, points)
+               : along >= 0 ? points.edgePoint(along, edgeParameter(m, along, p), p)
+                            : points.add(p);
         if (j < n) points.noteFeature(id, static_cast<int>(c), a.target + t * (b.target - a.target));
         chain.ids.push_back(id);
         chain.face.push_back(fc.segment_face[k]);
+        chain.along.push_back(on_lines ? 1 : 0);
       }
     }
   }
@@ -118,10 +173,12 @@ void insertFeatureSplits(Chains& chains, SharedPoints& points) {
         points.noteFeature(id, static_cast<int>(c), ta + f * (tb - ta));
         out.ids.push_back(id);
         out.face.push_back(chain.face[k]);
+        out.along.push_back(chain.along[k]);
         last = f;
       }
       out.ids.push_back(b);
       out.face.push_back(chain.face[k]);
+      out.along.push_back(chain.along[k]);
     }
     chain = std::move(out);
   }
@@ -139,6 +196,7 @@ void splitAtCrossings(const HullInput& in, SharedPoints& points, Chains& chains)
   for (size_t c = 0; c < chains.feature.size(); ++c) {
     const Chains::Feature& chain = chains.feature[c];
     for (size_t k = 0; k + 1 < chain.ids.size(); ++k) {
+      if (chain.along[k]) continue;  // in the chains already, meshed by no sheet
       const int face = chain.face[k];
       const int sheet_index = in.sheets.sheet_of_face[static_cast<size_t>(face)];
       const Sheet& sheet = in.sheets.sheets[static_cast<size_t>(sheet_index)];

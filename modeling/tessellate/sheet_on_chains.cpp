@@ -89,7 +89,7 @@ bool meshSheetOnChains(const HullInput& in, int s, bool split, SharedPoints& poi
     const auto& chain = chains.feature[c];
     for (size_t k = 0; k + 1 < chain.ids.size(); ++k) {
       const int face = chain.face[k];
-      if (in.sheets.sheet_of_face[static_cast<size_t>(face)] != s || inSymmetryPlane(in, points, chain.ids, k)) continue;
+      if (in.sheets.sheet_of_face[static_cast<size_t>(face)] != s || chain.along[k]) continue;
       const int seg = segmentOf(face);
       const int a = localPoint(chain.ids[k], chart.toChart(points.position[chain.ids[k]], seg));
       const int b = localPoint(chain.ids[k + 1], chart.toChart(points.position[chain.ids[k + 1]], seg));

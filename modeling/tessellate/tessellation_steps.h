@@ -61,7 +61,12 @@ struct SharedPoints {
 struct Chains {
   struct Feature {
     std::vector<int> ids;
-    std::vector<int> face;  // per piece: the hull face it lies on
+    std::vector<int> face;    // per piece: the hull face it lies on
+    // Per piece: it runs along hull edges that have chains (sheet boundaries, inside lines): a
+    // seam drawn in the symmetry plane, where the halves meet, or along a crease the sheets
+    // share. Such a piece goes to no sheet's mesher; the points it is split at are points of
+    // those edges, in their chains, and it tags the chain edges it covers, its whole length.
+    std::vector<char> along;
   };
   std::map<int, std::vector<std::pair<double, int>>> boundary;  // hull edge -> (t, id) from its halfedge 0's start
   std::vector<Feature> feature;                                  // per feature curve
@@ -83,13 +88,6 @@ struct SheetTriangles {
 Chains layChains(const HullInput& in, SharedPoints& points);
 // constraint_chains.cpp: the points of the last round's splits put into their chains.
 void insertSplits(Chains& chains, SharedPoints& points);
-// constraint_chains.cpp: piece k of a feature chain lies in the symmetry plane of a `symmetry: x`
-// design. The halves are meshed apart and meet along a chain of edges in the plane x = 0
-// (hull/symmetry_plane.h); a feature drawn there (a seam down the boot's front at u = 0) runs
-// along that chain, which is the sheets' edge with its own points, so its pieces there go to no
-// sheet's mesher and tag the chain's edges instead (assemble_tessellation.cpp).
-bool inSymmetryPlane(const HullInput& in, const SharedPoints& points, const std::vector<int>& ids, size_t k);
-
 // sheet_on_chains.cpp: sheet s meshed on its chains. With `split`, the points the mesher puts on
 // chains go into chains.*_splits and `out` is left empty when there were any (the sheet is meshed
 // again next round). False, with a Code::TessellationFailed error naming the silhouette, when the

@@ -350,6 +350,34 @@ class TestTessellation : public QObject {
     QCOMPARE(corners.size(), size_t(4));
   }
 
+  void aSeamAlongALineTheSheetsShareIsLaidItsWholeLength() {
+    // A box whose top view has its corners cut off by 10 mm: the front sees the corner lines
+    // between the top outline's front side and its chamfers at x = -+50, inside its silhouette.
+    // A seam drawn down one of them runs along that line of the hull, which the sheets are
+    // meshed on: it is the line's mesh edges, all 60 mm of it, and none off it.
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Top).strokes[0].points = {{-50, -40}, {50, -40}, {60, -30}, {60, 30}, {50, 40}, {-50, 40}, {-60, 30}, {-60, -30}};
+    // The side outline's front edge in two segments: the line is two hull edges, end to end.
+    s.view(View::Side).strokes[0].points = {{-40, 0}, {40, 0}, {40, 60}, {-40, 60}, {-40, 25}};
+    s.view(View::Front).strokes.push_back(makeStroke("f-top", StrokeType::Border, {{-60, 60}, {60, 60}}, false));
+    s.view(View::Front).strokes.push_back(makeStroke("f-line", StrokeType::Seam, {{50, 60}, {50, 0}}, false));
+    const PipelineResult r = runPipeline(s, PipelineOptions{.initialize_only = true});
+    QVERIFY2(r.ok, r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
+    const ModelMesh& H = r.tessellation.mesh;
+    double length = 0;
+    for (auto e : H.mesh.edges()) {
+      if (!H.feature(e).valid() || strokeAt(r.sketch, H.feature(e).stroke).id != "f-line") continue;
+      const auto h = H.mesh.halfedge_handle(e, 0);
+      for (auto v : {H.mesh.from_vertex_handle(h), H.mesh.to_vertex_handle(h)}) {
+        const Eigen::Vector3d p = r.tessellation.hull_position[static_cast<size_t>(v.idx())];
+        QVERIFY2(std::abs(p.x() - 50) <= 1e-9 && std::abs(p.y() + 40) <= 1e-9, qPrintable(QString("(%1, %2, %3)").arg(p.x()).arg(p.y()).arg(p.z())));
+      }
+      length += (r.tessellation.hull_position[static_cast<size_t>(H.mesh.from_vertex_handle(h).idx())] -
+                 r.tessellation.hull_position[static_cast<size_t>(H.mesh.to_vertex_handle(h).idx())]).norm();
+    }
+    QVERIFY2(std::abs(length - 60) <= 1e-6, qPrintable(QString::number(length)));
+  }
+
   void aBoxCutAtItsCornersUnfoldsExactly() {
     // Rectangles in all three views, an open top, and a seam down each vertical corner: the
     // hull is a box, flat walls meeting at creases (the outlines' corners drawn on along each

@@ -40,6 +40,7 @@ add_library(sketchfold_modeling STATIC
   tessellate/mirror_halves.cpp
   smooth/taubin_smoothing.cpp
   develop/angle_defect.cpp
+  develop/hold_on_hull.cpp
   deform/as_2d_as_possible.cpp
   develop/cone_fitting.cpp
   develop/local_flattening.cpp
@@ -64,6 +65,7 @@ add_library(sketchfold_modeling STATIC
   unfold/seam_suggestion.cpp
   unfold/unfolding.cpp
   suggest/cut_suggestion.cpp
+  suggest/outline_seam_cuts.cpp
   cutting/allowance.cpp
   cutting/cutting_pattern.cpp
   cutting/piece_names.cpp

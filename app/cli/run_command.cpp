@@ -73,7 +73,8 @@ int runCommand(const RunArgs& args) {
   Diagnostics saving;
   // --auto-seams: the sketch with the suggested seams, saved and run again; its outputs are the
   // run's. A seam laid again can miss what it cut on this model (it is meshed anew); if the
-  // run with them has an error this one has not, it is tried with the first half of them.
+  // run with them has an error this one has not, or its worst piece is no closer to tolerance,
+  // it is tried with the first half of them.
   if (args.auto_seams && result.ok && !result.suggestions.cuts.empty()) {
     const CutSuggestions suggested = result.suggestions;
     auto_seams = {{"suggested", suggested.cuts.size()}, {"before", io::piecesFidelityJson(result.unfolding)}};
@@ -86,7 +87,14 @@ int runCommand(const RunArgs& args) {
       auto cuts_on = [](const PipelineResult& r) {
         return std::count_if(r.diag.warnings.begin(), r.diag.warnings.end(), [](const Diagnostic& d) { return d.code == Code::PanelCut; });
       };
-      if (!again.ok || again.diag.errors.size() > result.diag.errors.size() || cuts_on(again) > cuts_on(result)) continue;
+      // The seams are kept only if the worst piece comes out closer to tolerance: measured on the
+      // cut model they can help where, drawn and meshed anew, they do not.
+      auto outOfTolerance = [](const UnfoldResult& u) {
+        return std::max(u.worst_area_error / kAreaErrorTolerance, u.worst_edge_error_p95 / kEdgeErrorP95Tolerance);
+      };
+      if (!again.ok || again.diag.errors.size() > result.diag.errors.size() || cuts_on(again) > cuts_on(result) ||
+          outOfTolerance(again.unfolding) >= outOfTolerance(result.unfolding))
+        continue;
       io::writeProject(with, (fs::path(args.out_dir) / "with-seams.sfold").string(), saving);
       auto_seams["added"] = count;
       auto_seams["project"] = "with-seams.sfold";

@@ -1,6 +1,7 @@
 #include "pipeline/pipeline.h"
 
 #include "cutting/piece_names.h"
+#include "develop/hold_on_hull.h"
 #include "hull/symmetry_plane.h"
 #include "mesh/mirror_symmetry.h"
 #include "pipeline/memory_use.h"
@@ -124,6 +125,7 @@ PipelineResult runPipeline(const Sketch& drawn, const PipelineOptions& options) 
         std::to_string(tess->stats.feature_runs) + " feature curves");
 
     const auto ts = std::chrono::steady_clock::now();
+    holdDevelopablePanelsOnHull(tess->mesh, tess->constraints);
     result.model = tess->mesh;
     taubinSmooth(result.model.mesh, tess->constraints);
     symmetrize(result.model.mesh, tess->mirror);

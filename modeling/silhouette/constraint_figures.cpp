@@ -4,6 +4,7 @@
 #include "sketch/view_frame.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -151,6 +152,8 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
       }
     }
   }
+  const std::array<std::vector<Outline>, 3> view_outlines{silhouetteOutlines(sketch, View::Front), silhouetteOutlines(sketch, View::Side),
+                                                          silhouetteOutlines(sketch, View::Top)};
   for (auto e : m.edges()) {
     const FeatureTag& t = model.feature(e);
     if (!t.valid()) continue;
@@ -160,7 +163,12 @@ ConstraintFigures measureConstraints(const Sketch& sketch, const ModelMesh& mode
         if (!ref.valid()) continue;
         const Stroke& s = strokeAt(sketch, ref);
         const Eigen::Vector2d q = ViewFrame::of(ref.view).toCanvas(toEigen(m.point(v)));
-        const double d = distanceToPolyline(s.points, s.closed, q);
+        // A seam along an outline is that run of the outline (sketch/outline_seams.h), within the
+        // snapping tolerance of what was drawn: its crease lies on the outline, and its partner
+        // only chose which crease.
+        if (t.crease != CreaseSide::None && ref == t.partner) continue;
+        const double d = t.crease != CreaseSide::None ? nearestOnOutlines(view_outlines[static_cast<size_t>(ref.view)], q).at.distance
+                                                      : distanceToPolyline(s.points, s.closed, q);
         if (d > fig.feature_max_dev_mm) fig.feature_max_dev_mm = d, fig.worst_feature_stroke = s.id, fig.worst_feature_spot = {ref.view, q};
       }
   }

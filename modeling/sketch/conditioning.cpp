@@ -51,6 +51,7 @@ Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& d
   conditioning::levelPairs(sketch, log);
   conditioning::closeSlivers(sketch, log);
   conditioning::bordersOntoOutlines(sketch, log, diag);
+  conditioning::seamsOntoOutlines(sketch, log);
   conditioning::apexesToSeamEnds(sketch, log);
   conditioning::snapStrokeEnds(sketch, log);
   sketch = mirrorForSymmetry(std::move(sketch));

@@ -42,6 +42,9 @@
 //   end is first cut where it leaves the silhouette (what lies outside trims nothing); a traced
 //   one that leaves it at the foot of a rounded corner (within kMaxMove_mm of a level run, a few
 //   millimetres on) ends where the run ends. What is cut is reported as clipped, not moved.
+// - A seam drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that run
+//   of the outline, or the whole outline when it goes all the way round (a seam along an
+//   outline: sketch/outline_seams.h).
 // - A seam's or border's end within kMaxMove_mm of a silhouette or another border of its view
 //   goes onto it, as the app's pens put it.
 // Nothing is moved more than kMaxMove_mm (but for the symmetric outlines of `symmetry: x`,
@@ -72,7 +75,7 @@ struct StrokeConditioning {
   bool smoothed = false;        // smoothed and resampled as a freehand trace
   bool extent_snapped = false;  // its view mapped onto another view's extent, or both onto the one halfway
   bool vertices_snapped = false;  // points put at another view's outline vertex coordinates
-  bool onto_outline = false;    // a border drawn along a silhouette made that run of the outline
+  bool onto_outline = false;    // a border or seam drawn along a silhouette made that run of the outline
   bool levelled = false;       // put at one height: a level pair, the outline run under a border pair, a traced run along an extent
   bool ends_snapped = false;    // a seam's or border's ends put onto the outline or border they stopped short of
   bool apex_moved = false;      // its tip made one point at a seam's end drawn up to it (a cap's crown)

@@ -49,6 +49,7 @@ void levelExtentRuns(Sketch& sketch, std::map<std::string, StrokeConditioning>& 
 void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                              // conditioning_levels.cpp
 void closeSlivers(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                            // conditioning_levels.cpp
 void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag);  // conditioning_strokes.cpp
+void seamsOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                       // conditioning_strokes.cpp
 void apexesToSeamEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                        // conditioning_strokes.cpp
 void snapStrokeEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                          // conditioning_strokes.cpp
 

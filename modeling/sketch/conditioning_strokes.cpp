@@ -195,6 +195,42 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
   }
 }
 
+// A seam drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that run of
+// the outline, or, drawn all the way round, the whole outline (stroke_snapping's
+// followOutlineAround), as the app's seam pen makes it: a gusset's or a round end's seam lies
+// exactly on the outline run it cuts along (sketch/outline_seams.h). A seam that leaves the
+// outline somewhere is left as drawn; its part along the outline is still that run.
+void seamsOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
+  for (View v : kAllViews) {
+    std::vector<const Stroke*> outlines;
+    for (const Stroke& s : sketch.view(v).strokes)
+      if (s.type == StrokeType::Silhouette && s.closed && s.points.size() >= 3) outlines.push_back(&s);
+    for (Stroke& s : sketch.view(v).strokes) {
+      if (s.type != StrokeType::Seam || s.points.size() < 2 || s.points.size() > kMaxStrokePoints) continue;
+      for (const Stroke* o : outlines) {
+        std::optional<FollowedOutline> along;
+        if (!s.closed) {
+          along = followOutlineAround(s.points, o->points, kMaxMove_mm);
+        } else {  // closed: all of it within the band, the closing segment too
+          std::vector<Eigen::Vector2d> ring = s.points;
+          ring.push_back(ring.front());
+          if (lengthNear(ring, o->points, kMaxMove_mm) >= (1 - 1e-9) * PolylineArclength(ring, false).total())
+            along = FollowedOutline{o->points, true};
+        }
+        if (!along) continue;
+        const double d = std::max(moved(s.points, along->points, s.closed), moved(along->points, s.points, along->closed));
+        if (d <= 1e-9 && along->closed == s.closed) break;
+        StrokeConditioning& e = entry(log, s);
+        s.points = std::move(along->points);
+        s.closed = along->closed;
+        e.onto_outline = true;
+        e.moved_mm = std::max(e.moved_mm, d);
+        break;
+      }
+    }
+  }
+}
+
 namespace {
 
 // How far across a traced apex may go to meet a seam drawn up to it: a cap's crown, level to a

@@ -2,6 +2,7 @@
 
 #include "sketch/freehand.h"
 #include "sketch/view_frame.h"
+#include "suggest/outline_seam_cuts.h"
 #include "tessellate/curve_reconstruction.h"
 #include "tessellate/panels.h"
 #include "timing/seconds_since.h"
@@ -15,6 +16,7 @@
 #include <cstdio>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 namespace sf {
 namespace {
@@ -53,6 +55,10 @@ std::vector<int> pathToBoundary(const PanelMesh& panel, int start, const Eigen::
   std::reverse(path.begin(), path.end());
   return path;  // boundary end first, `start` last; empty if the boundary cannot be reached
 }
+
+// A suggested seam along an outline adds at most this many pieces (a U gusset: the gusset and
+// the back cut from the front).
+constexpr size_t kMaxPiecesPerOutlineSeam = 2;
 
 // How far a seam stroke is drawn on past the panel's edge, so that the laid seam reaches it.
 constexpr double kOvershoot_mm = 3.0;
@@ -148,17 +154,37 @@ bool pairRetraces(const SuggestedCut& cut, const std::vector<Eigen::Vector3d>& p
   return within(curve->points, path) && within(path, curve->points);
 }
 
-// Tags the model's edges along `path` with the new seam stroke and labels the panels again.
-void cutAlong(ModelMesh& model, const std::vector<int>& path, StrokeRef ref, StrokeRef partner) {
-  TriMesh& m = model.mesh;
-  for (size_t k = 0; k + 1 < path.size(); ++k) {
-    const auto h = m.find_halfedge(TriMesh::VertexHandle(path[k]), TriMesh::VertexHandle(path[k + 1]));
-    if (!h.is_valid()) continue;
-    FeatureTag& tag = model.feature(m.edge_handle(h));
-    if (separatesPanels(model, m.edge_handle(h))) continue;
-    tag = FeatureTag{ref, partner, StrokeType::Seam};
+// The model edges along a path of model vertices.
+std::vector<int> edgesAlong(const TriMesh& m, const std::vector<int>& path) {
+  std::vector<int> edges;
+  for (size_t k = 0; k + 1 < path.size(); ++k)
+    if (const auto h = m.find_halfedge(TriMesh::VertexHandle(path[k]), TriMesh::VertexHandle(path[k + 1])); h.is_valid())
+      edges.push_back(m.edge_handle(h).idx());
+  return edges;
+}
+
+// Tags the model's `edges` with the new seam stroke and labels the panels again.
+void cutAlong(ModelMesh& model, const std::vector<int>& edges, StrokeRef ref, StrokeRef partner) {
+  for (int e : edges) {
+    const TriMesh::EdgeHandle eh(e);
+    if (!separatesPanels(model, eh)) model.feature(eh) = FeatureTag{ref, partner, StrokeType::Seam};
   }
   labelPanels(model);
+}
+
+// A cut tried on the model: the sketch with its strokes, the model cut, and its pieces.
+struct Tried {
+  Sketch sketch;
+  ModelMesh model;
+  UnfoldResult pieces;
+};
+
+Tried tryCut(const ModelMesh& model, const Sketch& sketch, const SuggestedCut& cut, const std::vector<double>& defect) {
+  Tried t{withSuggestedSeams(sketch, {cut}), model, {}};
+  auto lastIn = [&](View v) { return StrokeRef{v, static_cast<int>(t.sketch.view(v).strokes.size()) - 1}; };
+  cutAlong(t.model, cut.edges, lastIn(cut.view), cut.partner ? lastIn(cut.partner->view) : StrokeRef{});
+  t.pieces = unfoldModel(t.model, defect, &t.sketch);
+  return t;
 }
 
 }  // namespace
@@ -166,7 +192,7 @@ void cutAlong(ModelMesh& model, const std::vector<int>& path, StrokeRef ref, Str
 const char* cutKindName(SuggestedCut::Kind kind) { return kind == SuggestedCut::Kind::Dart ? "dart" : "seam"; }
 
 std::vector<std::pair<View, Stroke>> seamStrokes(const SuggestedCut& cut) {
-  if (!cut.partner) return {{cut.view, {cut.id, StrokeType::Seam, false, cut.points, {}, Bulge::Out}}};
+  if (!cut.partner) return {{cut.view, {cut.id, StrokeType::Seam, cut.closed, cut.points, {}, Bulge::Out}}};
   return {{cut.view, {cut.id, StrokeType::Seam, false, cut.points, cut.partner->id, Bulge::Out}},
           {cut.partner->view, {cut.partner->id, StrokeType::Seam, false, cut.partner->points, cut.id, Bulge::Out}}};
 }
@@ -185,6 +211,7 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
   const auto t0 = std::chrono::steady_clock::now();
   CutSuggestions s{true, {}, sketch, model, unfolding, 0};
   std::set<int> tried;  // model vertices a cut was tried to
+  std::set<std::tuple<int, int, int, size_t>> tried_runs;  // outline runs tried: view, outline, first segment, segments
   int counter = 0;
   for (int attempt = 0; static_cast<int>(s.cuts.size()) < options.max_cuts && attempt < 3 * options.max_cuts; ++attempt) {
     if (options.cancelled && options.cancelled()) break;
@@ -200,6 +227,40 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
         }
     }
     if (!worst) break;
+    // A seam along an outline first: the candidate of the worst piece that helps most.
+    {
+      std::optional<std::pair<SuggestedCut, Tried>> best;
+      for (const OutlineSeamCut& c : outlineSeamCuts(s.model, s.sketch, worst->panel.panel)) {
+        if (!tried_runs.insert({static_cast<int>(c.view), c.outline, c.segments.front(), c.segments.size()}).second) continue;
+        SuggestedCut cut;
+        cut.view = c.view;
+        cut.points = c.points;
+        cut.closed = c.closed;
+        cut.edges = c.edges;
+        cut.panel = worst->panel.panel;
+        cut.id = nextId(s.sketch, counter);
+        --counter;  // taken only when kept
+        Tried t = tryCut(s.model, s.sketch, cut, defect);
+        // A gusset, a bottom or an end panel adds a piece or two; a run whose wall the other
+        // walls cut into patches (a top view's outline under a rounded rim) would scatter it.
+        const bool few = t.pieces.patterns.size() <= s.pieces.patterns.size() + kMaxPiecesPerOutlineSeam;
+        if (few && t.pieces.diag.ok() && totalExcess(t.pieces) < 0.99 * (best ? totalExcess(best->second.pieces) : totalExcess(s.pieces)))
+          best.emplace(std::move(cut), std::move(t));
+      }
+      if (best) {
+        ++counter;
+        auto& [cut, t] = *best;
+        cut.kind = t.pieces.patterns.size() > s.pieces.patterns.size() ? SuggestedCut::Kind::Seam : SuggestedCut::Kind::Dart;
+        cut.reason = "cuts the " + std::string(viewName(cut.view)) + " outline's wall from the other views' walls along the creases where they meet; worst area error " +
+                     percent(s.pieces.worst_area_error) + " -> " + percent(t.pieces.worst_area_error) + ", worst edge p95 " +
+                     percent(s.pieces.worst_edge_error_p95) + " -> " + percent(t.pieces.worst_edge_error_p95);
+        s.sketch = std::move(t.sketch);
+        s.model = std::move(t.model);
+        s.pieces = std::move(t.pieces);
+        s.cuts.push_back(std::move(cut));
+        continue;
+      }
+    }
     const int peak = worst->panel.model_vertex[static_cast<size_t>(spot.vertex)];
     tried.insert(peak);
     const std::vector<Eigen::Vector3d> normal = areaWeightedNormals(worst->panel);
@@ -233,11 +294,11 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
     cut.id = nextId(s.sketch, counter);
     if (cut.partner) cut.partner->id = nextId(s.sketch, counter);
     // Try it: cut the model there and unfold it again; kept if the pieces get closer to tolerance.
-    Sketch sketch_with = withSuggestedSeams(s.sketch, {cut});
-    ModelMesh cut_model = s.model;
-    auto lastIn = [&](View v) { return StrokeRef{v, static_cast<int>(sketch_with.view(v).strokes.size()) - 1}; };
-    cutAlong(cut_model, cut.path, lastIn(cut.view), cut.partner ? lastIn(cut.partner->view) : StrokeRef{});
-    UnfoldResult pieces = unfoldModel(cut_model, defect, &sketch_with);
+    cut.edges = edgesAlong(s.model.mesh, cut.path);
+    Tried t = tryCut(s.model, s.sketch, cut, defect);
+    Sketch& sketch_with = t.sketch;
+    ModelMesh& cut_model = t.model;
+    UnfoldResult& pieces = t.pieces;
     if (!pieces.diag.ok() || totalExcess(pieces) >= 0.99 * totalExcess(s.pieces)) {
       counter -= cut.partner ? 2 : 1;  // its ids are free again
       continue;

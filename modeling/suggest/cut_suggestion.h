@@ -1,14 +1,17 @@
-// Beyond the paper: seams and darts that let distorted panels lie flat (CLI-AND-REPORT.md,
+// Beyond the paper: seams and darts that let distorted panels lie flat (the report's
 // `suggested_seams`). A panel whose pattern is out of the fidelity tolerances holds curvature a
-// flat piece cannot take; it sits in a few places (unfold/distortion_hint's spots). Each cut runs
+// flat piece cannot take. Where the panel spans walls of several extrusions of the hull, much of
+// it sits on the creases where they meet, and a seam along an outline cuts there
+// (suggest/outline_seam_cuts.h): those are tried first on the worst piece, the one that helps most
+// kept. Else the curvature sits in a few places (unfold/distortion_hint's spots), and a cut runs
 // from such a place along the shortest way, over surface its view sees, to the panel's edge (its
 // boundary, a seam, or an earlier cut): a dart when it ends inside the panel, a seam when it
 // splits it. Cuts are added one at a time to the worst piece, each measured by cutting the model
 // there and unfolding it again, and kept only if the cut model unfolds without an error and its
 // pieces' total excess over the tolerances falls by at least 1 %; until every piece is within
 // tolerance, no place is left, max_cuts are kept or 3 max_cuts tried.
-// Every cut is an ordinary seam stroke in the view that sees it (canvas mm), which, added to the
-// sketch, gives the same cut; a cut no view sees (a box's back corner, behind its front one in
+// Every cut is a seam stroke in the view that sees it (canvas mm), which, added to the sketch,
+// gives the same cut (one along an outline is that run of it, closed for the whole outline); a cut no view sees (a box's back corner, behind its front one in
 // the front view and edge-on in the side view) is a seam drawn in two views as a pair.
 #pragma once
 
@@ -36,9 +39,11 @@ struct SuggestedCut {
   };
   std::optional<Partner> partner;
   enum class Kind { Dart, Seam } kind = Kind::Dart;
+  bool closed = false;                  // a seam along a whole outline (a round end's)
   int panel = 0;                        // the panel it cuts (labels of the model it was found on)
   std::string reason;                   // what it releases and what it gives, for the designer
-  std::vector<int> path;                // model vertices along the cut, edge end first
+  std::vector<int> path;                // a dart or seam from the edge: model vertices along it, edge end first
+  std::vector<int> edges;               // the model edges it cuts (a seam along an outline: its creases)
 };
 
 struct CutSuggestions {

@@ -83,7 +83,6 @@ class Assembler {
     } else {
       labelPanels(model);
     }
-    holdPanelsOnTheirWalls(t.mesh, t.constraints);
     measureAngles(model, t.stats);
     return true;
   }

@@ -173,9 +173,12 @@ class TestCli : public QObject {
     int paired = 0;
     for (const auto& c : r["suggested_seams"]) paired += c.contains("pair") ? 1 : 0;
     QCOMPARE(r["auto_seams"]["added"].get<int>(), seams - paired / 2);  // a pair is one cut
-    QCOMPARE(r["auto_seams"]["added"].get<int>(), 4);                   // one per corner
+    // The tray's curvature sits on the creases where the front outline's walls meet the side
+    // outline's: one seam along the front outline's sides and bottom makes front, back and a
+    // strip round the bottom, each flat.
+    QCOMPARE(r["auto_seams"]["added"].get<int>(), 1);
     QVERIFY(r["auto_seams"]["added"].get<int>() <= r["auto_seams"]["suggested"].get<int>());
-    QCOMPARE(r["auto_seams"]["after"]["pieces"].get<int>(), 1);  // darts: the tray stays one piece
+    QCOMPARE(r["auto_seams"]["after"]["pieces"].get<int>(), 3);
     qInfo("box --auto-seams: %d seam(s); worst area error %.2f %% -> %.2f %% (%.2f %% on the model cut), edge p95 %.1f %% -> %.1f %%", seams,
           100 * r["auto_seams"]["before"]["worst_area_error"].get<double>(), 100 * r["auto_seams"]["after"]["worst_area_error"].get<double>(),
           100 * suggested["suggested_fidelity"]["worst_area_error"].get<double>(),

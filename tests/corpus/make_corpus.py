@@ -240,6 +240,74 @@ def phrygian_cap(rng):
     return views(f, s)
 
 
+# --- bags built from panels seamed along their outlines (seams along an outline) -------------
+
+
+def u_gusset_tote(rng):
+    """Front and back joined by a U gusset: the seam runs along the front outline's sides and bottom."""
+    w, h, d = rng.uniform(130, 200), rng.uniform(220, 340), rng.uniform(40, 80)
+    flare = rng.uniform(0, 30)
+    front = trapezoid(w, w + flare, h, rng.uniform(0, 25))
+    u = [(-w - flare, h)] + front[:-1]  # from the top left, down, across the bottom, up to the top right
+    f = [stroke("f-sil", "silhouette", front, closed=True), stroke("f-top", "border", [(-w - flare, h), (w + flare, h)]),
+         stroke("f-gusset", "seam", u)]
+    return views(f, [stroke("s-sil", "silhouette", trapezoid(d, d, h, 0), closed=True)])
+
+
+def end_gusset_doctor_bag(rng):
+    """A body wrapping front, bottom and back, and two end gussets: a closed seam along the side outline."""
+    w, h, d = rng.uniform(140, 190), rng.uniform(200, 260), rng.uniform(70, 95)
+    taper = rng.uniform(0, 25)
+    ridge = rng.uniform(0.85, 0.95) * h
+    front = clamp(polyline(
+        [(-w, 0), (w, 0)],
+        catmull_rom([(w, 0), (w - 0.5 * taper, 0.5 * ridge), (w - taper, ridge)], 6),
+        catmull_rom([(w - taper, ridge), (0.5 * w, 0.98 * h), (0, h), (-0.5 * w, 0.98 * h), (-w + taper, ridge)], 6),
+        catmull_rom([(-w + taper, ridge), (-w + 0.5 * taper, 0.5 * ridge), (-w, 0)], 6)), -w, 0, w, h)
+    side = clamp(polyline(
+        [(-d + 8, 0), (d - 8, 0)],
+        catmull_rom([(d - 8, 0), (d, 10), (0.8 * d, 0.5 * h), (0.35 * d, 0.92 * h), (0, h)], 6),
+        catmull_rom([(0, h), (-0.35 * d, 0.92 * h), (-0.8 * d, 0.5 * h), (-d, 10), (-d + 8, 0)], 6)), -d, 0, d, h)
+    f = [stroke("f-sil", "silhouette", front, closed=True),
+         stroke("f-opening", "border", catmull_rom([(w - taper, ridge), (0.5 * w, 0.98 * h), (0, h), (-0.5 * w, 0.98 * h), (-w + taper, ridge)], 6))]
+    return views(f, [stroke("s-sil", "silhouette", side, closed=True), stroke("s-gussets", "seam", side, closed=True)])
+
+
+def duffel(rng):
+    """A tube with two round ends (a closed seam along the circular side outline) and a zip along its top."""
+    r, half = rng.uniform(90, 140), rng.uniform(180, 280)
+    n = rng.choice([64, 96])
+    circle = [(r * math.cos(2 * math.pi * k / n - math.pi / 2), r + r * math.sin(2 * math.pi * k / n - math.pi / 2)) for k in range(n)]
+    f = [stroke("f-sil", "silhouette", [(-half, 0), (half, 0), (half, 2 * r), (-half, 2 * r)], closed=True),
+         stroke("f-zip", "seam", [(-half, 2 * r), (half, 2 * r)])]
+    return views(f, [stroke("s-sil", "silhouette", circle, closed=True), stroke("s-ends", "seam", circle, closed=True)])
+
+
+def boxed_bottom_bag(rng):
+    """A separate bottom, seamed along the bottom of the front and side outlines; the body opened by a
+    seam down the front."""
+    w, h, d = rng.uniform(120, 190), rng.uniform(180, 300), rng.uniform(50, 90)
+    f = [stroke("f-sil", "silhouette", [(-w, 0), (w, 0), (w, h), (-w, h)], closed=True),
+         stroke("f-top", "border", [(-w, h), (w, h)]),
+         stroke("f-bottom", "seam", [(-w, 0), (w, 0)]),
+         stroke("f-seam", "seam", [(0, h), (0, 0)])]
+    s = [stroke("s-sil", "silhouette", [(-d, 0), (d, 0), (d, h), (-d, h)], closed=True),
+         stroke("s-bottom", "seam", [(-d, 0), (d, 0)])]
+    return views(f, s)
+
+
+def flap_messenger(rng):
+    """A U-gusset messenger whose front carries a flap: a seam from the top down and back up."""
+    w, h, d = rng.uniform(150, 210), rng.uniform(180, 260), rng.uniform(35, 60)
+    r = rng.uniform(0, 30)
+    front = trapezoid(w, w, h, r)
+    fl = rng.uniform(0.45, 0.7) * h
+    f = [stroke("f-sil", "silhouette", front, closed=True), stroke("f-top", "border", [(-w, h), (w, h)]),
+         stroke("f-gusset", "seam", [(-w, h)] + front[:-1]),
+         stroke("f-flap", "seam", catmull_rom([(-0.8 * w, h), (-0.8 * w, fl + 15), (0, fl), (0.8 * w, fl + 15), (0.8 * w, h)], 6))]
+    return views(f, [stroke("s-sil", "silhouette", trapezoid(d, d, h, 0), closed=True)])
+
+
 FAMILIES = {
     "ankle-boot": lambda rng: boot(rng, "ankle"),
     "chelsea-boot": lambda rng: boot(rng, "chelsea"),
@@ -253,6 +321,11 @@ FAMILIES = {
     "pouch": pouch,
     "dome-cap": dome_cap,
     "phrygian-cap": phrygian_cap,
+    "u-gusset-tote": u_gusset_tote,
+    "end-gusset-doctor-bag": end_gusset_doctor_bag,
+    "duffel": duffel,
+    "boxed-bottom-bag": boxed_bottom_bag,
+    "flap-messenger": flap_messenger,
 }
 
 

@@ -1,6 +1,6 @@
 // The Ceres polish (PipelineOptions::polish, off by default): on a bumped plane whose rim is
 // held it finds the plane again (defects to zero) while held coordinates do not move; on the
-// box example it raises the share of developable vertices and every constraint still holds.
+// open tray it raises the share of developable vertices and every constraint still holds.
 // Folds survive the default pipeline (within 10 degrees of their fold normals on average).
 #include "develop/angle_defect.h"
 #include "develop/developability_polish.h"
@@ -83,16 +83,18 @@ class TestDevelopabilityPolish : public QObject {
     QVERIFY(std::abs(p[1] - q[1]) > 1e-6);  // its depth was free, and the bump made it move
   }
 
-  void boxImprovesWithinItsConstraints() {
-    // The box's one piece, cut at its four corners, spans the walls of three views; the polish
-    // takes the loop's result to (nearly) every vertex developable. (The cylinder's piece lies
-    // on one wall and is held there: the polish has nothing to do on it.) The boot's polish takes half a minute:
-    // `sketchfold-cli run --polish` measures it (report.json timing_s.polish).
+  void trayImprovesWithinItsConstraints() {
+    // The open tray (the box example without its corner seams) spans the walls of three views
+    // and holds 360 degrees at its bottom corners, so nothing holds it on the hull; the polish
+    // takes the loop's result to (nearly) every vertex developable but those corners. (The
+    // examples' pieces lie on the hull, which holds them exactly: the polish has nothing to do on
+    // them.) The boot's polish takes half a minute: `sketchfold-cli run --polish` measures it
+    // (report.json timing_s.polish).
     PipelineOptions options;
     options.polish = true;
-    const PipelineResult r = runPipeline(loadExample("box"), options);
+    const PipelineResult r = runPipeline(test::loadTestProject("open-tray.sfold"), options);
     QVERIFY(r.ok && r.polish.ran && r.polish.kept);
-    qInfo("box: %.2f %% developable after the loop, %.2f %% after the polish (%d rounds, %d iterations)",
+    qInfo("tray: %.2f %% developable after the loop, %.2f %% after the polish (%d rounds, %d iterations)",
           r.loop_percent_developable, r.developability.percent_developable, r.polish.rounds, r.polish.iterations);
     QVERIFY(r.developability.percent_developable > r.loop_percent_developable);
     QVERIFY2(r.developability.percent_developable >= 95, qPrintable(QString::number(r.developability.percent_developable)));

@@ -542,6 +542,35 @@ class TestConditioning : public QObject {
     for (const Eigen::Vector2d& p : out.view(View::Front).strokes.back().points)
       QVERIFY2(distanceToPolyline(sil.points, true, p) < 1e-9, qPrintable(QString("%1 %2").arg(p.x()).arg(p.y())));
   }
+  void seamTracedAlongTheOutlineBecomesItsRun() {
+    // A U traced a few tenths inside and outside the front outline's sides and bottom is that
+    // run, point for point; a closed seam traced round a circular side outline is the outline.
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes.push_back(
+        makeStroke("f-u", StrokeType::Seam, trace({{-60.3, 60}, {-59.7, 0.3}, {60.4, -0.2}, {59.8, 60}}, false, 0.8, 0.15, 5), false));
+    std::vector<Eigen::Vector2d> circle, round;
+    for (int k = 0; k < 72; ++k) {
+      const Eigen::Vector2d d(std::cos(2 * M_PI * k / 72), std::sin(2 * M_PI * k / 72));
+      circle.push_back(Eigen::Vector2d(0, 30) + 30 * d);
+      round.push_back(Eigen::Vector2d(0, 30) + (30 + 0.4 * std::sin(5.0 * k)) * d);
+    }
+    s.view(View::Side).strokes[0].points = circle;
+    s.view(View::Side).strokes.push_back(makeStroke("s-ends", StrokeType::Seam, round, true));
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    for (const char* id : {"f-u", "s-ends"}) {
+      const StrokeConditioning* e = entryFor(report, id);
+      QVERIFY2(e && e->onto_outline && e->moved_mm <= kMaxMove_mm, id);
+    }
+    const Stroke& u = strokeAt(out, *findStroke(out, "f-u"));
+    for (const Eigen::Vector2d& p : u.points) QVERIFY(distanceToPolyline(out.view(View::Front).strokes[0].points, true, p) < 1e-9);
+    QVERIFY(u.points.front().isApprox(Eigen::Vector2d(-60, 60)) && u.points.back().isApprox(Eigen::Vector2d(60, 60)));
+    const Stroke& ends = strokeAt(out, *findStroke(out, "s-ends"));
+    QVERIFY(ends.closed);
+    QVERIFY(ends.points == out.view(View::Side).strokes[0].points);
+  }
+
   void borderStoppingShortOfTheOutlinesCornerReachesIt() {
     // A rim drawn along the top of the outlines that stops 0.3 mm short of their corners in both
     // views: the opening runs the outline's whole top segment, so the ends go on to the corners

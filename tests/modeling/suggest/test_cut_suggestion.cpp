@@ -8,6 +8,11 @@
 #include "support/grid_meshes.h"
 #include "tessellate/panels.h"
 
+#include "pipeline/pipeline.h"
+#include "sketch/outline.h"
+#include "sketch/outline_seams.h"
+#include "support/examples.h"
+
 #include <QtTest/QtTest>
 
 #include <map>
@@ -129,6 +134,33 @@ class TestCutSuggestion : public QObject {
     for (View v : kAllViews)
       for (const Stroke& st : s.after.sketch.view(v).strokes) strokes += st.type == StrokeType::Seam ? 1 : 0;
     QCOMPARE(strokes, 4);
+  }
+
+  void aBagIsToldToSeamAlongItsOutline() {
+    // The tote without its gusset seam: one piece round the front, the bottom and the back, whose
+    // curvature sits on the hull's creases where the front outline's walls meet the side
+    // outline's. The first cut suggested is a seam along an outline (every point of it on one),
+    // and drawn, the suggestions give pieces within tolerance.
+    Sketch tote = test::loadExample("tote");
+    auto& front = tote.view(View::Front).strokes;
+    front.erase(std::remove_if(front.begin(), front.end(), [](const Stroke& st) { return st.id == "f-gusset"; }), front.end());
+    PipelineOptions options;
+    options.suggest_seams = true;
+    const PipelineResult r = runPipeline(tote, options);
+    QVERIFY(r.ok);
+    QVERIFY(patternDistorted(r.unfolding.patterns.at(0).figures));
+    QVERIFY(!r.suggestions.cuts.empty());
+    const SuggestedCut& first = r.suggestions.cuts.front();
+    const auto outlines = silhouetteOutlines(r.sketch, first.view);
+    for (const Eigen::Vector2d& p : first.points) QVERIFY(nearestOnOutlines(outlines, p).at.distance <= 1e-9);
+    QVERIFY(isOutlineSeam(r.sketch, first.view, seamStrokes(first).front().second));
+    const PipelineResult with = runPipeline(withSuggestedSeams(r.sketch, r.suggestions.cuts), {});
+    QVERIFY(with.ok);
+    qInfo("tote without its gusset: %zu cut(s), worst area error %.2f %% -> %.3f %%, edge p95 %.2f %% -> %.3f %% drawn",
+          r.suggestions.cuts.size(), 100 * r.unfolding.worst_area_error, 100 * with.unfolding.worst_area_error,
+          100 * r.unfolding.worst_edge_error_p95, 100 * with.unfolding.worst_edge_error_p95);
+    for (const Pattern& p : with.unfolding.patterns)
+      QVERIFY2(!patternDistorted(p.figures), qPrintable(QString("%1: area %2, p95 %3").arg(p.name.c_str()).arg(p.figures.area_error).arg(p.figures.edge_error_p95)));
   }
 
   void cylinderGetsNone() {

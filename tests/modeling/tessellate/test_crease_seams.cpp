@@ -175,8 +175,10 @@ class TestCreaseSeams : public QObject {
     const auto& off = along.off[0];
     QVERIFY(off.back().isApprox(Eigen::Vector2d(20, 60)));
     QVERIFY2(off.front().y() <= 1.0 && std::abs(off.front().x() - 20) <= 1.0, qPrintable(QString("%1 %2").arg(off.front().x()).arg(off.front().y())));
-    // A seam across the middle, or one ending on the outline, runs along no outline.
-    for (const auto& pts : {std::vector<Eigen::Vector2d>{{-50, 0}, {-50, 80}}, std::vector<Eigen::Vector2d>{{-100, 40}, {100, 40}}}) {
+    // A seam across the middle, one ending on the outline, and one that only passes along it in
+    // its middle (down to the bottom, 30 mm along it, and up again) run along no outline.
+    for (const auto& pts : {std::vector<Eigen::Vector2d>{{-50, 0}, {-50, 80}}, std::vector<Eigen::Vector2d>{{-100, 40}, {100, 40}},
+                            std::vector<Eigen::Vector2d>{{-40, 80}, {-30, 0.5}, {0, 0.5}, {10, 80}}}) {
       const Stroke across = test::makeStroke("f-x", StrokeType::Seam, pts, false);
       QVERIFY(!isOutlineSeam(s, View::Front, across));
       QCOMPARE(seamAlongOutlines(s, View::Front, across).off.size(), size_t(1));

@@ -105,16 +105,13 @@ SeamAlongOutlines seamAlongOutlines(const Sketch& sketch, View view, const Strok
       else if (last && !first && !seam.closed) relabel(st[k], st[k - 1].outline);
     }
   }
-  // A seam runs along the outline from one of its ends (a closed one: all the way round); one
-  // that comes to the outline in its middle and leaves it again only passes it (a boot's side seam
-  // grazing the instep), and is an ordinary seam there.
-  {
+  // An open seam runs along the outline from one of its ends; one that comes to the outline in
+  // its middle and leaves it again only passes it (a boot's side seam grazing the instep), and is
+  // an ordinary seam there. A closed one has no ends: its runs are its own.
+  if (!seam.closed) {
     const auto st = stretchesOf(samples);
-    for (size_t k = 0; k < st.size(); ++k) {
-      const bool at_end = !seam.closed && (k == 0 || k + 1 == st.size());
-      const bool all_round = seam.closed && st.size() == 1;
-      if (st[k].outline >= 0 && !at_end && !all_round) relabel(st[k], -1);
-    }
+    for (size_t k = 1; k + 1 < st.size(); ++k)
+      if (st[k].outline >= 0) relabel(st[k], -1);
   }
   // A run that covers no segment for half its length (a short stretch along a long straight
   // side) cuts no wall: it is an ordinary seam there.

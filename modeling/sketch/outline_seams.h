@@ -1,7 +1,7 @@
 // Seams along an outline (docs/format.md, "Seams along an outline"): a seam stroke that runs along
-// a run of its view's outline from one of its ends (a closed one: all the way round) is that run
-// there; where it leaves the outline it is an ordinary seam from there on, and a stretch along
-// the outline in its middle only passes the outline. On the visual hull it cuts the
+// a run of its view's outline from one of its ends (a closed one: anywhere) is that run there;
+// where it leaves the outline it is an ordinary seam from there on, and a stretch along the
+// outline in an open seam's middle only passes the outline. On the visual hull it cuts the
 // run's wall (the surface the run extrudes to) from the walls of the other views along both of
 // the wall's edges: a gusset, an end panel, a round end, a bottom. The part of a stroke off the
 // outline is an ordinary seam. This file finds the runs in the view's canvas (mm); the creases

@@ -238,6 +238,8 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
       if (role.kind != PatternLine::Kind::Sew) continue;
       SeamFigures& seam = seams[role.seam];
       seam.id = role.seam;
+      if (sketch && model.feature(e).valid() && featureId(*sketch, model.feature(e)) == role.seam)
+        seam.stroke = strokeAt(*sketch, model.feature(e).stroke).id;
       const double length2 = (pattern.uv.row(a) - pattern.uv.row(b)).norm();
       if (side == 0) {
         seam.panel_a = model.panel(f);
@@ -276,7 +278,7 @@ UnfoldResult unfoldModel(const ModelMesh& model, const std::vector<double>& defe
     // Both sides flattened (a side on a refused panel has no pattern and no length).
     if (seam.length_a_mm > 0 && seam.length_b_mm > 0 && std::abs(seam.length_a_mm - seam.length_b_mm) > kSeamSidesTolerance_mm)
       result.diag.warning(Code::SeamSidesDiffer, describeSeamSides(seam, result.patterns, pattern_of_panel),
-                          sketch && findStroke(*sketch, seam.id) ? seam.id : std::string());
+                          seam.stroke);
   result.l2_stretch = area_weight > 0 ? std::sqrt(l2_weight / area_weight) : 1.0;
   result.angle_error_mean_deg = corners > 0 ? angle_sum / corners : 0.0;
   const SheetExtent sheet = layOutPatterns(result.patterns);

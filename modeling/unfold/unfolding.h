@@ -42,6 +42,7 @@ struct Pattern {
 // unlabelled model, those between one pair of panels.
 struct SeamFigures {
   std::string id;
+  std::string stroke;  // the seam stroke's id (empty for a cut the unfolding made): `id` but for a far crease's " (far)"
   int panel_a = 0, panel_b = 0;
   double length_3d_mm = 0, length_a_mm = 0, length_b_mm = 0;
 };

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs sketchfold-cli on the generated corpus (make_corpus.py) and prints, per family, what
 happened: designs, clean runs (exit 0, every constraint met, no warning but the patterns'
-fidelity ones: pattern-distorted, seam-sides-differ, pattern-overlaps),
+fidelity ones: pattern-distorted, seam-sides-differ, pattern-overlaps), pieces within tolerance,
 warnings and errors by code, median and worst time, median and worst area error; then the
 tuning and validation halves and the clean and traced variants apart.
 
@@ -81,17 +81,30 @@ def clean(r):
             all(w["code"] in FIDELITY_WARNINGS for w in rep.get("warnings", [])))
 
 
+def pieces_within_tolerance(rep):
+    """(pieces, pieces within tolerance): |area error| <= 1 %, edge p95 <= 2 %, no flip or
+    overlap, and every seam's two sides within 0.2 mm."""
+    patterns = rep.get("patterns", [])
+    seams_ok = all(abs(s["length_a_mm"] - s["length_b_mm"]) <= 0.2 for s in rep.get("seams", []))
+    within = sum(1 for p in patterns if seams_ok and abs(p["area_error"]) <= 0.01 and p["edge_length_error"]["p95"] <= 0.02
+                 and not p.get("flipped_triangles") and not p.get("self_overlap"))
+    return len(patterns), within
+
+
 def table(rows, key):
     groups = collections.OrderedDict()
     for r in rows:
         groups.setdefault(key(r), []).append(r)
-    lines = ["| group | designs | clean | warnings | errors | median s | worst s | median area % | worst area % |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| group | designs | clean | pieces in tolerance | warnings | errors | median s | worst s | median area % | worst area % |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for name, rs in groups.items():
         warnings, errors = collections.Counter(), collections.Counter()
         areas = []
+        pieces = within = 0
         for r in rs:
             rep = r["report"] or {}
+            n, w = pieces_within_tolerance(rep)
+            pieces, within = pieces + n, within + w
             warnings.update(w["code"] for w in rep.get("warnings", []))
             errors.update(e["code"] for e in rep.get("errors", []))
             if r["status"] not in (0, 2):
@@ -100,7 +113,7 @@ def table(rows, key):
                 areas.append(100 * rep["fidelity"]["worst_area_error"])
         times = [r["seconds"] for r in rs]
         fmt = lambda c: ", ".join(f"{k} {v}" for k, v in c.most_common()) or "-"
-        lines.append(f"| {name} | {len(rs)} | {sum(clean(r) for r in rs)} | {fmt(warnings)} | {fmt(errors)} | "
+        lines.append(f"| {name} | {len(rs)} | {sum(clean(r) for r in rs)} | {within} of {pieces} | {fmt(warnings)} | {fmt(errors)} | "
                      f"{statistics.median(times):.1f} | {max(times):.1f} | "
                      f"{statistics.median(areas) if areas else float('nan'):.1f} | {max(areas) if areas else float('nan'):.1f} |")
     return "\n".join(lines)

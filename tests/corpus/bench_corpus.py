@@ -5,7 +5,7 @@ fidelity ones: pattern-distorted, seam-sides-differ, pattern-overlaps), pieces w
 warnings and errors by code, median and worst time, median and worst area error; then the
 tuning and validation halves and the clean and traced variants apart.
 
-    bench_corpus.py CLI [--out DIR] [--subset N] [--check] [--jobs J] [--seed S --per-family K]
+    bench_corpus.py CLI [--out DIR] [--subset N] [--check] [--jobs J] [--seed S --per-family K] [--habits]
 
 --subset N runs N designs drawn by a fixed seed from the whole corpus (CI: 20). --seed and
 --per-family generate another corpus (make_corpus.py's; another seed is a second held-aside set). --check fails (exit 1)
@@ -128,6 +128,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--seed", type=int)
     ap.add_argument("--per-family", type=int)
+    ap.add_argument("--habits", action="store_true", help="traced variants with drawing habits (make_corpus.py --habits)")
     args = ap.parse_args()
     work = args.out or tempfile.mkdtemp(prefix="sketchfold-corpus-")
     corpus = os.path.join(work, "designs")
@@ -135,6 +136,8 @@ def main():
     for flag, value in (("--seed", args.seed), ("--per-family", args.per_family)):
         if value is not None:
             generate += [flag, str(value)]
+    if args.habits:
+        generate.append("--habits")
     subprocess.run(generate, check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(corpus, "index.json")) as f:
         index = json.load(f)
@@ -146,6 +149,12 @@ def main():
     print(table(rows, lambda r: r["family"]))
     print()
     print(table(rows, lambda r: r["split"] + (", traced" if r["traced"] else ", clean")))
+    # A trace models as the design it was traced from: the same number of panels.
+    panels = {r["name"]: (r["report"] or {}).get("mesh", {}).get("panels") for r in rows}
+    pairs = [(r["name"], t) for r in rows if not r["traced"] for t in (r["name"] + "-traced", r["name"] + "-habits") if t in panels]
+    differ = [(c, t) for c, t in pairs if panels[c] != panels[t]]
+    print(f"\npanel counts of the traced and the drawn variant differ in {len(differ)} of {len(pairs)} pairs" +
+          "".join(f"\n  {t}: {panels[t]} panels, drawn {panels[c]}" for c, t in differ))
     failed = [(r["name"], p) for r in rows for p in problems(r)]
     for name, p in failed:
         print(f"{name}: {p}")

@@ -7,7 +7,9 @@ radii, borders, seams and folds, every design also in a hand-traced variant (poi
 vectorized scan gives them. Half of each family (odd variant numbers) is the validation set:
 never tune on it (bench_corpus.py reports the two halves apart).
 
-    make_corpus.py OUTDIR [--per-family N] [--seed S]
+    make_corpus.py OUTDIR [--per-family N] [--seed S] [--habits]
+
+--habits writes the traced variant with a person's drawing habits instead (habits_traced).
 
 Writes OUTDIR/<family>/<family>-<k>[-traced].sfold and OUTDIR/index.json (family, name, split).
 """
@@ -361,11 +363,87 @@ def traced(design, rng):
     return out
 
 
+def _along(points, closed):
+    """Cumulative arclength of a polyline, and its total (with the closing segment when closed)."""
+    loop = points + [points[0]] if closed else points
+    acc = [0.0]
+    for (u0, v0), (u1, v1) in zip(loop, loop[1:]):
+        acc.append(acc[-1] + math.hypot(u1 - u0, v1 - v0))
+    return loop, acc
+
+
+def _resample(points, closed, spacing):
+    loop, acc = _along(points, closed)
+    total = acc[-1]
+    n = max(2, int(total / spacing))
+    out, j = [], 0
+    for k in range(n if closed else n + 1):
+        t = total * k / n
+        while j + 1 < len(acc) - 1 and acc[j + 1] < t:
+            j += 1
+        seg = max(acc[j + 1] - acc[j], 1e-12)
+        f = min(1.0, max(0.0, (t - acc[j]) / seg))
+        (u0, v0), (u1, v1) = loop[j], loop[j + 1]
+        out.append([u0 + f * (u1 - u0), v0 + f * (v1 - v0), t])
+    return out, total
+
+
+def habits_traced(design, rng):
+    """A trace with a person's drawing habits, each drawn at random per design (issue 41): noise
+    0.05-0.5 mm, spacing 0.3-3 mm, a slow wobble of the hand, stroke ends that overshoot or stop
+    short, loops closed with an overlap or a gap, borders traced a few tenths inside or outside
+    the outline, strokes drawn the other way round, repeated points."""
+    out = json.loads(json.dumps(design))
+    noise, spacing = rng.uniform(0.05, 0.5), rng.uniform(0.3, 3.0)
+    wobble, wavelength = rng.uniform(0.0, 0.6), rng.uniform(40, 120)
+    end_miss = rng.uniform(-2.0, 3.0)      # > 0: on past the end, < 0: short of it (open strokes)
+    closing = rng.uniform(-4.0, 4.0)       # > 0: an overlap past the start, < 0: a gap (loops)
+    border_side = rng.choice([-1, 1]) * rng.uniform(0.2, 0.6)
+    reverse, repeat = rng.random() < 0.3, rng.uniform(0, 0.05)
+    for content in out["views"].values():
+        for s in content["strokes"]:
+            pts, closed = s["points"], s["closed"]
+            samples, total = _resample(pts, closed, spacing)
+            phase = rng.uniform(0, 2 * math.pi)
+            offset = border_side if s["type"] == "border" else 0.0
+            new = []
+            for i, (u, v, t) in enumerate(samples):
+                a = samples[max(0, i - 1)]
+                b = samples[min(len(samples) - 1, i + 1)]
+                du, dv = b[0] - a[0], b[1] - a[1]
+                norm = math.hypot(du, dv) or 1.0
+                nu, nv = -dv / norm, du / norm
+                d = offset + wobble * math.sin(2 * math.pi * t / wavelength + phase)
+                new.append([u + d * nu + rng.gauss(0, noise / 2), v + d * nv + rng.gauss(0, noise / 2)])
+            if closed and len(new) > 3:  # lifted a little past the start, or a little before it
+                if closing > 0:
+                    k = max(1, int(closing / spacing))
+                    new += [list(p) for p in new[1:k + 1]]
+                else:
+                    new = new[:max(3, len(new) - max(1, int(-closing / spacing)))]
+            elif not closed and len(new) >= 2:  # the ends drawn on past, or short of, where they aim
+                for end, nxt in ((0, 1), (-1, -2)):
+                    eu, ev = new[end][0] - new[nxt][0], new[end][1] - new[nxt][1]
+                    norm = math.hypot(eu, ev) or 1.0
+                    new[end] = [new[end][0] + end_miss * eu / norm, new[end][1] + end_miss * ev / norm]
+            if reverse:
+                new.reverse()
+            final = []
+            for p in new:
+                final.append([round(p[0], 3), round(p[1], 3)])
+                if rng.random() < repeat:
+                    final.append(list(final[-1]))
+            s["points"] = final
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out")
     ap.add_argument("--per-family", type=int, default=9)
     ap.add_argument("--seed", type=int, default=2026)
+    ap.add_argument("--habits", action="store_true",
+                    help="the traced variant with drawing habits (habits_traced) instead of the plain trace")
     args = ap.parse_args()
     index = []
     for family, make in FAMILIES.items():
@@ -374,7 +452,8 @@ def main():
             rng = random.Random(f"{args.seed}-{family}-{k}")
             design = project(f"{family} {k}", make(rng))
             split = "validation" if k % 2 else "tuning"
-            for variant, d in (("", design), ("-traced", traced(design, rng))):
+            trace = habits_traced(design, rng) if args.habits else traced(design, rng)
+            for variant, d in (("", design), ("-habits" if args.habits else "-traced", trace)):
                 name = f"{family}-{k}{variant}"
                 path = os.path.join(args.out, family, name + ".sfold")
                 with open(path, "w") as f:

@@ -1,6 +1,7 @@
 #include "app/gui/outline_seam_drawing.h"
 
 #include "sketch/outline.h"
+#include "sketch/outline_seams.h"
 
 #include <QStringList>
 
@@ -11,7 +12,7 @@ std::vector<Eigen::Vector2d> insetIntoOutlines(const Sketch& sketch, View view, 
   std::vector<Eigen::Vector2d> out;
   for (const Eigen::Vector2d& p : points) {
     const OutlinePoint at = nearestOnOutlines(outlines, p);
-    if (at.outline < 0) {
+    if (at.outline < 0 || at.at.distance > kSeamOnOutline_mm) {  // a part off the outline is drawn as it is
       out.push_back(p);
       continue;
     }

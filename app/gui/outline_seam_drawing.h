@@ -12,8 +12,9 @@
 
 namespace sf::gui {
 
-// Points (a seam's) each moved `inset_mm` toward the inside of the view's silhouettes, along the
-// normal of the outline segment nearest it.
+// Points (a seam's) on the view's outline (within kSeamOnOutline_mm) each moved `inset_mm` toward
+// the inside of its silhouettes, along the normal of the outline segment nearest it; the others
+// as they are.
 std::vector<Eigen::Vector2d> insetIntoOutlines(const Sketch& sketch, View view, const std::vector<Eigen::Vector2d>& points, double inset_mm);
 
 // "cuts this outline's wall from the side and top views' walls": the walls a seam along `view`'s

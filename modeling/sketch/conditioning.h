@@ -2,7 +2,8 @@
 // wrote it (a project file from another tool, a vectorized scan, a tablet trace), before it is
 // validated and modelled. Canvas millimetres.
 //
-// - A traced stroke (its points closer than kTraceSampling_mm apart, as a tablet samples) is
+// - A traced stroke (its points closer than kTraceSampling_mm apart, as a tablet samples, or its
+//   bends alternating at random, as a hand's tremble makes them, however far apart) is
 //   smoothed and resampled as the app's freehand pen does (sketch/freehand: the corners drawn
 //   kept), at kTracedSpacing_mm, then faired (fairTrace: the jitter smoothing leaves taken out;
 //   held closer to the smoothed trace where that is needed to stay within kMaxMove_mm). How far

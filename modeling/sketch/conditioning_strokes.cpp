@@ -16,15 +16,40 @@
 namespace sf::conditioning {
 namespace {
 
-// Whether a stroke is sampled as densely as a tablet traces: the median of its segment lengths
-// under kTraceSampling_mm, with enough points for smoothing to mean something. (The app's own
+// Whether a stroke's bends alternate, as a hand's tremble makes them: of its points that lie off
+// the chord of their neighbours by more than kBendNoise_mm, more than kAlternatingBends of them
+// bend the other way from the one before. A designed curve bends one way between its
+// inflections (the corpus's drawn strokes: at most 35 % alternating), a trace either way at
+// random (its traced variants: at least 50 %, also sampled every 3 mm).
+constexpr double kBendNoise_mm = 0.01;
+constexpr double kAlternatingBends = 0.45;
+bool bendsAlternate(const Stroke& s) {
+  const size_t n = s.points.size();
+  std::vector<double> bends;
+  for (size_t i = s.closed ? 0 : 1; i < (s.closed ? n : n - 1); ++i) {
+    const Eigen::Vector2d a = s.points[(i + n - 1) % n], b = s.points[i], c = s.points[(i + 1) % n];
+    const double chord = (c - a).norm();
+    if (chord <= 0) continue;
+    const Eigen::Vector2d ab = b - a, ac = c - a;
+    const double off = (ab.x() * ac.y() - ab.y() * ac.x()) / chord;
+    if (std::abs(off) > kBendNoise_mm) bends.push_back(off);
+  }
+  if (bends.size() < 4) return false;
+  size_t alternating = 0;
+  for (size_t i = 1; i < bends.size(); ++i) alternating += bends[i] * bends[i - 1] < 0 ? 1 : 0;
+  return alternating > kAlternatingBends * static_cast<double>(bends.size() - 1);
+}
+
+// Whether a stroke is a trace, with enough points for smoothing to mean something: sampled as
+// densely as a tablet traces (the median of its segment lengths under kTraceSampling_mm), or
+// with the tremble of a hand in it however it was sampled (bendsAlternate). (The app's own
 // traces, resampled every 2 mm at its usual zoom, are smoothed again, by a few hundredths.)
 bool traced(const Stroke& s) {
   if (s.points.size() < 8) return false;
   std::vector<double> lengths;
   for (int i = 0; i < s.segmentCount(); ++i) lengths.push_back((s.segmentEnd(i) - s.segmentStart(i)).norm());
   std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
-  return lengths[lengths.size() / 2] < kTraceSampling_mm;
+  return lengths[lengths.size() / 2] < kTraceSampling_mm || bendsAlternate(s);
 }
 
 // How far smoothing moved a trace: each sample counts by the middle one of its own distance to
@@ -211,15 +236,17 @@ void seamsOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>
         std::optional<FollowedOutline> along;
         if (!s.closed) {
           along = followOutlineAround(s.points, o->points, kMaxMove_mm);
-        } else {  // closed: all of it within the band, the closing segment too
+        } else {  // closed: all of it within the band, the closing segment too, and round the outline
           std::vector<Eigen::Vector2d> ring = s.points;
           ring.push_back(ring.front());
-          if (lengthNear(ring, o->points, kMaxMove_mm) >= (1 - 1e-9) * PolylineArclength(ring, false).total())
+          const double length = PolylineArclength(ring, false).total();
+          if (lengthNear(ring, o->points, kMaxMove_mm) >= (1 - 1e-9) * length && length > 0.5 * PolylineArclength(o->points, true).total())
             along = FollowedOutline{o->points, true};
         }
         if (!along) continue;
         const double d = std::max(moved(s.points, along->points, s.closed), moved(along->points, s.points, along->closed));
         if (d <= 1e-9 && along->closed == s.closed) break;
+        if (d > kMaxMove_mm) continue;  // it would move farther than conditioning moves anything
         StrokeConditioning& e = entry(log, s);
         s.points = std::move(along->points);
         s.closed = along->closed;

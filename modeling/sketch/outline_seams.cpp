@@ -97,12 +97,20 @@ SeamAlongOutlines seamAlongOutlines(const Sketch& sketch, View view, const Strok
     if (s.outline >= 0 && lengthOf(samples, s) < kMinOutlineRun_mm) relabel(s, -1);
   {
     const auto st = stretchesOf(samples);
-    for (size_t k = 0; k < st.size(); ++k) {
-      if (st[k].outline >= 0 || lengthOf(samples, st[k]) >= kMinOutlineRun_mm) continue;
-      const bool first = k == 0, last = k + 1 == st.size();
-      if (!first && !last && st[k - 1].outline == st[k + 1].outline) relabel(st[k], st[k - 1].outline);
-      else if (first && !last && !seam.closed) relabel(st[k], st[k + 1].outline);
-      else if (last && !first && !seam.closed) relabel(st[k], st[k - 1].outline);
+    const size_t m = st.size();
+    for (size_t k = 0; k < m; ++k) {
+      if (st[k].outline >= 0 || lengthOf(samples, st[k]) >= kMinOutlineRun_mm || m < 2) continue;
+      const bool first = k == 0, last = k + 1 == m;
+      if (seam.closed) {  // round the loop: the stretches before the first and after the last wrap
+        const Stretch &before = st[(k + m - 1) % m], &after = st[(k + 1) % m];
+        if (before.outline >= 0 && before.outline == after.outline) relabel(st[k], before.outline);
+      } else if (!first && !last && st[k - 1].outline == st[k + 1].outline) {
+        relabel(st[k], st[k - 1].outline);
+      } else if (first && !last) {
+        relabel(st[k], st[k + 1].outline);
+      } else if (last && !first) {
+        relabel(st[k], st[k - 1].outline);
+      }
     }
   }
   // An open seam runs along the outline from one of its ends; one that comes to the outline in

@@ -91,9 +91,14 @@ std::vector<int> touchLine(const ModelMesh& hull, const Wall& wall, View view, c
     const Eigen::Vector3d p = toEigen(m.point(m.from_vertex_handle(h))), q = toEigen(m.point(m.to_vertex_handle(h)));
     const double tol = 1e-9 * std::max({1.0, p.cwiseAbs().maxCoeff(), q.cwiseAbs().maxCoeff()});
     const Eigen::Vector2d a = frame.toCanvas(p), b = frame.toCanvas(q);
+    if ((a - b).norm() <= tol) continue;
     for (int k : run.segments) {
-      const std::vector<Eigen::Vector2d> seg{outline.segmentStart(k), outline.segmentEnd(k)};
-      if (distanceToPolyline(seg, false, a) <= tol && distanceToPolyline(seg, false, b) <= tol && (a - b).norm() > tol) {
+      const Eigen::Vector2d s0 = outline.segmentStart(k), s1 = outline.segmentEnd(k);
+      auto on = [&](const Eigen::Vector2d& q) {
+        const double t = std::clamp((q - s0).dot(s1 - s0) / std::max((s1 - s0).squaredNorm(), 1e-300), 0.0, 1.0);
+        return (s0 + t * (s1 - s0) - q).norm() <= tol;
+      };
+      if (on(a) && on(b)) {
         out.push_back(e.idx());
         break;
       }
@@ -129,11 +134,11 @@ std::vector<CreaseSeam> findCreaseSeams(const Sketch& sketch, const ModelMesh& h
       std::vector<int> near, far;
       for (const OutlineRun& run : along.runs) {
         const Wall wall(hull, v, run);
-        wallCreases(hull, wall, strokes[static_cast<size_t>(run.outline)], v, near, far);
-        if (near.empty() && far.empty()) {
-          const auto line = touchLine(hull, wall, v, strokes[static_cast<size_t>(run.outline)], run);
-          near.insert(near.end(), line.begin(), line.end());
-        }
+        std::vector<int> run_near, run_far;
+        wallCreases(hull, wall, strokes[static_cast<size_t>(run.outline)], v, run_near, run_far);
+        if (run_near.empty() && run_far.empty()) run_near = touchLine(hull, wall, v, strokes[static_cast<size_t>(run.outline)], run);
+        near.insert(near.end(), run_near.begin(), run_near.end());
+        far.insert(far.end(), run_far.begin(), run_far.end());
       }
       if (partner.valid() && !near.empty() && !far.empty()) {
         const Stroke& p = strokeAt(sketch, partner);

@@ -23,13 +23,14 @@ constexpr int kRounds = 6;
 
 std::optional<Tessellation> meshHull(const Sketch& sketch, const ModelMesh& hull, double h, Diagnostics& diag) {
   HullSheets sheets = findSheets(sketch, hull, kCornerSpacing * h);
-  const std::vector<FeatureCurve> features = layFeatureCurves(sketch, hull, sheets, diag);
   // A crease seamed along an outline is kept as mesh edges, also where it is no sheet boundary
-  // (a wall that shares its sheet with the one beside it, across a corner line).
+  // (a wall that shares its sheet with the one beside it, across a corner line); the features
+  // laid next bend there, so that none crosses it between two of its points.
   const std::vector<CreaseSeam> creases = findCreaseSeams(sketch, hull, diag);
   for (const CreaseSeam& c : creases)
     for (int e : c.hull_edges)
       if (!sheets.sheet_boundary[static_cast<size_t>(e)]) sheets.inside_line[static_cast<size_t>(e)] = sheets.break_edge[static_cast<size_t>(e)] = 1;
+  const std::vector<FeatureCurve> features = layFeatureCurves(sketch, hull, sheets, diag);
   const tessellate::HullInput in{sketch, hull, sheets, features, creases, h};
   tessellate::SharedPoints points;
   tessellate::Chains chains = tessellate::layChains(in, points);

@@ -566,6 +566,7 @@ class TestConditioning : public QObject {
     const Stroke& u = strokeAt(out, *findStroke(out, "f-u"));
     for (const Eigen::Vector2d& p : u.points) QVERIFY(distanceToPolyline(out.view(View::Front).strokes[0].points, true, p) < 1e-9);
     QVERIFY(u.points.front().isApprox(Eigen::Vector2d(-60, 60)) && u.points.back().isApprox(Eigen::Vector2d(60, 60)));
+    QVERIFY2(std::abs(PolylineArclength(u.points, false).total() - 240) < 1e-9, "down, across the bottom and up: 240 mm");
     const Stroke& ends = strokeAt(out, *findStroke(out, "s-ends"));
     QVERIFY(ends.closed);
     QVERIFY(ends.points == out.view(View::Side).strokes[0].points);

@@ -161,6 +161,9 @@ class TestCutSuggestion : public QObject {
           100 * r.unfolding.worst_edge_error_p95, 100 * with.unfolding.worst_edge_error_p95);
     for (const Pattern& p : with.unfolding.patterns)
       QVERIFY2(!patternDistorted(p.figures), qPrintable(QString("%1: area %2, p95 %3").arg(p.name.c_str()).arg(p.figures.area_error).arg(p.figures.edge_error_p95)));
+    // The gusset back: one seam, front, back and the U strip.
+    QCOMPARE(r.suggestions.cuts.size(), size_t(1));
+    QCOMPARE(with.unfolding.patterns.size(), size_t(3));
   }
 
   void cylinderGetsNone() {

@@ -130,11 +130,9 @@ std::vector<Eigen::Vector2d> bagArch() {
 Sketch endGussetBag() {
   Sketch s;
   s.view(View::Front).present = s.view(View::Side).present = true;
-  const std::vector<Eigen::Vector2d> arch = bagArch();
-  std::vector<Eigen::Vector2d> sides(arch.begin() + 9, arch.end());  // up the left side...
-  std::reverse(sides.begin(), sides.end());
+  const std::vector<Eigen::Vector2d> arch = bagArch();  // bottom (0, 1), up the right (to 9), down the left (10 to 17)
   std::vector<Eigen::Vector2d> seam;
-  for (size_t k = 9; k < arch.size(); ++k) seam.push_back(arch[k]);  // down the left side from its top
+  for (size_t k = 10; k < arch.size(); ++k) seam.push_back(arch[k]);  // down the left side from its top
   seam.push_back(arch[0]);
   for (size_t k = 1; k <= 9; ++k) seam.push_back(arch[k]);  // across the bottom and up the right
   s.view(View::Front).strokes = {test::makeStroke(
@@ -152,15 +150,26 @@ class TestCreaseSeams : public QObject {
  private slots:
   void aSeamAlongTheOutlineIsItsRun() {
     // A U along a rectangle's left side, bottom and right side covers those three segments and
-    // leaves nothing off the outline, drawn a few tenths off it or not.
+    // leaves nothing off the outline, drawn a few tenths off it or on it.
     Sketch s = test::boxSketch(100, 50, 80);
-    const Stroke u = test::makeStroke("f-u", StrokeType::Seam, {{-100.4, 80}, {-99.7, 0.3}, {100, -0.5}, {100.2, 80}}, false);
-    const SeamAlongOutlines along = seamAlongOutlines(s, View::Front, u);
-    QCOMPARE(along.runs.size(), size_t(1));
-    QCOMPARE(along.runs[0].outline, 0);
-    QCOMPARE(along.runs[0].segments, (std::vector<int>{0, 1, 3}));
-    QVERIFY(along.off.empty());
-    QVERIFY(isOutlineSeam(s, View::Front, u));
+    for (const auto& pts : {std::vector<Eigen::Vector2d>{{-100.4, 80}, {-99.7, 0.3}, {100, -0.5}, {100.2, 80}},
+                            std::vector<Eigen::Vector2d>{{-100, 80}, {-100, 0}, {100, 0}, {100, 80}}}) {
+      const Stroke u = test::makeStroke("f-u", StrokeType::Seam, pts, false);
+      const SeamAlongOutlines along = seamAlongOutlines(s, View::Front, u);
+      QCOMPARE(along.runs.size(), size_t(1));
+      QCOMPARE(along.runs[0].outline, 0);
+      QCOMPARE(along.runs[0].segments, (std::vector<int>{0, 1, 3}));
+      QVERIFY(along.off.empty());
+      QVERIFY(isOutlineSeam(s, View::Front, u));
+    }
+    // Closed round the whole outline, with a wobble 1.6 mm out of the band under the bottom's
+    // middle: still all of it (the wobble, where the loop's stretches begin, bridged round it).
+    const Stroke round =
+        test::makeStroke("f-round", StrokeType::Seam, {{-100, 0}, {-2, 0}, {0, -1.6}, {2, 0}, {100, 0}, {100, 80}, {-100, 80}}, true);
+    const SeamAlongOutlines all = seamAlongOutlines(s, View::Front, round);
+    QCOMPARE(all.runs.size(), size_t(1));
+    QCOMPARE(all.runs[0].segments, (std::vector<int>{0, 1, 2, 3}));
+    QVERIFY(all.off.empty());
   }
 
   void aSeamThatLeavesTheOutlineIsOrdinaryFromThere() {

@@ -18,6 +18,8 @@
 #include <Eigen/Geometry>
 #include <QtTest/QtTest>
 
+#include <set>
+
 using namespace sf;
 
 namespace {
@@ -456,19 +458,33 @@ class TestUnfolding : public QObject {
   }
 
   void openingInPiecesIsRefusedNamingItsBorder() {
-    // A traced clutch (from a corpus seeded apart; its side outline thinned to every other point,
-    // so it is modelled as drawn, tremble and all) whose zip opening comes out as many holes
-    // along the top (21): a disk cut would join them with bridges across the opening, so the panel is
-    // refused, and the error names the zip.
-    const PipelineResult r = runPipeline(test::loadRegression("clutch-traced-zip-in-patches.sfold"), {});
+    // A tote traced with a person's habits (make_corpus.py --habits, seed 41), its top opening a
+    // few tenths off the outline's top, so that it trims the hull in patches (5 holes along the
+    // top): a disk cut would join them with bridges across the opening, so the panel is refused,
+    // no pattern made for it, and the error names the opening.
+    const PipelineResult r = runPipeline(test::loadRegression("tote-habits-top-in-patches.sfold"), {});
     QVERIFY(r.ok);
-    QVERIFY(r.unfolding.patterns.empty());
+    std::set<int> panels;
+    for (auto f : r.model.mesh.faces()) panels.insert(r.model.panel(f));
+    QCOMPARE(r.unfolding.patterns.size() + 1, panels.size());
     QCOMPARE(r.diag.errors.size(), size_t(1));
     const Diagnostic& d = r.diag.errors[0];
     QCOMPARE(d.code, Code::PanelNotDisk);
-    QCOMPARE(d.stroke, std::string("f-zip"));
+    QCOMPARE(d.stroke, std::string("f-top"));
     QVERIFY2(d.message.find(" separate holes") != std::string::npos && d.message.find("as 1 separate") == std::string::npos, d.message.c_str());
     for (const Diagnostic& w : r.diag.warnings) QVERIFY(w.code != Code::PanelCut);
+  }
+
+  void aTraceThinnedToEveryOtherPointIsStillATrace() {
+    // A traced clutch whose side outline was thinned to every other point (samples 3-4 mm apart):
+    // its bends still alternate as a hand's do, so it is smoothed as a trace, and its zip opening
+    // comes out whole (modelled as drawn, tremble and all, it came out as 21 holes).
+    const PipelineResult r = runPipeline(test::loadRegression("clutch-traced-zip-in-patches.sfold"), {});
+    QVERIFY(r.ok);
+    QVERIFY2(r.diag.errors.empty(), r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
+    QCOMPARE(r.unfolding.patterns.size(), size_t(1));
+    QVERIFY(std::any_of(r.conditioning.strokes.begin(), r.conditioning.strokes.end(),
+                        [](const StrokeConditioning& c) { return c.stroke == "s-sil" && c.smoothed; }));
   }
 
   void closedPanelIsNamedWithTheSeamToAdd() {

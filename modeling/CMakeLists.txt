@@ -29,6 +29,7 @@ add_library(sketchfold_modeling STATIC
   tessellate/curve_reconstruction.cpp
   tessellate/hull_sheets.cpp
   tessellate/feature_curves.cpp
+  tessellate/outline_wall.cpp
   tessellate/crease_seams.cpp
   tessellate/sheet_mesher.cpp
   tessellate/panels.cpp

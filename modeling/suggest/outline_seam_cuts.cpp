@@ -2,28 +2,24 @@
 
 #include "sketch/outline.h"
 #include "sketch/outline_seams.h"
+#include "tessellate/outline_wall.h"
 
 #include <map>
 #include <set>
 
 namespace sf {
-namespace {
-
-// The wall (view, silhouette, segment) a model face lies on, or an invalid ref.
-SegmentRef wallOf(const ModelMesh& model, TriMesh::FaceHandle f) {
-  const HullSource& s = model.hullSource(f);
-  return s.count > 0 ? s.segments[0] : SegmentRef{};
-}
-
-}  // namespace
 
 std::vector<OutlineSeamCut> outlineSeamCuts(const ModelMesh& model, const Sketch& sketch, int panel) {
   const TriMesh& m = model.mesh;
   // Per silhouette, the segments whose wall has faces in the piece.
   std::map<std::pair<View, int>, std::set<int>> segments;
   for (auto f : m.faces()) {
-    const SegmentRef w = wallOf(model, f);
-    if (model.panel(f) == panel && w.valid()) segments[{w.view, w.stroke}].insert(w.segment);
+    if (model.panel(f) != panel) continue;
+    const HullSource& s = model.hullSource(f);
+    for (int i = 0; i < s.count; ++i) {
+      const SegmentRef& w = s.segments[static_cast<size_t>(i)];
+      segments[{w.view, w.stroke}].insert(w.segment);
+    }
   }
   std::vector<OutlineSeamCut> out;
   if (segments.size() < 2) return out;  // one extrusion: nothing to cut apart
@@ -55,20 +51,9 @@ std::vector<OutlineSeamCut> outlineSeamCuts(const ModelMesh& model, const Sketch
       for (int k : run) cut.points.push_back(o.segmentStart(k));
       if (!cut.closed) cut.points.push_back(o.segmentEnd(run.back()));
       if (PolylineArclength(cut.points, cut.closed).total() < kMinOutlineRun_mm) continue;
-      const std::set<int> covered(run.begin(), run.end());
-      auto onRun = [&](TriMesh::FaceHandle f) {
-        const SegmentRef w = wallOf(model, f);
-        return w.valid() && w.view == view && w.stroke == outline && covered.count(w.segment);
-      };
-      auto onOutline = [&](TriMesh::FaceHandle f) {
-        const SegmentRef w = wallOf(model, f);
-        return w.valid() && w.view == view && w.stroke == outline;
-      };
-      for (auto e : m.edges()) {
-        const auto f0 = m.face_handle(m.halfedge_handle(e, 0)), f1 = m.face_handle(m.halfedge_handle(e, 1));
-        if (!f0.is_valid() || !f1.is_valid() || model.panel(f0) != panel || model.panel(f1) != panel) continue;
-        if ((onRun(f0) && !onOutline(f1)) || (onRun(f1) && !onOutline(f0))) cut.edges.push_back(e.idx());
-      }
+      const OutlineWall wall(model, view, outline, run);
+      for (const auto h : wall.creases([&](TriMesh::FaceHandle f) { return model.panel(f) == panel; }))
+        cut.edges.push_back(m.edge_handle(h).idx());
       if (!cut.edges.empty()) out.push_back(std::move(cut));
     }
   }

@@ -103,15 +103,10 @@ class Assembler {
   }
 
   // Feature pieces along chain edges (Chains::Feature::along) went to no sheet's mesher: they
-  // tag the chain edges they cover (a micron is the pipeline's tolerance for a point on a line).
+  // tag the chain edges they cover (both ends on the piece: onSegment).
   void tagFeaturesAlongChains(ModelMesh& model, const std::vector<TriMesh::VertexHandle>& vh) const {
-    constexpr double kOnLine_mm = 1e-6;
     using Piece = std::pair<Eigen::Vector3d, Eigen::Vector3d>;
-    auto onPiece = [&](const Piece& ab, const Eigen::Vector3d& p) {
-      const auto& [a, b] = ab;
-      const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
-      return (a + t * (b - a) - p).norm() <= kOnLine_mm;
-    };
+    auto onPiece = [&](const Piece& ab, const Eigen::Vector3d& p) { return onSegment(p, ab.first, ab.second); };
     for (size_t c = 0; c < chains_.feature.size(); ++c) {
       const auto& chain = chains_.feature[c];
       std::vector<Piece> pieces;

@@ -33,6 +33,11 @@ Eigen::Vector3d SharedPoints::targetOf(int id) const {
   return it == features.end() ? position[static_cast<size_t>(id)] : it->second.target;
 }
 
+bool onSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+  return (a + t * (b - a) - p).norm() <= kOnLine_mm;
+}
+
 namespace {
 
 int pieces(double length, double h) { return std::max(1, static_cast<int>(std::ceil(length / h - 1e-9))); }
@@ -61,7 +66,7 @@ double edgeParameter(const TriMesh& m, int edge, const Eigen::Vector3d& p) {
 }
 
 // The hull edges that have chains (sheet boundaries and inside lines), to find the one a point
-// lies on. Within a micron: the pipeline's own tolerance for a point on a line.
+// lies on (onSegment).
 class ChainLines {
  public:
   explicit ChainLines(const HullInput& in) : m_(in.hull.mesh) {
@@ -72,8 +77,7 @@ class ChainLines {
   int holding(const Eigen::Vector3d& p) const {
     for (int e : edges_) {
       const auto [a, b] = ends(e);
-      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-      if ((a + t * (b - a) - p).norm() <= kOnLine_mm) return e;
+      if (onSegment(p, a, b)) return e;
     }
     return -1;
   }
@@ -96,7 +100,6 @@ class ChainLines {
   }
 
  private:
-  static constexpr double kOnLine_mm = 1e-6;
   std::pair<Eigen::Vector3d, Eigen::Vector3d> ends(int e) const {
     const auto h = m_.halfedge_handle(TriMesh::EdgeHandle(e), 0);
     return {toEigen(m_.point(m_.from_vertex_handle(h))), toEigen(m_.point(m_.to_vertex_handle(h)))};

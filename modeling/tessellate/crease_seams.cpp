@@ -3,38 +3,13 @@
 #include "sketch/outline.h"
 #include "sketch/outline_seams.h"
 #include "sketch/view_frame.h"
+#include "tessellate/outline_wall.h"
 
 #include <algorithm>
 #include <set>
 
 namespace sf {
 namespace {
-
-// The hull faces of one run's wall, and of its whole outline's prism.
-class Wall {
- public:
-  Wall(const ModelMesh& hull, View view, const OutlineRun& run) : hull_(hull), view_(view), outline_(run.outline) {
-    for (int k : run.segments) covered_.insert(k);
-  }
-  bool onRun(TriMesh::FaceHandle f) const { return f.is_valid() && segment(f, true) >= 0; }
-  bool onOutline(TriMesh::FaceHandle f) const { return f.is_valid() && segment(f, false) >= 0; }
-  // The covered segment a face of the wall lies on.
-  int segmentOf(TriMesh::FaceHandle f) const { return segment(f, true); }
-
- private:
-  int segment(TriMesh::FaceHandle f, bool covered_only) const {
-    const HullSource& s = hull_.hullSource(f);
-    for (int i = 0; i < s.count; ++i) {
-      const SegmentRef& seg = s.segments[static_cast<size_t>(i)];
-      if (seg.view == view_ && seg.stroke == outline_ && (!covered_only || covered_.count(seg.segment))) return seg.segment;
-    }
-    return -1;
-  }
-  const ModelMesh& hull_;
-  View view_;
-  int outline_;
-  std::set<int> covered_;
-};
 
 Eigen::Vector3d midpoint(const TriMesh& m, TriMesh::EdgeHandle e) {
   const auto h = m.halfedge_handle(e, 0);
@@ -60,28 +35,21 @@ bool nearEdge(const TriMesh& m, TriMesh::HalfedgeHandle h, const Eigen::Vector2d
   return wall_depth_side * toward < 0;
 }
 
-// The run's creases: edges between a face of its wall and a face on no wall of its outline,
-// near or far (nearEdge).
-void wallCreases(const ModelMesh& hull, const Wall& wall, const Stroke& outline, View view, std::vector<int>& near, std::vector<int>& far) {
+// The run's creases (OutlineWall::creases), near or far (nearEdge).
+void wallCreases(const ModelMesh& hull, const OutlineWall& wall, const Stroke& outline, View view, std::vector<int>& near,
+                 std::vector<int>& far) {
   const TriMesh& m = hull.mesh;
   const ViewFrame frame = ViewFrame::of(view);
-  for (auto e : m.edges()) {
-    const auto h0 = m.halfedge_handle(e, 0), h1 = m.halfedge_handle(e, 1);
-    const auto f0 = m.face_handle(h0), f1 = m.face_handle(h1);
-    if (!f0.is_valid() || !f1.is_valid()) continue;
-    TriMesh::HalfedgeHandle on;
-    if (wall.onRun(f0) && !wall.onOutline(f1)) on = h0;
-    else if (wall.onRun(f1) && !wall.onOutline(f0)) on = h1;
-    else continue;
-    const int segment = wall.segmentOf(m.face_handle(on));
+  for (const auto h : wall.creases()) {
+    const int segment = wall.segmentOf(m.face_handle(h));
     const Eigen::Vector2d tangent = (outline.segmentEnd(segment) - outline.segmentStart(segment)).normalized();
-    (nearEdge(m, on, tangent, frame) ? near : far).push_back(e.idx());
+    (nearEdge(m, h, tangent, frame) ? near : far).push_back(m.edge_handle(h).idx());
   }
 }
 
 // Where the run's wall has no face: the edges whose ends both project onto a covered segment (the
 // hull touches the extrusion along them), on no face of the outline's prism.
-std::vector<int> touchLine(const ModelMesh& hull, const Wall& wall, View view, const Stroke& outline, const OutlineRun& run) {
+std::vector<int> touchLine(const ModelMesh& hull, const OutlineWall& wall, View view, const Stroke& outline, const OutlineRun& run) {
   const TriMesh& m = hull.mesh;
   const ViewFrame frame = ViewFrame::of(view);
   std::vector<int> out;
@@ -133,7 +101,7 @@ std::vector<CreaseSeam> findCreaseSeams(const Sketch& sketch, const ModelMesh& h
       if (partner.valid()) done.insert({static_cast<int>(partner.view), partner.stroke});
       std::vector<int> near, far;
       for (const OutlineRun& run : along.runs) {
-        const Wall wall(hull, v, run);
+        const OutlineWall wall(hull, v, run.outline, run.segments);
         std::vector<int> run_near, run_far;
         wallCreases(hull, wall, strokes[static_cast<size_t>(run.outline)], v, run_near, run_far);
         if (run_near.empty() && run_far.empty()) run_near = touchLine(hull, wall, v, strokes[static_cast<size_t>(run.outline)], run);

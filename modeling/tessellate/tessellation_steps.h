@@ -27,6 +27,12 @@
 
 namespace sf::tessellate {
 
+// A point this close (world mm) to a line of the hull is on it: a micron, the pipeline's own
+// tolerance for a point on a line.
+inline constexpr double kOnLine_mm = 1e-6;
+// constraint_chains.cpp: whether p lies on the segment a-b within kOnLine_mm.
+bool onSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
 // What the steps read: the sketch, the hull with its sheets, the feature curves laid on it, the
 // creases cut by seams along an outline (their hull edges are sheet boundaries or inside lines,
 // so each has a chain).

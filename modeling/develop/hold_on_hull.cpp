@@ -2,6 +2,7 @@
 
 #include "develop/angle_defect.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <utility>

@@ -395,7 +395,11 @@ def habits_traced(design, rng):
     the outline, strokes drawn the other way round, repeated points."""
     out = json.loads(json.dumps(design))
     noise, spacing = rng.uniform(0.05, 0.5), rng.uniform(0.3, 3.0)
+    # The wobble is the hand's, over the art it follows: a slow displacement field of the
+    # canvas, the same for every stroke traced over one line of the art (a border traced along
+    # the outline wobbles with it).
     wobble, wavelength = rng.uniform(0.0, 0.6), rng.uniform(40, 120)
+    waves = [(rng.uniform(0, 2 * math.pi), rng.uniform(0, 2 * math.pi)) for _ in range(2)]
     end_miss = rng.uniform(-2.0, 3.0)      # > 0: on past the end, < 0: short of it (open strokes)
     closing = rng.uniform(-4.0, 4.0)       # > 0: an overlap past the start, < 0: a gap (loops)
     border_side = rng.choice([-1, 1]) * rng.uniform(0.2, 0.6)
@@ -403,18 +407,17 @@ def habits_traced(design, rng):
     for content in out["views"].values():
         for s in content["strokes"]:
             pts, closed = s["points"], s["closed"]
-            samples, total = _resample(pts, closed, spacing)
-            phase = rng.uniform(0, 2 * math.pi)
+            samples, _ = _resample(pts, closed, spacing)
             offset = border_side if s["type"] == "border" else 0.0
             new = []
-            for i, (u, v, t) in enumerate(samples):
+            for i, (u, v, _) in enumerate(samples):
                 a = samples[max(0, i - 1)]
                 b = samples[min(len(samples) - 1, i + 1)]
                 du, dv = b[0] - a[0], b[1] - a[1]
                 norm = math.hypot(du, dv) or 1.0
                 nu, nv = -dv / norm, du / norm
-                d = offset + wobble * math.sin(2 * math.pi * t / wavelength + phase)
-                new.append([u + d * nu + rng.gauss(0, noise / 2), v + d * nv + rng.gauss(0, noise / 2)])
+                wu, wv = (wobble * math.sin(2 * math.pi * (u * math.cos(a) + v * math.sin(a)) / wavelength + ph) for a, ph in waves)
+                new.append([u + offset * nu + wu + rng.gauss(0, noise / 2), v + offset * nv + wv + rng.gauss(0, noise / 2)])
             if closed and len(new) > 3:  # lifted a little past the start, or a little before it
                 if closing > 0:
                     k = max(1, int(closing / spacing))

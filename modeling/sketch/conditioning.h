@@ -40,7 +40,8 @@
 //   within a quarter millimetre of it go onto it.
 // - A border drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that
 //   run of the outline, as the app's border pen makes it; one drawn on past the outline at an
-//   end is first cut where it leaves the silhouette (what lies outside trims nothing); a traced
+//   end is first cut where it leaves the silhouette (what lies outside trims nothing), and one
+//   whose ends leave the outline's band is trimmed to its stretch in it; a traced
 //   one that leaves it at the foot of a rounded corner (within kMaxMove_mm of a level run, a few
 //   millimetres on) ends where the run ends. What is cut is reported as clipped, not moved.
 // - A seam drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that run

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace sf::conditioning {
@@ -134,6 +135,51 @@ bool mostlyOn(const std::vector<Eigen::Vector2d>& drawn, const std::vector<Eigen
   return lengthNear(drawn, outline, kMaxMove_mm) - lengthNear(inner, outline, kMaxMove_mm) <= 0.25 * kept;
 }
 
+// How far a border's end may overshoot the outline's band, drawn on past the run it follows (a
+// top opening traced on past the corners), and be trimmed to it. A border that does not reach the
+// silhouette at all (traced a few tenths outside its edge) is its stretch along the outline
+// however far its ends go on: drawn across a rounded corner's start they leave the band 30 mm
+// before they end.
+constexpr double kMaxOvershoot_mm = 10.0;
+
+// The longest stretch of an open polyline that lies within `tolerance_mm` of the closed outline,
+// sampled every tenth of the tolerance, when it runs from within `max_overshoot_mm` of the
+// polyline's start to within it of its end: the stroke with its overshooting ends trimmed.
+std::optional<std::vector<Eigen::Vector2d>> trimmedToBand(const std::vector<Eigen::Vector2d>& polyline,
+                                                         const std::vector<Eigen::Vector2d>& outline, double tolerance_mm,
+                                                         double max_overshoot_mm) {
+  struct Sample {
+    Eigen::Vector2d p;
+    double at;
+    size_t segment;
+  };
+  std::vector<Sample> samples;
+  double at = 0;
+  for (size_t i = 0; i + 1 < polyline.size(); ++i) {
+    const Eigen::Vector2d a = polyline[i], b = polyline[i + 1];
+    const int steps = std::max(1, static_cast<int>(std::ceil(10 * (b - a).norm() / tolerance_mm)));
+    for (int k = 0; k < steps; ++k) samples.push_back({a + (b - a) * (static_cast<double>(k) / steps), at + (b - a).norm() * k / steps, i});
+    at += (b - a).norm();
+  }
+  samples.push_back({polyline.back(), at, polyline.size() - 1});
+  size_t best_from = 0, best_to = 0, from = 0;
+  bool inside = false;
+  for (size_t k = 0; k <= samples.size(); ++k) {
+    const bool in = k < samples.size() && distanceToPolyline(outline, true, samples[k].p) <= tolerance_mm;
+    if (in && !inside) from = k;
+    if (!in && inside && samples[k - 1].at - samples[from].at > samples[best_to].at - samples[best_from].at) best_from = from, best_to = k - 1;
+    inside = in;
+  }
+  if (best_to <= best_from || samples[best_from].at > max_overshoot_mm || at - samples[best_to].at > max_overshoot_mm) return std::nullopt;
+  std::vector<Eigen::Vector2d> out{samples[best_from].p};
+  // The stroke's own points between: the starts of the segments after the first sample's, up to
+  // the last sample's.
+  for (size_t i = samples[best_from].segment + 1; i <= samples[best_to].segment && i < polyline.size(); ++i)
+    if ((polyline[i] - out.back()).norm() > 1e-9) out.push_back(polyline[i]);
+  if ((samples[best_to].p - out.back()).norm() > 1e-9) out.push_back(samples[best_to].p);
+  return out.size() >= 2 ? std::optional(out) : std::nullopt;
+}
+
 // How much of a traced border's end endOnLevelRuns may take off: the foot of a rounded corner
 // where a trace's few tenths of tremble leave it.
 constexpr double kMaxLevelTrim_mm = 5.0;
@@ -195,6 +241,13 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
           else inner.reset();
         }
         if (!along) along = followOutline(s.points, o->points, kMaxMove_mm);
+        if (!along) {  // its ends drawn on past the outline's band, inside or outside: trimmed to it
+          const bool off = !polylineMeetsRegion(s.points, false, o->points);
+          inner = trimmedToBand(s.points, o->points, kMaxMove_mm, off ? std::numeric_limits<double>::infinity() : kMaxOvershoot_mm);
+          if (inner) along = followOutline(*inner, o->points, kMaxMove_mm);
+          if (along) drawn = &*inner;
+          else inner.reset();
+        }
         if (!along || along->size() < 2) continue;
         // Both ways: an end carried on to the outline's corner (followOutline) leaves every drawn
         // point on the run.

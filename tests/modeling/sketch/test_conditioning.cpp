@@ -542,6 +542,24 @@ class TestConditioning : public QObject {
     for (const Eigen::Vector2d& p : out.view(View::Front).strokes.back().points)
       QVERIFY2(distanceToPolyline(sil.points, true, p) < 1e-9, qPrintable(QString("%1 %2").arg(p.x()).arg(p.y())));
   }
+  void borderTracedJustOutsideAndOnPastTheCornersBecomesTheRun() {
+    // A top opening traced 0.4 mm outside the outline's top edge, drawn on 3 mm past both
+    // corners: it never meets the silhouette (it was refused as lying entirely outside it), and
+    // its ends leave the outline's band. Its ends are trimmed and it is the top edge.
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes.push_back(makeStroke("f-top", StrokeType::Border, trace({{-63, 60.4}, {63, 60.4}}, false, 0.8, 0.1, 7), false));
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    const StrokeConditioning* e = entryFor(report, "f-top");
+    QVERIFY(e && e->onto_outline);
+    QVERIFY2(e->clipped_mm > 4, qPrintable(QString::number(e->clipped_mm)));
+    const auto& top = out.view(View::Front).strokes.back().points;
+    for (const Eigen::Vector2d& p : top) QVERIFY2(std::abs(p.y() - 60) < 1e-9 && std::abs(p.x()) <= 60 + 1e-9, qPrintable(QString("%1 %2").arg(p.x()).arg(p.y())));
+    QVERIFY2(PolylineArclength(top, false).total() > 118, qPrintable(QString::number(PolylineArclength(top, false).total())));
+    QVERIFY(validateSketch(out, diag));
+  }
+
   void seamTracedAlongTheOutlineBecomesItsRun() {
     // A U traced a few tenths inside and outside the front outline's sides and bottom is that
     // run, point for point; a closed seam traced round a circular side outline is the outline.

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 namespace sf::conditioning {
@@ -137,17 +136,20 @@ bool mostlyOn(const std::vector<Eigen::Vector2d>& drawn, const std::vector<Eigen
 
 // How far a border's end may overshoot the outline's band, drawn on past the run it follows (a
 // top opening traced on past the corners), and be trimmed to it. A border that does not reach the
-// silhouette at all (traced a few tenths outside its edge) is its stretch along the outline
-// however far its ends go on: drawn across a rounded corner's start they leave the band 30 mm
-// before they end.
+// silhouette at all (traced a few tenths outside its edge) may lose more, drawn across a rounded
+// corner's start (its ends leave the band 30 mm before they end), but never more than a quarter
+// of its length: its stretch in the band is most of it, not the half a tremble's one point out of
+// the band leaves.
 constexpr double kMaxOvershoot_mm = 10.0;
+constexpr double kMaxOffOvershoot = 0.25;
 
 // The longest stretch of an open polyline that lies within `tolerance_mm` of the closed outline,
 // sampled every tenth of the tolerance, when it runs from within `max_overshoot_mm` of the
-// polyline's start to within it of its end: the stroke with its overshooting ends trimmed.
+// polyline's start to within it of its end, and what it leaves of the two ends together is at
+// most `max_total_mm`: the stroke with its overshooting ends trimmed.
 std::optional<std::vector<Eigen::Vector2d>> trimmedToBand(const std::vector<Eigen::Vector2d>& polyline,
                                                          const std::vector<Eigen::Vector2d>& outline, double tolerance_mm,
-                                                         double max_overshoot_mm) {
+                                                         double max_overshoot_mm, double max_total_mm) {
   struct Sample {
     Eigen::Vector2d p;
     double at;
@@ -170,7 +172,8 @@ std::optional<std::vector<Eigen::Vector2d>> trimmedToBand(const std::vector<Eige
     if (!in && inside && samples[k - 1].at - samples[from].at > samples[best_to].at - samples[best_from].at) best_from = from, best_to = k - 1;
     inside = in;
   }
-  if (best_to <= best_from || samples[best_from].at > max_overshoot_mm || at - samples[best_to].at > max_overshoot_mm) return std::nullopt;
+  const double lead = samples[best_from].at, tail = at - samples[best_to].at;
+  if (best_to <= best_from || lead > max_overshoot_mm || tail > max_overshoot_mm || lead + tail > max_total_mm) return std::nullopt;
   std::vector<Eigen::Vector2d> out{samples[best_from].p};
   // The stroke's own points between: the starts of the segments after the first sample's, up to
   // the last sample's.
@@ -243,7 +246,9 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
         if (!along) along = followOutline(s.points, o->points, kMaxMove_mm);
         if (!along) {  // its ends drawn on past the outline's band, inside or outside: trimmed to it
           const bool off = !polylineMeetsRegion(s.points, false, o->points);
-          inner = trimmedToBand(s.points, o->points, kMaxMove_mm, off ? std::numeric_limits<double>::infinity() : kMaxOvershoot_mm);
+          const double length = PolylineArclength(s.points, false).total();
+          inner = off ? trimmedToBand(s.points, o->points, kMaxMove_mm, length, kMaxOffOvershoot * length)
+                      : trimmedToBand(s.points, o->points, kMaxMove_mm, kMaxOvershoot_mm, 2 * kMaxOvershoot_mm);
           if (inner) along = followOutline(*inner, o->points, kMaxMove_mm);
           if (along) drawn = &*inner;
           else inner.reset();

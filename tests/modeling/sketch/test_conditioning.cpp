@@ -558,6 +558,13 @@ class TestConditioning : public QObject {
     for (const Eigen::Vector2d& p : top) QVERIFY2(std::abs(p.y() - 60) < 1e-9 && std::abs(p.x()) <= 60 + 1e-9, qPrintable(QString("%1 %2").arg(p.x()).arg(p.y())));
     QVERIFY2(PolylineArclength(top, false).total() > 118, qPrintable(QString::number(PolylineArclength(top, false).total())));
     QVERIFY(validateSketch(out, diag));
+    // One point of it 1.8 mm out of the band, in its middle: it is not cut down to the half on
+    // one side of that point (it stays as drawn).
+    Sketch spiked = boxSketch(60, 40, 60);
+    std::vector<Eigen::Vector2d> drawn{{-63, 60.4}, {-30, 60.4}, {0, 61.8}, {30, 60.4}, {63, 60.4}};
+    spiked.view(View::Front).strokes.push_back(makeStroke("f-top", StrokeType::Border, drawn, false));
+    const Sketch kept = conditionSketch(spiked, report, diag);
+    QVERIFY(kept.view(View::Front).strokes.back().points == drawn);
   }
 
   void seamTracedAlongTheOutlineBecomesItsRun() {

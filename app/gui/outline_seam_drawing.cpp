@@ -39,4 +39,16 @@ QString outlineSeamLabel(const Sketch& sketch, View view) {
   return QString("cuts this outline's wall from the %1 walls").arg(views);
 }
 
+Eigen::Vector2d outlineSeamLabelPoint(const Sketch& sketch, View view, const Stroke& seam, double inset_mm) {
+  const PolylineArclength arc(seam.points, seam.closed);
+  return insetIntoOutlines(sketch, view, {arc.pointAt(arc.total() / 2)}, inset_mm)[0];
+}
+
+std::set<std::string> outlineSeamIds(const Sketch& sketch, View view) {
+  std::set<std::string> ids;
+  for (const Stroke& s : sketch.view(view).strokes)
+    if (isOutlineSeam(sketch, view, s)) ids.insert(s.id);
+  return ids;
+}
+
 }  // namespace sf::gui

@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <QString>
 
+#include <set>
+#include <string>
 #include <vector>
 
 namespace sf::gui {
@@ -17,8 +19,15 @@ namespace sf::gui {
 // as they are.
 std::vector<Eigen::Vector2d> insetIntoOutlines(const Sketch& sketch, View view, const std::vector<Eigen::Vector2d>& points, double inset_mm);
 
-// "cuts this outline's wall from the side and top views' walls": the walls a seam along `view`'s
-// outline separates.
+// "cuts this outline's wall from the side and top views' walls": the views whose walls a seam
+// along `view`'s outline can separate its run's wall from.
 QString outlineSeamLabel(const Sketch& sketch, View view);
+
+// Where the label of a seam along the outline goes (canvas mm): `inset_mm` inside the outline
+// at the middle of `seam` (on the outline, as in the sketch).
+Eigen::Vector2d outlineSeamLabelPoint(const Sketch& sketch, View view, const Stroke& seam, double inset_mm);
+
+// The ids of `view`'s seams that run along its outline (sketch/outline_seams.h).
+std::set<std::string> outlineSeamIds(const Sketch& sketch, View view);
 
 }  // namespace sf::gui

@@ -4,7 +4,6 @@
 #include "app/gui/sketch_commands.h"
 #include "sketch/freehand.h"
 #include "sketch/outline.h"
-#include "sketch/outline_seams.h"
 #include "sketch/stroke_snapping.h"
 #include "sketch/symmetry.h"
 #include "sketch/view_frame.h"
@@ -57,8 +56,10 @@ SketchCanvas::SketchCanvas(Document* doc, View view, QWidget* parent) : QWidget(
   setMinimumSize(200, 150);
   setObjectName(QString("canvas-") + viewName(view));
   connect(doc_, &Document::changed, this, qOverload<>(&QWidget::update));
-  // A problem found by a run belongs to the drawing it ran on.
-  connect(doc_, &Document::changed, this, [this] { problems_.clear(); });
+  // A problem found by a run belongs to the drawing it ran on; which seams run along the outline
+  // is found once per edit, not on every repaint.
+  connect(doc_, &Document::changed, this, [this] { problems_.clear(), outline_seams_ = outlineSeamIds(doc_->sketch(), view_); });
+  outline_seams_ = outlineSeamIds(doc_->sketch(), view_);
 }
 
 QPointF SketchCanvas::toWidget(const Eigen::Vector2d& mm) const {
@@ -150,7 +151,7 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
   for (const Stroke& s : doc_->sketch().view(view_).strokes) {
     if (s.points.empty()) continue;
     // A seam along the outline is drawn just inside it, so that both lines show.
-    const bool along_outline = isOutlineSeam(doc_->sketch(), view_, s);
+    const bool along_outline = outline_seams_.count(s.id) > 0;
     Stroke shown = s;
     if (along_outline) shown.points = insetIntoOutlines(doc_->sketch(), view_, s.points, kOutlineSeamInsetPx / scale_);
     const QPainterPath path = strokePath(shown);
@@ -174,11 +175,9 @@ void SketchCanvas::paintEvent(QPaintEvent*) {
     }
     if (!s.pair.empty()) p.drawText(toWidget(s.points.front()) + QPointF(4, 12), QString::fromStdString("↔ " + s.pair));
     if (along_outline) {  // centred on the seam's middle, inside the outline
-      const PolylineArclength arc(shown.points, shown.closed);
       const QString label = QString::fromStdString(s.id) + ": " + outlineSeamLabel(doc_->sketch(), view_);
-      const Eigen::Vector2d mid = arc.pointAt(arc.total() / 2);
-      const Eigen::Vector2d inward = insetIntoOutlines(doc_->sketch(), view_, {mid}, 16 / scale_)[0];
-      p.drawText(toWidget(inward) - QPointF(p.fontMetrics().horizontalAdvance(label) / 2.0, -4), label);
+      const QPointF at = toWidget(outlineSeamLabelPoint(doc_->sketch(), view_, s, 16 / scale_));
+      p.drawText(at - QPointF(p.fontMetrics().horizontalAdvance(label) / 2.0, -4), label);
     }
   }
   // A symmetric design's mirror images (the front and top views show x as u; the side view's

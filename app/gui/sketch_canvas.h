@@ -16,6 +16,8 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <set>
+#include <string>
 
 class QPainter;
 class QPainterPath;
@@ -100,6 +102,7 @@ class SketchCanvas : public QWidget {
   QString image_path_;
   QImage image_;
   std::vector<Problem> problems_;
+  std::set<std::string> outline_seams_;  // ids of this view's seams along its outline (outlineSeamIds)
   std::vector<Stroke> proposals_;
 };
 

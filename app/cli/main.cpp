@@ -5,6 +5,7 @@
 
 #include <QGuiApplication>
 
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -37,10 +38,15 @@ bool parseCount(const std::string& text, int min, int& out) {
 }
 
 // The PDF writer needs a QGuiApplication (fonts); the CLI never opens a window, so it always
-// uses Qt's offscreen platform, whatever the environment says.
+// uses Qt's offscreen platform, whatever the environment says. What Qt says of its own state
+// (QStandardPaths on a server without XDG_RUNTIME_DIR) is not the user's business: the CLI's
+// output is its own diagnostics, so only a fatal message gets through.
 template <typename Command>
 int withGuiApplication(int argc, char** argv, Command command) {
   qputenv("QT_QPA_PLATFORM", "offscreen");
+  qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString& message) {
+    if (type == QtFatalMsg) std::fprintf(stderr, "%s\n", qPrintable(message));
+  });
   QGuiApplication app(argc, argv);
   return command();
 }

@@ -23,6 +23,7 @@ int runCli(const QStringList& args, QString* err = nullptr, bool without_display
   if (without_display) {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.remove("DISPLAY");
+    env.remove("XDG_RUNTIME_DIR");  // a bare server's, where Qt talks of its runtime folder
     p.setProcessEnvironment(env);
   }
   p.start(SKETCHFOLD_CLI, args);
@@ -200,6 +201,8 @@ class TestCli : public QObject {
     QCOMPARE(image.size(), QSize(1200, 900));
     const Json r = readJson(out.filePath("report.json"));
     QVERIFY(r["warnings"].empty());
+    // Quiet and without a warning, it says nothing: no library's chatter reaches the terminal.
+    QVERIFY2(err.trimmed().isEmpty(), qPrintable(err));
   }
 
   void panelThatIsNotADiskIsAnError() {

@@ -2,7 +2,7 @@
 """Writes the example projects (examples/<name>/<name>.sfold) from the shapes below.
 
 The shapes are drawn as a designer would: smooth outlines sampled every few millimetres,
-features on top. Units are mm; canvas axes as in shared/spec/FORMAT.md. Rerun after editing a
+features on top. Units are mm; canvas axes as in docs/format.md. Rerun after editing a
 shape, then regenerate the concept art with build/bin/sketchfold-concept-art.
 """
 import json

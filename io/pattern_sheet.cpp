@@ -43,7 +43,7 @@ void addPattern(const Pattern& p, const std::vector<double>& defect, double thre
   }
   const auto grain = grainline(p.uv);
   sheet.lines.push_back({{grain[0] + shift, grain[1] + shift}, SheetPolyline::Style::Grain, false, p.name});
-  // The label says how far the piece is from its surface, unscaled (CLI-AND-REPORT.md's area_error).
+  // The label says how far the piece is from its surface, unscaled (docs/report.md's area_error).
   char fidelity[48];
   std::snprintf(fidelity, sizeof fidelity, "   area %+.1f %%%s", 100 * p.figures.area_error, patternDistorted(p.figures) ? " (distorted)" : "");
   sheet.texts.push_back({labelPosition(p) + shift, 5, p.name + fidelity});

@@ -1,4 +1,4 @@
-// Reading and writing the sketchfold project file (shared/spec/FORMAT.md, version 1).
+// Reading and writing the sketchfold project file (docs/format.md, version 1).
 #pragma once
 
 #include "diagnostics/diagnostic.h"
@@ -49,7 +49,7 @@ LoadResult readProject(const std::string& path, SketchCheck check = SketchCheck:
 // Warns (missing-background) about background images that do not exist next to `project_path`.
 void checkBackgroundImages(const Project& project, const std::string& project_path, Diagnostics& diag);
 
-// The project as JSON text, known fields in FORMAT.md's order, unknown ones after them.
+// The project as JSON text, known fields in docs/format.md's order, unknown ones after them.
 std::string serializeProject(const Project& project);
 // Writes atomically: a temporary file in the same folder, then a rename. False, with a
 // Code::Io error naming the file, on failure (diagnostics/diagnostic.h).

@@ -1,5 +1,5 @@
 // Writers for the 3D model (world mm). OpenMesh's own writers cannot add the per-panel OBJ groups
-// or the custom PLY properties the report contract (CLI-AND-REPORT.md) asks for, hence these.
+// or the custom PLY properties the report contract (docs/report.md) asks for, hence these.
 #pragma once
 
 #include "diagnostics/diagnostic.h"

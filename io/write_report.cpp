@@ -68,7 +68,7 @@ Json suggestionsJson(const CutSuggestions& s) {
                   {"kind", cutKindName(c.kind)},
                   {"panel", c.panel},
                   {"reason", c.reason}};
-      if (!stroke.pair.empty()) cut["pair"] = stroke.pair;  // drawn in two views (FORMAT.md `pair`)
+      if (!stroke.pair.empty()) cut["pair"] = stroke.pair;  // drawn in two views (docs/format.md `pair`)
       cuts.push_back(std::move(cut));
     }
   return cuts;

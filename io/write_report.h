@@ -1,4 +1,4 @@
-// report.json as CLI-AND-REPORT.md defines it. Fields of stages not yet run are left out.
+// report.json as docs/report.md defines it. Fields of stages not yet run are left out.
 #pragma once
 
 #include "cutting/cutting_pattern.h"

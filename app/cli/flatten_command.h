@@ -1,4 +1,4 @@
-// The `flatten` command of sketchfold-cli (shared/spec/CLI-AND-REPORT.md): a 3D model file
+// The `flatten` command of sketchfold-cli (README, "Command line"; docs/report.md): a 3D model file
 // (OBJ, PLY, OFF, STL) unfolded into the same outputs and report as `run`.
 #pragma once
 

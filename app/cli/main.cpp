@@ -1,4 +1,4 @@
-// sketchfold-cli: the sketchfold pipeline without a window (shared/spec/CLI-AND-REPORT.md).
+// sketchfold-cli: the sketchfold pipeline without a window (README, "Command line"; docs/report.md).
 #include "app/cli/flatten_command.h"
 #include "app/cli/run_command.h"
 #include "pipeline/memory_use.h"

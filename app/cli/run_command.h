@@ -1,4 +1,4 @@
-// The `run` and `validate` commands of sketchfold-cli (shared/spec/CLI-AND-REPORT.md).
+// The `run` and `validate` commands of sketchfold-cli (README, "Command line"; docs/report.md).
 #pragma once
 
 #include <string>

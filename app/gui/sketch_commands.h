@@ -93,7 +93,7 @@ class SetPiecesCommand : public QUndoCommand {
   std::vector<PieceLabel> before_, after_;
 };
 
-// Sets the design's symmetry (FORMAT.md `symmetry`).
+// Sets the design's symmetry (docs/format.md `symmetry`).
 class SetSymmetryCommand : public QUndoCommand {
  public:
   SetSymmetryCommand(Document* doc, Symmetry after);

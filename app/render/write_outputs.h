@@ -1,4 +1,4 @@
-// Every output file of a run into one folder (CLI-AND-REPORT.md): model.obj, model.ply,
+// Every output file of a run into one folder (docs/report.md): model.obj, model.ply,
 // model.vtp, patterns.svg, patterns.pdf (the diagnostic sheet), cutting.svg, cutting.pdf,
 // cutting-a4.pdf, cutting-letter.pdf, patterns.dxf (the cutting sheet), errormap.png. report.json is written by
 // the caller, last, so it can list what happened here.

@@ -1,4 +1,4 @@
-// The sketch's `pieces` (FORMAT.md): each names the panel visible at its point in its view, and
+// The sketch's `pieces` (docs/format.md): each names the panel visible at its point in its view, and
 // says how many to cut.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Developability measures of CLI-AND-REPORT.md: the angle defect |2 pi - sum of corner angles|
+// Developability measures of docs/report.md: the angle defect |2 pi - sum of corner angles|
 // of a vertex (degrees), and D(V), that defect divided by the area of the vertex's 1-ring in m^2.
 #pragma once
 

@@ -1,7 +1,7 @@
 // Fold initialization (paper §5.1-5.2): the draft model is bent along every fold contour.
 //
 // The triangles on the fold's side of its contour (seen along the stroke's drawing direction,
-// the left; FORMAT.md) within a region of influence of geodesic radius lambda are rotated about
+// the left; docs/format.md) within a region of influence of geodesic radius lambda are rotated about
 // their nearest contour segment, by the angle that brings their normal to `fold_angle_deg` with
 // the view direction, turning the fold's side toward the viewer (`bulge: out`) or away from it
 // (`in`). The angle is scaled by a weight falling from 1 at the contour to 0 at the region's

@@ -1,4 +1,4 @@
-// The constraint figures of CLI-AND-REPORT.md, measured on the final mesh (world mm, each in
+// The constraint figures of docs/report.md, measured on the final mesh (world mm, each in
 // the canvas of the view a stroke was drawn in).
 #pragma once
 
@@ -33,7 +33,7 @@ struct ConstraintFigures {
   SketchSpot worst_feature_spot;           // the vertex, projected into the stroke's view
 };
 
-// The report's tolerances (CLI-AND-REPORT.md, issue 4): strokes matched exactly, every point of
+// The report's tolerances (docs/report.md, issue 4): strokes matched exactly, every point of
 // an outline within kCoverageTolerance_mm of the projection, which reaches at most
 // kProtrusionTolerance_mm beyond the outlines.
 constexpr double kExactMatch_mm = 1e-6;

@@ -1,4 +1,4 @@
-// The designer's sketch: three orthographic views holding typed strokes (FORMAT.md, version 1).
+// The designer's sketch: three orthographic views holding typed strokes (docs/format.md, version 1).
 // All coordinates are view-canvas millimetres (u, v), v pointing up; see view_frame.h for the
 // mapping to world space.
 #pragma once
@@ -17,10 +17,10 @@ inline constexpr std::array<View, 3> kAllViews{View::Front, View::Side, View::To
 
 enum class StrokeType { Silhouette, Border, Seam, Fold };
 
-// Which side of a fold contour bulges toward the viewer (FORMAT.md, `fold.bulge`).
+// Which side of a fold contour bulges toward the viewer (docs/format.md, `fold.bulge`).
 enum class Bulge { Out, In };
 
-// How a border's edge is finished (FORMAT.md, `edge`): it sets the edge's allowance on the
+// How a border's edge is finished (docs/format.md, `edge`): it sets the edge's allowance on the
 // cutting pattern (raw: none; folded: turned under; lasting: pulled under the last at the sole).
 enum class EdgeFinish { Raw, Folded, Lasting };
 
@@ -78,7 +78,7 @@ struct Material {
   double foldRegionRadius_mm() const { return 15.0 * thickness_mm; }
 };
 
-// A vertex counts as developable below this angle defect per area (deg/m^2, FORMAT.md
+// A vertex counts as developable below this angle defect per area (deg/m^2, docs/format.md
 // `settings`): the default for a sketch, and for an imported model, which has no settings.
 inline constexpr double kDefaultDevelopableThreshold_deg_per_m2 = 5.0;
 
@@ -88,7 +88,7 @@ struct Settings {
   double developable_threshold_deg_per_m2 = kDefaultDevelopableThreshold_deg_per_m2;
 };
 
-// A piece named by the panel visible at `point` (view mm) in `view` (FORMAT.md, `pieces`).
+// A piece named by the panel visible at `point` (view mm) in `view` (docs/format.md, `pieces`).
 struct PieceLabel {
   std::string name;
   View view = View::Side;
@@ -99,7 +99,7 @@ struct PieceLabel {
 // Allowances are 0 to this (mm): beyond it a value is a typing error, not a design.
 inline constexpr double kMaxAllowance_mm = 50.0;
 
-// FORMAT.md `symmetry`: none, or mirror-symmetric about the plane x = 0.
+// docs/format.md `symmetry`: none, or mirror-symmetric about the plane x = 0.
 enum class Symmetry { None, X };
 
 struct Sketch {

@@ -1,4 +1,4 @@
-// `symmetry: x` (FORMAT.md): the design is mirror-symmetric about the plane x = 0, and the sketch
+// `symmetry: x` (docs/format.md): the design is mirror-symmetric about the plane x = 0, and the sketch
 // is modelled as such. Canvas millimetres; x is the front and top views' u (view_frame.h).
 //
 // - Front and top silhouettes are made exactly symmetric (symmetrizeOutlines): the union

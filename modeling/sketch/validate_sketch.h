@@ -1,4 +1,4 @@
-// Checks of a sketch's geometry and consistency that FORMAT.md requires before modeling:
+// Checks of a sketch's geometry and consistency that docs/format.md requires before modeling:
 // strokes of 2 to kMaxStrokePoints points, closed, simple, non-degenerate silhouettes in at
 // least two views, views that agree on their shared axes, symmetric pairs of the same type
 // across views, features that meet their view's silhouette, folds with room to bend. Canvas mm.

@@ -1,4 +1,4 @@
-// The one place that maps view canvas coordinates to world coordinates and back (FORMAT.md).
+// The one place that maps view canvas coordinates to world coordinates and back (docs/format.md).
 //
 // World: millimetres, right-handed; x to the model's right in the front view, y away from the
 // front viewer, z up. Each view is an orthographic canvas (u, v) with u x v pointing toward

@@ -1,4 +1,4 @@
-// A symmetric design's tessellation made exactly symmetric (`symmetry: x`, FORMAT.md).
+// A symmetric design's tessellation made exactly symmetric (`symmetry: x`, docs/format.md).
 //
 // The hull was split along x = 0 and each side meshed as its own sheets (hull/symmetry_plane.h),
 // so the halves meet along a chain of vertices on the plane, but the mesher lays them out only

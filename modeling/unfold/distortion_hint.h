@@ -1,6 +1,6 @@
 // What to tell the designer about a pattern that would not sew back into the drawn shape: how
 // far off it is, and where on the sketch the curvature it cannot take sits, so a dart or seam
-// can go there (CLI-AND-REPORT.md, warning `pattern-distorted`).
+// can go there (docs/report.md, warning `pattern-distorted`).
 #pragma once
 
 #include "sketch/sketch.h"

@@ -1,4 +1,4 @@
-// The figures of one pattern against its 3D panel, as CLI-AND-REPORT.md defines them:
+// The figures of one pattern against its 3D panel, as docs/report.md defines them:
 // stretch (Sander et al. 2001), angle error, flips, outline self-overlap, areas, and the
 // fidelity figures measured on the pattern as cut (never rescaled): area and edge-length error
 // and the curvature the flat piece cannot take.

@@ -1,4 +1,4 @@
-// The project file: round trips, unknown fields, and every validation of FORMAT.md with its code
+// The project file: round trips, unknown fields, and every validation of docs/format.md with its code
 // and the stroke id (or JSON path) it names.
 #include "io/project_file.h"
 #include "support/examples.h"
@@ -118,7 +118,7 @@ class TestProjectFile : public QObject {
     QVERIFY2(r.project.has_value(), r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
     QCOMPARE(r.diag.warnings.size(), size_t(0));
     const Sketch& s = r.project->sketch;
-    QCOMPARE(s.material.thickness_mm, 1.4);  // defaults of FORMAT.md
+    QCOMPARE(s.material.thickness_mm, 1.4);  // defaults of docs/format.md
     QCOMPARE(s.settings.target_edge_mm, 6.0);
     QCOMPARE(s.settings.max_iterations, 10);
     QCOMPARE(s.view(View::Front).strokes[2].bulge, Bulge::In);

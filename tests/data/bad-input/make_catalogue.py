@@ -86,7 +86,7 @@ case("views-apart", "views-disagree", "",
 case("fold-under-the-top", "fold-no-room", "f-fold",
      boot(lambda p: [pt.__setitem__(1, pt[1] + 42) for pt in stroke(p, "f-fold")["points"]]))
 case("thick-leather-fold", "fold-no-room", "f-fold", boot(lambda p: p["material"].update(thickness_mm=8)))
-# Fabrication fields (FORMAT.md): allowances 0 to 50 mm, an edge finish borders know, pieces
+# Fabrication fields (docs/format.md): allowances 0 to 50 mm, an edge finish borders know, pieces
 # on a panel each.
 case("negative-seam-allowance", "bad-value", "", boot(lambda p: p["material"].update(seam_allowance_mm=-2)))
 case("nan-allowance", "wrong-type", "s-seam", boot(lambda p: stroke(p, "s-seam").update(allowance_mm="NaN")))

@@ -82,7 +82,7 @@ class TestOptimizationLoop : public QObject {
     const PipelineResult a = runPipeline(out, o), b = runPipeline(in, o);
     QVERIFY(a.ok && b.ok);
     QVERIFY(a.folds.fold_faces > 20);
-    // How far the fold region stands out toward the front viewer from its contour (FORMAT.md:
+    // How far the fold region stands out toward the front viewer from its contour (docs/format.md:
     // "out" turns the fold's side toward the viewer). Each run is measured on its own.
     const Eigen::Vector3d toward = ViewFrame::of(View::Front).towardViewer();
     auto standOut = [&](const PipelineResult& r) {

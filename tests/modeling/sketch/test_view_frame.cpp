@@ -1,4 +1,4 @@
-// The view <-> world mapping of FORMAT.md's table.
+// The view <-> world mapping of docs/format.md's table.
 #include "sketch/view_frame.h"
 
 #include <QtTest/QtTest>

@@ -14,8 +14,8 @@ using Points = std::vector<Eigen::Vector2d>;
 // before and after it; every run of points above kCornerTurn is one corner, at its sharpest
 // point. Two consecutive points more than two windows apart (their windows cannot overlap) are
 // in different runs: a rectangle drawn from a corner and closed on release has a corner at each
-// end of its closing chord. On open traces
-// only points a window away from both ends count (a pen's lift hooks).
+// end of its closing chord. On open traces only points a window away from both ends count (a
+// pen's lift hooks).
 std::vector<size_t> sharpCorners(const Points& p, bool closed, double window) {
   const PolylineArclength a(p, closed);
   const size_t n = p.size();

@@ -179,6 +179,18 @@ struct Tried {
   UnfoldResult pieces;
 };
 
+// A tried cut kept: its kind (a seam when it splits a piece), its reason (`what` it does, then
+// the worst figures before and after), and the sketch, model and pieces it gives.
+void keep(CutSuggestions& s, SuggestedCut cut, Tried t, const std::string& what) {
+  cut.kind = t.pieces.patterns.size() > s.pieces.patterns.size() ? SuggestedCut::Kind::Seam : SuggestedCut::Kind::Dart;
+  cut.reason = what + "; worst area error " + percent(s.pieces.worst_area_error) + " -> " + percent(t.pieces.worst_area_error) +
+               ", worst edge p95 " + percent(s.pieces.worst_edge_error_p95) + " -> " + percent(t.pieces.worst_edge_error_p95);
+  s.sketch = std::move(t.sketch);
+  s.model = std::move(t.model);
+  s.pieces = std::move(t.pieces);
+  s.cuts.push_back(std::move(cut));
+}
+
 Tried tryCut(const ModelMesh& model, const Sketch& sketch, const SuggestedCut& cut, const std::vector<double>& defect) {
   Tried t{withSuggestedSeams(sketch, {cut}), model, {}};
   auto lastIn = [&](View v) { return StrokeRef{v, static_cast<int>(t.sketch.view(v).strokes.size()) - 1}; };
@@ -249,15 +261,9 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
       }
       if (best) {
         ++counter;
-        auto& [cut, t] = *best;
-        cut.kind = t.pieces.patterns.size() > s.pieces.patterns.size() ? SuggestedCut::Kind::Seam : SuggestedCut::Kind::Dart;
-        cut.reason = "cuts the " + std::string(viewName(cut.view)) + " outline's wall from the other views' walls along the creases where they meet; worst area error " +
-                     percent(s.pieces.worst_area_error) + " -> " + percent(t.pieces.worst_area_error) + ", worst edge p95 " +
-                     percent(s.pieces.worst_edge_error_p95) + " -> " + percent(t.pieces.worst_edge_error_p95);
-        s.sketch = std::move(t.sketch);
-        s.model = std::move(t.model);
-        s.pieces = std::move(t.pieces);
-        s.cuts.push_back(std::move(cut));
+        const std::string what = "cuts the " + std::string(viewName(best->first.view)) +
+                                 " outline's wall from the other views' walls along the creases where they meet";
+        keep(s, std::move(best->first), std::move(best->second), what);
         continue;
       }
     }
@@ -296,24 +302,14 @@ CutSuggestions suggestCuts(const ModelMesh& model, const UnfoldResult& unfolding
     // Try it: cut the model there and unfold it again; kept if the pieces get closer to tolerance.
     cut.edges = edgesAlong(s.model.mesh, cut.path);
     Tried t = tryCut(s.model, s.sketch, cut, defect);
-    Sketch& sketch_with = t.sketch;
-    ModelMesh& cut_model = t.model;
-    UnfoldResult& pieces = t.pieces;
-    if (!pieces.diag.ok() || totalExcess(pieces) >= 0.99 * totalExcess(s.pieces)) {
+    if (!t.pieces.diag.ok() || totalExcess(t.pieces) >= 0.99 * totalExcess(s.pieces)) {
       counter -= cut.partner ? 2 : 1;  // its ids are free again
       continue;
     }
-    const double before_area = s.pieces.worst_area_error, before_edges = s.pieces.worst_edge_error_p95;
-    cut.kind = pieces.patterns.size() > s.pieces.patterns.size() ? SuggestedCut::Kind::Seam : SuggestedCut::Kind::Dart;
     char where[160];
     std::snprintf(where, sizeof where, "releases %.0f deg of curvature at (%.0f, %.0f) mm in the %s view", spot.curvature_deg, spot.canvas.x(),
                   spot.canvas.y(), viewName(spot.view));
-    cut.reason = std::string(where) + "; worst area error " + percent(before_area) + " -> " + percent(pieces.worst_area_error) +
-                 ", worst edge p95 " + percent(before_edges) + " -> " + percent(pieces.worst_edge_error_p95);
-    s.sketch = std::move(sketch_with);
-    s.model = std::move(cut_model);
-    s.pieces = std::move(pieces);
-    s.cuts.push_back(std::move(cut));
+    keep(s, std::move(cut), std::move(t), where);
   }
   s.seconds = secondsSince(t0);
   return s;

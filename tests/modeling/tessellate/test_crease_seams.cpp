@@ -69,6 +69,14 @@ void verifyCuttable(const UnfoldResult& u) {
              qPrintable(QString("%1: %2 vs %3 mm").arg(s.id.c_str()).arg(s.length_a_mm).arg(s.length_b_mm)));
 }
 
+// The run made a model with no error, of `pieces` patterns, each cuttable (verifyCuttable).
+void verifyPieces(const PipelineResult& r, size_t pieces) {
+  QVERIFY(r.ok);
+  QVERIFY2(r.diag.errors.empty(), r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
+  QCOMPARE(r.unfolding.patterns.size(), pieces);
+  verifyCuttable(r.unfolding);
+}
+
 // Arclength (mm) along a closed outline of the point of it nearest q.
 double arclengthOn(const std::vector<Eigen::Vector2d>& outline, const Eigen::Vector2d& q) {
   const PolylinePoint at = nearestOnPolyline(outline, true, q);
@@ -196,11 +204,9 @@ class TestCreaseSeams : public QObject {
 
   void uGussetToteIsFrontBackAndGusset() {
     const PipelineResult r = runPipeline(tote(), {});
-    QVERIFY(r.ok);
-    QVERIFY2(r.diag.errors.empty(), r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
+    verifyPieces(r, 3);
+    if (QTest::currentTestFailed()) return;
     const UnfoldResult& u = r.unfolding;
-    QCOMPARE(u.patterns.size(), size_t(3));
-    verifyCuttable(u);
     // Front and back: the side prism's walls y = -+55, each the front outline itself.
     for (double y : {-kToteDepth, kToteDepth}) {
       const Pattern* p = patternWhere(u, [&](const Eigen::Vector3d& q) { return std::abs(q.y() - y) <= 1e-6; });
@@ -243,11 +249,9 @@ class TestCreaseSeams : public QObject {
 
   void duffelIsATubeAndTwoRoundEnds() {
     const PipelineResult r = runPipeline(duffel(), {});
-    QVERIFY(r.ok);
-    QVERIFY2(r.diag.errors.empty(), r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
+    verifyPieces(r, 3);
+    if (QTest::currentTestFailed()) return;
     const UnfoldResult& u = r.unfolding;
-    QCOMPARE(u.patterns.size(), size_t(3));
-    verifyCuttable(u);
     const std::vector<Eigen::Vector2d> circle = duffelCircle();
     const double perimeter = PolylineArclength(circle, true).total();
     // The ends: discs in x = -+230 (the 96-gon), unrolled as they lie.
@@ -289,11 +293,9 @@ class TestCreaseSeams : public QObject {
 
   void endGussetsAreTheArchScaledByTheirSlant() {
     const PipelineResult r = runPipeline(endGussetBag(), {});
-    QVERIFY(r.ok);
-    QVERIFY2(r.diag.errors.empty(), r.diag.errors.empty() ? "" : r.diag.errors[0].message.c_str());
+    verifyPieces(r, 3);
+    if (QTest::currentTestFailed()) return;
     const UnfoldResult& u = r.unfolding;
-    QCOMPARE(u.patterns.size(), size_t(3));
-    verifyCuttable(u);
     // An end lies in the plane through the front's slanted side; in that plane a point at height
     // z is z / cos(slant) up the wall: the arch scaled so along z.
     const double slant = std::atan2(kBagBottom - kBagTop, kBagHeight);

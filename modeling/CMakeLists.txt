@@ -12,6 +12,8 @@ add_library(sketchfold_modeling STATIC
   sketch/conditioning_extents.cpp
   sketch/conditioning_levels.cpp
   sketch/conditioning_strokes.cpp
+  sketch/conditioning_loops.cpp
+  sketch/stroke_loops.cpp
   sketch/symmetry.cpp
   sketch/stroke_snapping.cpp
   sketch/outline_seams.cpp

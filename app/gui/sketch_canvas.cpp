@@ -4,6 +4,7 @@
 #include "app/gui/sketch_commands.h"
 #include "sketch/freehand.h"
 #include "sketch/outline.h"
+#include "sketch/stroke_loops.h"
 #include "sketch/stroke_snapping.h"
 #include "sketch/symmetry.h"
 #include "sketch/view_frame.h"
@@ -22,7 +23,10 @@ namespace {
 
 constexpr double kSnapPx = 12;        // endpoints this close to a partner's extent snap onto it
 constexpr double kVertexSnapPx = 0.5;  // silhouette points this close to another view's vertex heights go there
-constexpr double kOutlineSnapPx = 4;  // seam and border ends this close to an outline end on it
+// Seam and border ends this close to an outline, a border or an outline's corner end on it:
+// 3 mm at the usual 2 px/mm, conditioning's kEndReach_mm.
+constexpr double kOutlineSnapPx = 6;
+constexpr double kGrabPx = 8;         // a press this close to a point of the selected stroke takes that point
 constexpr double kFollowOutlinePx = 6;  // a border or seam this close to an outline all along follows it
 constexpr double kOutlineSeamInsetPx = 3;  // a seam along the outline is drawn this far inside it
 
@@ -287,7 +291,7 @@ void SketchCanvas::mousePressEvent(QMouseEvent* e) {
     if (dragging_ >= 0) {
       // A press within a few pixels of one of the stroke's points takes that point.
       const auto& points = doc_->sketch().view(view_).strokes[static_cast<size_t>(dragging_)].points;
-      double best = kOutlineSnapPx * 2 / scale_;
+      double best = kGrabPx / scale_;
       for (size_t i = 0; i < points.size(); ++i)
         if ((points[i] - q).norm() < best) best = (points[i] - q).norm(), dragging_point_ = static_cast<int>(i);
     }
@@ -342,6 +346,10 @@ void SketchCanvas::finishTrace() {
   Stroke s;
   s.type = type;
   s.closed = type == StrokeType::Silhouette;  // silhouettes close on release
+  // An outline drawn round past its start closes where it began, and the pen's small loops go,
+  // as conditioning does (sketch/stroke_loops.h).
+  if (s.closed) joinLoopEnds(trace_, kOutlineSnapPx / scale_, 5 * kOutlineSnapPx / scale_);
+  cutSmallLoops(trace_, s.closed, kOutlineSnapPx / scale_);
   s.points = smoothFreehand(trace_, s.closed, std::max(1.0, 4.0 / scale_));
   trace_.clear();
   update();
@@ -356,11 +364,11 @@ void SketchCanvas::finishTrace() {
     for (const Stroke& other : doc_->sketch().view(view_).strokes)
       if (other.type == StrokeType::Silhouette)
         if (type == StrokeType::Border) {
-          if (auto along = followOutline(s.points, other.points, kFollowOutlinePx / scale_)) {
+          if (auto along = followOutline(s.points, other.points, kFollowOutlinePx / scale_, kOutlineSnapPx / scale_)) {
             s.points = std::move(*along);
             break;
           }
-        } else if (auto along = followOutlineAround(s.points, other.points, kFollowOutlinePx / scale_)) {
+        } else if (auto along = followOutlineAround(s.points, other.points, kFollowOutlinePx / scale_, kOutlineSnapPx / scale_)) {
           s.points = std::move(along->points);
           s.closed = along->closed;
           break;

@@ -43,6 +43,7 @@ std::pair<double, double> span(const std::vector<Eigen::Vector2d>& points, int c
 
 Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& diag) {
   std::map<std::string, StrokeConditioning> log;
+  conditioning::cutHandLoops(sketch, log);
   conditioning::smoothTraces(sketch, log, diag);
   sketch = symmetrizeOutlines(std::move(sketch), diag);
   conditioning::snapExtents(sketch, log, diag);

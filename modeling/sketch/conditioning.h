@@ -2,6 +2,9 @@
 // wrote it (a project file from another tool, a vectorized scan, a tablet trace), before it is
 // validated and modelled. Canvas millimetres.
 //
+// - First, a closed stroke whose end runs on over its start (up to kMaxLoopOverrun_mm) is joined
+//   to it, and loops no wider than kEndReach_mm, where the pen crossed its own line, are cut
+//   out (sketch/stroke_loops.h). A wider self-crossing is left for validation to refuse.
 // - A traced stroke (its points closer than kTraceSampling_mm apart, as a tablet samples, or its
 //   bends alternating at random, as a hand's tremble makes them, however far apart) is
 //   smoothed and resampled as the app's freehand pen does (sketch/freehand: the corners drawn
@@ -38,18 +41,20 @@
 //   height, go to that height (with the run of the outline under a border pair): the two
 //   extrusions then cut the hull along one curve. A traced outline's points of those views
 //   within a quarter millimetre of it go onto it.
-// - A border drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that
+// - A border drawn along a silhouette of its view (within kOntoOutline_mm all along) becomes that
 //   run of the outline, as the app's border pen makes it; one drawn on past the outline at an
 //   end is first cut where it leaves the silhouette (what lies outside trims nothing), and one
 //   whose ends leave the outline's band is trimmed to its stretch in it; a traced
 //   one that leaves it at the foot of a rounded corner (within kMaxMove_mm of a level run, a few
 //   millimetres on) ends where the run ends. What is cut is reported as clipped, not moved.
-// - A seam drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that run
+// - A seam drawn along a silhouette of its view (within kOntoOutline_mm all along) becomes that run
 //   of the outline, or the whole outline when it goes all the way round (a seam along an
 //   outline: sketch/outline_seams.h).
-// - A seam's or border's end within kMaxMove_mm of a silhouette or another border of its view
-//   goes onto it, as the app's pens put it.
-// Nothing is moved more than kMaxMove_mm (but for the symmetric outlines of `symmetry: x`,
+// - A seam's or border's end within kEndReach_mm of a silhouette or another border of its view
+//   goes onto it, as the app's pens put it; a border or seam made a run of the outline ends on
+//   the outline's corner when it stops within kEndReach_mm of it.
+// Nothing else is moved more than kMaxMove_mm (an end carried on to what it was aimed at goes up to
+// kEndReach_mm along it) (but for the symmetric outlines of `symmetry: x`,
 // which warn past kSymmetryTolerance_mm): a change that would move a stroke farther is not made.
 // Where that leaves a trace unsmoothed, two views' extents apart or a border off its outline, a
 // warning names the stroke; the other steps are just not made there.
@@ -70,6 +75,18 @@ inline constexpr double kTracedSpacing_mm = 2.0;  // what a trace is smoothed an
 // drawn, tremble and all).
 inline constexpr double kTraceSampling_mm = 1.25 * kTracedSpacing_mm;
 inline constexpr double kMaxMove_mm = 1.0;
+// How near an outline run a border or a seam must lie all along (once smoothed, if traced) to
+// be that run, and how far making it the run may move it: a hand traces the art's line a few
+// tenths to either side (the corpus's habits: up to 0.6 mm), and smoothing leaves a few tenths
+// of its noise and wobble on each of the two strokes (the worst: 1.06 mm apart).
+inline constexpr double kOntoOutline_mm = 1.5;
+// How far a seam's or border's end may stop short of the outline, border or corner it was aimed
+// at and still reach it: a hand lifts the pen a millimetre or two early (the app's pens snap
+// within 6 px, 3 mm at their usual 2 px/mm), and a seam that stops short leaves a slit.
+inline constexpr double kEndReach_mm = 3.0;
+// How far a hand-closed outline's end may run on over its start and still be joined to it there
+// (the corpus's habits: up to 4 mm).
+inline constexpr double kMaxLoopOverrun_mm = 10.0;
 
 // What conditioning changed in one stroke.
 struct StrokeConditioning {
@@ -81,6 +98,7 @@ struct StrokeConditioning {
   bool levelled = false;       // put at one height: a level pair, the outline run under a border pair, a traced run along an extent
   bool ends_snapped = false;    // a seam's or border's ends put onto the outline or border they stopped short of
   bool apex_moved = false;      // its tip made one point at a seam's end drawn up to it (a cap's crown)
+  bool loops_cut = false;       // a closed stroke's end run on over its start joined to it, or a small loop cut out
   int points_before = 0, points_after = 0;
   double moved_mm = 0;          // the farthest any of its points moved (to the new polyline)
   double clipped_mm = 0;        // how much shorter a border drawn on past its outline came out

@@ -193,11 +193,32 @@ double levelRunUnder(Stroke& outline, const std::vector<Eigen::Vector2d>& drawn,
   return d;
 }
 
+// The extent on the shared axis that a silhouette of each view ends on (coordinate ca of view
+// va, cb of vb), when a border pair drawn between lo and hi lies within kOntoOutline_mm of it:
+// a cap's band traced a few tenths inside the rim in both views, whose outlines snapExtents put
+// on one extent.
+std::optional<double> sharedOutlineExtent(const Sketch& sketch, View va, int ca, View vb, int cb, double lo, double hi) {
+  auto extents = [&](View v, int c) {
+    std::vector<double> out;
+    for (const Stroke& o : sketch.view(v).strokes)
+      if (o.type == StrokeType::Silhouette && o.closed && !o.points.empty()) {
+        const auto [olo, ohi] = span(o.points, c);
+        out.push_back(olo), out.push_back(ohi);
+      }
+    return out;
+  };
+  const std::vector<double> b = extents(vb, cb);
+  for (double e : extents(va, ca))
+    if (std::find(b.begin(), b.end(), e) != b.end() && std::max(std::abs(lo - e), std::abs(hi - e)) <= kOntoOutline_mm) return e;
+  return std::nullopt;
+}
+
 }  // namespace
 
 // A pair of strokes both drawn level along the axis their views share (a bag's opening, a
 // boot's top line or a cap's band seen from the front and the side), all of whose points lie
-// within kMaxMove_mm of one height, go to that height (the middle of their range). Such a pair
+// within kMaxMove_mm of one height, go to that height (the middle of their range; a border pair
+// beside the outlines' shared extent, to that extent). Such a pair
 // says where the curve runs around the model, not which point of one stroke is which of the
 // other's: drawn a few tenths apart or with a tremble, the two extrusions cut the hull at
 // different heights and the model cannot lie on both. A border pair along the outlines (a
@@ -221,7 +242,11 @@ void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) 
       const auto [blo, bhi] = span(b.points, cb);
       const double lo = std::min(alo, blo), hi = std::max(ahi, bhi);
       if (hi - lo <= 1e-9 || hi - lo > 2 * kMaxMove_mm) continue;
-      const double level = 0.5 * (lo + hi);
+      // A border pair beside the outlines' shared extent goes onto it: the outlines say where
+      // the rim is, and taking one of them to the pair's height would part the views.
+      const std::optional<double> extent =
+          a.type == StrokeType::Border ? sharedOutlineExtent(sketch, va, ca, partner->view, cb, lo, hi) : std::nullopt;
+      const double level = extent ? *extent : 0.5 * (lo + hi);
       for (auto [s, v, c] : {std::tuple<Stroke*, View, int>{&a, va, ca}, {&b, partner->view, cb}}) {
         // A border along its view's outline (a rim, a sole line) takes that run of the outline
         // with it, or following the outline afterwards would undo the levelling.

@@ -1,5 +1,5 @@
 // Private to conditioning (conditioning*.cpp; nothing else includes it): the steps
-// conditionSketch runs, split over three files by concern, and the helpers they share. Canvas
+// conditionSketch runs, split over four files by concern, and the helpers they share. Canvas
 // millimetres; each step's comment, where it is defined, says what it does.
 #pragma once
 
@@ -42,6 +42,7 @@ std::pair<double, double> span(const std::vector<Eigen::Vector2d>& points, int c
 
 // The steps, in conditionSketch's order (symmetrizeOutlines, sketch/symmetry.h, runs after the
 // first, mirrorForSymmetry after the last), each with the file that defines it.
+void cutHandLoops(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                           // conditioning_loops.cpp
 void smoothTraces(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag);         // conditioning_strokes.cpp
 void snapExtents(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag);          // conditioning_extents.cpp
 void snapVertexCoordinates(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                   // conditioning_extents.cpp

@@ -125,13 +125,13 @@ double lengthNear(const std::vector<Eigen::Vector2d>& polyline, const std::vecto
 }
 
 // Whether the part of a border on a silhouette's region is most of its stretch along the outline:
-// what clipping drops within kMaxMove_mm of the outline (a corner's first millimetres) is at most
+// what clipping drops within kOntoOutline_mm of the outline (a corner's first millimetres) is at most
 // a quarter of what it keeps. A border traced just outside the outline, touching it once, is not
 // cut down to that touch.
 bool mostlyOn(const std::vector<Eigen::Vector2d>& drawn, const std::vector<Eigen::Vector2d>& inner,
               const std::vector<Eigen::Vector2d>& outline) {
   const double kept = PolylineArclength(inner, false).total();
-  return lengthNear(drawn, outline, kMaxMove_mm) - lengthNear(inner, outline, kMaxMove_mm) <= 0.25 * kept;
+  return lengthNear(drawn, outline, kOntoOutline_mm) - lengthNear(inner, outline, kOntoOutline_mm) <= 0.25 * kept;
 }
 
 // How far a border's end may overshoot the outline's band, drawn on past the run it follows (a
@@ -217,7 +217,29 @@ void endOnLevelRuns(std::vector<Eigen::Vector2d>& along, const std::vector<Eigen
 
 }  // namespace
 
-// A border drawn along a silhouette of its view (within kMaxMove_mm all along, or drawn on past
+namespace {
+
+// How far an open stroke's ends moved on becoming a run: each end's distance to the run's.
+double endsSlid(const std::vector<Eigen::Vector2d>& drawn, const std::vector<Eigen::Vector2d>& run) {
+  return std::max((drawn.front() - run.front()).norm(), (drawn.back() - run.back()).norm());
+}
+
+// How far making a stroke a run of an outline moves it: each drawn point to the outline, and
+// each point of the run back to the stroke (a run bulging away from a chord the stroke cuts), but
+// for an open run's ends, which followOutline slid along the outline (onto a vertex, or on to the
+// corner the stroke was aimed at): a top traced half a millimetre inside, stopping a millimetre
+// short of the corner, moved 1.2 mm by the corner and was left as drawn.
+double movedOntoRun(const std::vector<Eigen::Vector2d>& drawn, const std::vector<Eigen::Vector2d>& run, bool run_closed,
+                    const std::vector<Eigen::Vector2d>& outline) {
+  const double d = moved(drawn, outline, true);
+  if (run_closed) return std::max(d, moved(run, drawn, true));
+  if (run.size() < 3) return d;
+  return std::max(d, moved({run.begin() + 1, run.end() - 1}, drawn, false));
+}
+
+}  // namespace
+
+// A border drawn along a silhouette of its view (within kOntoOutline_mm all along, or drawn on past
 // it at an end) becomes that run of the outline (stroke_snapping's followOutline), as the app's
 // border pen makes it: the hull is trimmed along the outline only where the border lies on it.
 void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag) {
@@ -239,46 +261,44 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
         std::optional<std::vector<Eigen::Vector2d>> inner, along;
         if (locate(o->points, s.points.front()) == Side::Outside || locate(o->points, s.points.back()) == Side::Outside) {
           inner = clipToRegion(s.points, o->points);
-          if (inner && mostlyOn(s.points, *inner, o->points)) along = followOutline(*inner, o->points, kMaxMove_mm);
+          if (inner && mostlyOn(s.points, *inner, o->points)) along = followOutline(*inner, o->points, kOntoOutline_mm, kEndReach_mm);
           if (along) drawn = &*inner;
           else inner.reset();
         }
-        if (!along) along = followOutline(s.points, o->points, kMaxMove_mm);
+        if (!along) along = followOutline(s.points, o->points, kOntoOutline_mm, kEndReach_mm);
         if (!along) {  // its ends drawn on past the outline's band, inside or outside: trimmed to it
           const bool off = !polylineMeetsRegion(s.points, false, o->points);
           const double length = PolylineArclength(s.points, false).total();
-          inner = off ? trimmedToBand(s.points, o->points, kMaxMove_mm, length, kMaxOffOvershoot * length)
-                      : trimmedToBand(s.points, o->points, kMaxMove_mm, kMaxOvershoot_mm, 2 * kMaxOvershoot_mm);
-          if (inner) along = followOutline(*inner, o->points, kMaxMove_mm);
+          inner = off ? trimmedToBand(s.points, o->points, kOntoOutline_mm, length, kMaxOffOvershoot * length)
+                      : trimmedToBand(s.points, o->points, kOntoOutline_mm, kMaxOvershoot_mm, 2 * kMaxOvershoot_mm);
+          if (inner) along = followOutline(*inner, o->points, kOntoOutline_mm, kEndReach_mm);
           if (along) drawn = &*inner;
           else inner.reset();
         }
         if (!along || along->size() < 2) continue;
-        // Both ways: an end carried on to the outline's corner (followOutline) leaves every drawn
-        // point on the run.
-        const double d = std::max(moved(*drawn, *along, false), moved(*along, *drawn, false));
+        const double d = movedOntoRun(*drawn, *along, false, o->points), slid = endsSlid(*drawn, *along);
         const size_t followed = along->size();
         if (smoothedTrace(log, s)) endOnLevelRuns(*along, o->points);
         const bool cut = inner || along->size() < followed;
-        if (d <= 1e-9 && !cut) break;
-        if (d > kMaxMove_mm) {  // the run bulges away from a chord the border cuts
+        if (*along == *drawn && !cut) break;
+        if (d > kOntoOutline_mm) {  // the run bulges away from a chord the border cuts
           diag.warning(Code::ConditioningSkipped, "Border '" + s.id + "' runs along silhouette '" + o->id + "', but following it would move it by " +
-                                                      mm(d) + " (more than " + mm(kMaxMove_mm) + "); it is modelled as drawn.",
+                                                      mm(d) + " (more than " + mm(kOntoOutline_mm) + "); it is modelled as drawn.",
                        s.id);
           break;
         }
         StrokeConditioning& e = entry(log, s);
         if (cut) e.clipped_mm = std::max(0.0, PolylineArclength(s.points, false).total() - PolylineArclength(*along, false).total());
+        e.moved_mm = std::max({e.moved_mm, d, slid});
         s.points = std::move(*along);
         e.onto_outline = true;
-        e.moved_mm = std::max(e.moved_mm, d);
         break;
       }
     }
   }
 }
 
-// A seam drawn along a silhouette of its view (within kMaxMove_mm all along) becomes that run of
+// A seam drawn along a silhouette of its view (within kOntoOutline_mm all along) becomes that run of
 // the outline, or, drawn all the way round, the whole outline (stroke_snapping's
 // followOutlineAround), as the app's seam pen makes it: a gusset's or a round end's seam lies
 // exactly on the outline run it cuts along (sketch/outline_seams.h). A seam that leaves the
@@ -293,19 +313,20 @@ void seamsOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>
       for (const Stroke* o : outlines) {
         std::optional<FollowedOutline> along;
         if (!s.closed) {
-          along = followOutlineAround(s.points, o->points, kMaxMove_mm);
+          along = followOutlineAround(s.points, o->points, kOntoOutline_mm, kEndReach_mm);
         } else {  // closed: all of it within the band, the closing segment too, and round the outline
           std::vector<Eigen::Vector2d> ring = s.points;
           ring.push_back(ring.front());
           const double length = PolylineArclength(ring, false).total();
-          if (lengthNear(ring, o->points, kMaxMove_mm) >= (1 - 1e-9) * length && length > 0.5 * PolylineArclength(o->points, true).total())
+          if (lengthNear(ring, o->points, kOntoOutline_mm) >= (1 - 1e-9) * length && length > 0.5 * PolylineArclength(o->points, true).total())
             along = FollowedOutline{o->points, true};
         }
         if (!along) continue;
-        const double d = std::max(moved(s.points, along->points, s.closed), moved(along->points, s.points, along->closed));
-        if (d <= 1e-9 && along->closed == s.closed) break;
-        if (d > kMaxMove_mm) continue;  // it would move farther than conditioning moves anything
+        double d = movedOntoRun(s.points, along->points, along->closed, o->points);
+        if (along->points == s.points && along->closed == s.closed) break;
+        if (d > kOntoOutline_mm) continue;  // the run bulges away from a chord the seam cuts
         StrokeConditioning& e = entry(log, s);
+        if (!along->closed) d = std::max(d, endsSlid(s.points, along->points));
         s.points = std::move(along->points);
         s.closed = along->closed;
         e.onto_outline = true;
@@ -401,7 +422,7 @@ void apexesToSeamEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>&
     }
 }
 
-// Seam and border ends within kMaxMove_mm of a silhouette or another border of their view go
+// Seam and border ends within kEndReach_mm of a silhouette or another border of their view go
 // onto it (stroke_snapping's snapEnds, as the app's pens do; ends drawn past the outline stay):
 // a traced seam that stops a few tenths short of the sole leaves the boot's shaft a tube, which
 // cannot be flattened.
@@ -413,7 +434,7 @@ void snapStrokeEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& l
       if ((s.type != StrokeType::Seam && s.type != StrokeType::Border) || s.closed || s.points.size() < 2 ||
           s.points.size() > kMaxStrokePoints)
         continue;
-      const double d = snapEnds(s.points, strokes, region, kMaxMove_mm);
+      const double d = snapEnds(s.points, strokes, region, kEndReach_mm);
       if (d <= 1e-9) continue;
       StrokeConditioning& e = entry(log, s);
       e.ends_snapped = true;

@@ -67,6 +67,37 @@ bool isSimplePolygon(const std::vector<Eigen::Vector2d>& polygon) {
   return CGAL::is_simple_2(pts.begin(), pts.end(), K());
 }
 
+std::optional<Eigen::Vector2d> whereNotSimple(const std::vector<Eigen::Vector2d>& polygon) {
+  const size_t n = polygon.size();
+  if (n < 3) return std::nullopt;
+  const auto pts = toCgal(polygon);
+  std::vector<K::Segment_2> edges;
+  for (size_t i = 0; i < n; ++i) edges.emplace_back(pts[i], pts[(i + 1) % n]);
+  // Edges by their leftmost x: a pair can meet only while the second starts before the first ends.
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return edges[a].bbox().xmin() < edges[b].bbox().xmin(); });
+  for (size_t a = 0; a < n; ++a)
+    for (size_t b = a + 1; b < n && edges[order[b]].bbox().xmin() <= edges[order[a]].bbox().xmax(); ++b) {
+      const size_t i = std::min(order[a], order[b]), j = std::max(order[a], order[b]);
+      const K::Segment_2 &e = edges[i], &f = edges[j];
+      if (!CGAL::do_overlap(e.bbox(), f.bbox()) || !CGAL::do_intersect(e, f)) continue;
+      const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
+      if (!adjacent) {
+        const auto x = CGAL::intersection(e, f);
+        if (const K::Point_2* p = boost::get<K::Point_2>(&*x)) return Eigen::Vector2d(p->x(), p->y());
+        const K::Segment_2& along = boost::get<K::Segment_2>(*x);
+        return Eigen::Vector2d(along.source().x(), along.source().y());
+      }
+      // Adjacent edges share a point; they meet elsewhere only when they fold back along each other.
+      const K::Point_2 shared = j == i + 1 ? e.target() : e.source();
+      const K::Point_2 from = j == i + 1 ? e.source() : e.target(), to = j == i + 1 ? f.target() : f.source();
+      if (CGAL::collinear(from, shared, to) && !CGAL::collinear_are_strictly_ordered_along_line(from, shared, to))
+        return Eigen::Vector2d(shared.x(), shared.y());
+    }
+  return isSimplePolygon(polygon) ? std::nullopt : std::optional(polygon.front());
+}
+
 Side locate(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& q) {
   const auto pts = toCgal(polygon);
   switch (CGAL::bounded_side_2(pts.begin(), pts.end(), K::Point_2(q.x(), q.y()), K())) {

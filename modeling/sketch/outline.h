@@ -30,6 +30,9 @@ double signedArea(const std::vector<Eigen::Vector2d>& polygon);
 bool allCollinear(const std::vector<Eigen::Vector2d>& points);
 // True when no two non-adjacent edges meet and adjacent edges meet only at their shared point.
 bool isSimplePolygon(const std::vector<Eigen::Vector2d>& polygon);
+// A point where a polygon that is not simple meets itself: two non-adjacent edges meet there, or
+// two adjacent ones run back along each other from it. nullopt for a simple polygon.
+std::optional<Eigen::Vector2d> whereNotSimple(const std::vector<Eigen::Vector2d>& polygon);
 // Where a point lies relative to a simple polygon.
 enum class Side { Inside, Boundary, Outside };
 Side locate(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& q);

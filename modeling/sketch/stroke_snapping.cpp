@@ -92,7 +92,8 @@ bool onTheWayForward(double a, double b, double s, double length) {
 }  // namespace
 
 std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eigen::Vector2d>& stroke,
-                                                          const std::vector<Eigen::Vector2d>& outline, double tolerance_mm) {
+                                                          const std::vector<Eigen::Vector2d>& outline, double tolerance_mm,
+                                                          double end_reach_mm) {
   const size_t n = outline.size();
   if (stroke.size() < 2 || n < 3 || !(tolerance_mm > 0)) return std::nullopt;
   // Within the band everywhere, sampled finer than the tolerance: a straight chord across a
@@ -125,27 +126,34 @@ std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eige
     for (int k = 0; k < count; ++k) add(outline[static_cast<size_t>((first.segment - k + m) % m)]);
   }
   add(last.point);
-  // Each end on the outline's nearest point of its segment's two when that is within the
+  // Each end on the outline's nearer point of its segment's two when that is within the
   // tolerance: a run starting a hair from an outline point would give the mesher a sliver of a
-  // segment to resolve (the replayed doctor bag's mesh grew from 9k to 24k vertices).
-  auto snapEnd = [&](Eigen::Vector2d& end, const PolylinePoint& at) {
-    const Eigen::Vector2d& p = outline[static_cast<size_t>(at.segment)];
-    const Eigen::Vector2d& q = outline[static_cast<size_t>((at.segment + 1) % m)];
-    const Eigen::Vector2d& nearer = (p - at.point).norm() <= (q - at.point).norm() ? p : q;
+  // segment to resolve (the replayed doctor bag's mesh grew from 9k to 24k vertices). An end that
+  // stops within reach of a corner beyond it goes on to the corner: one stopping short of it
+  // would leave the hull closed there.
+  auto snapEnd = [&](Eigen::Vector2d& end, const PolylinePoint& at, bool beyond_is_start) {
+    const size_t p = static_cast<size_t>(at.segment), q = static_cast<size_t>((at.segment + 1) % m);
+    const size_t beyond = beyond_is_start ? p : q;
+    if (cornerAt(outline, beyond) && (outline[beyond] - at.point).norm() <= end_reach_mm) {
+      end = outline[beyond];
+      return;
+    }
+    const Eigen::Vector2d& nearer = (outline[p] - at.point).norm() <= (outline[q] - at.point).norm() ? outline[p] : outline[q];
     if ((nearer - at.point).norm() <= tolerance_mm) end = nearer;
   };
-  snapEnd(run.front(), first);
-  snapEnd(run.back(), last);
+  snapEnd(run.front(), first, forward);
+  snapEnd(run.back(), last, !forward);
   run.erase(std::unique(run.begin(), run.end(), [](const auto& x, const auto& y) { return (x - y).norm() <= 1e-9; }), run.end());
   if (run.size() < 2) return std::nullopt;
   return run;
 }
 
 std::optional<FollowedOutline> followOutlineAround(const std::vector<Eigen::Vector2d>& stroke,
-                                                   const std::vector<Eigen::Vector2d>& outline, double tolerance_mm) {
-  auto run = followOutline(stroke, outline, tolerance_mm);
+                                                   const std::vector<Eigen::Vector2d>& outline, double tolerance_mm,
+                                                   double end_reach_mm) {
+  auto run = followOutline(stroke, outline, tolerance_mm, end_reach_mm);
   if (!run) return std::nullopt;
-  const bool round = (stroke.front() - stroke.back()).norm() <= tolerance_mm &&
+  const bool round = (stroke.front() - stroke.back()).norm() <= end_reach_mm &&
                      PolylineArclength(stroke, false).total() > 0.5 * PolylineArclength(outline, true).total();
   if (round) return FollowedOutline{outline, true};
   return FollowedOutline{std::move(*run), false};

@@ -54,14 +54,18 @@ int snapToCoordinates(std::vector<Eigen::Vector2d>& points, int axis, const std:
 // outline) becomes the outline's own run, from the outline point nearest its first point to
 // the one nearest its last, the way round the stroke goes: an open sole drawn along the bottom
 // of a wobbly freehand outline then lies exactly on it, as the hull's trimming needs. Each end
-// goes onto the nearer outline vertex of its segment when that is within the tolerance. nullopt
+// goes onto the nearer outline vertex of its segment when that is within the tolerance, or on to
+// the outline's corner (outline.h's cornerAt) beyond it when that is within `end_reach_mm` (a top
+// opening that stops a hand's millimetre or two short of the corner it was aimed at ends on the
+// corner, and the hull opens the whole top). nullopt
 // when the stroke leaves the outline's band somewhere, the run comes out a single point, or the
 // input is too small (under two stroke points, under three outline points, tolerance <= 0).
 std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eigen::Vector2d>& stroke,
-                                                          const std::vector<Eigen::Vector2d>& outline, double tolerance_mm);
+                                                          const std::vector<Eigen::Vector2d>& outline, double tolerance_mm,
+                                                          double end_reach_mm);
 
 // A seam drawn along a closed outline (every point within `tolerance_mm`) becomes the outline's
-// run, as followOutline makes it; one drawn all the way round (its ends within `tolerance_mm` of
+// run, as followOutline makes it (its ends reaching `end_reach_mm`); one drawn all the way round (its ends within `end_reach_mm` of
 // each other, its length over half the outline's) becomes the whole outline, closed: the duffel's
 // round end, a doctor bag's end gussets. nullopt when it does not follow the outline.
 struct FollowedOutline {
@@ -69,7 +73,8 @@ struct FollowedOutline {
   bool closed = false;
 };
 std::optional<FollowedOutline> followOutlineAround(const std::vector<Eigen::Vector2d>& stroke,
-                                                   const std::vector<Eigen::Vector2d>& outline, double tolerance_mm);
+                                                   const std::vector<Eigen::Vector2d>& outline, double tolerance_mm,
+                                                   double end_reach_mm);
 
 // An open seam's or border's ends that stop within `tolerance_mm` of one of its view's
 // silhouettes or borders (`view_strokes`; the stroke itself, when among them, does not count)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace sf {
@@ -49,10 +50,12 @@ bool checkSilhouettes(const Sketch& sketch, Diagnostics& diag) {
         ok = false;
         continue;
       }
-      if (!isSimplePolygon(o.points)) {
+      if (const auto at = whereNotSimple(o.points)) {
+        char where[64];
+        std::snprintf(where, sizeof where, " near (%.1f, %.1f) mm", at->x(), at->y());
         diag.error(Code::SilhouetteSelfIntersecting,
-                   "Silhouette '" + s.id + "' in the " + viewName(v) +
-                       " view crosses itself; an outline must not intersect itself.",
+                   "Silhouette '" + s.id + "' in the " + viewName(v) + " view crosses itself" + where +
+                       "; an outline must not intersect itself.",
                    s.id, strokePath(v, i));
         ok = false;
       }

@@ -2,8 +2,8 @@
 // than 1 mm (else it is left as drawn, with a warning naming it: smoothing, a border following
 // its outline); views that nearly agree are
 // made to agree exactly; a border traced along an outline becomes its run; traced straight edges
-// come out straight; a border along an outline that stops short of its corner reaches it; seam
-// ends that stop short are put on; a pair drawn level goes to one
+// come out straight; a border beside an outline (either side) is its run, and one that stops short
+// of its corner reaches it; seam ends that stop short (within reach) are put on; a pair drawn level goes to one
 // height, and so does a traced outline's run along its views' shared extent; the examples are
 // left exactly as they are.
 //
@@ -203,22 +203,35 @@ class TestConditioning : public QObject {
     QVERIFY2(e->points_after <= 120, qPrintable(QString::number(e->points_after)));
   }
 
+  void seamEndsThatStopShortAreSnappedOn_data() {
+    QTest::addColumn<double>("gap");
+    QTest::newRow("0.4 mm short") << 0.4;
+    QTest::newRow("2.5 mm short, the pen lifted early") << 2.5;
+    QTest::newRow("3.5 mm short, beyond reach") << 3.5;
+  }
   void seamEndsThatStopShortAreSnappedOn() {
-    // A seam traced down the front that stops 0.4 mm above the sole would leave the shaft a
-    // tube; one drawn 0.5 mm past the outline's top already reaches it and stays.
+    // A seam traced down the front that stops short of the sole would leave the shaft a tube:
+    // within kEndReach_mm it goes on to the sole; farther, it is a seam that stops short, and
+    // stays. One drawn 0.5 mm past the outline's top already reaches it and stays.
+    QFETCH(double, gap);
     Sketch s = boxSketch(60, 40, 60);
     s.view(View::Front).strokes.push_back(makeStroke("f-sole", StrokeType::Border, {{-60, 0}, {60, 0}}, false));
-    s.view(View::Front).strokes.push_back(makeStroke("f-seam", StrokeType::Seam, {{0, 60.5}, {0.3, 30}, {0, 0.4}}, false));
+    s.view(View::Front).strokes.push_back(makeStroke("f-seam", StrokeType::Seam, {{0, 60.5}, {0.3, 30}, {0, gap}}, false));
     ConditioningReport report;
     Diagnostics diag;
     const Sketch out = conditionSketch(s, report, diag);
     const StrokeConditioning* e = entryFor(report, "f-seam");
-    QVERIFY(e && e->ends_snapped);
-    QVERIFY(std::abs(e->moved_mm - 0.4) < 1e-9);
     const auto& seam = out.view(View::Front).strokes.back().points;
-    QVERIFY(seam.back().isApprox(Eigen::Vector2d(0, 0)));
     QCOMPARE(seam.front(), Eigen::Vector2d(0, 60.5));
     QVERIFY(!entryFor(report, "f-sole"));  // already on the outline, bit for bit
+    if (gap > kEndReach_mm) {
+      QVERIFY(!e);
+      QCOMPARE(seam.back(), Eigen::Vector2d(0, gap));
+      return;
+    }
+    QVERIFY(e && e->ends_snapped);
+    QVERIFY(std::abs(e->moved_mm - gap) < 1e-9);
+    QVERIFY(seam.back().isApprox(Eigen::Vector2d(0, 0)));
   }
 
   void smoothingThatWouldMoveTooFarIsNotMade() {
@@ -597,19 +610,25 @@ class TestConditioning : public QObject {
     QVERIFY(ends.points == out.view(View::Side).strokes[0].points);
   }
 
+  void borderStoppingShortOfTheOutlinesCornerReachesIt_data() {
+    QTest::addColumn<double>("gap");
+    QTest::newRow("0.3 mm short") << 0.3;
+    QTest::newRow("2.5 mm short, the pen lifted early") << 2.5;
+  }
   void borderStoppingShortOfTheOutlinesCornerReachesIt() {
-    // A rim drawn along the top of the outlines that stops 0.3 mm short of their corners in both
-    // views: the opening runs the outline's whole top segment, so the ends go on to the corners
-    // (left there, the model's rim lay 0.3 mm past each end of the stroke).
+    // A rim drawn along the top of the outlines that stops short of their corners in both views
+    // (within kEndReach_mm): the opening runs the outline's whole top segment, so the ends go on
+    // to the corners (left there, the model's rim lay past each end of the stroke).
+    QFETCH(double, gap);
     Sketch s = boxSketch(60, 40, 60);
-    addFrontSidePair(s, StrokeType::Border, "top", {{-59.7, 60}, {59.7, 60}}, {{-39.7, 60}, {39.7, 60}});
+    addFrontSidePair(s, StrokeType::Border, "top", {{-60 + gap, 60}, {60 - gap, 60}}, {{-40 + gap, 60}, {40 - gap, 60}});
     ConditioningReport report;
     Diagnostics diag;
     const Sketch out = conditionSketch(s, report, diag);
     for (const char* id : {"f-top", "s-top"}) {
       const StrokeConditioning* e = entryFor(report, id);
       QVERIFY2(e && e->onto_outline, id);
-      QVERIFY(std::abs(e->moved_mm - 0.3) < 1e-9);
+      QVERIFY(std::abs(e->moved_mm - gap) < 1e-9);
     }
     QCOMPARE(strokeAt(out, *findStroke(out, "f-top")).points.front().x(), -60.0);
     QCOMPARE(strokeAt(out, *findStroke(out, "s-top")).points.back().x(), 40.0);
@@ -676,7 +695,7 @@ class TestConditioning : public QObject {
     const std::vector<Eigen::Vector2d>& border = out.view(View::Front).strokes[1].points;
     const StrokeConditioning* e = entryFor(report, "f-bottom");
     QVERIFY(e && e->onto_outline);
-    QVERIFY2(e->moved_mm >= height - 0.1 && e->moved_mm <= kMaxMove_mm, qPrintable(QString::number(e->moved_mm)));
+    QVERIFY2(e->moved_mm >= height - 0.1 && e->moved_mm <= kOntoOutline_mm, qPrintable(QString::number(e->moved_mm)));
     if (height > 0 && !traced) {
       QVERIFY(border.front().x() < -(w - r) - 3 && border.back().x() > w - r + 3);
       QVERIFY(border.front().y() > height - 0.1 && border.back().y() > height - 0.1);  // up the corners
@@ -687,25 +706,35 @@ class TestConditioning : public QObject {
     QVERIFY2(std::abs(e->clipped_mm - 9) < 0.1, qPrintable(QString::number(e->clipped_mm)));
   }
 
-  void borderTracedJustOutsideTheOutlineIsNotCutDownToWhereItTouches() {
-    // A straight sole 0.3 mm below the outline's bottom, drawn past it at both ends and dipping
-    // onto the outline only over its last 5 mm: the part on the silhouette is not the border's
-    // stretch along it, so it is not cut down to that (trimming takes it within its tolerance).
+  void borderTracedBesideTheOutlineBecomesItsWholeRun_data() {
+    QTest::addColumn<double>("below");
+    QTest::newRow("0.3 mm outside") << 0.3;
+    QTest::newRow("1.2 mm inside") << -1.2;
+  }
+  void borderTracedBesideTheOutlineBecomesItsWholeRun() {
+    // A straight sole beside the outline's bottom (within kOntoOutline_mm), drawn 10 mm past it
+    // at both ends and dipping onto the outline only over its last 5 mm: it is the bottom run,
+    // whichever side of the outline it is on, not the 5 mm where it touches; its overshooting
+    // ends are trimmed.
+    QFETCH(double, below);
     Sketch s = boxSketch(60, 40, 60);
-    s.view(View::Front).strokes.push_back(makeStroke("f-sole", StrokeType::Border, {{-70, -0.3}, {50, -0.3}, {55, 0.2}, {70, 0.2}}, false));
+    s.view(View::Front).strokes.push_back(makeStroke("f-sole", StrokeType::Border, {{-70, -below}, {50, -below}, {55, 0.2}, {70, 0.2}}, false));
     ConditioningReport report;
     Diagnostics diag;
     const Sketch out = conditionSketch(s, report, diag);
-    QVERIFY(!entryFor(report, "f-sole"));
-    QVERIFY(strokeAt(out, *findStroke(out, "f-sole")).points == s.view(View::Front).strokes.back().points);
+    const StrokeConditioning* e = entryFor(report, "f-sole");
+    QVERIFY(e && e->onto_outline);
+    QVERIFY(e->moved_mm <= kOntoOutline_mm);
+    const std::vector<Eigen::Vector2d> bottom{{-60, 0}, {60, 0}};
+    QVERIFY(strokeAt(out, *findStroke(out, "f-sole")).points == bottom);
   }
 
   void borderWhoseOutlineBulgesAwayIsLeftAsDrawn() {
-    // The outline's top has a 1.5 mm bump the straight border cuts across (every point of the
-    // border within 1 mm of the outline): following the outline would move it 1.5 mm there, so
-    // it stays as drawn, and a warning names it.
+    // The outline's top has a 2 mm bump the straight border cuts across (every point of the
+    // border within kOntoOutline_mm of the outline): following the outline would move it 2 mm
+    // there, so it stays as drawn, and a warning names it.
     Sketch s = boxSketch(60, 40, 60);
-    s.view(View::Front).strokes[0].points = {{-60, 0}, {60, 0}, {60, 60}, {1, 60}, {0, 61.5}, {-1, 60}, {-60, 60}};
+    s.view(View::Front).strokes[0].points = {{-60, 0}, {60, 0}, {60, 60}, {1, 60}, {0, 62}, {-1, 60}, {-60, 60}};
     s.view(View::Front).strokes.push_back(makeStroke("f-top", StrokeType::Border, {{-60, 60}, {60, 60}}, false));
     ConditioningReport report;
     Diagnostics diag;

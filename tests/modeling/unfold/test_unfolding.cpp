@@ -458,11 +458,11 @@ class TestUnfolding : public QObject {
   }
 
   void openingInPiecesIsRefusedNamingItsBorder() {
-    // A tote traced with a person's habits (make_corpus.py --habits, seed 41), its top opening a
-    // few tenths off the outline's top, so that it trims the hull in patches (5 holes along the
-    // top): a disk cut would join them with bridges across the opening, so the panel is refused,
-    // no pattern made for it, and the error names the opening.
-    const PipelineResult r = runPipeline(test::loadRegression("tote-habits-top-in-patches.sfold"), {});
+    // A traced tote whose top opening leaves the outline's top every 80 mm by up to 2.2 mm (more
+    // than conditioning puts onto the outline), so that it trims the hull in patches (6 holes
+    // along the top): a disk cut would join them with bridges across the opening, so the panel is
+    // refused, no pattern made for it, and the error names the opening.
+    const PipelineResult r = runPipeline(test::loadRegression("tote-top-leaving-the-outline.sfold"), {});
     QVERIFY(r.ok);
     std::set<int> panels;
     for (auto f : r.model.mesh.faces()) panels.insert(r.model.panel(f));

@@ -139,6 +139,7 @@ Json conditioningJson(const ConditioningReport& c) {
     if (s.onto_outline) changes.push_back("onto-outline");
     if (s.ends_snapped) changes.push_back("ends-snapped");
     if (s.loops_cut) changes.push_back("loops-cut");
+    if (s.trimmed) changes.push_back("trimmed");
     if (s.apex_moved) changes.push_back("apex-moved");
     a.push_back({{"stroke", s.stroke}, {"changes", changes}, {"points_before", s.points_before}, {"points_after", s.points_after},
                  {"moved_mm", s.moved_mm}, {"clipped_mm", s.clipped_mm}});

@@ -13,6 +13,7 @@ add_library(sketchfold_modeling STATIC
   sketch/conditioning_levels.cpp
   sketch/conditioning_strokes.cpp
   sketch/conditioning_loops.cpp
+  sketch/conditioning_ends.cpp
   sketch/stroke_loops.cpp
   sketch/symmetry.cpp
   sketch/stroke_snapping.cpp

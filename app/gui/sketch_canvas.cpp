@@ -364,7 +364,7 @@ void SketchCanvas::finishTrace() {
     for (const Stroke& other : doc_->sketch().view(view_).strokes)
       if (other.type == StrokeType::Silhouette)
         if (type == StrokeType::Border) {
-          if (auto along = followOutline(s.points, other.points, kFollowOutlinePx / scale_, kOutlineSnapPx / scale_)) {
+          if (auto along = followOutline(s.points, other.points, kFollowOutlinePx / scale_, kOutlineSnapPx / scale_, std::nullopt)) {
             s.points = std::move(*along);
             break;
           }

@@ -53,6 +53,7 @@ Sketch conditionSketch(Sketch sketch, ConditioningReport& report, Diagnostics& d
   conditioning::closeSlivers(sketch, log);
   conditioning::bordersOntoOutlines(sketch, log, diag);
   conditioning::seamsOntoOutlines(sketch, log);
+  conditioning::trimOvershoots(sketch, log);
   conditioning::apexesToSeamEnds(sketch, log);
   conditioning::snapStrokeEnds(sketch, log);
   sketch = mirrorForSymmetry(std::move(sketch));

@@ -33,7 +33,7 @@
 //   (a wobble of the trace).
 // - A traced silhouette's tip on a shared axis (a cap's crown: its one extreme point, or two
 //   there under 10 mm apart) becomes one point at its height, at a seam or fold end drawn up to
-//   it within 5 mm, and the end goes onto it, where neither moves more than kMaxMove_mm: gores
+//   it within 10 mm, and the end goes onto it, where neither moves more than kMaxMove_mm: gores
 //   drawn to the crown in two views meet there.
 // - A traced silhouette's points within 0.05 mm of its extent on a shared axis where the other
 //   view's silhouette runs level go onto it (closer, they leave the hull a sliver face).
@@ -101,7 +101,8 @@ struct StrokeConditioning {
   bool loops_cut = false;       // a closed stroke's end run on over its start joined to it, or a small loop cut out
   int points_before = 0, points_after = 0;
   double moved_mm = 0;          // the farthest any of its points moved (to the new polyline)
-  double clipped_mm = 0;        // how much shorter a border drawn on past its outline came out
+  bool trimmed = false;         // a seam's or fold's end drawn on past the outline cut back to it
+  double clipped_mm = 0;        // how much shorter a border, seam or fold drawn on past its outline came out
 };
 
 struct ConditioningReport {

@@ -193,10 +193,23 @@ double levelRunUnder(Stroke& outline, const std::vector<Eigen::Vector2d>& drawn,
   return d;
 }
 
-// The extent on the shared axis that a silhouette of each view ends on (coordinate ca of view
-// va, cb of vb), when a border pair drawn between lo and hi lies within kOntoOutline_mm of it:
-// a cap's band traced a few tenths inside the rim in both views, whose outlines snapExtents put
-// on one extent.
+// Whether some silhouette of the view runs level at `level` (two consecutive points there, on
+// canvas coordinate c).
+bool runsLevelAt(const Sketch& sketch, View view, int c, double level) {
+  for (const Stroke& s : sketch.view(view).strokes) {
+    if (s.type != StrokeType::Silhouette) continue;
+    const size_t n = s.points.size();
+    for (size_t i = 0; i + (s.closed ? 0 : 1) < n; ++i)
+      if (s.points[i][c] == level && s.points[(i + 1) % n][c] == level) return true;
+  }
+  return false;
+}
+
+// The extent on the shared axis that a silhouette of each view runs level along (coordinate ca
+// of view va, cb of vb), when a border pair drawn between lo and hi lies within kOntoOutline_mm
+// of it: a cap's band traced a few tenths inside the rim in both views, whose outlines
+// snapExtents and levelExtentRuns put on one level. (An outline that only touches the extent at
+// a corner, its top sloping away, does not say where the rim is.)
 std::optional<double> sharedOutlineExtent(const Sketch& sketch, View va, int ca, View vb, int cb, double lo, double hi) {
   auto extents = [&](View v, int c) {
     std::vector<double> out;
@@ -209,7 +222,9 @@ std::optional<double> sharedOutlineExtent(const Sketch& sketch, View va, int ca,
   };
   const std::vector<double> b = extents(vb, cb);
   for (double e : extents(va, ca))
-    if (std::find(b.begin(), b.end(), e) != b.end() && std::max(std::abs(lo - e), std::abs(hi - e)) <= kOntoOutline_mm) return e;
+    if (std::find(b.begin(), b.end(), e) != b.end() && std::max(std::abs(lo - e), std::abs(hi - e)) <= kOntoOutline_mm &&
+        runsLevelAt(sketch, va, ca, e) && runsLevelAt(sketch, vb, cb, e))
+      return e;
   return std::nullopt;
 }
 
@@ -278,17 +293,6 @@ namespace {
 // beyond an outline (constraint_figures' kProtrusionTolerance_mm).
 constexpr double kTipSliver_mm = 0.05;
 
-// Whether some silhouette of the view runs level at `level` (two consecutive points there, on
-// canvas coordinate c).
-bool runsLevelAt(const Sketch& sketch, View view, int c, double level) {
-  for (const Stroke& s : sketch.view(view).strokes) {
-    if (s.type != StrokeType::Silhouette) continue;
-    const size_t n = s.points.size();
-    for (size_t i = 0; i + (s.closed ? 0 : 1) < n; ++i)
-      if (s.points[i][c] == level && s.points[(i + 1) % n][c] == level) return true;
-  }
-  return false;
-}
 
 }  // namespace
 

@@ -1,5 +1,5 @@
 // Private to conditioning (conditioning*.cpp; nothing else includes it): the steps
-// conditionSketch runs, split over four files by concern, and the helpers they share. Canvas
+// conditionSketch runs, split over five files by concern, and the helpers they share. Canvas
 // millimetres; each step's comment, where it is defined, says what it does.
 #pragma once
 
@@ -37,6 +37,10 @@ inline constexpr double kHalfPixel_mm = 0.25;
 // Twice that: a straight run drawn at the extent is longer.
 inline constexpr double kMinLevelRun_mm = 4 * kTracedSpacing_mm;
 
+// How far a stroke's end may run on past the outline, or its band, and be trimmed to it: a top
+// opening traced on past the corners, a seam drawn over the edge.
+inline constexpr double kMaxOvershoot_mm = 10.0;
+
 // The span of canvas coordinate c over some points: {lowest, highest}.
 std::pair<double, double> span(const std::vector<Eigen::Vector2d>& points, int c);
 
@@ -51,7 +55,8 @@ void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);
 void closeSlivers(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                            // conditioning_levels.cpp
 void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log, Diagnostics& diag);  // conditioning_strokes.cpp
 void seamsOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                       // conditioning_strokes.cpp
-void apexesToSeamEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                        // conditioning_strokes.cpp
-void snapStrokeEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                          // conditioning_strokes.cpp
+void trimOvershoots(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                          // conditioning_ends.cpp
+void apexesToSeamEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                        // conditioning_ends.cpp
+void snapStrokeEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log);                          // conditioning_ends.cpp
 
 }  // namespace sf::conditioning

@@ -1,5 +1,5 @@
-// The steps on single strokes: traces smoothed, borders made the runs of the outlines they are
-// drawn along, apexes met by the seams drawn up to them, stroke ends onto what they stop short of.
+// The steps on single strokes: traces smoothed, borders and seams made the runs of the outlines
+// they are drawn along.
 #include "sketch/conditioning_steps.h"
 
 #include "sketch/freehand.h"
@@ -134,13 +134,12 @@ bool mostlyOn(const std::vector<Eigen::Vector2d>& drawn, const std::vector<Eigen
   return lengthNear(drawn, outline, kOntoOutline_mm) - lengthNear(inner, outline, kOntoOutline_mm) <= 0.25 * kept;
 }
 
-// How far a border's end may overshoot the outline's band, drawn on past the run it follows (a
-// top opening traced on past the corners), and be trimmed to it. A border that does not reach the
-// silhouette at all (traced a few tenths outside its edge) may lose more, drawn across a rounded
-// corner's start (its ends leave the band 30 mm before they end), but never more than a quarter
-// of its length: its stretch in the band is most of it, not the half a tremble's one point out of
-// the band leaves.
-constexpr double kMaxOvershoot_mm = 10.0;
+// A border's end may overshoot the outline's band by kMaxOvershoot_mm, drawn on past the run it
+// follows (a top opening traced on past the corners), and be trimmed to it. A border that does
+// not reach the silhouette at all (traced a few tenths outside its edge) may lose more, drawn
+// across a rounded corner's start (its ends leave the band 30 mm before they end), but never
+// more than a quarter of its length: its stretch in the band is most of it, not the half a
+// tremble's one point out of the band leaves.
 constexpr double kMaxOffOvershoot = 0.25;
 
 // The longest stretch of an open polyline that lies within `tolerance_mm` of the closed outline,
@@ -219,6 +218,18 @@ void endOnLevelRuns(std::vector<Eigen::Vector2d>& along, const std::vector<Eigen
 
 namespace {
 
+// Whether a level stroke (one coordinate the same at every point: a pair levelPairs put at one
+// height) would leave that height as the run: an outline whose top slopes a millimetre across a
+// bag's width, under an opening drawn level in two views, would part the pair, and so would one
+// view's outline top a few tenths above it, the other's not.
+bool leftLevel(const std::vector<Eigen::Vector2d>& drawn, const std::vector<Eigen::Vector2d>& run) {
+  for (int c : {0, 1}) {
+    const bool level = std::all_of(drawn.begin(), drawn.end(), [&](const Eigen::Vector2d& p) { return p[c] == drawn[0][c]; });
+    if (level && !std::all_of(run.begin(), run.end(), [&](const Eigen::Vector2d& p) { return p[c] == drawn[0][c]; })) return true;
+  }
+  return false;
+}
+
 // How far an open stroke's ends moved on becoming a run: each end's distance to the run's.
 double endsSlid(const std::vector<Eigen::Vector2d>& drawn, const std::vector<Eigen::Vector2d>& run) {
   return std::max((drawn.front() - run.front()).norm(), (drawn.back() - run.back()).norm());
@@ -258,24 +269,25 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
         // so an end outside is cut first, and the whole border followed only if that fails. A
         // trace that leaves the outline at the foot of a corner ends where the level run ends.
         const std::vector<Eigen::Vector2d>* drawn = &s.points;
+        const AimedEnds aimed{s.points.front(), s.points.back()};  // a part's ends may reach the corners these aim at
         std::optional<std::vector<Eigen::Vector2d>> inner, along;
         if (locate(o->points, s.points.front()) == Side::Outside || locate(o->points, s.points.back()) == Side::Outside) {
           inner = clipToRegion(s.points, o->points);
-          if (inner && mostlyOn(s.points, *inner, o->points)) along = followOutline(*inner, o->points, kOntoOutline_mm, kEndReach_mm);
+          if (inner && mostlyOn(s.points, *inner, o->points)) along = followOutline(*inner, o->points, kOntoOutline_mm, kEndReach_mm, aimed);
           if (along) drawn = &*inner;
           else inner.reset();
         }
-        if (!along) along = followOutline(s.points, o->points, kOntoOutline_mm, kEndReach_mm);
+        if (!along) along = followOutline(s.points, o->points, kOntoOutline_mm, kEndReach_mm, std::nullopt);
         if (!along) {  // its ends drawn on past the outline's band, inside or outside: trimmed to it
           const bool off = !polylineMeetsRegion(s.points, false, o->points);
           const double length = PolylineArclength(s.points, false).total();
           inner = off ? trimmedToBand(s.points, o->points, kOntoOutline_mm, length, kMaxOffOvershoot * length)
                       : trimmedToBand(s.points, o->points, kOntoOutline_mm, kMaxOvershoot_mm, 2 * kMaxOvershoot_mm);
-          if (inner) along = followOutline(*inner, o->points, kOntoOutline_mm, kEndReach_mm);
+          if (inner) along = followOutline(*inner, o->points, kOntoOutline_mm, kEndReach_mm, aimed);
           if (along) drawn = &*inner;
           else inner.reset();
         }
-        if (!along || along->size() < 2) continue;
+        if (!along || along->size() < 2 || (!s.pair.empty() && leftLevel(s.points, *along))) continue;
         const double d = movedOntoRun(*drawn, *along, false, o->points), slid = endsSlid(*drawn, *along);
         const size_t followed = along->size();
         if (smoothedTrace(log, s)) endOnLevelRuns(*along, o->points);
@@ -298,9 +310,10 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
   }
 }
 
-// A seam drawn along a silhouette of its view (within kOntoOutline_mm all along) becomes that run of
-// the outline, or, drawn all the way round, the whole outline (stroke_snapping's
-// followOutlineAround), as the app's seam pen makes it: a gusset's or a round end's seam lies
+// A seam drawn along a silhouette of its view (within kOntoOutline_mm all along, its ends drawn
+// on past the band trimmed to it) becomes that run of the outline, or, drawn all the way round,
+// the whole outline (stroke_snapping's followOutlineAround), as the app's seam pen makes it: a
+// gusset's or a round end's seam lies
 // exactly on the outline run it cuts along (sketch/outline_seams.h). A seam that leaves the
 // outline somewhere is left as drawn; its part along the outline is still that run.
 void seamsOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
@@ -312,8 +325,11 @@ void seamsOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>
       if (s.type != StrokeType::Seam || s.points.size() < 2 || s.points.size() > kMaxStrokePoints) continue;
       for (const Stroke* o : outlines) {
         std::optional<FollowedOutline> along;
+        std::optional<std::vector<Eigen::Vector2d>> inner;  // its stretch in the band, ends drawn on past it trimmed
         if (!s.closed) {
           along = followOutlineAround(s.points, o->points, kOntoOutline_mm, kEndReach_mm);
+          if (!along && (inner = trimmedToBand(s.points, o->points, kOntoOutline_mm, kMaxOvershoot_mm, 2 * kMaxOvershoot_mm)))
+            along = followOutlineAround(*inner, o->points, kOntoOutline_mm, kEndReach_mm);
         } else {  // closed: all of it within the band, the closing segment too, and round the outline
           std::vector<Eigen::Vector2d> ring = s.points;
           ring.push_back(ring.front());
@@ -322,123 +338,19 @@ void seamsOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>
             along = FollowedOutline{o->points, true};
         }
         if (!along) continue;
-        double d = movedOntoRun(s.points, along->points, along->closed, o->points);
+        const std::vector<Eigen::Vector2d>& drawn = inner ? *inner : s.points;
+        double d = movedOntoRun(drawn, along->points, along->closed, o->points);
         if (along->points == s.points && along->closed == s.closed) break;
         if (d > kOntoOutline_mm) continue;  // the run bulges away from a chord the seam cuts
         StrokeConditioning& e = entry(log, s);
-        if (!along->closed) d = std::max(d, endsSlid(s.points, along->points));
+        if (!along->closed) d = std::max(d, endsSlid(drawn, along->points));
+        if (inner) e.clipped_mm = std::max(0.0, PolylineArclength(s.points, false).total() - PolylineArclength(*inner, false).total());
         s.points = std::move(along->points);
         s.closed = along->closed;
         e.onto_outline = true;
         e.moved_mm = std::max(e.moved_mm, d);
         break;
       }
-    }
-  }
-}
-
-namespace {
-
-// How far across a traced apex may go to meet a seam drawn up to it: a cap's crown, level to a
-// tenth over several millimetres, puts its traced apex anywhere there.
-constexpr double kApexReach_mm = 5.0;
-
-// The tip of a closed outline at `level` (canvas coordinate c): its one point there, or two
-// neighbours there less than 2 kApexReach_mm apart (a rounded tip whose second point was
-// snapped to the other view's apex height). {first, count}, count 0 when there is none.
-std::pair<size_t, size_t> tipAt(const std::vector<Eigen::Vector2d>& points, int c, double level) {
-  const size_t n = points.size();
-  std::vector<size_t> at;
-  for (size_t i = 0; i < n; ++i)
-    if (points[i][c] == level) at.push_back(i);
-  if (at.size() == 1) return {at[0], 1};
-  if (at.size() != 2) return {0, 0};
-  for (size_t k : {size_t{0}, size_t{1}}) {
-    const size_t i = at[k], j = at[1 - k];
-    if ((i + 1) % n == j && (points[j] - points[i]).norm() < 2 * kApexReach_mm) return {i, 2};
-  }
-  return {0, 0};
-}
-
-}  // namespace
-
-// A traced silhouette's tip (tipAt) on an axis its view shares with another silhouetted view (a
-// cap's crown) becomes one point at its height, across at the end of a seam or fold drawn up to
-// it (within kApexReach_mm across and kMaxMove_mm of the height, between the tip's neighbours),
-// and the end goes onto it, where neither moves more than kMaxMove_mm. Gores drawn to the crown
-// in two views then meet there: traced, the front's apex lay 2.7 mm beside the gore drawn at
-// x = 0, the hull's top at x = 0 was 13 mm across, and the gore started on its side, missing
-// the side view's gore. The first seam end to qualify moves the tip; no other moves it again.
-void apexesToSeamEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
-  for (View v : kAllViews)
-    for (View other : kAllViews) {
-      if (other == v || silhouetteOutlines(sketch, other).empty()) continue;
-      const int c = ViewFrame::of(v).canvasCoordinate(sharedAxis(v, other));
-      auto& strokes = sketch.view(v).strokes;
-      for (Stroke& o : strokes) {
-        if (o.type != StrokeType::Silhouette || !o.closed || o.points.size() < 5 || !smoothedTrace(log, o)) continue;
-        const size_t n = o.points.size();
-        const auto [lo, hi] = span(o.points, c);
-        for (double level : {lo, hi}) {
-          const auto [first, count] = tipAt(o.points, c, level);
-          if (count == 0) continue;
-          const size_t last = (first + count - 1) % n;
-          const double before = o.points[(first + n - 1) % n][1 - c], after = o.points[(last + 1) % n][1 - c];
-          const double tip_lo = std::min(o.points[first][1 - c], o.points[last][1 - c]);
-          const double tip_hi = std::max(o.points[first][1 - c], o.points[last][1 - c]);
-          bool moved_tip = false;
-          for (Stroke& s : strokes) {
-            if ((s.type != StrokeType::Seam && s.type != StrokeType::Fold) || s.closed || !s.pair.empty() || s.points.size() < 2 ||
-                s.points.size() > kMaxStrokePoints)
-              continue;
-            for (Eigen::Vector2d* end : {&s.points.front(), &s.points.back()}) {
-              if (moved_tip) break;
-              Eigen::Vector2d to = o.points[first];
-              to[1 - c] = (*end)[1 - c];
-              const double across = std::max({0.0, tip_lo - to[1 - c], to[1 - c] - tip_hi});
-              const bool between = (before - to[1 - c]) * (after - to[1 - c]) < 0;
-              if ((count == 1 && to == o.points[first]) || across > kApexReach_mm || std::abs((*end)[c] - level) > kMaxMove_mm || !between)
-                continue;
-              std::vector<Eigen::Vector2d> outline;
-              for (size_t i = 0; i < n; ++i)
-                if (i == first) outline.push_back(to);
-                else if (i != last) outline.push_back(o.points[i]);
-              const double d = std::max(moved(o.points, outline, true), moved(outline, o.points, true));
-              const double e = (to - *end).norm();
-              if (d > kMaxMove_mm || e > kMaxMove_mm) continue;
-              o.points = std::move(outline);
-              *end = to;
-              moved_tip = true;
-              StrokeConditioning& eo = entry(log, o);
-              eo.apex_moved = true;
-              eo.moved_mm = std::max(eo.moved_mm, d);
-              StrokeConditioning& es = entry(log, s);
-              es.ends_snapped = true;
-              es.moved_mm = std::max(es.moved_mm, e);
-            }
-          }
-        }
-      }
-    }
-}
-
-// Seam and border ends within kEndReach_mm of a silhouette or another border of their view go
-// onto it (stroke_snapping's snapEnds, as the app's pens do; ends drawn past the outline stay):
-// a traced seam that stops a few tenths short of the sole leaves the boot's shaft a tube, which
-// cannot be flattened.
-void snapStrokeEnds(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
-  for (View v : kAllViews) {
-    const std::vector<Outline> region = silhouetteOutlines(sketch, v);
-    auto& strokes = sketch.view(v).strokes;
-    for (Stroke& s : strokes) {
-      if ((s.type != StrokeType::Seam && s.type != StrokeType::Border) || s.closed || s.points.size() < 2 ||
-          s.points.size() > kMaxStrokePoints)
-        continue;
-      const double d = snapEnds(s.points, strokes, region, kEndReach_mm);
-      if (d <= 1e-9) continue;
-      StrokeConditioning& e = entry(log, s);
-      e.ends_snapped = true;
-      e.moved_mm = std::max(e.moved_mm, d);
     }
   }
 }

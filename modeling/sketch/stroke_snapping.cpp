@@ -93,7 +93,7 @@ bool onTheWayForward(double a, double b, double s, double length) {
 
 std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eigen::Vector2d>& stroke,
                                                           const std::vector<Eigen::Vector2d>& outline, double tolerance_mm,
-                                                          double end_reach_mm) {
+                                                          double end_reach_mm, const std::optional<AimedEnds>& aimed) {
   const size_t n = outline.size();
   if (stroke.size() < 2 || n < 3 || !(tolerance_mm > 0)) return std::nullopt;
   // Within the band everywhere, sampled finer than the tolerance: a straight chord across a
@@ -131,18 +131,19 @@ std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eige
   // segment to resolve (the replayed doctor bag's mesh grew from 9k to 24k vertices). An end that
   // stops within reach of a corner beyond it goes on to the corner: one stopping short of it
   // would leave the hull closed there.
-  auto snapEnd = [&](Eigen::Vector2d& end, const PolylinePoint& at, bool beyond_is_start) {
+  auto snapEnd = [&](Eigen::Vector2d& end, const PolylinePoint& at, bool beyond_is_start, const Eigen::Vector2d& aim) {
     const size_t p = static_cast<size_t>(at.segment), q = static_cast<size_t>((at.segment + 1) % m);
     const size_t beyond = beyond_is_start ? p : q;
-    if (cornerAt(outline, beyond) && (outline[beyond] - at.point).norm() <= end_reach_mm) {
+    const double reach = std::min((outline[beyond] - at.point).norm(), (outline[beyond] - aim).norm());
+    if (cornerAt(outline, beyond) && reach <= end_reach_mm) {
       end = outline[beyond];
       return;
     }
     const Eigen::Vector2d& nearer = (outline[p] - at.point).norm() <= (outline[q] - at.point).norm() ? outline[p] : outline[q];
     if ((nearer - at.point).norm() <= tolerance_mm) end = nearer;
   };
-  snapEnd(run.front(), first, forward);
-  snapEnd(run.back(), last, !forward);
+  snapEnd(run.front(), first, forward, aimed ? aimed->first : stroke.front());
+  snapEnd(run.back(), last, !forward, aimed ? aimed->second : stroke.back());
   run.erase(std::unique(run.begin(), run.end(), [](const auto& x, const auto& y) { return (x - y).norm() <= 1e-9; }), run.end());
   if (run.size() < 2) return std::nullopt;
   return run;
@@ -151,7 +152,7 @@ std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eige
 std::optional<FollowedOutline> followOutlineAround(const std::vector<Eigen::Vector2d>& stroke,
                                                    const std::vector<Eigen::Vector2d>& outline, double tolerance_mm,
                                                    double end_reach_mm) {
-  auto run = followOutline(stroke, outline, tolerance_mm, end_reach_mm);
+  auto run = followOutline(stroke, outline, tolerance_mm, end_reach_mm, std::nullopt);
   if (!run) return std::nullopt;
   const bool round = (stroke.front() - stroke.back()).norm() <= end_reach_mm &&
                      PolylineArclength(stroke, false).total() > 0.5 * PolylineArclength(outline, true).total();

@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sf {
@@ -55,14 +56,17 @@ int snapToCoordinates(std::vector<Eigen::Vector2d>& points, int axis, const std:
 // the one nearest its last, the way round the stroke goes: an open sole drawn along the bottom
 // of a wobbly freehand outline then lies exactly on it, as the hull's trimming needs. Each end
 // goes onto the nearer outline vertex of its segment when that is within the tolerance, or on to
-// the outline's corner (outline.h's cornerAt) beyond it when that is within `end_reach_mm` (a top
-// opening that stops a hand's millimetre or two short of the corner it was aimed at ends on the
-// corner, and the hull opens the whole top). nullopt
+// the outline's corner (outline.h's cornerAt) beyond it when that is within `end_reach_mm` of it
+// or of where that end was `aimed` (a top opening that stops a hand's millimetre or two short of
+// the corner it was aimed at ends on the corner, and the hull opens the whole top; for a stroke
+// that is part of a longer one, a border clipped to its silhouette, the longer one's ends; none:
+// the stroke's own). nullopt
 // when the stroke leaves the outline's band somewhere, the run comes out a single point, or the
 // input is too small (under two stroke points, under three outline points, tolerance <= 0).
+using AimedEnds = std::pair<Eigen::Vector2d, Eigen::Vector2d>;
 std::optional<std::vector<Eigen::Vector2d>> followOutline(const std::vector<Eigen::Vector2d>& stroke,
                                                           const std::vector<Eigen::Vector2d>& outline, double tolerance_mm,
-                                                          double end_reach_mm);
+                                                          double end_reach_mm, const std::optional<AimedEnds>& aimed);
 
 // A seam drawn along a closed outline (every point within `tolerance_mm`) becomes the outline's
 // run, as followOutline makes it (its ends reaching `end_reach_mm`); one drawn all the way round (its ends within `end_reach_mm` of

@@ -212,7 +212,7 @@ class TestConditioning : public QObject {
   void seamEndsThatStopShortAreSnappedOn() {
     // A seam traced down the front that stops short of the sole would leave the shaft a tube:
     // within kEndReach_mm it goes on to the sole; farther, it is a seam that stops short, and
-    // stays. One drawn 0.5 mm past the outline's top already reaches it and stays.
+    // stays. Its other end, drawn 0.5 mm on past the outline's top, is trimmed to it.
     QFETCH(double, gap);
     Sketch s = boxSketch(60, 40, 60);
     s.view(View::Front).strokes.push_back(makeStroke("f-sole", StrokeType::Border, {{-60, 0}, {60, 0}}, false));
@@ -222,14 +222,16 @@ class TestConditioning : public QObject {
     const Sketch out = conditionSketch(s, report, diag);
     const StrokeConditioning* e = entryFor(report, "f-seam");
     const auto& seam = out.view(View::Front).strokes.back().points;
-    QCOMPARE(seam.front(), Eigen::Vector2d(0, 60.5));
+    QVERIFY(e && e->trimmed);
+    QVERIFY((seam.front() - Eigen::Vector2d(0.0049, 60)).norm() < 1e-3);  // where it crosses the top
+    QVERIFY(std::abs(e->clipped_mm - 0.5) < 1e-3);
     QVERIFY(!entryFor(report, "f-sole"));  // already on the outline, bit for bit
     if (gap > kEndReach_mm) {
-      QVERIFY(!e);
+      QVERIFY(!e->ends_snapped);
       QCOMPARE(seam.back(), Eigen::Vector2d(0, gap));
       return;
     }
-    QVERIFY(e && e->ends_snapped);
+    QVERIFY(e->ends_snapped);
     QVERIFY(std::abs(e->moved_mm - gap) < 1e-9);
     QVERIFY(seam.back().isApprox(Eigen::Vector2d(0, 0)));
   }
@@ -857,6 +859,35 @@ class TestConditioning : public QObject {
     const PipelineResult r = runPipeline(s, {});
     QVERIFY(r.ok);
     QVERIFY2(r.constraints.feature_max_dev_mm <= 1e-6, qPrintable(QString::number(r.constraints.feature_max_dev_mm)));
+  }
+
+  void levelPairOverASlopingOutlineStaysLevel() {
+    // A pouch's opening drawn level in both views, over a front outline whose top slopes 1.2 mm
+    // across the width (every point within kOntoOutline_mm of the opening) and a side outline
+    // 0.3 mm above it: made the outlines' runs, the pair would part, so it stays at its height.
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes[0].points = {{-60, 0}, {60, 0}, {60, 60}, {-60, 58.8}};
+    addFrontSidePair(s, StrokeType::Border, "top", {{-60, 59.7}, {60, 59.7}}, {{-40, 59.7}, {40, 59.7}});
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    for (const char* id : {"f-top", "s-top"})
+      for (const Eigen::Vector2d& p : strokeAt(out, *findStroke(out, id)).points) QVERIFY2(p.y() == 59.7, id);
+  }
+
+  void borderTracedOutsideAndPastTheCornerEndsOnIt() {
+    // A top traced 0.3 mm outside the outline, dipping 0.2 mm into it only between x = -56 and
+    // 56, its ends 0.9 mm past the corners: cut where it enters the silhouette, 3.6 mm short of
+    // the corners, its ends still reach the corners the drawn ends aimed at (left there, a flap
+    // messenger's gusset seam, ending at the corner, cut nothing).
+    Sketch s = boxSketch(60, 40, 60);
+    s.view(View::Front).strokes.push_back(makeStroke(
+        "f-top", StrokeType::Border, {{-60.9, 60.3}, {-57, 60.3}, {-56, 59.8}, {56, 59.8}, {57, 60.3}, {60.9, 60.3}}, false));
+    ConditioningReport report;
+    Diagnostics diag;
+    const Sketch out = conditionSketch(s, report, diag);
+    const std::vector<Eigen::Vector2d> top{{-60, 60}, {60, 60}};
+    QVERIFY(strokeAt(out, *findStroke(out, "f-top")).points == top);
   }
 
   void pairDrawnAtTwoHeightsIsLeftAsDrawn() {

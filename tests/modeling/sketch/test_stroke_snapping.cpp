@@ -196,14 +196,14 @@ class TestStrokeSnapping : public QObject {
 
   void borderAlongTheBottomBecomesTheOutlinesRun() {
     const auto outline = wobblyOutline();
-    const auto run = followOutline({{0, 0}, {100, 0}}, outline, 2.0, 2.0);
+    const auto run = followOutline({{0, 0}, {100, 0}}, outline, 2.0, 2.0, std::nullopt);
     QVERIFY(run);
     // Every point on the outline, the wobble's points in drawing order, ends nearest the drawn ones.
     for (const auto& p : *run) QVERIFY(distanceToPolyline(outline, true, p) < 1e-12);
     QCOMPARE(run->size(), size_t(5));
     for (size_t k = 0; k < 5; ++k) QVERIFY(((*run)[k] - outline[k]).norm() < 1e-12);
     // Drawn the other way: the same run, reversed.
-    const auto back = followOutline({{100, 0}, {0, 0}}, outline, 2.0, 2.0);
+    const auto back = followOutline({{100, 0}, {0, 0}}, outline, 2.0, 2.0, std::nullopt);
     QVERIFY(back);
     QCOMPARE(back->size(), size_t(5));
     for (size_t k = 0; k < 5; ++k) QVERIFY(((*back)[k] - outline[4 - k]).norm() < 1e-12);
@@ -211,7 +211,7 @@ class TestStrokeSnapping : public QObject {
 
   void borderAlongTheTopDoesNotGoRound() {
     // From (90, 100) to (10, 100): the top edge only, not round by the bottom.
-    const auto run = followOutline({{90, 99}, {50, 101}, {10, 100}}, wobblyOutline(), 2.0, 2.0);
+    const auto run = followOutline({{90, 99}, {50, 101}, {10, 100}}, wobblyOutline(), 2.0, 2.0, std::nullopt);
     QVERIFY(run);
     QCOMPARE(run->size(), size_t(2));
     QVERIFY(((*run)[0] - Eigen::Vector2d(90, 100)).norm() < 1e-12);
@@ -219,9 +219,9 @@ class TestStrokeSnapping : public QObject {
   }
 
   void borderThatLeavesTheOutlineIsKept() {
-    QVERIFY(!followOutline({{0, 50}, {100, 50}}, wobblyOutline(), 2.0, 2.0));  // across the middle
+    QVERIFY(!followOutline({{0, 50}, {100, 50}}, wobblyOutline(), 2.0, 2.0, std::nullopt));  // across the middle
     // Along the bottom, then 3 mm inside it for a stretch: not along the outline.
-    QVERIFY(!followOutline({{0, 0}, {40, 4}, {100, 0}}, wobblyOutline(), 2.0, 2.0));
+    QVERIFY(!followOutline({{0, 0}, {40, 4}, {100, 0}}, wobblyOutline(), 2.0, 2.0, std::nullopt));
   }
 };
 

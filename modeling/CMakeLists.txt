@@ -19,6 +19,7 @@ add_library(sketchfold_modeling STATIC
   sketch/stroke_snapping.cpp
   sketch/outline_seams.cpp
   mesh/model_mesh.cpp
+  mesh/quiet_openmesh.cpp
   mesh/mirror_symmetry.cpp
   hull/view_region.cpp
   hull/extrusion.cpp

@@ -1,6 +1,7 @@
 // sketchfold-cli: the sketchfold pipeline without a window (README, "Command line"; docs/report.md).
 #include "app/cli/flatten_command.h"
 #include "app/cli/run_command.h"
+#include "mesh/quiet_openmesh.h"
 #include "pipeline/memory_use.h"
 
 #include <QGuiApplication>
@@ -132,6 +133,7 @@ int run(int argc, char** argv, const std::vector<std::string>& args) {
 
 int main(int argc, char** argv) {
   sf::keepFreedMemoryForReuse();
+  sf::silenceOpenMesh();
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) return usageError("no command given");
   if (args[0] == "--help" || args[0] == "-h") {

@@ -4,6 +4,7 @@
 //   sketchfold [--screenshot FILE.png] MODEL.obj     imports a 3D model (also .ply, .off, .stl)
 #include "app/gui/main_window.h"
 #include "app/gui/opengl_format.h"
+#include "mesh/quiet_openmesh.h"
 #include "pipeline/memory_use.h"
 
 #include <QApplication>
@@ -14,6 +15,7 @@
 
 int main(int argc, char** argv) {
   sf::keepFreedMemoryForReuse();
+  sf::silenceOpenMesh();
   sf::gui::useVtkSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationName("sketchfold");

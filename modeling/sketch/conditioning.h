@@ -26,11 +26,11 @@
 //   extent, and only within a quarter millimetre of a run drawn there (a corner bevelled a
 //   tenth of a millimetre); its other heights are as drawn.
 // - A traced silhouette's nearly level run along its extent on an axis its view shares with
-//   another silhouetted view (segments within 3 degrees, points within kMaxMove_mm, at least
-//   8 mm long, turning down into a side within 20 mm past an end: a crown stays rounded), and a
-//   stretch of it between two corners within kMaxMove_mm of the extent, go to that extent (a
-//   straight bottom is level), with what lies between two such runs within kMaxMove_mm of it
-//   (a wobble of the trace).
+//   another silhouetted view (segments within 3 degrees, points within 1.5 mm, a hand's slow
+//   wobble, at least 8 mm long, turning down into a side within 20 mm past an end: a crown stays
+//   rounded), and a stretch of it between two corners within 1.5 mm of the extent, go to that
+//   extent (a straight bottom is level), with what lies between two such runs within 1.5 mm of
+//   it (kLevelBand_mm).
 // - A traced silhouette's tip on a shared axis (a cap's crown: its one extreme point, or two
 //   there under 10 mm apart) becomes one point at its height, at a seam or fold end drawn up to
 //   it within 10 mm, and the end goes onto it, where neither moves more than kMaxMove_mm: gores
@@ -53,9 +53,10 @@
 // - A seam's or border's end within kEndReach_mm of a silhouette or another border of its view
 //   goes onto it, as the app's pens put it; a border or seam made a run of the outline ends on
 //   the outline's corner when it stops within kEndReach_mm of it.
-// Nothing else is moved more than kMaxMove_mm (an end carried on to what it was aimed at goes up to
-// kEndReach_mm along it) (but for the symmetric outlines of `symmetry: x`,
-// which warn past kSymmetryTolerance_mm): a change that would move a stroke farther is not made.
+// Nothing else is moved more than kMaxMove_mm (a level run and an outline run up to 1.5 mm; an
+// end carried on to what it was aimed at up to kEndReach_mm along it; the symmetric outlines of
+// `symmetry: x` warn past kSymmetryTolerance_mm): a change that would move a stroke farther is
+// not made.
 // Where that leaves a trace unsmoothed, two views' extents apart or a border off its outline, a
 // warning names the stroke; the other steps are just not made there.
 #pragma once
@@ -80,6 +81,10 @@ inline constexpr double kMaxMove_mm = 1.0;
 // tenths to either side (the corpus's habits: up to 0.6 mm), and smoothing leaves a few tenths
 // of its noise and wobble on each of the two strokes (the worst: 1.06 mm apart).
 inline constexpr double kOntoOutline_mm = 1.5;
+// How far a traced outline's run along its extent may stray from it and still be levelled onto
+// it: a hand's slow wobble over the art (up to 0.6 mm either way over 40-120 mm) lifted a traced
+// boot's sole 1.15 mm off level in places, and the bottom was levelled only between them.
+inline constexpr double kLevelBand_mm = 1.5;
 // How far a seam's or border's end may stop short of the outline, border or corner it was aimed
 // at and still reach it: a hand lifts the pen a millimetre or two early (the app's pens snap
 // within 6 px, 3 mm at their usual 2 px/mm), and a seam that stops short leaves a slit.

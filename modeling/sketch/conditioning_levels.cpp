@@ -38,7 +38,7 @@ double ontoLevel(std::vector<Eigen::Vector2d>& points, int c, double level, doub
 // How steep a traced outline's segment may run and still belong to a level run: 3 degrees, far
 // steeper than the tenths a tablet's tremble leaves over a faired straight edge, and flatter than
 // the first facet of a corner rounded tighter than about 20 mm (a larger one's foot within
-// kMaxMove_mm of the level is levelled with it).
+// kLevelBand_mm of the level is levelled with it).
 constexpr double kLevelSlope = 0.05;
 
 // How far past a level run's end a straight edge drawn level turns down into its side (a bag's
@@ -50,7 +50,7 @@ constexpr double kCornerReach_mm = 20.0;
 constexpr double kCornerSteepness = 0.364;  // tan 20 degrees
 
 // The stretch of a closed outline through `seed` between two corners (turns over kCornerTurn,
-// the smoothing's), every point of it within kMaxMove_mm of `level` (canvas coordinate c): a
+// the smoothing's), every point of it within kLevelBand_mm of `level` (canvas coordinate c): a
 // flat top drawn with corners, tilted by the trace's tremble however short it is (a traced
 // clutch's side, 8 mm across and 0.6 mm higher at one corner: the front's zip along its top
 // was trimmed nowhere). Empty when there is none.
@@ -62,7 +62,7 @@ std::vector<size_t> stretchBetweenCorners(const std::vector<Eigen::Vector2d>& po
   auto toCorner = [&](size_t step) {
     std::vector<size_t> out;
     for (size_t i = (seed + step) % n; i != seed; i = (i + step) % n) {
-      if (std::abs(points[i][c] - level) > kMaxMove_mm) return std::vector<size_t>{};
+      if (std::abs(points[i][c] - level) > kLevelBand_mm) return std::vector<size_t>{};
       out.push_back(i);
       if (corner(i)) return out;
     }
@@ -80,7 +80,7 @@ std::vector<size_t> stretchBetweenCorners(const std::vector<Eigen::Vector2d>& po
 
 // Marks in `on` the run of a closed outline that lies level at `level` (canvas coordinate c)
 // through point `seed`: the seed, and the points on either side reached by segments no steeper
-// than kLevelSlope, within kMaxMove_mm of the level. Nothing is marked for a run shorter than
+// than kLevelSlope, within kLevelBand_mm of the level. Nothing is marked for a run shorter than
 // kMinLevelRun_mm (the rounded tip of an apex), nor for one whose outline turns down steeper
 // than kCornerSteepness within kCornerReach_mm (or the run's length) past neither end (a crown).
 // A stretch between corners is marked whatever its length and slope.
@@ -92,7 +92,7 @@ void markLevelRun(const std::vector<Eigen::Vector2d>& points, int c, double leve
   }
   auto flat = [&](size_t from, size_t to) {
     const Eigen::Vector2d d = points[to] - points[from];
-    return std::abs(d[c]) <= kLevelSlope * std::abs(d[1 - c]) && std::abs(points[to][c] - level) <= kMaxMove_mm;
+    return std::abs(d[c]) <= kLevelSlope * std::abs(d[1 - c]) && std::abs(points[to][c] - level) <= kLevelBand_mm;
   };
   std::vector<size_t> run{seed};
   double length = 0;
@@ -126,7 +126,7 @@ void markLevelRun(const std::vector<Eigen::Vector2d>& points, int c, double leve
 }
 
 // Marks in `on` the points between two marked ones (the shorter way round a closed outline is
-// not asked: every point between must lie within kMaxMove_mm of `level`): a wobble of the
+// not asked: every point between must lie within kLevelBand_mm of `level`): a wobble of the
 // trace that splits one level run in two (a traced backpack's bottom rose 0.5 mm over 30 mm,
 // steeper than a level run's segments, and the bottom opening along it came out as two holes).
 void fillLevelGaps(const std::vector<Eigen::Vector2d>& points, int c, double level, std::vector<bool>& on) {
@@ -134,7 +134,7 @@ void fillLevelGaps(const std::vector<Eigen::Vector2d>& points, int c, double lev
   for (size_t start = 0; start < n; ++start) {
     if (!on[start] || on[(start + 1) % n]) continue;  // the last point of a marked run
     size_t end = (start + 1) % n;
-    while (!on[end] && std::abs(points[end][c] - level) <= kMaxMove_mm) end = (end + 1) % n;
+    while (!on[end] && std::abs(points[end][c] - level) <= kLevelBand_mm) end = (end + 1) % n;
     if (!on[end]) continue;  // the outline leaves the band before the next run
     for (size_t i = (start + 1) % n; i != end; i = (i + 1) % n) on[i] = true;
   }
@@ -144,7 +144,7 @@ void fillLevelGaps(const std::vector<Eigen::Vector2d>& points, int c, double lev
 
 // A traced silhouette's run along its extent on an axis its view shares with another silhouetted
 // view goes onto that extent (a clutch's bottom, a tote's top, a box's side): the nearly level
-// run (markLevelRun) through each point within kMaxMove_mm of the extent. Traced, such a run wobbles a
+// run (markLevelRun) through each point within kLevelBand_mm of the extent. Traced, such a run wobbles a
 // few tenths about the extent, and its corners keep their own tremble. Where the other view
 // reaches the extent at a point (a clutch's bottom seen from the side comes to a V), the hull's
 // bottom was this run's face along a strip a hundredth of a millimetre wide, whose slivers make
@@ -162,7 +162,7 @@ void levelExtentRuns(Sketch& sketch, std::map<std::string, StrokeConditioning>& 
         for (double level : {lo, hi}) {
           std::vector<bool> on(s.points.size(), false);
           for (size_t i = 0; i < s.points.size(); ++i)
-            if (std::abs(s.points[i][c] - level) <= kMaxMove_mm && !on[i]) markLevelRun(s.points, c, level, i, on);
+            if (std::abs(s.points[i][c] - level) <= kLevelBand_mm && !on[i]) markLevelRun(s.points, c, level, i, on);
           if (std::count(on.begin(), on.end(), true) < 2) continue;  // an apex: nothing to level
           fillLevelGaps(s.points, c, level, on);
           double d = 0;

@@ -266,7 +266,7 @@ class TestConditioning : public QObject {
     for (const char* id : {"f-sil", "s-sil", "t-sil"}) {
       const StrokeConditioning* e = entryFor(report, id);
       QVERIFY2(e && e->smoothed, id);
-      QVERIFY2(e->moved_mm <= kMaxMove_mm, qPrintable(QString::number(e->moved_mm)));
+      QVERIFY2(e->moved_mm <= kLevelBand_mm, qPrintable(QString::number(e->moved_mm)));  // its bottom levelled
     }
     Diagnostics checked;
     QVERIFY(validateSketch(out, checked));

@@ -5,6 +5,7 @@
 #include "develop/angle_defect.h"
 #include "hull/visual_hull.h"
 #include "mesh/mirror_symmetry.h"
+#include "mesh/quiet_openmesh.h"
 #include "pipeline/pipeline.h"
 #include "sketch/conditioning.h"
 #include "sketch/outline.h"
@@ -21,6 +22,11 @@
 #include <QtTest/QtTest>
 
 #include <QElapsedTimer>
+
+#include <OpenMesh/Core/System/omstream.hh>
+
+#include <iostream>
+#include <sstream>
 
 #include <map>
 
@@ -82,6 +88,20 @@ void examplesData() {
 class TestTessellation : public QObject {
   Q_OBJECT
  private slots:
+  void openMeshSaysNothingOnceSilenced() {
+    // OpenMesh writes its complaints (a face it cannot add) to the terminal through std::cerr;
+    // silenced, as the front ends do before a run, it writes nothing.
+    std::ostringstream captured;
+    std::streambuf* terminal = std::cerr.rdbuf(captured.rdbuf());
+    omerr() << "PolyMeshT::add_face: complex edge" << std::endl;
+    const std::string before = captured.str();
+    silenceOpenMesh();
+    omerr() << "PolyMeshT::add_face: complex edge" << std::endl;
+    std::cerr.rdbuf(terminal);
+    QVERIFY2(before.find("complex edge") != std::string::npos, before.c_str());
+    QCOMPARE(captured.str(), before);
+  }
+
   void featuresAreChainsOfMeshEdgesMatchingTheirStrokes_data() { examplesData(); }
   void featuresAreChainsOfMeshEdgesMatchingTheirStrokes() {
     QFETCH(QString, name);

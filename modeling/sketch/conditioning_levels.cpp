@@ -206,9 +206,9 @@ bool runsLevelAt(const Sketch& sketch, View view, int c, double level) {
 }
 
 // The extent on the shared axis that a silhouette of each view runs level along (coordinate ca
-// of view va, cb of vb), when a border pair drawn between lo and hi lies within kOntoOutline_mm
-// of it: a cap's band traced a few tenths inside the rim in both views, whose outlines
-// snapExtents and levelExtentRuns put on one level. (An outline that only touches the extent at
+// of view va, cb of vb), when the height of a border pair drawn between lo and hi (their middle)
+// lies within kOntoOutline_mm of it: a cap's band traced a few tenths inside the rim in both
+// views, whose outlines snapExtents and levelExtentRuns put on one level. (An outline that only touches the extent at
 // a corner, its top sloping away, does not say where the rim is.)
 std::optional<double> sharedOutlineExtent(const Sketch& sketch, View va, int ca, View vb, int cb, double lo, double hi) {
   auto extents = [&](View v, int c) {
@@ -222,7 +222,7 @@ std::optional<double> sharedOutlineExtent(const Sketch& sketch, View va, int ca,
   };
   const std::vector<double> b = extents(vb, cb);
   for (double e : extents(va, ca))
-    if (std::find(b.begin(), b.end(), e) != b.end() && std::max(std::abs(lo - e), std::abs(hi - e)) <= kOntoOutline_mm &&
+    if (std::find(b.begin(), b.end(), e) != b.end() && std::abs(0.5 * (lo + hi) - e) <= kOntoOutline_mm &&
         runsLevelAt(sketch, va, ca, e) && runsLevelAt(sketch, vb, cb, e))
       return e;
   return std::nullopt;

@@ -206,11 +206,11 @@ bool runsLevelAt(const Sketch& sketch, View view, int c, double level) {
 }
 
 // The extent on the shared axis that a silhouette of each view runs level along (coordinate ca
-// of view va, cb of vb), when the height of a border pair drawn between lo and hi (their middle)
-// lies within kOntoOutline_mm of it: a cap's band traced a few tenths inside the rim in both
-// views, whose outlines snapExtents and levelExtentRuns put on one level. (An outline that only touches the extent at
-// a corner, its top sloping away, does not say where the rim is.)
-std::optional<double> sharedOutlineExtent(const Sketch& sketch, View va, int ca, View vb, int cb, double lo, double hi) {
+// of view va, cb of vb), when a border pair's `height` (the middle of its range) lies within
+// kOntoOutline_mm of it: a cap's band traced a few tenths inside the rim in both views, whose
+// outlines snapExtents and levelExtentRuns put on one level. (An outline that only touches the
+// extent at a corner, its top sloping away, does not say where the rim is.)
+std::optional<double> sharedOutlineExtent(const Sketch& sketch, View va, int ca, View vb, int cb, double height) {
   auto extents = [&](View v, int c) {
     std::vector<double> out;
     for (const Stroke& o : sketch.view(v).strokes)
@@ -222,7 +222,7 @@ std::optional<double> sharedOutlineExtent(const Sketch& sketch, View va, int ca,
   };
   const std::vector<double> b = extents(vb, cb);
   for (double e : extents(va, ca))
-    if (std::find(b.begin(), b.end(), e) != b.end() && std::abs(0.5 * (lo + hi) - e) <= kOntoOutline_mm &&
+    if (std::find(b.begin(), b.end(), e) != b.end() && std::abs(height - e) <= kOntoOutline_mm &&
         runsLevelAt(sketch, va, ca, e) && runsLevelAt(sketch, vb, cb, e))
       return e;
   return std::nullopt;
@@ -259,9 +259,10 @@ void levelPairs(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) 
       if (hi - lo <= 1e-9 || hi - lo > 2 * kMaxMove_mm) continue;
       // A border pair beside the outlines' shared extent goes onto it: the outlines say where
       // the rim is, and taking one of them to the pair's height would part the views.
+      const double middle = 0.5 * (lo + hi);
       const std::optional<double> extent =
-          a.type == StrokeType::Border ? sharedOutlineExtent(sketch, va, ca, partner->view, cb, lo, hi) : std::nullopt;
-      const double level = extent ? *extent : 0.5 * (lo + hi);
+          a.type == StrokeType::Border ? sharedOutlineExtent(sketch, va, ca, partner->view, cb, middle) : std::nullopt;
+      const double level = extent ? *extent : middle;
       for (auto [s, v, c] : {std::tuple<Stroke*, View, int>{&a, va, ca}, {&b, partner->view, cb}}) {
         // A border along its view's outline (a rim, a sole line) takes that run of the outline
         // with it, or following the outline afterwards would undo the levelling.

@@ -487,6 +487,20 @@ class TestUnfolding : public QObject {
                         [](const StrokeConditioning& c) { return c.stroke == "s-sil" && c.smoothed; }));
   }
 
+  void anOutlineTracedOnPastItsStartModelsAsDrawnClean() {
+    // A clutch traced with a person's habits (make_corpus.py --habits, seed 41): its side outline
+    // closed by running on over its first millimetres, and so refused as crossing itself. Joined
+    // where it began, the traced clutch has the drawn one's panels, and every constraint is met.
+    const PipelineResult traced = runPipeline(test::loadRegression("clutch-outline-run-on-past-its-start.sfold"), {});
+    const PipelineResult drawn = runPipeline(test::loadRegression("clutch-drawn.sfold"), {});
+    QVERIFY(traced.ok && drawn.ok);
+    QVERIFY2(traced.diag.errors.empty(), traced.diag.errors.empty() ? "" : traced.diag.errors[0].message.c_str());
+    QCOMPARE(traced.unfolding.patterns.size(), drawn.unfolding.patterns.size());
+    for (const Diagnostic& w : traced.diag.warnings) QVERIFY2(w.code != Code::ConstraintNotMet, w.message.c_str());
+    QVERIFY(std::any_of(traced.conditioning.strokes.begin(), traced.conditioning.strokes.end(),
+                        [](const StrokeConditioning& c) { return c.stroke == "s-sil" && c.loops_cut; }));
+  }
+
   void closedPanelIsNamedWithTheSeamToAdd() {
     // Without its rims too, the cylinder is closed: no cut from an edge can open it, so it is
     // reported with the seam to add, and no pattern.

@@ -26,6 +26,9 @@ constexpr double kVertexSnapPx = 0.5;  // silhouette points this close to anothe
 // Seam and border ends this close to an outline, a border or an outline's corner end on it:
 // 3 mm at the usual 2 px/mm, conditioning's kEndReach_mm.
 constexpr double kOutlineSnapPx = 6;
+// How far an outline drawn with the pen may run on over its start and be joined there (15 mm at
+// the usual 2 px/mm; conditioning joins a file's trace within kMaxLoopOverrun_mm).
+constexpr double kLoopOverrunPx = 30;
 constexpr double kGrabPx = 8;         // a press this close to a point of the selected stroke takes that point
 constexpr double kFollowOutlinePx = 6;  // a border or seam this close to an outline all along follows it
 constexpr double kOutlineSeamInsetPx = 3;  // a seam along the outline is drawn this far inside it
@@ -348,7 +351,7 @@ void SketchCanvas::finishTrace() {
   s.closed = type == StrokeType::Silhouette;  // silhouettes close on release
   // An outline drawn round past its start closes where it began, and the pen's small loops go,
   // as conditioning does (sketch/stroke_loops.h).
-  if (s.closed) joinLoopEnds(trace_, kOutlineSnapPx / scale_, 5 * kOutlineSnapPx / scale_);
+  if (s.closed) joinLoopEnds(trace_, kOutlineSnapPx / scale_, kLoopOverrunPx / scale_);
   cutSmallLoops(trace_, s.closed, kOutlineSnapPx / scale_);
   s.points = smoothFreehand(trace_, s.closed, std::max(1.0, 4.0 / scale_));
   trace_.clear();

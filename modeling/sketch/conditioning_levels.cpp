@@ -144,8 +144,8 @@ void fillLevelGaps(const std::vector<Eigen::Vector2d>& points, int c, double lev
 
 // A traced silhouette's run along its extent on an axis its view shares with another silhouetted
 // view goes onto that extent (a clutch's bottom, a tote's top, a box's side): the nearly level
-// run (markLevelRun) through each point within kLevelBand_mm of the extent. Traced, such a run wobbles a
-// few tenths about the extent, and its corners keep their own tremble. Where the other view
+// run (markLevelRun) through each point within kLevelBand_mm of the extent. Traced, such a run
+// wobbles a few tenths about the extent, and its corners keep their own tremble. Where the other view
 // reaches the extent at a point (a clutch's bottom seen from the side comes to a V), the hull's
 // bottom was this run's face along a strip a hundredth of a millimetre wide, whose slivers make
 // the deformation systems singular; where the other view is level there too (a tote's top seen

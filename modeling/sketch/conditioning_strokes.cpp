@@ -214,10 +214,6 @@ void endOnLevelRuns(std::vector<Eigen::Vector2d>& along, const std::vector<Eigen
   }
 }
 
-}  // namespace
-
-namespace {
-
 // Whether a level stroke (one coordinate the same at every point: a pair levelPairs put at one
 // height) would leave that height as the run: an outline whose top slopes a millimetre across a
 // bag's width, under an opening drawn level in two views, would part the pair, and so would one
@@ -313,9 +309,9 @@ void bordersOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditionin
 // A seam drawn along a silhouette of its view (within kOntoOutline_mm all along, its ends drawn
 // on past the band trimmed to it) becomes that run of the outline, or, drawn all the way round,
 // the whole outline (stroke_snapping's followOutlineAround), as the app's seam pen makes it: a
-// gusset's or a round end's seam lies
-// exactly on the outline run it cuts along (sketch/outline_seams.h). A seam that leaves the
-// outline somewhere is left as drawn; its part along the outline is still that run.
+// gusset's or a round end's seam lies exactly on the outline run it cuts along
+// (sketch/outline_seams.h). A seam that leaves the outline somewhere is left as drawn; its part
+// along the outline is still that run.
 void seamsOntoOutlines(Sketch& sketch, std::map<std::string, StrokeConditioning>& log) {
   for (View v : kAllViews) {
     std::vector<const Stroke*> outlines;
